@@ -1,0 +1,86 @@
+//! Test support shared by every crate's tests: paths to `../shared/reference` and the cached Python
+//! venvs that hold the reference peers (gudhi, scikit-learn, navground, skope-rules, anchor-exp).
+//!
+//! The venvs are created on first use by `scripts/pyenv.sh NAME` (pinned requirements in
+//! `scripts/requirements-NAME.txt`) under `target/pyenv/NAME` and reused afterwards. They are never a
+//! runtime dependency of toposafe: only tests and bench scripts call them.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+/// The workspace root (the folder holding the top-level `Cargo.toml`).
+pub fn workspace_root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .ancestors()
+        .nth(2)
+        .expect("testkit lives in crates/testkit")
+        .to_path_buf()
+}
+
+/// `../shared` next to the workspace (override with `TOPOSAFE_SHARED`).
+pub fn shared_dir() -> PathBuf {
+    if let Ok(dir) = std::env::var("TOPOSAFE_SHARED") {
+        return PathBuf::from(dir);
+    }
+    workspace_root().join("..").join("shared")
+}
+
+/// `../shared/reference/<rel>`.
+pub fn reference(rel: &str) -> PathBuf {
+    shared_dir().join("reference").join(rel)
+}
+
+/// Path of the Python interpreter of venv `name`, creating the venv (once, under a file lock) if
+/// needed. Panics with the script's output if the venv cannot be made: a test that needs a peer
+/// must fail loudly, never skip silently.
+pub fn python(name: &str) -> PathBuf {
+    let root = workspace_root();
+    let py = root.join("target").join("pyenv").join(name).join("bin").join("python");
+    let ready = root.join("target").join("pyenv").join(name).join(".ready");
+    if ready.exists() && py.exists() {
+        return py;
+    }
+    let out = Command::new("bash")
+        .arg(root.join("scripts").join("pyenv.sh"))
+        .arg(name)
+        .output()
+        .expect("run scripts/pyenv.sh");
+    assert!(
+        out.status.success(),
+        "scripts/pyenv.sh {name} failed:\n{}\n{}",
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out.stderr)
+    );
+    py
+}
+
+/// Runs `script` (a path relative to the workspace root) with venv `name`'s Python and the given
+/// arguments; returns stdout. Panics with stderr on failure.
+pub fn run_python(name: &str, script: &str, args: &[&str]) -> String {
+    let py = python(name);
+    let out = Command::new(&py)
+        .arg(workspace_root().join(script))
+        .args(args)
+        .output()
+        .expect("spawn python");
+    assert!(
+        out.status.success(),
+        "{script} failed:\n{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    String::from_utf8(out.stdout).expect("utf-8 output")
+}
+
+/// A fresh temporary directory under `target/test-tmp` (kept for inspection, unique per call).
+pub fn temp_dir(tag: &str) -> PathBuf {
+    use std::sync::atomic::{AtomicUsize, Ordering};
+    static N: AtomicUsize = AtomicUsize::new(0);
+    let dir = workspace_root().join("target").join("test-tmp").join(format!(
+        "{tag}-{}-{}",
+        std::process::id(),
+        N.fetch_add(1, Ordering::Relaxed)
+    ));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).expect("create temp dir");
+    dir
+}

@@ -1,0 +1,9 @@
+//! One module per subcommand; each has `Args` (clap) and `run(Args) -> anyhow::Result<()>`.
+
+pub mod entropy;
+pub mod features;
+pub mod merge;
+pub mod regions;
+pub mod reproduce;
+pub mod rules;
+pub mod simulate;

@@ -1,0 +1,51 @@
+//! `toposafe`: the command-line front end. It wires the library crates together and owns argument
+//! parsing, progress bars, file output and exit codes (0 success, 1 internal error, 2 bad input).
+
+mod cmd;
+mod exit;
+mod output;
+
+use clap::{Parser, Subcommand};
+
+/// Topological features and explainable safety regions for multi-robot navigation.
+#[derive(Parser)]
+#[command(name = "toposafe", version, about, long_about = None)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Persistent entropy (H0 Vietoris-Rips) of point clouds given as `cloud,x,y` CSV.
+    Entropy(cmd::entropy::Args),
+    /// Per-step entropy series and per-run statistics of a recorded positions file.
+    Features(cmd::features::Args),
+    /// Run a navground experiment (Cross scenario, HL behaviour) and write the runs table.
+    Simulate(cmd::simulate::Args),
+    /// Merge sharded `simulate` outputs into one dataset.
+    Merge(cmd::merge::Args),
+    /// Fit the adjustable SVM and calibrate safety regions (probabilistic scaling, conformal).
+    Regions(cmd::regions::Args),
+    /// Global (SkopeRules) and local (Anchors) rules explaining safety regions.
+    Rules(cmd::rules::Args),
+    /// The whole paper end to end, with a report.
+    Reproduce(cmd::reproduce::Args),
+}
+
+fn main() {
+    exit::install_panic_hook();
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::Entropy(a) => cmd::entropy::run(a),
+        Command::Features(a) => cmd::features::run(a),
+        Command::Simulate(a) => cmd::simulate::run(a),
+        Command::Merge(a) => cmd::merge::run(a),
+        Command::Regions(a) => cmd::regions::run(a),
+        Command::Rules(a) => cmd::rules::run(a),
+        Command::Reproduce(a) => cmd::reproduce::run(a),
+    };
+    if let Err(err) = result {
+        std::process::exit(exit::report(&err));
+    }
+}
