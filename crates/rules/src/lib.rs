@@ -1,1 +1,3 @@
-//! rules
+//! Interpretable rules: rule algebra, SkopeRules (global rules) and Anchors (local rules).
+
+pub mod anchors;

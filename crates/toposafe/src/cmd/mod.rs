@@ -6,4 +6,6 @@ pub mod merge;
 pub mod regions;
 pub mod reproduce;
 pub mod rules;
+pub mod rules_anchors;
+pub mod rules_skope;
 pub mod simulate;
