@@ -1,0 +1,85 @@
+//! Feature matrices the rules are evaluated on.
+
+use super::error::RuleError;
+
+/// Row access to a feature matrix (rows = samples, columns = features).
+pub trait Rows {
+    fn n_rows(&self) -> usize;
+    /// Row `i` (`i < n_rows()`).
+    fn row(&self, i: usize) -> &[f64];
+    /// Common row width; None when there are no rows. Errors if rows differ in length.
+    fn width(&self) -> Result<Option<usize>, RuleError>;
+}
+
+impl Rows for [Vec<f64>] {
+    fn n_rows(&self) -> usize {
+        self.len()
+    }
+    fn row(&self, i: usize) -> &[f64] {
+        &self[i]
+    }
+    fn width(&self) -> Result<Option<usize>, RuleError> {
+        let Some(first) = self.first() else {
+            return Ok(None);
+        };
+        let expected = first.len();
+        match self.iter().position(|r| r.len() != expected) {
+            Some(row) => Err(RuleError::RaggedRows {
+                row,
+                len: self[row].len(),
+                expected,
+            }),
+            None => Ok(Some(expected)),
+        }
+    }
+}
+
+impl Rows for Vec<Vec<f64>> {
+    fn n_rows(&self) -> usize {
+        self.len()
+    }
+    fn row(&self, i: usize) -> &[f64] {
+        &self[i]
+    }
+    fn width(&self) -> Result<Option<usize>, RuleError> {
+        self.as_slice().width()
+    }
+}
+
+/// A row-major flat matrix: row i is `data[i*n_features .. (i+1)*n_features]`.
+#[derive(Debug, Clone, Copy)]
+pub struct FlatRows<'a> {
+    data: &'a [f64],
+    n_features: usize,
+}
+
+impl<'a> FlatRows<'a> {
+    /// Errors if `data.len()` is not a multiple of `n_features` (or `n_features == 0` with data).
+    pub fn new(data: &'a [f64], n_features: usize) -> Result<Self, RuleError> {
+        if (n_features == 0 && !data.is_empty())
+            || (n_features > 0 && !data.len().is_multiple_of(n_features))
+        {
+            return Err(RuleError::BadFlatShape {
+                len: data.len(),
+                n_features,
+            });
+        }
+        Ok(FlatRows { data, n_features })
+    }
+
+    pub fn n_features(&self) -> usize {
+        self.n_features
+    }
+}
+
+impl Rows for FlatRows<'_> {
+    fn n_rows(&self) -> usize {
+        self.data.len().checked_div(self.n_features).unwrap_or(0)
+    }
+    fn row(&self, i: usize) -> &[f64] {
+        &self.data[i * self.n_features..(i + 1) * self.n_features]
+    }
+    fn width(&self) -> Result<Option<usize>, RuleError> {
+        Ok(Some(self.n_features))
+    }
+}
