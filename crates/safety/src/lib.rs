@@ -1,1 +1,25 @@
-//! safety
+//! safety: runs tables and split files (toposafe's and the paper's formats), labels, feature sets,
+//! splits, the RBF SVM as adjustable classifier, probabilistic scaling, conformal prediction and
+//! confusion metrics.
+//!
+//! Convention everywhere: +1 = the good outcome (safe / efficient / compliant), -1 = the bad one;
+//! rho_bar(x) is the classifier score, larger = more confidently +1; a safety region is
+//! S(rho) = {x : rho_bar(x) > rho}.
+
+pub mod compat;
+pub mod dataset;
+pub mod error;
+pub mod feature;
+pub mod label;
+pub mod model;
+pub mod split;
+pub mod split_data;
+mod table;
+
+pub use dataset::{Dataset, DatasetFormat};
+pub use error::{Error, Result};
+pub use feature::{Feature, FeatureSet};
+pub use label::{Label, LabelMapping};
+pub use model::{KernelModel, ScoreModel};
+pub use split::{Part, Split, SplitOrigin};
+pub use split_data::{PartData, SplitData};

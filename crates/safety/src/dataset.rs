@@ -1,0 +1,282 @@
+//! Runs tables: toposafe's own `runs.csv` and the paper's `dataset.csv`.
+
+use crate::error::{Error, Result};
+use crate::feature::{Feature, FeatureSet};
+use crate::label::{Label, LabelMapping};
+use crate::table::RawTable;
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+
+/// The layout a runs table was read from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum DatasetFormat {
+    /// `toposafe simulate`: `seed,safety_margin,eta,tau,steps,collisions,deadlocks,mean_entropy,...`.
+    Toposafe,
+    /// The paper's `dataset.csv`: `SafetyMargin,Eta,Tau,NumberOfCollisions[,NumberOfDeadlocks],
+    /// meanEntropy,...`; row i is run i (seed i).
+    Paper,
+}
+
+/// One column as read: its header name and values.
+#[derive(Debug, Clone)]
+struct Column {
+    name: String,
+    values: Vec<f64>,
+}
+
+/// A runs table: one row per simulated run, with behaviour parameters, event counts and features.
+#[derive(Debug, Clone)]
+pub struct Dataset {
+    /// The file it was read from.
+    pub path: PathBuf,
+    /// Which layout the file has.
+    pub format: DatasetFormat,
+    /// Run index (= navground seed) of each row: the `seed` column, or the row number for the paper.
+    pub run_ids: Vec<u64>,
+    row_by_run: std::collections::HashMap<u64, usize>,
+    lines: Vec<u64>,
+    features: BTreeMap<Feature, Column>,
+    collisions: Option<Column>,
+    deadlocks: Option<Column>,
+}
+
+const TOPOSAFE_COLLISIONS: &str = "collisions";
+const TOPOSAFE_DEADLOCKS: &str = "deadlocks";
+const PAPER_COLLISIONS: &str = "NumberOfCollisions";
+const PAPER_DEADLOCKS: &str = "NumberOfDeadlocks";
+
+impl Dataset {
+    /// Reads a runs table; the format is recognised from the header (`seed` -> toposafe, else the
+    /// paper's). Feature columns may be absent (they are checked when a feature set is requested);
+    /// the behaviour parameters must be present.
+    pub fn load(path: &Path) -> Result<Dataset> {
+        let table = RawTable::read(path)?;
+        let format = if table.column_index("seed").is_some() {
+            DatasetFormat::Toposafe
+        } else {
+            DatasetFormat::Paper
+        };
+        let run_ids = match format {
+            DatasetFormat::Toposafe => {
+                let col = table.require_column("seed", "run index")?;
+                table
+                    .rows
+                    .iter()
+                    .zip(&table.lines)
+                    .map(|(row, &line)| {
+                        row[col].parse::<u64>().map_err(|_| Error::BadValue {
+                            path: path.to_path_buf(),
+                            line,
+                            column: "seed".into(),
+                            message: format!("`{}` is not a non-negative integer", row[col]),
+                        })
+                    })
+                    .collect::<Result<Vec<u64>>>()?
+            }
+            DatasetFormat::Paper => (0..table.rows.len() as u64).collect(),
+        };
+        let mut seen = std::collections::HashMap::new();
+        for (i, &id) in run_ids.iter().enumerate() {
+            if let Some(prev) = seen.insert(id, i) {
+                return Err(Error::BadValue {
+                    path: path.to_path_buf(),
+                    line: table.lines[i],
+                    column: "seed".into(),
+                    message: format!("run {id} already on line {}", table.lines[prev]),
+                });
+            }
+        }
+        let name_of = |f: Feature| match format {
+            DatasetFormat::Toposafe => Some(f.toposafe_name()),
+            DatasetFormat::Paper => f.paper_name(),
+        };
+        let mut features = BTreeMap::new();
+        for f in Feature::ALL {
+            let Some(name) = name_of(f) else { continue };
+            match table.column_index(name) {
+                Some(col) => {
+                    features.insert(
+                        f,
+                        Column {
+                            name: name.to_string(),
+                            values: table.float_column(col)?,
+                        },
+                    );
+                }
+                None if FeatureSet::Behavior.features().contains(&f) => {
+                    return Err(Error::MissingColumn {
+                        path: path.to_path_buf(),
+                        column: name.to_string(),
+                        needed_for: "behaviour parameter, required in every runs table".into(),
+                    });
+                }
+                None => {}
+            }
+        }
+        let (coll_name, dead_name) = match format {
+            DatasetFormat::Toposafe => (TOPOSAFE_COLLISIONS, TOPOSAFE_DEADLOCKS),
+            DatasetFormat::Paper => (PAPER_COLLISIONS, PAPER_DEADLOCKS),
+        };
+        let count = |name: &str| -> Result<Option<Column>> {
+            table
+                .column_index(name)
+                .map(|col| {
+                    Ok(Column {
+                        name: name.to_string(),
+                        values: table.count_column(col)?,
+                    })
+                })
+                .transpose()
+        };
+        Ok(Dataset {
+            path: path.to_path_buf(),
+            format,
+            run_ids,
+            row_by_run: seen,
+            lines: table.lines.clone(),
+            features,
+            collisions: count(coll_name)?,
+            deadlocks: count(dead_name)?,
+        })
+    }
+
+    /// Number of runs.
+    pub fn len(&self) -> usize {
+        self.run_ids.len()
+    }
+
+    /// True when there are no runs (never after a successful [`Dataset::load`]).
+    pub fn is_empty(&self) -> bool {
+        self.run_ids.is_empty()
+    }
+
+    /// The 1-based file line of dataset row `row`.
+    pub fn line(&self, row: usize) -> u64 {
+        self.lines[row]
+    }
+
+    /// Row of the run with index (seed) `run`.
+    pub fn row_of_run(&self, run: u64) -> Option<usize> {
+        self.row_by_run.get(&run).copied()
+    }
+
+    /// The values of feature `f`, if the file has that column.
+    pub fn column(&self, f: Feature) -> Option<&[f64]> {
+        self.features.get(&f).map(|c| c.values.as_slice())
+    }
+
+    /// The header names of the features of `set`, as written in this file (paper names for the
+    /// paper's CSVs, toposafe names otherwise). Errors if a column is missing.
+    pub fn feature_names(&self, set: FeatureSet) -> Result<Vec<String>> {
+        set.features()
+            .iter()
+            .map(|&f| {
+                self.features
+                    .get(&f)
+                    .map(|c| c.name.clone())
+                    .ok_or_else(|| self.missing_feature(f, set))
+            })
+            .collect()
+    }
+
+    fn missing_feature(&self, f: Feature, set: FeatureSet) -> Error {
+        let column = match self.format {
+            DatasetFormat::Paper => f.paper_name().unwrap_or(f.toposafe_name()),
+            DatasetFormat::Toposafe => f.toposafe_name(),
+        };
+        Error::MissingColumn {
+            path: self.path.clone(),
+            column: column.to_string(),
+            needed_for: format!("feature set `{}`", set.name()),
+        }
+    }
+
+    /// Feature vectors of `rows` for `set`, in model input order. NaN or infinite values are errors
+    /// naming file, line and column.
+    pub fn feature_matrix(&self, set: FeatureSet, rows: &[usize]) -> Result<Vec<Vec<f64>>> {
+        let cols: Vec<&Column> = set
+            .features()
+            .iter()
+            .map(|&f| {
+                self.features
+                    .get(&f)
+                    .ok_or_else(|| self.missing_feature(f, set))
+            })
+            .collect::<Result<_>>()?;
+        rows.iter()
+            .map(|&r| {
+                cols.iter()
+                    .map(|c| {
+                        let v = c.values[r];
+                        if v.is_finite() {
+                            Ok(v)
+                        } else {
+                            Err(Error::BadValue {
+                                path: self.path.clone(),
+                                line: self.lines[r],
+                                column: c.name.clone(),
+                                message: format!("feature value `{v}` is not a finite number"),
+                            })
+                        }
+                    })
+                    .collect()
+            })
+            .collect()
+    }
+
+    /// True if the file has the count column(s) that `label` needs.
+    pub fn has_counts_for(&self, label: Label) -> bool {
+        match label {
+            Label::Safe => self.collisions.is_some(),
+            Label::Efficient => self.deadlocks.is_some(),
+            Label::Compliant => self.collisions.is_some() && self.deadlocks.is_some(),
+        }
+    }
+
+    /// The event count of `row` for `label` (collision records, deadlocked agents, or their sum for
+    /// `Compliant`); `None` if the column is missing.
+    pub fn count(&self, label: Label, row: usize) -> Option<f64> {
+        let c = self.collisions.as_ref().map(|c| c.values[row]);
+        let d = self.deadlocks.as_ref().map(|c| c.values[row]);
+        match label {
+            Label::Safe => c,
+            Label::Efficient => d,
+            Label::Compliant => Some(c? + d?),
+        }
+    }
+
+    /// ±1 labels of `rows` (+1 = good outcome). `Compliant` always uses the correct mapping (the
+    /// paper's compliant experiment mapped its labels correctly, spec §4.3).
+    pub fn labels(&self, label: Label, mapping: LabelMapping, rows: &[usize]) -> Result<Vec<i8>> {
+        if !self.has_counts_for(label) {
+            return Err(self.missing_count(label));
+        }
+        let mapping = if label == Label::Compliant {
+            LabelMapping::Correct
+        } else {
+            mapping
+        };
+        Ok(rows
+            .iter()
+            .map(|&r| mapping.label_from_count(self.count(label, r).unwrap_or(0.0)))
+            .collect())
+    }
+
+    pub(crate) fn missing_count(&self, label: Label) -> Error {
+        let (c, d) = match self.format {
+            DatasetFormat::Toposafe => (TOPOSAFE_COLLISIONS, TOPOSAFE_DEADLOCKS),
+            DatasetFormat::Paper => (PAPER_COLLISIONS, PAPER_DEADLOCKS),
+        };
+        let column = match label {
+            Label::Safe => c,
+            Label::Efficient => d,
+            Label::Compliant if self.collisions.is_none() => c,
+            Label::Compliant => d,
+        };
+        Error::MissingColumn {
+            path: self.path.clone(),
+            column: column.to_string(),
+            needed_for: format!("label `{}`", label.name()),
+        }
+    }
+}

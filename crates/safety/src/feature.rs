@@ -1,0 +1,117 @@
+//! Model inputs: the behaviour parameters and the per-run statistics of the persistent-entropy series.
+
+/// One input column. Each has toposafe's runs-table name and, where the paper's CSVs have it, the
+/// paper's name. Units: `SafetyMargin` in m, `Eta` and `Tau` in s, entropies in nats.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum Feature {
+    SafetyMargin,
+    Eta,
+    Tau,
+    MeanEntropy,
+    MedianEntropy,
+    StdEntropy,
+    IqrEntropy,
+    RangeEntropy,
+    P10Entropy,
+    P25Entropy,
+    P75Entropy,
+    P90Entropy,
+    KurtosisEntropy,
+    SkewnessEntropy,
+    Acf1Entropy,
+}
+
+impl Feature {
+    /// Every feature, in runs-table column order.
+    pub const ALL: [Feature; 15] = [
+        Feature::SafetyMargin,
+        Feature::Eta,
+        Feature::Tau,
+        Feature::MeanEntropy,
+        Feature::MedianEntropy,
+        Feature::StdEntropy,
+        Feature::IqrEntropy,
+        Feature::RangeEntropy,
+        Feature::P10Entropy,
+        Feature::P25Entropy,
+        Feature::P75Entropy,
+        Feature::P90Entropy,
+        Feature::KurtosisEntropy,
+        Feature::SkewnessEntropy,
+        Feature::Acf1Entropy,
+    ];
+
+    /// Column name in toposafe's runs table (`runs.csv`).
+    pub fn toposafe_name(self) -> &'static str {
+        match self {
+            Feature::SafetyMargin => "safety_margin",
+            Feature::Eta => "eta",
+            Feature::Tau => "tau",
+            Feature::MeanEntropy => "mean_entropy",
+            Feature::MedianEntropy => "median_entropy",
+            Feature::StdEntropy => "std_entropy",
+            Feature::IqrEntropy => "iqr_entropy",
+            Feature::RangeEntropy => "range_entropy",
+            Feature::P10Entropy => "p10_entropy",
+            Feature::P25Entropy => "p25_entropy",
+            Feature::P75Entropy => "p75_entropy",
+            Feature::P90Entropy => "p90_entropy",
+            Feature::KurtosisEntropy => "kurtosis_entropy",
+            Feature::SkewnessEntropy => "skewness_entropy",
+            Feature::Acf1Entropy => "acf1_entropy",
+        }
+    }
+
+    /// Column name in the paper's `dataset.csv` and split files, if the paper has this column.
+    pub fn paper_name(self) -> Option<&'static str> {
+        Some(match self {
+            Feature::SafetyMargin => "SafetyMargin",
+            Feature::Eta => "Eta",
+            Feature::Tau => "Tau",
+            Feature::MeanEntropy => "meanEntropy",
+            Feature::MedianEntropy => "medianEntropy",
+            Feature::StdEntropy => "stdsEntropy",
+            Feature::IqrEntropy => "iqrsEntropy",
+            _ => return None,
+        })
+    }
+
+    /// The feature whose toposafe or paper column name is `name`.
+    pub fn from_column(name: &str) -> Option<Feature> {
+        Feature::ALL
+            .into_iter()
+            .find(|f| f.toposafe_name() == name || f.paper_name() == Some(name))
+    }
+}
+
+/// Which columns a model uses.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum FeatureSet {
+    /// The paper's 4 entropy statistics: mean, median, population std, IQR.
+    Topological,
+    /// The 4 statistics plus toposafe's extended ones (range, p10, p25, p75, p90, kurtosis, skewness,
+    /// lag-1 autocorrelation).
+    TopologicalExtended,
+    /// The behaviour parameters (sigma = safety margin, eta, tau): the paper's baseline.
+    Behavior,
+}
+
+impl FeatureSet {
+    /// The features of this set, in model input order.
+    pub fn features(self) -> &'static [Feature] {
+        match self {
+            FeatureSet::Topological => &Feature::ALL[3..7],
+            FeatureSet::TopologicalExtended => &Feature::ALL[3..],
+            FeatureSet::Behavior => &Feature::ALL[..3],
+        }
+    }
+
+    /// The CLI name (`topological`, `topological-extended`, `behavior`).
+    pub fn name(self) -> &'static str {
+        match self {
+            FeatureSet::Topological => "topological",
+            FeatureSet::TopologicalExtended => "topological-extended",
+            FeatureSet::Behavior => "behavior",
+        }
+    }
+}

@@ -1,0 +1,52 @@
+//! Score models: rho_bar(x), the adjustable classifier's score. Larger = more confidently the good
+//! outcome (+1); a region is S(rho) = {x : rho_bar(x) > rho}.
+
+use serde::{Deserialize, Serialize};
+
+/// Anything that scores a feature vector. +1 (good outcome) is on the positive side.
+pub trait ScoreModel {
+    /// rho_bar(x) for one feature vector (in the model's feature order).
+    fn score(&self, x: &[f64]) -> f64;
+
+    /// Scores of many points (parallel; result order = input order, bit-identical for any thread
+    /// count).
+    fn scores(&self, xs: &[Vec<f64>]) -> Vec<f64>
+    where
+        Self: Sync,
+    {
+        use rayon::prelude::*;
+        xs.par_iter().map(|x| self.score(x)).collect()
+    }
+}
+
+/// An RBF kernel expansion: rho_bar(x) = b + scale * sum_i coef_i exp(-gamma |x - sv_i|^2).
+/// For a libsvm fit, scale = 1 and coef_i = y_i a_i; for the paper's exported model, scale = eta
+/// and coef_i = y_i alpha_i (spec §6.3).
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+pub struct KernelModel {
+    /// Where the model came from (`libsvm` or `paper-osqp`).
+    pub source: String,
+    /// Input feature names, in order.
+    pub feature_names: Vec<String>,
+    /// RBF width: K(x, x') = exp(-gamma |x - x'|^2); gamma = 1 / (2 sigma^2).
+    pub gamma: f64,
+    /// Offset b.
+    pub b: f64,
+    /// Multiplier of the kernel sum.
+    pub scale: f64,
+    /// Support vectors.
+    pub support: Vec<Vec<f64>>,
+    /// Signed dual coefficients, one per support vector (positive pulls toward +1).
+    pub coef: Vec<f64>,
+}
+
+impl ScoreModel for KernelModel {
+    fn score(&self, x: &[f64]) -> f64 {
+        let mut sum = 0.0;
+        for (sv, &c) in self.support.iter().zip(&self.coef) {
+            let d2: f64 = sv.iter().zip(x).map(|(a, b)| (a - b) * (a - b)).sum();
+            sum += c * (-self.gamma * d2).exp();
+        }
+        self.b + self.scale * sum
+    }
+}

@@ -1,0 +1,403 @@
+//! Train / test / calibration splits: the paper's 40 % / 10 % / 50 %, drawn from a seed (optionally
+//! stratified by label) or read from the paper's split files.
+
+use crate::dataset::Dataset;
+use crate::error::{Error, Result};
+use crate::feature::{Feature, FeatureSet};
+use crate::table::RawTable;
+use rand::{Rng, SeedableRng};
+use rand_pcg::Pcg64Mcg;
+use std::collections::HashMap;
+use std::path::{Path, PathBuf};
+
+/// Fraction of the runs used to train the SVM.
+pub const TRAIN_FRACTION: f64 = 0.4;
+/// Fraction of the runs held out as the test set.
+pub const TEST_FRACTION: f64 = 0.1;
+/// Name of the optional file that maps split rows to run indices (columns
+/// `split,row_in_split_csv,run_index`).
+pub const RUN_INDEX_FILE: &str = "split_run_indices.csv";
+
+/// One of the three parts of a split.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Part {
+    Train,
+    Test,
+    Calib,
+}
+
+impl Part {
+    /// The three parts, in the order of the paper's permutation (train, test, calibration).
+    pub const ALL: [Part; 3] = [Part::Train, Part::Test, Part::Calib];
+
+    /// `train`, `test` or `calib` (also the `split` value in `split_run_indices.csv`).
+    pub fn name(self) -> &'static str {
+        match self {
+            Part::Train => "train",
+            Part::Test => "test",
+            Part::Calib => "calib",
+        }
+    }
+
+    /// The paper's file name of this part (`train.csv`, ...).
+    pub fn file_name(self) -> String {
+        format!("{}.csv", self.name())
+    }
+
+    fn index(self) -> usize {
+        self as usize
+    }
+}
+
+/// How a split was made.
+#[derive(Debug, Clone, PartialEq)]
+pub enum SplitOrigin {
+    /// A seeded permutation (PCG64-MCG seeded with `seed`), per class if `stratified`.
+    Random { seed: u64, stratified: bool },
+    /// Read from `train.csv`, `test.csv`, `calib.csv` in `dir`.
+    Files { dir: PathBuf },
+}
+
+/// One row of a split file: the feature values it carries and its `output` count.
+#[derive(Debug, Clone)]
+struct FileRow {
+    values: Vec<(Feature, f64)>,
+    output: Option<f64>,
+}
+
+/// A split of a dataset's rows into train, test and calibration parts (dataset row numbers).
+#[derive(Debug, Clone)]
+pub struct Split {
+    pub train: Vec<usize>,
+    pub test: Vec<usize>,
+    pub calib: Vec<usize>,
+    pub origin: SplitOrigin,
+    files: Option<[(PathBuf, Vec<u64>, Vec<FileRow>); 3]>,
+}
+
+impl Split {
+    /// Dataset rows of `part`.
+    pub fn rows(&self, part: Part) -> &[usize] {
+        match part {
+            Part::Train => &self.train,
+            Part::Test => &self.test,
+            Part::Calib => &self.calib,
+        }
+    }
+
+    /// The paper's proportions (40 / 10 / 50 %) from a seeded permutation of `n` rows. With
+    /// `stratify` (one ±1 label per row) each class is split separately in those proportions. Each
+    /// part is returned in increasing row order. Output depends only on `n`, `seed` and labels.
+    pub fn random(n: usize, seed: u64, stratify: Option<&[i8]>) -> Result<Split> {
+        let mut rng = Pcg64Mcg::seed_from_u64(seed);
+        let groups: Vec<Vec<usize>> = match stratify {
+            None => vec![(0..n).collect()],
+            Some(y) => {
+                if y.len() != n {
+                    return Err(Error::Parameter {
+                        name: "stratify labels".into(),
+                        value: y.len().to_string(),
+                        expected: format!("one label per row ({n})"),
+                    });
+                }
+                [-1i8, 1]
+                    .iter()
+                    .map(|&c| (0..n).filter(|&i| y[i] == c).collect())
+                    .collect()
+            }
+        };
+        let (mut train, mut test, mut calib) = (Vec::new(), Vec::new(), Vec::new());
+        for mut group in groups {
+            shuffle(&mut group, &mut rng);
+            let m = group.len();
+            let n_train = (m as f64 * TRAIN_FRACTION).floor() as usize;
+            let n_test = (m as f64 * TEST_FRACTION).floor() as usize;
+            train.extend_from_slice(&group[..n_train]);
+            test.extend_from_slice(&group[n_train..n_train + n_test]);
+            calib.extend_from_slice(&group[n_train + n_test..]);
+        }
+        for (part, rows) in [
+            (Part::Train, &train),
+            (Part::Test, &test),
+            (Part::Calib, &calib),
+        ] {
+            if rows.is_empty() {
+                return Err(Error::EmptyPart {
+                    part: part.name().into(),
+                    context: format!("{n} rows are too few for a 40/10/50 split"),
+                });
+            }
+        }
+        train.sort_unstable();
+        test.sort_unstable();
+        calib.sort_unstable();
+        Ok(Split {
+            train,
+            test,
+            calib,
+            origin: SplitOrigin::Random {
+                seed,
+                stratified: stratify.is_some(),
+            },
+            files: None,
+        })
+    }
+
+    /// Reads the paper's split files `train.csv`, `test.csv`, `calib.csv` from `dir` and matches
+    /// each row to a dataset row: through `split_run_indices.csv` when present, else by the
+    /// (SafetyMargin, Eta, Tau) values, which are unique per run. Every value a split row shares
+    /// with the dataset must agree (relative tolerance 1e-9); a run may appear only once.
+    pub fn from_dir(dir: &Path, dataset: &Dataset) -> Result<Split> {
+        let run_map = read_run_map(&dir.join(RUN_INDEX_FILE))?;
+        let matcher = ParamMatcher::new(dataset);
+        let mut rows_by_part: [Vec<usize>; 3] = Default::default();
+        let mut files: Vec<(PathBuf, Vec<u64>, Vec<FileRow>)> = Vec::new();
+        let mut used: HashMap<usize, (PathBuf, u64)> = HashMap::new();
+        for part in Part::ALL {
+            let path = dir.join(part.file_name());
+            let table = RawTable::read(&path)?;
+            let mut cols: Vec<(Feature, usize, Vec<f64>)> = Vec::new();
+            for (j, name) in table.header.iter().enumerate() {
+                if let Some(f) = Feature::from_column(name) {
+                    cols.push((f, j, table.float_column(j)?));
+                }
+            }
+            let output = match table.column_index("output") {
+                Some(j) => Some(table.count_column(j)?),
+                None => None,
+            };
+            let mut rows = Vec::with_capacity(table.rows.len());
+            let mut file_rows = Vec::with_capacity(table.rows.len());
+            for (i, &line) in table.lines.iter().enumerate() {
+                let values: Vec<(Feature, f64)> = cols.iter().map(|(f, _, v)| (*f, v[i])).collect();
+                let row = match &run_map {
+                    Some(map) => {
+                        let run = *map.get(&(part.name().to_string(), i)).ok_or_else(|| {
+                            Error::SplitMismatch {
+                                path: path.clone(),
+                                line,
+                                message: format!(
+                                    "no entry ({}, {i}) in {}",
+                                    part.name(),
+                                    dir.join(RUN_INDEX_FILE).display()
+                                ),
+                            }
+                        })?;
+                        dataset
+                            .row_of_run(run)
+                            .ok_or_else(|| Error::SplitMismatch {
+                                path: path.clone(),
+                                line,
+                                message: format!(
+                                    "run {run} (from {RUN_INDEX_FILE}) is not in {}",
+                                    dataset.path.display()
+                                ),
+                            })?
+                    }
+                    None => matcher
+                        .find(&values)
+                        .map_err(|message| Error::SplitMismatch {
+                            path: path.clone(),
+                            line,
+                            message,
+                        })?,
+                };
+                for (&(f, v), &(_, j, _)) in values.iter().zip(&cols) {
+                    if let Some(col) = dataset.column(f) {
+                        let d = col[row];
+                        if !(v.is_nan() && d.is_nan()) && !close(v, d) {
+                            return Err(Error::SplitMismatch {
+                                path: path.clone(),
+                                line,
+                                message: format!(
+                                    "column `{}` = {v} but {}:{} has {d}",
+                                    table.header[j],
+                                    dataset.path.display(),
+                                    dataset.line(row)
+                                ),
+                            });
+                        }
+                    }
+                }
+                if let Some((p, l)) = used.insert(row, (path.clone(), line)) {
+                    return Err(Error::SplitMismatch {
+                        path: path.clone(),
+                        line,
+                        message: format!(
+                            "run {} is also in {}:{l}",
+                            dataset.run_ids[row],
+                            p.display()
+                        ),
+                    });
+                }
+                rows.push(row);
+                file_rows.push(FileRow {
+                    values,
+                    output: output.as_ref().map(|o| o[i]),
+                });
+            }
+            rows_by_part[part.index()] = rows;
+            files.push((path, table.lines.clone(), file_rows));
+        }
+        let [train, test, calib] = rows_by_part;
+        let files: [(PathBuf, Vec<u64>, Vec<FileRow>); 3] =
+            files.try_into().expect("three parts were read");
+        Ok(Split {
+            train,
+            test,
+            calib,
+            origin: SplitOrigin::Files {
+                dir: dir.to_path_buf(),
+            },
+            files: Some(files),
+        })
+    }
+
+    /// The value of `f` in row `i` of `part`'s split file, if the split was read from files that
+    /// have that column.
+    pub fn file_value(&self, part: Part, i: usize, f: Feature) -> Option<f64> {
+        let (_, _, rows) = &self.files.as_ref()?[part.index()];
+        rows[i]
+            .values
+            .iter()
+            .find(|(g, _)| *g == f)
+            .map(|(_, v)| *v)
+    }
+
+    /// The `output` count of row `i` of `part`'s split file, if any.
+    pub fn file_output(&self, part: Part, i: usize) -> Option<f64> {
+        let (_, _, rows) = &self.files.as_ref()?[part.index()];
+        rows[i].output
+    }
+
+    /// The split file of `part` and the line of its row `i`, if the split was read from files.
+    pub fn file_location(&self, part: Part, i: usize) -> Option<(&Path, u64)> {
+        let (path, lines, _) = &self.files.as_ref()?[part.index()];
+        Some((path.as_path(), lines[i]))
+    }
+
+    /// True when every split file has an `output` column.
+    pub fn has_file_output(&self) -> bool {
+        self.files.as_ref().is_some_and(|f| {
+            f.iter()
+                .all(|(_, _, rows)| rows.iter().all(|r| r.output.is_some()))
+        })
+    }
+}
+
+fn close(a: f64, b: f64) -> bool {
+    (a - b).abs() <= 1e-9 * a.abs().max(b.abs()).max(1.0)
+}
+
+/// Fisher-Yates shuffle with an unbiased bounded draw (Lemire's multiply-and-reject), so the
+/// permutation depends only on the PCG stream, not on `rand`'s distribution code.
+fn shuffle(v: &mut [usize], rng: &mut Pcg64Mcg) {
+    for i in (1..v.len()).rev() {
+        let j = below(rng, i as u64 + 1) as usize;
+        v.swap(i, j);
+    }
+}
+
+fn below(rng: &mut Pcg64Mcg, n: u64) -> u64 {
+    let threshold = n.wrapping_neg() % n;
+    loop {
+        let m = (rng.next_u64() as u128) * (n as u128);
+        if (m as u64) >= threshold {
+            return (m >> 64) as u64;
+        }
+    }
+}
+
+fn read_run_map(path: &Path) -> Result<Option<HashMap<(String, usize), u64>>> {
+    if !path.exists() {
+        return Ok(None);
+    }
+    let table = RawTable::read(path)?;
+    let cols = [
+        table.require_column("split", "split name")?,
+        table.require_column("row_in_split_csv", "row of the split file")?,
+        table.require_column("run_index", "run index")?,
+    ];
+    let mut map = HashMap::new();
+    for (row, &line) in table.rows.iter().zip(&table.lines) {
+        let parse = |j: usize| -> Result<u64> {
+            row[cols[j]].parse::<u64>().map_err(|_| Error::BadValue {
+                path: path.to_path_buf(),
+                line,
+                column: table.header[cols[j]].clone(),
+                message: format!("`{}` is not a non-negative integer", row[cols[j]]),
+            })
+        };
+        map.insert((row[cols[0]].clone(), parse(1)? as usize), parse(2)?);
+    }
+    Ok(Some(map))
+}
+
+/// Finds the dataset row whose (safety margin, eta, tau) equal a split row's.
+struct ParamMatcher<'a> {
+    dataset: &'a Dataset,
+    by_eta: Vec<(f64, usize)>,
+}
+
+impl<'a> ParamMatcher<'a> {
+    fn new(dataset: &'a Dataset) -> Self {
+        let eta = dataset.column(Feature::Eta).unwrap_or(&[]);
+        let mut by_eta: Vec<(f64, usize)> = eta
+            .iter()
+            .enumerate()
+            .filter(|(_, v)| v.is_finite())
+            .map(|(i, &v)| (v, i))
+            .collect();
+        by_eta.sort_by(|a, b| a.0.total_cmp(&b.0));
+        ParamMatcher { dataset, by_eta }
+    }
+
+    fn find(&self, values: &[(Feature, f64)]) -> std::result::Result<usize, String> {
+        let get = |f: Feature| values.iter().find(|(g, _)| *g == f).map(|(_, v)| *v);
+        let params = FeatureSet::Behavior.features();
+        let wanted: Vec<f64> = params
+            .iter()
+            .map(|&f| get(f))
+            .collect::<Option<_>>()
+            .ok_or_else(|| {
+                format!(
+                    "cannot match the row to the dataset: no {RUN_INDEX_FILE} and the split file lacks \
+                     one of SafetyMargin, Eta, Tau"
+                )
+            })?;
+        let eta = wanted[1];
+        let start = self.by_eta.partition_point(|(v, _)| *v < eta - 1e-9);
+        let mut found = None;
+        for &(v, row) in &self.by_eta[start..] {
+            if v > eta + 1e-9 {
+                break;
+            }
+            let all = params
+                .iter()
+                .zip(&wanted)
+                .all(|(&f, &w)| self.dataset.column(f).is_some_and(|c| close(c[row], w)));
+            if all {
+                if found.is_some() {
+                    return Err(format!(
+                        "(SafetyMargin, Eta, Tau) = ({}, {}, {}) matches more than one run of {}; \
+                         add {RUN_INDEX_FILE}",
+                        wanted[0],
+                        wanted[1],
+                        wanted[2],
+                        self.dataset.path.display()
+                    ));
+                }
+                found = Some(row);
+            }
+        }
+        found.ok_or_else(|| {
+            format!(
+                "no run of {} has (SafetyMargin, Eta, Tau) = ({}, {}, {})",
+                self.dataset.path.display(),
+                wanted[0],
+                wanted[1],
+                wanted[2]
+            )
+        })
+    }
+}

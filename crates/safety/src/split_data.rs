@@ -1,0 +1,145 @@
+//! A split turned into model inputs: feature matrices and ±1 labels per part.
+
+use crate::dataset::Dataset;
+use crate::error::{Error, Result};
+use crate::feature::{Feature, FeatureSet};
+use crate::label::{Label, LabelMapping};
+use crate::split::{Part, Split};
+
+/// The rows of one part as model inputs.
+#[derive(Debug, Clone)]
+pub struct PartData {
+    /// Dataset row of each sample.
+    pub rows: Vec<usize>,
+    /// Run index (= navground seed) of each sample.
+    pub run_ids: Vec<u64>,
+    /// Feature vectors, in [`SplitData::features`] order.
+    pub x: Vec<Vec<f64>>,
+    /// Labels: +1 = good outcome (safe / efficient / compliant), -1 = bad.
+    pub y: Vec<i8>,
+}
+
+impl PartData {
+    /// Number of samples.
+    pub fn len(&self) -> usize {
+        self.y.len()
+    }
+
+    /// True when the part has no samples.
+    pub fn is_empty(&self) -> bool {
+        self.y.is_empty()
+    }
+
+    /// Number of +1 (good outcome) samples.
+    pub fn n_positive(&self) -> usize {
+        self.y.iter().filter(|&&v| v > 0).count()
+    }
+}
+
+/// Train / test / calibration data for one label and feature set.
+#[derive(Debug, Clone)]
+pub struct SplitData {
+    /// Model inputs, in order.
+    pub features: Vec<Feature>,
+    /// Their column names as in the dataset file (paper names for the paper's CSVs).
+    pub feature_names: Vec<String>,
+    /// What +1 means.
+    pub label: Label,
+    pub train: PartData,
+    pub test: PartData,
+    pub calib: PartData,
+}
+
+impl SplitData {
+    /// Builds the matrices and labels. Features come from the split files when they carry the
+    /// column (the values the paper's models saw; they agree with the dataset, checked on reading),
+    /// else from the dataset. Labels come from the dataset's count column for `label`, or from the
+    /// split files' `output` when the dataset has no such column. Non-finite features are errors.
+    pub fn new(
+        dataset: &Dataset,
+        split: &Split,
+        set: FeatureSet,
+        label: Label,
+        mapping: LabelMapping,
+    ) -> Result<SplitData> {
+        let feature_names = dataset.feature_names(set)?;
+        let use_output = !dataset.has_counts_for(label);
+        if use_output && !split.has_file_output() {
+            return Err(dataset.missing_count(label));
+        }
+        let part = |part: Part| -> Result<PartData> {
+            let rows = split.rows(part).to_vec();
+            let mut x = dataset.feature_matrix(set, &rows)?;
+            for (i, xi) in x.iter_mut().enumerate() {
+                for (j, &f) in set.features().iter().enumerate() {
+                    if let Some(v) = split.file_value(part, i, f) {
+                        if !v.is_finite() {
+                            let (path, line) = split.file_location(part, i).expect("file split");
+                            return Err(Error::BadValue {
+                                path: path.to_path_buf(),
+                                line,
+                                column: feature_names[j].clone(),
+                                message: format!("feature value `{v}` is not a finite number"),
+                            });
+                        }
+                        xi[j] = v;
+                    }
+                }
+            }
+            let y = if use_output {
+                let mapping = if label == Label::Compliant {
+                    LabelMapping::Correct
+                } else {
+                    mapping
+                };
+                (0..rows.len())
+                    .map(|i| mapping.label_from_count(split.file_output(part, i).unwrap_or(0.0)))
+                    .collect()
+            } else {
+                dataset.labels(label, mapping, &rows)?
+            };
+            Ok(PartData {
+                run_ids: rows.iter().map(|&r| dataset.run_ids[r]).collect(),
+                rows,
+                x,
+                y,
+            })
+        };
+        let (train, test, calib) = (part(Part::Train)?, part(Part::Test)?, part(Part::Calib)?);
+        Ok(SplitData {
+            features: set.features().to_vec(),
+            feature_names,
+            label,
+            train,
+            test,
+            calib,
+        })
+    }
+
+    /// The data of `part`.
+    pub fn part(&self, part: Part) -> &PartData {
+        match part {
+            Part::Train => &self.train,
+            Part::Test => &self.test,
+            Part::Calib => &self.calib,
+        }
+    }
+
+    /// Errors unless `part` has both classes.
+    pub fn require_both_classes(&self, part: Part) -> Result<()> {
+        let d = self.part(part);
+        let pos = d.n_positive();
+        if pos == 0 || pos == d.len() {
+            return Err(Error::SingleClass {
+                part: part.name().into(),
+                label: self.label.name().into(),
+                class: if pos == 0 {
+                    format!("-1 ({})", self.label.bad_outcome())
+                } else {
+                    format!("+1 (no {})", self.label.bad_outcome())
+                },
+            });
+        }
+        Ok(())
+    }
+}
