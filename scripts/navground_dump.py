@@ -217,6 +217,17 @@ def dump_run(exp, seed, steps, terminate):
     return state, wrow[:done + 1], collisions, info
 
 
+def json_safe(v):
+    """Strict JSON: non-finite floats become the strings "inf", "-inf", "nan"."""
+    if isinstance(v, float) and not math.isfinite(v):
+        return 'nan' if math.isnan(v) else ('inf' if v > 0 else '-inf')
+    if isinstance(v, dict):
+        return {k: json_safe(x) for k, x in v.items()}
+    if isinstance(v, (list, tuple)):
+        return [json_safe(x) for x in v]
+    return v
+
+
 def write_run(out_dir, state, world64, collisions, meta):
     os.makedirs(out_dir, exist_ok=True)
     tmp = lambda name: os.path.join(out_dir, name + '.tmp')  # noqa: E731
@@ -229,7 +240,7 @@ def write_run(out_dir, state, world64, collisions, meta):
         w.writerow(['step', 'i', 'j'])
         w.writerows(collisions)
     with open(tmp('meta.json'), 'w') as f:
-        json.dump(meta, f, indent=1)
+        json.dump(json_safe(meta), f, indent=1, allow_nan=False)
         f.write('\n')
     for name in ('state.f32', 'world.f64', 'collisions.csv', 'meta.json'):
         os.replace(tmp(name), os.path.join(out_dir, name))
