@@ -1,0 +1,54 @@
+//! Two-wheeled differential drive ("2WDiff") with navground's feasibility rule.
+
+use crate::config::KinematicsConfig;
+use crate::f32math::{cpp_clamp, cpp_min};
+
+/// Derived 2WDiff limits (m, m/s, rad/s).
+#[derive(Debug, Clone, Copy)]
+pub struct TwoWheels {
+    pub wheel_axis: f32,
+    /// effective max speed `min(max(max_backward, max_forward), max_speed)`
+    pub max_speed: f32,
+    pub max_forward: f32,
+    pub max_backward: f32,
+    /// effective max angular speed `min(2 V / axis, max_angular_speed)`
+    pub max_angular: f32,
+}
+
+impl TwoWheels {
+    pub fn new(c: &KinematicsConfig) -> Self {
+        let v = c
+            .max_backward_speed
+            .max(c.max_forward_speed)
+            .min(c.max_speed);
+        let w = (2.0 * v / c.wheel_axis).min(c.max_angular_speed);
+        Self {
+            wheel_axis: c.wheel_axis,
+            max_speed: v,
+            max_forward: c.max_forward_speed,
+            max_backward: c.max_backward_speed,
+            max_angular: w,
+        }
+    }
+
+    /// `feasible(v, ω)` in the body frame: clamp ω to ±W, then the forward speed to
+    /// `[-min(max_backward, V - |ω| w/2), min(max_forward, V - |ω| w/2)]`.
+    #[inline]
+    pub fn feasible(&self, v: f32, w: f32) -> (f32, f32) {
+        let w = cpp_clamp(w, -self.max_angular, self.max_angular);
+        let vmax = self.max_speed - w.abs() * self.wheel_axis / 2.0;
+        let v = cpp_clamp(
+            v,
+            -cpp_min(self.max_backward, vmax),
+            cpp_min(self.max_forward, vmax),
+        );
+        (v, w)
+    }
+
+    /// Wheel speeds `(v - ω w/2, v + ω w/2)`.
+    #[inline]
+    pub fn wheels(&self, v: f32, w: f32) -> (f32, f32) {
+        let r = w * self.wheel_axis / 2.0;
+        (v - r, v + r)
+    }
+}

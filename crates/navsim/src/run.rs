@@ -1,0 +1,71 @@
+//! One experimental run: init, `steps` world updates with recording, early termination, and the
+//! paper's outcome counts.
+
+use crate::config::ExperimentConfig;
+use crate::scenario::{SampledParams, init_world};
+use crate::semantics::Semantics;
+use crate::world::{CollisionRecord, World};
+
+/// What a run produced.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RunOutcome {
+    /// = run index
+    pub seed: u32,
+    pub params: SampledParams,
+    /// recorded steps (world updates done; < max steps after early termination)
+    pub steps: u32,
+    /// one record per overlapping pair per step (navground's `run.collisions`)
+    pub collisions: Vec<CollisionRecord>,
+    /// final stuck-since time per agent (s; -1 = not stuck), navground's `run.deadlocks`
+    pub stuck_since: Vec<f32>,
+    /// the paper's deadlock count: agents with `0 < stuck_since < T_max - 5 s`,
+    /// `T_max = max steps * time_step` (even after early termination)
+    pub deadlocks: u32,
+}
+
+/// Runs seed `seed` with at most `cfg.steps` updates. `observe(recorded_step, &world)` is called
+/// after every update (recorded step 0 = the state after the first update, as navground records).
+pub fn run_with<F: FnMut(u32, &World)>(
+    cfg: &ExperimentConfig,
+    seed: u32,
+    sem: Semantics,
+    mut observe: F,
+) -> RunOutcome {
+    let (mut world, params) = init_world(cfg, seed, sem);
+    let mut collisions = Vec::new();
+    let mut steps = 0;
+    for k in 0..cfg.steps {
+        world.update();
+        steps = k + 1;
+        for &(i, j) in &world.step_collisions {
+            collisions.push(CollisionRecord {
+                step: world.step,
+                i,
+                j,
+            });
+        }
+        observe(k, &world);
+        if cfg.terminate_when_all_idle_or_stuck && world.all_stuck() {
+            break;
+        }
+    }
+    let stuck_since: Vec<f32> = world.agents.iter().map(|a| a.stuck_since).collect();
+    let t_max = cfg.steps as f64 * cfg.time_step as f64;
+    let deadlocks = stuck_since
+        .iter()
+        .filter(|&&t| t > 0.0 && (t as f64) < t_max - 5.0)
+        .count() as u32;
+    RunOutcome {
+        seed,
+        params,
+        steps,
+        collisions,
+        stuck_since,
+        deadlocks,
+    }
+}
+
+/// [`run_with`] without an observer.
+pub fn run(cfg: &ExperimentConfig, seed: u32, sem: Semantics) -> RunOutcome {
+    run_with(cfg, seed, sem, |_, _| {})
+}

@@ -1,0 +1,155 @@
+//! The one place where navground 0.2.2 (the paper's data) and navground 0.7.0 (current) differ for
+//! the Cross / HL / 2WDiff experiment. Everything else in the simulator is shared code.
+//!
+//! See `docs/simulator.md` and `../shared/specs/navground-0.2.2.md` for the full list:
+//! pose integration, controller arrival and "still" test, command frame while braking,
+//! stuck-test timing and `speed_tolerance` handling.
+
+use crate::f32math::{PI_F, TWO_PI_F};
+use std::fmt;
+use std::str::FromStr;
+
+/// Which navground version's semantics to reproduce.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
+pub enum Semantics {
+    /// navground 0.2.2: made the paper's datasets (default).
+    #[default]
+    V022,
+    /// navground 0.7.0: current navground.
+    V070,
+}
+
+impl Semantics {
+    /// The CLI / config spelling.
+    pub fn name(self) -> &'static str {
+        match self {
+            Semantics::V022 => "navground-0.2",
+            Semantics::V070 => "navground-0.7",
+        }
+    }
+
+    /// Controller speed tolerance actually used: 0.2.2's agent sampler has no `speed_tolerance`
+    /// key and keeps the controller default 0.01; 0.7.0 applies the group value.
+    pub fn speed_tolerance(self, configured: Option<f32>) -> f32 {
+        match self {
+            Semantics::V022 => 0.01,
+            Semantics::V070 => configured.unwrap_or(0.01),
+        }
+    }
+
+    /// Controller "still" test. 0.2.2: agent twist speed only. 0.7.0: speed and angular speed of
+    /// both the agent twist and the previous command.
+    pub fn is_still(self, tol: &StillTolerance, twist: [f32; 3], prev_cmd: [f32; 3]) -> bool {
+        let v = crate::f32math::norm2(twist[0], twist[1]);
+        match self {
+            Semantics::V022 => v < tol.speed,
+            Semantics::V070 => {
+                v < tol.speed
+                    && twist[2].abs() < tol.angular
+                    && crate::f32math::norm2(prev_cmd[0], prev_cmd[1]) < tol.speed
+                    && prev_cmd[2].abs() < tol.angular
+            }
+        }
+    }
+
+    /// 0.7.0 replaces the behaviour target by `Stop` when a move action succeeds; 0.2.2 keeps the
+    /// (satisfied) waypoint.
+    pub fn stop_target_on_arrival(self) -> bool {
+        self == Semantics::V070
+    }
+
+    /// 0.2.2's controller returns the absolute zero twist without calling the behaviour when it
+    /// has no action; 0.7.0 always calls the behaviour (which relaxes towards a stop).
+    pub fn idle_controller_skips_behavior(self) -> bool {
+        self == Semantics::V022
+    }
+
+    /// 0.2.2's base behaviour returns the zero twist in the absolute frame when the target is
+    /// satisfied, and the HL relaxation converts its result back to that frame.
+    pub fn satisfied_cmd_is_absolute(self) -> bool {
+        self == Semantics::V022
+    }
+
+    /// 0.2.2 evaluates the stuck test at the start of the agent update (previous target and
+    /// command); 0.7.0 after the new command is computed.
+    pub fn stuck_test_before_control(self) -> bool {
+        self == Semantics::V022
+    }
+
+    /// Pose integration of an agent with absolute velocity `(vx, vy)` and angular speed `w`.
+    /// 0.2.2: explicit Euler. 0.7.0: exact arc (Euler when `w == 0`). θ is never normalised.
+    #[inline]
+    pub fn integrate(
+        self,
+        pos: [f32; 2],
+        theta: f32,
+        vx: f32,
+        vy: f32,
+        w: f32,
+        dt: f32,
+    ) -> ([f32; 2], f32) {
+        match self {
+            Semantics::V022 => ([pos[0] + dt * vx, pos[1] + dt * vy], theta + dt * w),
+            Semantics::V070 => {
+                if w != 0.0 {
+                    let c = (w * dt).cos() - 1.0;
+                    let s = (w * dt).sin();
+                    let ddx = (s * vx + c * vy) / w;
+                    let ddy = (-c * vx + s * vy) / w;
+                    ([pos[0] + ddx, pos[1] + ddy], theta + dt * w)
+                } else {
+                    ([pos[0] + vx * dt, pos[1] + vy * dt], theta)
+                }
+            }
+        }
+    }
+
+    /// `normalize_angle`: f32 `fmod(a, 2π)` folded into [-π, π]. 0.2.2 compares the remainder
+    /// with the double π, 0.7.0 with the f32 π (differs only for a remainder of exactly ±π_f).
+    #[inline]
+    pub fn normalize(self, a: f32) -> f32 {
+        let r = a % TWO_PI_F;
+        let (below, above) = match self {
+            Semantics::V022 => (
+                (r as f64) < -std::f64::consts::PI,
+                (r as f64) > std::f64::consts::PI,
+            ),
+            Semantics::V070 => (r < -PI_F, r > PI_F),
+        };
+        if below {
+            r + TWO_PI_F
+        } else if above {
+            r - TWO_PI_F
+        } else {
+            r
+        }
+    }
+}
+
+/// Controller tolerances for the "still" test.
+#[derive(Clone, Copy, Debug)]
+pub struct StillTolerance {
+    /// m/s
+    pub speed: f32,
+    /// rad/s (0.7.0 only)
+    pub angular: f32,
+}
+
+impl fmt::Display for Semantics {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+impl FromStr for Semantics {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, String> {
+        match s {
+            "navground-0.2" | "navground-0.2.2" | "0.2" | "0.2.2" => Ok(Semantics::V022),
+            "navground-0.7" | "navground-0.7.0" | "0.7" | "0.7.0" => Ok(Semantics::V070),
+            _ => Err(format!(
+                "unknown semantics `{s}` (expected navground-0.2 or navground-0.7)"
+            )),
+        }
+    }
+}
