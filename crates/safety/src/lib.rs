@@ -7,19 +7,31 @@
 //! S(rho) = {x : rho_bar(x) > rho}.
 
 pub mod compat;
+pub mod conformal;
 pub mod dataset;
 pub mod error;
 pub mod feature;
 pub mod label;
+pub mod metrics;
 pub mod model;
+pub mod paper_model;
+pub mod region;
+pub mod scaling;
 pub mod split;
 pub mod split_data;
+pub mod svm;
 mod table;
 
+pub use conformal::{CpCalibration, QuantileRule, conformal};
 pub use dataset::{Dataset, DatasetFormat};
 pub use error::{Error, Result};
 pub use feature::{Feature, FeatureSet};
 pub use label::{Label, LabelMapping};
+pub use metrics::Confusion;
 pub use model::{KernelModel, ScoreModel};
+pub use paper_model::load_paper_model;
+pub use region::{Evaluation, Method, Region, RegionConfig, RegionsResult, calibrate_and_evaluate};
+pub use scaling::{PsCalibration, PsIndex, probabilistic_scaling};
 pub use split::{Part, Split, SplitOrigin};
 pub use split_data::{PartData, SplitData};
+pub use svm::{SolverOptions, SvmParams, fit_svm};

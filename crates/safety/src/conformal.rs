@@ -1,0 +1,93 @@
+//! Conformal safety region (spec §8). Non-conformity score s(x, y) = -y rho_bar(x); s_eps is the
+//! finite-sample (1 - eps) quantile of the calibration scores; the region is
+//! {x : rho_bar(x) > |s_eps|}, the points whose conformal set is exactly {+1}. Marginally over an
+//! exchangeable calibration draw, P(y not in C(x)) <= eps, hence P(y = -1 and x in region) <= eps.
+
+use crate::error::{Error, Result};
+use serde::Serialize;
+
+/// Which quantile of the calibration scores is s_eps.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum QuantileRule {
+    /// Correct split-conformal: the k-th smallest score, k = ceil((n + 1)(1 - eps)).
+    OrderStatistic,
+    /// The paper (§13.9): `numpy.quantile(s, k / n)` with linear interpolation.
+    NumpyLinear,
+}
+
+/// The result of conformal calibration.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct CpCalibration {
+    /// Threshold of the region: |s_eps|.
+    pub rho_eps: f64,
+    /// The (1 - eps) quantile of the non-conformity scores.
+    pub s_eps: f64,
+    /// k = ceil((n + 1)(1 - eps)), 1-based order statistic.
+    pub k: usize,
+    /// k / n, the quantile level the paper passes to numpy.
+    pub level: f64,
+    pub epsilon: f64,
+    pub n_calib: usize,
+    pub rule: QuantileRule,
+}
+
+/// s_i = -y_i rho_bar(x_i).
+pub fn nonconformity_scores(scores: &[f64], y: &[i8]) -> Vec<f64> {
+    scores
+        .iter()
+        .zip(y)
+        .map(|(&s, &l)| -f64::from(l) * s)
+        .collect()
+}
+
+/// numpy's default (`method="linear"`) quantile of ascending-sorted `sorted` at level `q` in [0, 1],
+/// with numpy's two-sided lerp.
+pub fn numpy_linear_quantile(sorted: &[f64], q: f64) -> f64 {
+    let n = sorted.len();
+    let h = (n - 1) as f64 * q;
+    let lo = (h.floor() as usize).min(n - 1);
+    let hi = (lo + 1).min(n - 1);
+    let t = h - lo as f64;
+    let (a, b) = (sorted[lo], sorted[hi]);
+    let diff = b - a;
+    if t >= 0.5 {
+        b - diff * (1.0 - t)
+    } else {
+        a + diff * t
+    }
+}
+
+/// Calibrates the CP threshold from calibration scores rho_bar(x_i) and labels y_i (±1).
+pub fn conformal(
+    scores: &[f64],
+    y: &[i8],
+    epsilon: f64,
+    rule: QuantileRule,
+) -> Result<CpCalibration> {
+    crate::scaling::check_epsilon(epsilon)?;
+    let n = scores.len();
+    let k = ((n + 1) as f64 * (1.0 - epsilon)).ceil() as usize;
+    if n == 0 || k > n {
+        return Err(Error::CalibrationTooSmall(format!(
+            "conformal prediction with epsilon {epsilon} needs at least {} calibration points, got {n}",
+            (1.0 / epsilon - 1.0).ceil()
+        )));
+    }
+    let mut s = nonconformity_scores(scores, y);
+    s.sort_by(f64::total_cmp);
+    let level = k as f64 / n as f64;
+    let s_eps = match rule {
+        QuantileRule::OrderStatistic => s[k - 1],
+        QuantileRule::NumpyLinear => numpy_linear_quantile(&s, level),
+    };
+    Ok(CpCalibration {
+        rho_eps: s_eps.abs(),
+        s_eps,
+        k,
+        level,
+        epsilon,
+        n_calib: n,
+        rule,
+    })
+}

@@ -1,0 +1,157 @@
+//! Safety regions S(rho) = {x : rho_bar(x) > rho} and the classic / PS / CP pipeline that calibrates
+//! them on the calibration part and evaluates them on the test part.
+
+use crate::conformal::{CpCalibration, QuantileRule, conformal};
+use crate::error::Result;
+use crate::metrics::Confusion;
+use crate::model::ScoreModel;
+use crate::scaling::{PsCalibration, PsIndex, probabilistic_scaling};
+use crate::split_data::SplitData;
+use serde::Serialize;
+
+/// How a region's threshold was chosen.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Method {
+    /// rho = 0: the plain SVM decision.
+    Classic,
+    /// Probabilistic scaling.
+    Ps,
+    /// Conformal prediction.
+    Cp,
+}
+
+impl Method {
+    pub const ALL: [Method; 3] = [Method::Classic, Method::Ps, Method::Cp];
+
+    /// `classic`, `ps`, `cp`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Method::Classic => "classic",
+            Method::Ps => "ps",
+            Method::Cp => "cp",
+        }
+    }
+}
+
+/// A safety region S(rho) = {x : rho_bar(x) > rho} (strict: a tie is outside).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Region {
+    pub method: Method,
+    pub rho: f64,
+}
+
+impl Region {
+    /// True when score rho_bar(x) is inside the region (predicted +1).
+    pub fn contains_score(&self, score: f64) -> bool {
+        score > self.rho
+    }
+
+    /// True when x is inside the region of `model`.
+    pub fn contains(&self, model: &impl ScoreModel, x: &[f64]) -> bool {
+        self.contains_score(model.score(x))
+    }
+}
+
+/// Calibration settings.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct RegionConfig {
+    /// Target rate eps of bad outcomes inside the region, 0 < eps < 1.
+    pub epsilon: f64,
+    pub ps_index: PsIndex,
+    pub cp_rule: QuantileRule,
+}
+
+impl RegionConfig {
+    /// The correct rules: binomial PS index with confidence 1 - delta, exact CP order statistic.
+    pub fn correct(epsilon: f64, delta: f64) -> Self {
+        RegionConfig {
+            epsilon,
+            ps_index: PsIndex::Binomial { delta },
+            cp_rule: QuantileRule::OrderStatistic,
+        }
+    }
+
+    /// The paper's rules (see [`crate::compat`]).
+    pub fn paper(epsilon: f64) -> Self {
+        RegionConfig {
+            epsilon,
+            ps_index: PsIndex::Paper,
+            cp_rule: QuantileRule::NumpyLinear,
+        }
+    }
+}
+
+/// One region evaluated on the test part.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Evaluation {
+    pub region: Region,
+    /// Per test row: inside the region (predicted +1)?
+    pub in_region: Vec<bool>,
+    /// Positive = +1 = good outcome.
+    pub confusion: Confusion,
+}
+
+/// Calibrated regions and their test evaluation.
+#[derive(Debug, Clone)]
+pub struct RegionsResult {
+    pub ps: PsCalibration,
+    pub cp: CpCalibration,
+    /// rho_bar on the calibration rows (in `SplitData::calib` order).
+    pub calib_scores: Vec<f64>,
+    /// rho_bar on the test rows (in `SplitData::test` order).
+    pub test_scores: Vec<f64>,
+    /// Classic, PS, CP, in that order.
+    pub evaluations: Vec<Evaluation>,
+}
+
+impl RegionsResult {
+    /// The evaluation of `method`.
+    pub fn evaluation(&self, method: Method) -> &Evaluation {
+        &self.evaluations[method as usize]
+    }
+}
+
+/// Scores calibration and test rows, calibrates PS and CP, and evaluates the three regions.
+pub fn calibrate_and_evaluate<M: ScoreModel + Sync>(
+    model: &M,
+    data: &SplitData,
+    config: &RegionConfig,
+) -> Result<RegionsResult> {
+    let calib_scores = model.scores(&data.calib.x);
+    let ps = probabilistic_scaling(
+        &calib_scores,
+        &data.calib.y,
+        config.epsilon,
+        config.ps_index,
+    )?;
+    let cp = conformal(&calib_scores, &data.calib.y, config.epsilon, config.cp_rule)?;
+    let test_scores = model.scores(&data.test.x);
+    let evaluations = [
+        (Method::Classic, 0.0),
+        (Method::Ps, ps.rho_eps),
+        (Method::Cp, cp.rho_eps),
+    ]
+    .into_iter()
+    .map(|(method, rho)| {
+        let region = Region { method, rho };
+        let in_region: Vec<bool> = test_scores
+            .iter()
+            .map(|&s| region.contains_score(s))
+            .collect();
+        let confusion = Confusion::from_predictions(&data.test.y, &in_region);
+        Evaluation {
+            region,
+            in_region,
+            confusion,
+        }
+    })
+    .collect();
+    Ok(RegionsResult {
+        ps,
+        cp,
+        calib_scores,
+        test_scores,
+        evaluations,
+    })
+}

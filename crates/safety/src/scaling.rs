@@ -1,0 +1,153 @@
+//! Probabilistic scaling (spec §7): the threshold rho_eps such that, with confidence 1 - delta over
+//! the calibration draw, P(y = -1 and x in S_eps) <= eps, where S_eps = {x : rho_bar(x) > rho_eps}.
+//!
+//! rho_eps is the r-th largest calibration score among the -1 (bad outcome) points, the +1 points
+//! counting as -inf. If at most r - 1 bad calibration points lie above a threshold t whose true
+//! joint rate exceeds eps, a Binomial(n_c, eps) variable was <= r - 1; so r is the largest index
+//! with BinomialCDF(r - 1; n_c, eps) <= delta.
+
+use crate::error::{Error, Result};
+use serde::Serialize;
+
+/// How the order-statistic index is chosen.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[serde(tag = "rule", rename_all = "snake_case")]
+pub enum PsIndex {
+    /// Correct: the largest r >= 1 with BinomialCDF(r - 1; n_c, eps) <= delta; r-th largest.
+    Binomial { delta: f64 },
+    /// The paper (§13.9): r = ceil(eps n_c / 2) as a 0-based index, i.e. the (r+1)-th largest.
+    Paper,
+}
+
+/// The result of probabilistic scaling.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct PsCalibration {
+    /// Threshold: S_eps = {x : rho_bar(x) > rho_eps}. -inf when fewer than `rank` bad points exist.
+    pub rho_eps: f64,
+    /// The index r of the rule (for the paper's rule, its 0-based index).
+    pub r: usize,
+    /// 1-based rank of rho_eps among the bad calibration scores, in decreasing order.
+    pub rank: usize,
+    /// The confidence parameter (None for the paper's rule, which has none).
+    pub delta: Option<f64>,
+    /// Target joint rate.
+    pub epsilon: f64,
+    /// Number of calibration points (both classes).
+    pub n_calib: usize,
+    /// Number of -1 calibration points.
+    pub n_bad: usize,
+    /// Which rule chose r.
+    pub index: PsIndex,
+}
+
+/// Checks 0 < eps < 1.
+pub fn check_epsilon(epsilon: f64) -> Result<()> {
+    if epsilon > 0.0 && epsilon < 1.0 {
+        Ok(())
+    } else {
+        Err(Error::Parameter {
+            name: "epsilon".into(),
+            value: epsilon.to_string(),
+            expected: "expected 0 < epsilon < 1".into(),
+        })
+    }
+}
+
+/// ln BinomialCDF(k; n, p), summed in log space (exact up to rounding for any n).
+pub fn ln_binomial_cdf(k: usize, n: usize, p: f64) -> f64 {
+    let k = k.min(n);
+    let ln_odds = p.ln() - (-p).ln_1p();
+    let mut ln_pmf = n as f64 * (-p).ln_1p();
+    let mut ln_cdf = ln_pmf;
+    for i in 0..k {
+        ln_pmf += ((n - i) as f64 / (i + 1) as f64).ln() + ln_odds;
+        ln_cdf = log_add(ln_cdf, ln_pmf);
+    }
+    ln_cdf
+}
+
+fn log_add(a: f64, b: f64) -> f64 {
+    let (hi, lo) = if a > b { (a, b) } else { (b, a) };
+    hi + (lo - hi).exp().ln_1p()
+}
+
+/// The largest r >= 1 with BinomialCDF(r - 1; n, eps) <= delta, or an error if even r = 1 fails
+/// ((1 - eps)^n > delta: too few calibration points).
+pub fn binomial_index(n: usize, epsilon: f64, delta: f64) -> Result<usize> {
+    check_epsilon(epsilon)?;
+    if !(delta > 0.0 && delta < 1.0) {
+        return Err(Error::Parameter {
+            name: "delta".into(),
+            value: delta.to_string(),
+            expected: "expected 0 < delta < 1".into(),
+        });
+    }
+    let ln_delta = delta.ln();
+    let ln_odds = epsilon.ln() - (-epsilon).ln_1p();
+    let mut ln_pmf = n as f64 * (-epsilon).ln_1p();
+    let mut ln_cdf = ln_pmf;
+    if ln_cdf > ln_delta {
+        let need = (ln_delta / (-epsilon).ln_1p()).ceil();
+        return Err(Error::CalibrationTooSmall(format!(
+            "probabilistic scaling with epsilon {epsilon} and delta {delta} needs at least {need} \
+             calibration points, got {n}"
+        )));
+    }
+    let mut k = 0;
+    while k < n {
+        ln_pmf += ((n - k) as f64 / (k + 1) as f64).ln() + ln_odds;
+        let next = log_add(ln_cdf, ln_pmf);
+        if next > ln_delta {
+            break;
+        }
+        ln_cdf = next;
+        k += 1;
+    }
+    Ok(k + 1)
+}
+
+/// Calibrates the PS threshold from calibration scores rho_bar(x_i) and labels y_i (±1).
+pub fn probabilistic_scaling(
+    scores: &[f64],
+    y: &[i8],
+    epsilon: f64,
+    index: PsIndex,
+) -> Result<PsCalibration> {
+    check_epsilon(epsilon)?;
+    let n = scores.len();
+    let mut bad: Vec<f64> = scores
+        .iter()
+        .zip(y)
+        .filter(|(_, l)| **l < 0)
+        .map(|(&s, _)| s)
+        .collect();
+    bad.sort_by(|a, b| b.total_cmp(a));
+    let (r, rank, delta) = match index {
+        PsIndex::Binomial { delta } => {
+            let r = binomial_index(n, epsilon, delta)?;
+            (r, r, Some(delta))
+        }
+        PsIndex::Paper => {
+            let r = crate::compat::paper_ps_index(epsilon, n);
+            if r >= bad.len() {
+                return Err(Error::CalibrationTooSmall(format!(
+                    "the paper's index r = {r} needs more than {r} bad-outcome calibration points, \
+                     got {}",
+                    bad.len()
+                )));
+            }
+            (r, r + 1, None)
+        }
+    };
+    let rho_eps = bad.get(rank - 1).copied().unwrap_or(f64::NEG_INFINITY);
+    Ok(PsCalibration {
+        rho_eps,
+        r,
+        rank,
+        delta,
+        epsilon,
+        n_calib: n,
+        n_bad: bad.len(),
+        index,
+    })
+}

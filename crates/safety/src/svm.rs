@@ -1,0 +1,207 @@
+//! The adjustable classifier: a C-SVM with an RBF kernel, trained by libsvm's SMO (libsvm-rs).
+//!
+//! The paper's parametrisation (spec §6.1) is (sigma, eta, tau): K(x, x') = exp(-|x - x'|^2 /
+//! (2 sigma^2)), i.e. gamma = 1 / (2 sigma^2); per-class box bounds C_+ = eta (1 - tau) for y = +1 and
+//! C_- = eta tau for y = -1. sigma 0.5, eta 0.3, tau 0.5 is sklearn's SVC(C=0.15, gamma=2).
+
+use crate::error::{Error, Result};
+use crate::model::KernelModel;
+use libsvm_rs::{KernelType, SvmNode, SvmParameterBuilder, SvmProblem, SvmType};
+use serde::{Deserialize, Serialize};
+
+/// SVM hyper-parameters.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+pub enum SvmParams {
+    /// The paper's scalable-SVM parameters: kernel width sigma, eta (the paper's "C"), class
+    /// weighting tau.
+    Adjustable { sigma: f64, eta: f64, tau: f64 },
+    /// libsvm/sklearn parameters: C, gamma and class weights (C_+ = c w_pos, C_- = c w_neg).
+    Plain {
+        c: f64,
+        gamma: f64,
+        weight_pos: f64,
+        weight_neg: f64,
+    },
+}
+
+impl SvmParams {
+    /// The paper's defaults: sigma 0.5, eta 0.3, tau 0.5.
+    pub const PAPER: SvmParams = SvmParams::Adjustable {
+        sigma: 0.5,
+        eta: 0.3,
+        tau: 0.5,
+    };
+
+    /// RBF gamma (1/m^2 in feature units).
+    pub fn gamma(&self) -> f64 {
+        match *self {
+            SvmParams::Adjustable { sigma, .. } => 1.0 / (2.0 * sigma * sigma),
+            SvmParams::Plain { gamma, .. } => gamma,
+        }
+    }
+
+    /// Box bound of the +1 (good outcome) class.
+    pub fn c_pos(&self) -> f64 {
+        match *self {
+            SvmParams::Adjustable { eta, tau, .. } => eta * (1.0 - tau),
+            SvmParams::Plain { c, weight_pos, .. } => c * weight_pos,
+        }
+    }
+
+    /// Box bound of the -1 class.
+    pub fn c_neg(&self) -> f64 {
+        match *self {
+            SvmParams::Adjustable { eta, tau, .. } => eta * tau,
+            SvmParams::Plain { c, weight_neg, .. } => c * weight_neg,
+        }
+    }
+
+    /// Checks ranges: sigma, eta, C, gamma, weights > 0 and finite; tau in (0, 1).
+    pub fn validate(&self) -> Result<()> {
+        let positive = |name: &str, v: f64| -> Result<()> {
+            if v.is_finite() && v > 0.0 {
+                Ok(())
+            } else {
+                Err(Error::Parameter {
+                    name: name.into(),
+                    value: v.to_string(),
+                    expected: "expected a finite number > 0".into(),
+                })
+            }
+        };
+        match *self {
+            SvmParams::Adjustable { sigma, eta, tau } => {
+                positive("sigma", sigma)?;
+                positive("eta", eta)?;
+                if !(tau > 0.0 && tau < 1.0) {
+                    return Err(Error::Parameter {
+                        name: "tau".into(),
+                        value: tau.to_string(),
+                        expected: "expected 0 < tau < 1".into(),
+                    });
+                }
+            }
+            SvmParams::Plain {
+                c,
+                gamma,
+                weight_pos,
+                weight_neg,
+            } => {
+                positive("C", c)?;
+                positive("gamma", gamma)?;
+                positive("weight of class +1", weight_pos)?;
+                positive("weight of class -1", weight_neg)?;
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Solver settings (libsvm's).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct SolverOptions {
+    /// Stopping tolerance of SMO (libsvm `-e`, sklearn `tol`; default 1e-3).
+    pub tol: f64,
+    /// Kernel cache in MB (sklearn's default 200).
+    pub cache_mb: f64,
+    /// libsvm's shrinking heuristic (default on, as in sklearn).
+    pub shrinking: bool,
+}
+
+impl Default for SolverOptions {
+    fn default() -> Self {
+        SolverOptions {
+            tol: 1e-3,
+            cache_mb: 200.0,
+            shrinking: true,
+        }
+    }
+}
+
+/// Fits the SVM on `x` (rows in `feature_names` order) and ±1 labels `y` (+1 = good outcome).
+/// The result's score is positive on the +1 side whatever libsvm's internal label order.
+pub fn fit_svm(
+    x: &[Vec<f64>],
+    y: &[i8],
+    feature_names: &[String],
+    params: &SvmParams,
+    options: &SolverOptions,
+) -> Result<KernelModel> {
+    params.validate()?;
+    if !(options.tol.is_finite() && options.tol > 0.0) {
+        return Err(Error::Parameter {
+            name: "tol".into(),
+            value: options.tol.to_string(),
+            expected: "expected a finite number > 0".into(),
+        });
+    }
+    let n_pos = y.iter().filter(|&&v| v > 0).count();
+    if x.is_empty() || x.len() != y.len() || n_pos == 0 || n_pos == y.len() {
+        return Err(Error::Parameter {
+            name: "training labels".into(),
+            value: format!("{} rows, {n_pos} of class +1", y.len()),
+            expected: "expected rows of both classes".into(),
+        });
+    }
+    libsvm_rs::set_quiet(true);
+    let problem = SvmProblem {
+        labels: y.iter().map(|&v| f64::from(v)).collect(),
+        instances: x.iter().map(|row| to_nodes(row)).collect(),
+    };
+    let equal = params.c_pos() == params.c_neg();
+    let mut builder = SvmParameterBuilder::new()
+        .svm_type(SvmType::CSvc)
+        .kernel_type(KernelType::Rbf)
+        .gamma(params.gamma())
+        .eps(options.tol)
+        .cache_size(options.cache_mb)
+        .shrinking(options.shrinking)
+        .c(if equal { params.c_pos() } else { 1.0 });
+    if !equal {
+        builder = builder.weight(1, params.c_pos()).weight(-1, params.c_neg());
+    }
+    let param = builder.build().map_err(|e| Error::Parameter {
+        name: "SVM parameters".into(),
+        value: format!("{params:?}"),
+        expected: e.to_string(),
+    })?;
+    let model = libsvm_rs::train::svm_train(&problem, &param);
+    // libsvm's decision value is positive for model.label[0]; make +1 the positive side.
+    let sign = if model.label.first() == Some(&1) {
+        1.0
+    } else {
+        -1.0
+    };
+    let d = feature_names.len().max(x[0].len());
+    let support = model
+        .sv
+        .iter()
+        .map(|nodes| {
+            let mut v = vec![0.0; d];
+            for n in nodes {
+                v[(n.index - 1) as usize] = n.value;
+            }
+            v
+        })
+        .collect();
+    Ok(KernelModel {
+        source: "libsvm".into(),
+        feature_names: feature_names.to_vec(),
+        gamma: params.gamma(),
+        b: -sign * model.rho[0],
+        scale: 1.0,
+        support,
+        coef: model.sv_coef[0].iter().map(|c| sign * c).collect(),
+    })
+}
+
+fn to_nodes(row: &[f64]) -> Vec<SvmNode> {
+    row.iter()
+        .enumerate()
+        .map(|(j, &value)| SvmNode {
+            index: j as i32 + 1,
+            value,
+        })
+        .collect()
+}
