@@ -1,0 +1,105 @@
+//! Paper-versus-this-run tables: every metric gets three columns, paper, this run and difference.
+
+use crate::table::{Cell, Table};
+
+/// A value this run produced, or the reason it could not.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Measured {
+    Value(f64),
+    NotRun(String),
+}
+
+impl Measured {
+    /// `Value(v)` for `Some(v)`, `NotRun(reason)` for `None`.
+    pub fn from_option(v: Option<f64>, reason: &str) -> Self {
+        match v {
+            Some(v) => Measured::Value(v),
+            None => Measured::NotRun(reason.to_string()),
+        }
+    }
+}
+
+/// Builder of a comparison table: key columns (e.g. features, method, metric) then
+/// `paper`, `this run`, `difference` (this run − paper).
+#[derive(Debug, Clone)]
+pub struct ComparisonTable {
+    table: Table,
+    keys: usize,
+}
+
+impl ComparisonTable {
+    /// A comparison table with the given key columns.
+    pub fn new(id: &str, title: &str, key_columns: &[&str]) -> Self {
+        let mut columns: Vec<&str> = key_columns.to_vec();
+        columns.extend(["paper", "this run", "difference"]);
+        ComparisonTable {
+            table: Table::new(id, title, &columns),
+            keys: key_columns.len(),
+        }
+    }
+
+    /// Adds one compared value. `paper = None` marks a value the paper does not give: the row is
+    /// labelled "ours (not in the paper)" and has no difference.
+    pub fn row(&mut self, keys: &[&str], paper: Option<f64>, ours: Measured, decimals: usize) {
+        assert_eq!(keys.len(), self.keys, "one key per key column");
+        let mut row: Vec<Cell> = keys.iter().map(|k| Cell::text(*k)).collect();
+        row.push(match paper {
+            Some(p) => Cell::num(p, decimals),
+            None => Cell::text("ours (not in the paper)"),
+        });
+        match &ours {
+            Measured::Value(v) => row.push(Cell::num(*v, decimals)),
+            Measured::NotRun(r) => row.push(Cell::NotRun(r.clone())),
+        }
+        row.push(match (paper, &ours) {
+            (Some(p), Measured::Value(v)) => Cell::num(v - p, decimals),
+            _ => Cell::Empty,
+        });
+        self.table.rows.push(row);
+    }
+
+    /// Adds a footnote.
+    pub fn note(&mut self, note: impl Into<String>) {
+        self.table.note(note);
+    }
+
+    /// The finished table.
+    pub fn finish(self) -> Table {
+        self.table
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    // Differences computed by hand: 84.1 - 83.7 = 0.4; the paper-less row has no difference.
+    #[test]
+    fn three_columns_paper_ours_difference() {
+        let mut c = ComparisonTable::new("t2", "Table 2", &["method", "metric"]);
+        c.row(&["CP", "ACC"], Some(83.7), Measured::Value(84.1), 1);
+        c.row(
+            &["CP", "TPR"],
+            Some(84.1),
+            Measured::NotRun("no SVM".into()),
+            1,
+        );
+        c.row(&["compliant", "ACC"], None, Measured::Value(80.0), 1);
+        let t = c.finish();
+        assert_eq!(
+            t.columns,
+            ["method", "metric", "paper", "this run", "difference"]
+        );
+        let shown: Vec<Vec<String>> = t
+            .rows
+            .iter()
+            .map(|r| r.iter().map(Cell::display).collect())
+            .collect();
+        assert_eq!(shown[0], ["CP", "ACC", "83.7", "84.1", "0.4"]);
+        assert_eq!(shown[1], ["CP", "TPR", "84.1", "not run: no SVM", "—"]);
+        assert_eq!(
+            shown[2],
+            ["compliant", "ACC", "ours (not in the paper)", "80.0", "—"]
+        );
+    }
+}

@@ -1,0 +1,347 @@
+//! The paper's published numbers (Toscano-Duran et al., XAI 2025, `paper/paper.tex`), hard-coded as
+//! reference data for the "paper" column of the report. Percentages are in % as printed; where the
+//! paper's LaTeX computes a value (Table 1 averages two models with `\pgfmathparse`), the same
+//! formula is written here. Confusion counts are the notebook outputs recorded in
+//! `specs/paper-pipeline.md` (§5.4, §9, §10.3), which the paper's percentages are derived from.
+
+/// ACC, F1, TPR, FPR, FNR, TNR in %, positive = the model's target class.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Rates {
+    pub acc: f64,
+    pub f1: f64,
+    pub tpr: f64,
+    pub fpr: f64,
+    pub fnr: f64,
+    pub tnr: f64,
+}
+
+/// Metric names in the order of [`Rates::values`].
+pub const RATE_NAMES: [&str; 6] = ["ACC", "F1", "TPR", "FPR", "FNR", "TNR"];
+
+impl Rates {
+    pub fn values(&self) -> [f64; 6] {
+        [self.acc, self.f1, self.tpr, self.fpr, self.fnr, self.tnr]
+    }
+}
+
+/// Table 1 (`tab:comparisonSkrules`): SkopeRules, collision target, mean of the "collision" and
+/// "no collision" models' metrics (the LaTeX averages the two; see spec §5.4).
+#[derive(Debug, Clone, Copy)]
+pub struct SkopeRow {
+    pub features: &'static str,
+    /// Rules of the two models together.
+    pub rules: usize,
+    pub rates: Rates,
+}
+
+/// Table 1. Behaviour FPR/TNR use TNR 0.7532 as the LaTeX does (the counts give 0.7573, spec §15).
+pub const TABLE1: [SkopeRow; 2] = [
+    SkopeRow {
+        features: "behaviour parameters",
+        rules: 4 + 5,
+        rates: Rates {
+            acc: (0.738 + 0.835) / 2.0 * 100.0,
+            f1: (0.6507 + 0.8515) / 2.0 * 100.0,
+            tpr: (0.5105 + 0.9061) / 2.0 * 100.0,
+            fpr: 100.0 - (0.9464 + 0.7532) / 2.0 * 100.0,
+            fnr: 100.0 - (0.5105 + 0.9061) / 2.0 * 100.0,
+            tnr: (0.9464 + 0.7532) / 2.0 * 100.0,
+        },
+    },
+    SkopeRow {
+        features: "topological",
+        rules: 11 + 9,
+        rates: Rates {
+            acc: (0.837 + 0.855) / 2.0 * 100.0,
+            f1: (0.8137 + 0.8776) / 2.0 * 100.0,
+            tpr: (0.8416 + 0.9012) / 2.0 * 100.0,
+            fpr: 100.0 - (0.8336 + 0.7919) / 2.0 * 100.0,
+            fnr: 100.0 - (0.8416 + 0.9012) / 2.0 * 100.0,
+            tnr: (0.8336 + 0.7919) / 2.0 * 100.0,
+        },
+    },
+];
+
+/// Deadlock SkopeRules, in the text after Table 3: "18 rules, 88.6 % accuracy, 89 % F1-score,
+/// 93 % TPR, and 84 % TNR" (FPR/FNR not given).
+pub const DEADLOCK_SKOPE_RULES: usize = 18;
+/// (ACC, F1, TPR, TNR) of the deadlock SkopeRules, in %.
+pub const DEADLOCK_SKOPE: [(&str, f64); 4] =
+    [("ACC", 88.6), ("F1", 89.0), ("TPR", 93.0), ("TNR", 84.0)];
+
+/// One safety-region row: features, method, ρ_ε as printed, rates in %.
+#[derive(Debug, Clone, Copy)]
+pub struct RegionRow {
+    pub features: &'static str,
+    pub method: &'static str,
+    pub rho: f64,
+    pub rates: Rates,
+}
+
+/// Table 2 (`tab:safetyregionsComparison`, ε = 0.1), collision target.
+pub const TABLE2: [RegionRow; 4] = [
+    RegionRow {
+        features: "behaviour parameters",
+        method: "PS",
+        rho: 0.48,
+        rates: Rates {
+            acc: 77.9,
+            f1: 77.0,
+            tpr: 67.8,
+            fpr: 9.9,
+            fnr: 32.1,
+            tnr: 90.1,
+        },
+    },
+    RegionRow {
+        features: "behaviour parameters",
+        method: "CP",
+        rho: 0.44,
+        rates: Rates {
+            acc: 78.5,
+            f1: 77.8,
+            tpr: 69.0,
+            fpr: 10.1,
+            fnr: 31.0,
+            tnr: 89.9,
+        },
+    },
+    RegionRow {
+        features: "topological",
+        method: "PS",
+        rho: 0.42,
+        rates: Rates {
+            acc: 79.8,
+            f1: 81.6,
+            tpr: 74.3,
+            fpr: 11.9,
+            fnr: 25.7,
+            tnr: 88.1,
+        },
+    },
+    RegionRow {
+        features: "topological",
+        method: "CP",
+        rho: 0.21,
+        rates: Rates {
+            acc: 83.7,
+            f1: 86.2,
+            tpr: 84.1,
+            fpr: 16.9,
+            fnr: 15.9,
+            tnr: 83.1,
+        },
+    },
+];
+
+/// The classic SVM before error control, in the text before Table 2 (collision target).
+pub const CLASSIC_SVM: [RegionRow; 2] = [
+    RegionRow {
+        features: "behaviour parameters",
+        method: "classic",
+        rho: 0.0,
+        rates: Rates {
+            acc: 78.2,
+            f1: 80.6,
+            tpr: 82.8,
+            fpr: 27.3,
+            fnr: 17.2,
+            tnr: 72.7,
+        },
+    },
+    RegionRow {
+        features: "topological",
+        method: "classic",
+        rho: 0.0,
+        rates: Rates {
+            acc: 85.0,
+            f1: 88.1,
+            tpr: 91.6,
+            fpr: 25.0,
+            fnr: 8.4,
+            tnr: 75.0,
+        },
+    },
+];
+
+/// Deadlock safety regions, in the text after Table 3: (method, ρ_ε, ACC, F1, TPR, TNR); the
+/// classic row has no ρ_ε printed (it is 0 by construction).
+pub const DEADLOCK_REGIONS: [(&str, f64, f64, f64, f64, f64); 3] = [
+    ("classic", 0.0, 86.0, 82.3, 74.7, 94.7),
+    ("PS", -0.12, 87.2, 84.6, 80.1, 92.7),
+    ("CP", 0.17, 83.6, 77.9, 66.0, 97.3),
+];
+
+/// Confusion counts on the 1000 test rows (positive = +1 = safe), from the notebooks
+/// (spec §9): (experiment, method, ρ_ε, TP, FP, TN, FN).
+pub const REGION_COUNTS: [(&str, &str, f64, u32, u32, u32, u32); 9] = [
+    ("behaviour", "classic", 0.0, 452, 124, 330, 94),
+    ("behaviour", "PS", 0.478549, 370, 45, 409, 176),
+    ("behaviour", "CP", 0.440986, 377, 46, 408, 169),
+    ("collision", "classic", 0.0, 553, 99, 297, 51),
+    ("collision", "PS", 0.423407, 449, 47, 349, 155),
+    ("collision", "CP", 0.213132, 508, 67, 329, 96),
+    ("deadlock", "classic", 0.0, 327, 30, 532, 111),
+    ("deadlock", "PS", -0.119008, 351, 41, 521, 87),
+    ("deadlock", "CP", 0.168900, 289, 15, 547, 149),
+];
+
+/// SkopeRules confusion counts per model on test (spec §5.4): (experiment, target class,
+/// rules, TP, FP, TN, FN); positive = the model's target class.
+pub const SKOPE_COUNTS: [(&str, &str, usize, u32, u32, u32, u32); 6] = [
+    ("behaviour", "collision", 4, 244, 28, 494, 234),
+    ("behaviour", "no collision", 5, 473, 116, 362, 49),
+    ("collision", "collision", 11, 356, 96, 481, 67),
+    ("collision", "no collision", 9, 520, 88, 335, 57),
+    ("deadlock", "deadlock", 11, 516, 65, 371, 48),
+    ("deadlock", "no deadlock", 7, 414, 93, 471, 22),
+];
+
+/// One Table 3 row: anchors' union, covering and error in % against the method's labels and the
+/// ground truth (covering = TP/(TP+FN), error = FP/(FP+TP), positive = +1).
+#[derive(Debug, Clone, Copy)]
+pub struct AnchorRow {
+    pub features: &'static str,
+    pub method: &'static str,
+    pub anchors: usize,
+    pub method_coverage: f64,
+    pub method_error: f64,
+    pub truth_coverage: f64,
+    pub truth_error: f64,
+}
+
+/// Table 3 (`tab:anchorsComparison`), collision target.
+pub const TABLE3: [AnchorRow; 4] = [
+    AnchorRow {
+        features: "behaviour parameters",
+        method: "PS",
+        anchors: 5,
+        method_coverage: 86.0,
+        method_error: 36.0,
+        truth_coverage: 73.0,
+        truth_error: 29.0,
+    },
+    AnchorRow {
+        features: "behaviour parameters",
+        method: "CP",
+        anchors: 5,
+        method_coverage: 85.0,
+        method_error: 35.0,
+        truth_coverage: 73.0,
+        truth_error: 29.0,
+    },
+    AnchorRow {
+        features: "topological",
+        method: "PS",
+        anchors: 2,
+        method_coverage: 79.0,
+        method_error: 0.0,
+        truth_coverage: 69.0,
+        truth_error: 9.0,
+    },
+    AnchorRow {
+        features: "topological",
+        method: "CP",
+        anchors: 2,
+        method_coverage: 100.0,
+        method_error: 30.0,
+        truth_coverage: 100.0,
+        truth_error: 26.0,
+    },
+];
+
+/// Deadlock anchors, in the text after the deadlock regions: 2 anchors for both methods;
+/// PS: 91 % / 21 % (truth), 100 % / 22.5 % (method); CP: 91 % / 21 % (truth), 100 % / 40 % (method).
+pub const DEADLOCK_ANCHORS: [AnchorRow; 2] = [
+    AnchorRow {
+        features: "topological",
+        method: "PS",
+        anchors: 2,
+        method_coverage: 100.0,
+        method_error: 22.5,
+        truth_coverage: 91.0,
+        truth_error: 21.0,
+    },
+    AnchorRow {
+        features: "topological",
+        method: "CP",
+        anchors: 2,
+        method_coverage: 100.0,
+        method_error: 40.0,
+        truth_coverage: 91.0,
+        truth_error: 21.0,
+    },
+];
+
+/// The anchors the paper prints (text after Table 3 and after the deadlock regions).
+pub const ANCHORS_PRINTED: [(&str, &str, &str); 6] = [
+    (
+        "collision",
+        "PS",
+        "meanEntropy > 2.68 OR medianEntropy > 2.68",
+    ),
+    (
+        "collision",
+        "CP",
+        "meanEntropy > 2.66 OR medianEntropy > 2.65",
+    ),
+    (
+        "behaviour",
+        "PS",
+        "Eta > 0.75, Tau <= 0.5, Tau <= 0.25, Tau <= 0.76, SafetyMargin > 0.08",
+    ),
+    (
+        "behaviour",
+        "CP",
+        "Eta > 0.75, Tau <= 0.5, Tau <= 0.25, Tau <= 0.76, SafetyMargin > 0.08",
+    ),
+    (
+        "deadlock",
+        "PS",
+        "meanEntropy <= 2.75 OR medianEntropy <= 2.75",
+    ),
+    (
+        "deadlock",
+        "CP",
+        "meanEntropy <= 2.75 OR medianEntropy <= 2.75",
+    ),
+];
+
+/// The compliant rules, the paper's last paragraph of §5.3 (no metrics are given for them).
+pub const COMPLIANT_RULES: [(&str, &str); 2] = [
+    (
+        "PS",
+        "2.68 <= meanEntropy <= 2.75 AND 2.68 <= medianEntropy <= 2.75",
+    ),
+    (
+        "CP",
+        "2.66 <= meanEntropy <= 2.75 AND 2.65 <= medianEntropy <= 2.75",
+    ),
+];
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    // The paper's text quotes Table 1 rounded: "84.6 % vs 78.6 %" accuracy, "87.1 % vs 70.8 %" TPR,
+    // "12.9 % vs 29.2 %" FNR; the formulas above must give those values (hand check).
+    #[test]
+    fn table1_formulas_match_the_text() {
+        assert!((TABLE1[1].rates.acc - 84.6).abs() < 0.05);
+        assert!((TABLE1[0].rates.acc - 78.65).abs() < 1e-9);
+        assert!((TABLE1[1].rates.tpr - 87.14).abs() < 1e-9);
+        assert!((TABLE1[0].rates.fnr - 29.17).abs() < 1e-9);
+        assert_eq!(TABLE1[1].rules, 20);
+    }
+
+    // Spec §9's counts must give Table 2's printed percentages (hand check of one row:
+    // topological CP: ACC (508+329)/1000 = 83.7 %, TPR 508/604 = 84.1 %).
+    #[test]
+    fn region_counts_give_table2() {
+        let (_, _, _, tp, fp, tn, fn_) = REGION_COUNTS[5];
+        let (tp, fp, tn, fn_) = (tp as f64, fp as f64, tn as f64, fn_ as f64);
+        assert!(((tp + tn) / 10.0 - TABLE2[3].rates.acc).abs() < 0.05);
+        assert!((100.0 * tp / (tp + fn_) - TABLE2[3].rates.tpr).abs() < 0.05);
+        assert!((100.0 * fp / (fp + tn) - TABLE2[3].rates.fpr).abs() < 0.05);
+    }
+}

@@ -1,0 +1,177 @@
+//! Safety regions in a 2-D feature plane: boundaries {score = level} of each method over the
+//! test points, with anchors' rectangles.
+
+use super::contour::level_segments;
+use super::style::{BAD, GOOD, PALETTE, padded_range, text, thin};
+use super::tick_decimals;
+use crate::error::Error;
+use crate::figure::{Figure, OrMsg, Plot, render};
+use plotters::coord::Shift;
+use plotters::prelude::*;
+
+/// One region boundary: S_ε = {x : score(x) > level}, drawn where the grid crosses `level`.
+pub struct Boundary {
+    pub label: String,
+    pub level: f64,
+}
+
+/// An anchor's box in the plane; `None` = unbounded on that side (drawn to the plot edge).
+pub struct Rect {
+    pub label: String,
+    pub x: (Option<f64>, Option<f64>),
+    pub y: (Option<f64>, Option<f64>),
+}
+
+/// Input of [`region_plane`].
+pub struct RegionPlane<'a> {
+    pub x_name: &'a str,
+    pub y_name: &'a str,
+    /// Grid abscissae and ordinates; `score[j * grid_x.len() + i]` = score at (grid_x[i], grid_y[j]).
+    pub grid_x: &'a [f64],
+    pub grid_y: &'a [f64],
+    pub score: &'a [f64],
+    pub boundaries: Vec<Boundary>,
+    /// Test points (x, y, good?).
+    pub points: &'a [(f64, f64, bool)],
+    pub rects: Vec<Rect>,
+    pub max_points: usize,
+}
+
+/// Line segments ((x0, y0), (x1, y1)) of one boundary.
+type Segments = Vec<((f64, f64), (f64, f64))>;
+
+struct Prepared<'a> {
+    title: &'a str,
+    input: &'a RegionPlane<'a>,
+    xr: (f64, f64),
+    yr: (f64, f64),
+    segments: Vec<Segments>,
+    shown: Vec<usize>,
+}
+
+/// Draws the plane.
+pub fn region_plane(
+    id: &str,
+    title: &str,
+    caption: &str,
+    input: &RegionPlane,
+) -> Result<Figure, Error> {
+    let (nx, ny) = (input.grid_x.len(), input.grid_y.len());
+    if nx < 2 || ny < 2 || input.score.len() != nx * ny {
+        return Err(Error::data(
+            format!("region plot {id}"),
+            format!(
+                "score grid has {} values for a {nx}×{ny} grid",
+                input.score.len()
+            ),
+        ));
+    }
+    let xr = padded_range(input.grid_x.iter()).unwrap_or((0.0, 1.0));
+    let yr = padded_range(input.grid_y.iter()).unwrap_or((0.0, 1.0));
+    let segments = input
+        .boundaries
+        .iter()
+        .map(|b| level_segments(input.grid_x, input.grid_y, input.score, b.level))
+        .collect();
+    let prepared = Prepared {
+        title,
+        input,
+        xr,
+        yr,
+        segments,
+        shown: thin(input.points.len(), input.max_points),
+    };
+    render(id, title, caption, (1000, 860), &prepared)
+}
+
+impl Plot for Prepared<'_> {
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<(), String> {
+        let (xr, yr) = (self.xr, self.yr);
+        let (xdec, ydec) = (tick_decimals(xr.1 - xr.0), tick_decimals(yr.1 - yr.0));
+        let mut chart = ChartBuilder::on(root)
+            .caption(self.title, text(21.0))
+            .margin(14)
+            .x_label_area_size(50)
+            .y_label_area_size(70)
+            .build_cartesian_2d(xr.0..xr.1, yr.0..yr.1)
+            .msg()?;
+        chart
+            .configure_mesh()
+            .light_line_style(RGBColor(242, 242, 242))
+            .bold_line_style(RGBColor(220, 220, 220))
+            .label_style(text(14.0))
+            .axis_desc_style(text(16.0))
+            .x_desc(self.input.x_name)
+            .y_desc(self.input.y_name)
+            .x_label_formatter(&|v| format!("{v:.xdec$}"))
+            .y_label_formatter(&|v| format!("{v:.ydec$}"))
+            .draw()
+            .msg()?;
+        let pts = self.input.points;
+        for (want, color, label) in [
+            (false, BAD, "test point, −1"),
+            (true, GOOD, "test point, +1"),
+        ] {
+            chart
+                .draw_series(
+                    self.shown
+                        .iter()
+                        .map(|&i| pts[i])
+                        .filter(|p| p.2 == want && p.0.is_finite() && p.1.is_finite())
+                        .filter(|p| p.0 >= xr.0 && p.0 <= xr.1 && p.1 >= yr.0 && p.1 <= yr.1)
+                        .map(|p| Circle::new((p.0, p.1), 3, color.mix(0.45).filled())),
+                )
+                .msg()?
+                .label(label)
+                .legend(move |(x, y)| Circle::new((x + 10, y), 4, color.filled()));
+        }
+        for (k, r) in self.input.rects.iter().enumerate() {
+            let color = PALETTE[(self.input.boundaries.len() + k) % PALETTE.len()];
+            let x0 = r.x.0.unwrap_or(xr.0).max(xr.0);
+            let x1 = r.x.1.unwrap_or(xr.1).min(xr.1);
+            let y0 = r.y.0.unwrap_or(yr.0).max(yr.0);
+            let y1 = r.y.1.unwrap_or(yr.1).min(yr.1);
+            if x0 >= x1 || y0 >= y1 {
+                continue;
+            }
+            chart
+                .draw_series(std::iter::once(Rectangle::new(
+                    [(x0, y0), (x1, y1)],
+                    color.mix(0.08).filled(),
+                )))
+                .msg()?;
+            chart
+                .draw_series(std::iter::once(Rectangle::new(
+                    [(x0, y0), (x1, y1)],
+                    color.stroke_width(2),
+                )))
+                .msg()?
+                .label(r.label.clone())
+                .legend(move |(x, y)| {
+                    Rectangle::new([(x, y - 5), (x + 20, y + 5)], color.stroke_width(2))
+                });
+        }
+        for (k, (b, segs)) in self.input.boundaries.iter().zip(&self.segments).enumerate() {
+            let color = PALETTE[k % PALETTE.len()];
+            chart
+                .draw_series(
+                    segs.iter()
+                        .map(|(a, c)| PathElement::new(vec![*a, *c], color.stroke_width(3))),
+                )
+                .msg()?
+                .label(format!("{} (score = {:.4})", b.label, b.level))
+                .legend(move |(x, y)| {
+                    PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(3))
+                });
+        }
+        chart
+            .configure_series_labels()
+            .background_style(WHITE.mix(0.88))
+            .border_style(BLACK)
+            .label_font(text(14.0))
+            .position(SeriesLabelPosition::UpperLeft)
+            .draw()
+            .msg()?;
+        Ok(())
+    }
+}

@@ -1,0 +1,59 @@
+//! Shared colours, fonts and axis helpers for every plot.
+
+use crate::font::FAMILY;
+use plotters::style::{FontDesc, RGBColor, TextStyle};
+
+/// The good outcome (+1: safe / efficient / compliant).
+pub const GOOD: RGBColor = RGBColor(44, 160, 44);
+/// The bad outcome (−1: collision / deadlock / either).
+pub const BAD: RGBColor = RGBColor(214, 39, 40);
+/// A palette for lines and boundaries (tab10).
+pub const PALETTE: [RGBColor; 6] = [
+    RGBColor(31, 119, 180),
+    RGBColor(255, 127, 14),
+    RGBColor(148, 103, 189),
+    RGBColor(140, 86, 75),
+    RGBColor(23, 190, 207),
+    RGBColor(188, 189, 34),
+];
+
+pub fn font(size: f64) -> FontDesc<'static> {
+    FontDesc::new(
+        plotters::style::FontFamily::Name(FAMILY),
+        size,
+        plotters::style::FontStyle::Normal,
+    )
+}
+
+pub fn text(size: f64) -> TextStyle<'static> {
+    TextStyle::from(font(size))
+}
+
+/// (min, max) of the finite values, padded by 5 % of the span (or ±0.5 for a constant).
+pub fn padded_range<'a>(values: impl IntoIterator<Item = &'a f64>) -> Option<(f64, f64)> {
+    let mut lo = f64::INFINITY;
+    let mut hi = f64::NEG_INFINITY;
+    for &v in values {
+        if v.is_finite() {
+            lo = lo.min(v);
+            hi = hi.max(v);
+        }
+    }
+    if lo > hi {
+        return None;
+    }
+    let span = hi - lo;
+    if span == 0.0 {
+        return Some((lo - 0.5, hi + 0.5));
+    }
+    Some((lo - 0.05 * span, hi + 0.05 * span))
+}
+
+/// Every `k`-th index so that at most `max` of `n` indices remain (deterministic thinning).
+pub fn thin(n: usize, max: usize) -> Vec<usize> {
+    if n <= max || max == 0 {
+        return (0..n).collect();
+    }
+    let step = n.div_ceil(max);
+    (0..n).step_by(step).collect()
+}

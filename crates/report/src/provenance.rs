@@ -1,0 +1,41 @@
+//! Where a report came from: tool version, git commit, configuration, seeds, threads, timings.
+
+use serde::Serialize;
+
+/// Wall time and status of one pipeline stage.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct StageTiming {
+    pub stage: String,
+    /// Wall time in seconds (0 for a stage that did not run).
+    pub seconds: f64,
+    /// "ok", or "not run: <reason>", or "failed: <reason>".
+    pub status: String,
+}
+
+/// The provenance block of a report (also written as `provenance.json`).
+#[derive(Debug, Clone, Serialize)]
+pub struct Provenance {
+    pub tool: String,
+    pub version: String,
+    /// `git rev-parse HEAD` at run time, or "unknown".
+    pub git_commit: String,
+    /// The command line as invoked.
+    pub command: String,
+    /// The run's configuration (flags, input paths, compat mode), as JSON.
+    pub config: serde_json::Value,
+    /// How the seeds were chosen (e.g. "run i uses seed i, i = 0..9999").
+    pub seeds: String,
+    pub threads: usize,
+    /// Seconds since the Unix epoch when the run started.
+    pub started_unix: u64,
+    pub stages: Vec<StageTiming>,
+    /// Whole run, seconds.
+    pub wall_time_s: f64,
+}
+
+impl Provenance {
+    /// Pretty JSON.
+    pub fn to_json(&self) -> Result<String, serde_json::Error> {
+        serde_json::to_string_pretty(self)
+    }
+}

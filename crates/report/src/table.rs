@@ -1,0 +1,169 @@
+//! A plain table: an id (its CSV file stem), a title, column names, rows of cells and notes.
+
+use crate::error::Error;
+
+/// One table cell.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Cell {
+    /// Free text.
+    Text(String),
+    /// A number shown with a fixed number of decimals (CSV keeps full precision).
+    Num { value: f64, decimals: usize },
+    /// An integer (counts).
+    Int(i64),
+    /// A value a stage did not produce; shown as "not run: <reason>".
+    NotRun(String),
+    /// Nothing to show (e.g. a paper value the paper does not give).
+    Empty,
+}
+
+impl Cell {
+    /// Text cell.
+    pub fn text(s: impl Into<String>) -> Self {
+        Cell::Text(s.into())
+    }
+
+    /// Number cell with `decimals` shown.
+    pub fn num(value: f64, decimals: usize) -> Self {
+        Cell::Num { value, decimals }
+    }
+
+    /// How the cell reads in HTML and Markdown.
+    pub fn display(&self) -> String {
+        match self {
+            Cell::Text(s) => s.clone(),
+            Cell::Num { value, decimals } => format_num(*value, *decimals),
+            Cell::Int(i) => i.to_string(),
+            Cell::NotRun(reason) => format!("not run: {reason}"),
+            Cell::Empty => "—".to_string(),
+        }
+    }
+
+    /// How the cell is written to CSV: numbers in full precision (shortest round-trip form),
+    /// "not run: <reason>" for missing values, empty for [`Cell::Empty`].
+    pub fn csv(&self) -> String {
+        match self {
+            Cell::Num { value, .. } => format!("{value}"),
+            Cell::Empty => String::new(),
+            other => other.display(),
+        }
+    }
+}
+
+fn format_num(value: f64, decimals: usize) -> String {
+    if value.is_nan() {
+        return "NaN".to_string();
+    }
+    let s = format!("{value:.decimals$}");
+    // "-0.0" reads as a sign error in a difference column.
+    if s.starts_with('-') && s[1..].chars().all(|c| c == '0' || c == '.') {
+        s[1..].to_string()
+    } else {
+        s
+    }
+}
+
+/// A table with a stable `id` (used as `tables/<id>.csv`), a title, columns, rows and notes.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Table {
+    pub id: String,
+    pub title: String,
+    pub columns: Vec<String>,
+    pub rows: Vec<Vec<Cell>>,
+    /// Footnotes shown under the table (sources of reference values, caveats).
+    pub notes: Vec<String>,
+}
+
+impl Table {
+    /// An empty table with the given columns.
+    pub fn new(id: impl Into<String>, title: impl Into<String>, columns: &[&str]) -> Self {
+        Table {
+            id: id.into(),
+            title: title.into(),
+            columns: columns.iter().map(|c| c.to_string()).collect(),
+            rows: Vec::new(),
+            notes: Vec::new(),
+        }
+    }
+
+    /// Appends a row; it must have one cell per column.
+    pub fn push(&mut self, row: Vec<Cell>) -> Result<(), Error> {
+        if row.len() != self.columns.len() {
+            return Err(Error::data(
+                format!("table {}", self.id),
+                format!(
+                    "row has {} cells, the table has {} columns",
+                    row.len(),
+                    self.columns.len()
+                ),
+            ));
+        }
+        self.rows.push(row);
+        Ok(())
+    }
+
+    /// Adds a footnote.
+    pub fn note(&mut self, note: impl Into<String>) {
+        self.notes.push(note.into());
+    }
+
+    /// The table as CSV (header + rows, RFC 4180 quoting).
+    pub fn to_csv(&self) -> Result<Vec<u8>, Error> {
+        let err = |e: csv::Error| Error::Csv {
+            table: self.id.clone(),
+            message: e.to_string(),
+        };
+        let mut w = csv::Writer::from_writer(Vec::new());
+        w.write_record(&self.columns).map_err(err)?;
+        for row in &self.rows {
+            w.write_record(row.iter().map(Cell::csv)).map_err(err)?;
+        }
+        w.into_inner().map_err(|e| Error::Csv {
+            table: self.id.clone(),
+            message: e.to_string(),
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    // Expected CSV text written by hand (RFC 4180: fields with commas or quotes are quoted).
+    #[test]
+    fn csv_keeps_full_precision_and_quotes() {
+        let mut t = Table::new("t", "T", &["name", "value", "n"]);
+        t.push(vec![
+            Cell::text("a, b"),
+            Cell::num(0.123456789, 2),
+            Cell::Int(3),
+        ])
+        .unwrap();
+        t.push(vec![
+            Cell::NotRun("no simulator".into()),
+            Cell::Empty,
+            Cell::Int(-1),
+        ])
+        .unwrap();
+        let csv = String::from_utf8(t.to_csv().unwrap()).unwrap();
+        assert_eq!(
+            csv,
+            "name,value,n\n\"a, b\",0.123456789,3\nnot run: no simulator,,-1\n"
+        );
+    }
+
+    #[test]
+    fn rejects_rows_of_the_wrong_width() {
+        let mut t = Table::new("t", "T", &["a", "b"]);
+        assert!(t.push(vec![Cell::Int(1)]).is_err());
+    }
+
+    // Rounding by hand: 0.8455 to 1 decimal is 0.8; -0.00001 to 2 decimals must not print "-0.00".
+    #[test]
+    fn display_rounds_and_drops_negative_zero() {
+        assert_eq!(Cell::num(84.55, 1).display(), "84.5"); // 84.55 is 84.5499.. in binary
+        assert_eq!(Cell::num(-0.00001, 2).display(), "0.00");
+        assert_eq!(Cell::num(-0.5, 1).display(), "-0.5");
+        assert_eq!(Cell::NotRun("x".into()).display(), "not run: x");
+    }
+}
