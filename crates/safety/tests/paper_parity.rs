@@ -81,3 +81,63 @@ fn paper_model_reproduces_paper_tables() {
         }
     }
 }
+
+#[test]
+fn refitted_svm_is_close_to_the_paper() {
+    // Refit with libsvm (C = 0.15, gamma = 2, i.e. sigma 0.5, eta 0.3, tau 0.5) on the paper's
+    // training split and labels: thresholds within 2e-3 and every count within 3 of §9.
+    for case in CASES {
+        let dir = testkit::reference(&format!("paper-data/repo_csv/{}", case.exp));
+        let ds = Dataset::load(&dir.join("dataset.csv")).unwrap();
+        let split = Split::from_dir(&dir, &ds).unwrap();
+        let data = SplitData::new(&ds, &split, case.set, case.label, LabelMapping::Paper).unwrap();
+        let t = std::time::Instant::now();
+        let model = safety::fit_svm(
+            &data.train.x,
+            &data.train.y,
+            &data.feature_names,
+            &safety::SvmParams::PAPER,
+            &safety::SolverOptions::default(),
+        )
+        .unwrap();
+        let res = calibrate_and_evaluate(&model, &data, &RegionConfig::paper(0.1)).unwrap();
+        eprintln!(
+            "{}: {:?} ps {} cp {} b {} nsv {}",
+            case.exp,
+            t.elapsed(),
+            res.ps.rho_eps,
+            res.cp.rho_eps,
+            model.b,
+            model.support.len()
+        );
+        for (m, want) in Method::ALL.iter().zip(case.counts) {
+            let c = res.evaluation(*m).confusion;
+            eprintln!("  {:?} {:?} want {:?}", m, (c.tp, c.fp, c.tn, c.fn_), want);
+        }
+        assert!(
+            (res.ps.rho_eps - case.ps).abs() < 2e-3,
+            "{} PS {}",
+            case.exp,
+            res.ps.rho_eps
+        );
+        assert!(
+            (res.cp.rho_eps - case.cp).abs() < 2e-3,
+            "{} CP {}",
+            case.exp,
+            res.cp.rho_eps
+        );
+        for (m, want) in Method::ALL.iter().zip(case.counts) {
+            let c = res.evaluation(*m).confusion;
+            let got = [c.tp, c.fp, c.tn, c.fn_];
+            let want = [want.0, want.1, want.2, want.3];
+            for (g, w) in got.iter().zip(want) {
+                assert!(
+                    g.abs_diff(w) <= 3,
+                    "{} {:?}: {got:?} vs {want:?}",
+                    case.exp,
+                    m
+                );
+            }
+        }
+    }
+}
