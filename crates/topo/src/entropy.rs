@@ -1,0 +1,194 @@
+//! Persistent entropy `PE = -sum_i p_i ln p_i`, `p_i = l_i / L`, over the bar lengths `l_i`
+//! (natural log, nats), computed the way the paper's pipeline does (bit for bit with its
+//! fixtures): lengths in gudhi's order (finite bars by increasing death, then the capped infinite
+//! bar), `L` and the final sum by numpy's pairwise summation, then optional numpy rounding.
+//!
+//! Conventions: zero-length bars contribute nothing (the limit of `p ln p` as p -> 0); a barcode
+//! without any positive length (no points, one point, or all points equal) has entropy 0. The
+//! result is never `-0.0`.
+
+use crate::barcode::Barcode;
+use crate::mst::prim_lengths_and_diameter;
+use crate::numpy;
+
+/// What to do with the infinite H0 bar.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum InfiniteBar {
+    /// Cap its death at the cloud's diameter (the paper's choice, the default).
+    #[default]
+    Cap,
+    /// Leave it out of the entropy.
+    Drop,
+}
+
+/// Options of [`persistent_entropy`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct EntropyOptions {
+    pub infinite_bar: InfiniteBar,
+    /// Round the entropy to this many decimals with numpy's rule ([`numpy::round`]); `None` keeps
+    /// full precision.
+    pub round: Option<u32>,
+}
+
+impl EntropyOptions {
+    /// The paper's mode: infinite bar capped at the diameter, entropy rounded to 4 decimals.
+    pub fn paper() -> Self {
+        Self {
+            infinite_bar: InfiniteBar::Cap,
+            round: Some(4),
+        }
+    }
+
+    /// Capped infinite bar, no rounding.
+    pub fn unrounded() -> Self {
+        Self {
+            infinite_bar: InfiniteBar::Cap,
+            round: None,
+        }
+    }
+}
+
+impl Default for EntropyOptions {
+    fn default() -> Self {
+        Self::paper()
+    }
+}
+
+/// Persistent entropy of bar `lengths` given in gudhi's order (see the module doc).
+/// Non-positive lengths are skipped; 0 if none is left. Unrounded.
+pub fn entropy_of_lengths(lengths: &[f64]) -> f64 {
+    let mut buf = Vec::with_capacity(lengths.len());
+    buf.extend(lengths.iter().copied().filter(|&l| l > 0.0));
+    entropy_in_place(&mut buf)
+}
+
+/// `lengths` (all > 0) are overwritten with the terms `p_i ln p_i`.
+fn entropy_in_place(lengths: &mut [f64]) -> f64 {
+    if lengths.is_empty() {
+        return 0.0;
+    }
+    let total = numpy::sum(lengths);
+    for l in lengths.iter_mut() {
+        let p = *l / total;
+        *l = p * p.ln();
+    }
+    let pe = -numpy::sum(lengths);
+    if pe == 0.0 { 0.0 } else { pe }
+}
+
+fn finish(pe: f64, opts: &EntropyOptions) -> f64 {
+    match opts.round {
+        Some(k) => {
+            let r = numpy::round(pe, k);
+            if r == 0.0 { 0.0 } else { r }
+        }
+        None => pe,
+    }
+}
+
+/// Persistent entropy of a barcode (any dimension) with the given options.
+pub fn barcode_entropy(barcode: &Barcode, opts: &EntropyOptions) -> f64 {
+    finish(
+        entropy_of_lengths(&barcode.lengths(opts.infinite_bar)),
+        opts,
+    )
+}
+
+/// Reusable scratch space for computing many entropies without allocating.
+#[derive(Default, Debug, Clone)]
+pub struct EntropyWorkspace {
+    remaining: Vec<usize>,
+    best: Vec<f64>,
+    lengths: Vec<f64>,
+}
+
+impl EntropyWorkspace {
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// Same as [`persistent_entropy`], reusing this workspace's buffers.
+    pub fn persistent_entropy(&mut self, points: &[[f64; 2]], opts: &EntropyOptions) -> f64 {
+        let n = points.len();
+        if n == 0 {
+            return 0.0;
+        }
+        self.remaining.resize(n, 0);
+        self.best.resize(n, 0.0);
+        self.lengths.resize(n, 0.0);
+        let diameter = prim_lengths_and_diameter(
+            points,
+            &mut self.remaining,
+            &mut self.best,
+            &mut self.lengths[..n - 1],
+        );
+        let mut kept = 0;
+        for i in 0..n - 1 {
+            let l = self.lengths[i];
+            if l > 0.0 {
+                self.lengths[kept] = l;
+                kept += 1;
+            }
+        }
+        self.lengths[..kept].sort_unstable_by(f64::total_cmp);
+        if opts.infinite_bar == InfiniteBar::Cap && diameter > 0.0 {
+            self.lengths[kept] = diameter;
+            kept += 1;
+        }
+        finish(entropy_in_place(&mut self.lengths[..kept]), opts)
+    }
+}
+
+/// Persistent entropy of the H0 Vietoris-Rips barcode of `points` (see the module doc for the
+/// exact arithmetic). Equals [`barcode_entropy`] of [`crate::h0_barcode`], without building the
+/// barcode.
+pub fn persistent_entropy(points: &[[f64; 2]], opts: &EntropyOptions) -> f64 {
+    EntropyWorkspace::new().persistent_entropy(points, opts)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    // The paper's worked example (Sec. "Persistent Entropy"): lengths 1,1,2,2,8, L = 14, "PE = 1.25".
+    // By hand: PE = (2/14) ln 14 + (4/14) ln 7 + (8/14) ln(14/8) = ln 14 - (28/14) ln 2 = ln 3.5
+    // = 1.2527629684953681 nats; in bits it would be 1.807, so the paper uses the natural log.
+    #[test]
+    fn paper_example_is_ln_3_5_nats() {
+        let pe = entropy_of_lengths(&[1.0, 1.0, 2.0, 2.0, 8.0]);
+        assert!((pe - 3.5f64.ln()).abs() < 1e-15, "{pe}");
+        assert_eq!(numpy::round(pe, 2), 1.25);
+    }
+
+    // By hand: n equal lengths give ln n; one bar gives 0; no bar gives 0 (convention).
+    #[test]
+    fn equal_lengths_and_degenerate() {
+        assert!((entropy_of_lengths(&[3.0; 20]) - 20f64.ln()).abs() < 1e-14);
+        assert_eq!(entropy_of_lengths(&[5.0]).to_bits(), 0.0f64.to_bits());
+        assert_eq!(entropy_of_lengths(&[]), 0.0);
+        assert_eq!(entropy_of_lengths(&[0.0, 0.0]), 0.0);
+    }
+
+    // By hand: points (0,0), (3,4): one MST edge of length 5 and diameter 5, so capped lengths
+    // [5, 5] -> ln 2; dropped -> [5] -> 0.
+    #[test]
+    fn two_points_by_hand() {
+        let pts = [[0.0, 0.0], [3.0, 4.0]];
+        let cap = persistent_entropy(&pts, &EntropyOptions::unrounded());
+        assert!((cap - 2f64.ln()).abs() < 1e-16);
+        let drop = EntropyOptions {
+            infinite_bar: InfiniteBar::Drop,
+            round: None,
+        };
+        assert_eq!(persistent_entropy(&pts, &drop).to_bits(), 0.0f64.to_bits());
+        assert_eq!(
+            persistent_entropy(&[[1.0, 2.0]], &EntropyOptions::paper()),
+            0.0
+        );
+        assert_eq!(
+            persistent_entropy(&[[1.0, 2.0]; 4], &EntropyOptions::paper()),
+            0.0
+        );
+        assert_eq!(persistent_entropy(&[], &EntropyOptions::paper()), 0.0);
+    }
+}

@@ -1,0 +1,110 @@
+//! Statistics of an entropy time series with the exact conventions of the paper's code
+//! (`ExpTopological*/getdataset_TopologicalFeatures.py`): numpy `mean`, `median`, `std` (ddof 0),
+//! `scipy.stats.iqr`, `np.percentile`, `scipy.stats.kurtosis` / `skew` (defaults: Fisher, biased)
+//! and statsmodels `acf(x, nlags=1)[1]`.
+
+use crate::numpy;
+
+/// Statistics of one series (e.g. the per-step persistent entropies of a run).
+///
+/// For an empty series every field but `steps` is NaN. `kurtosis` and `skewness` are NaN when
+/// scipy's would be (variance `m2 <= (eps * mean)^2`, e.g. a constant series) and `acf1` when the
+/// variance is 0 (statsmodels then gives NaN too).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SeriesStats {
+    /// Number of values.
+    pub steps: usize,
+    /// `np.mean`: numpy pairwise sum / n.
+    pub mean: f64,
+    /// `np.median`: middle value, or mean of the two middle values.
+    pub median: f64,
+    /// `np.std` (population, ddof 0): `sqrt(sum((x - mean)^2) / n)`, numpy's pairwise sums.
+    pub std: f64,
+    /// `scipy.stats.iqr` default: `P75 - P25`, numpy linear percentiles.
+    pub iqr: f64,
+    /// `|max - min|`.
+    pub range: f64,
+    /// `np.percentile(x, 10)`, linear.
+    pub p10: f64,
+    /// `np.percentile(x, 25)`, linear.
+    pub p25: f64,
+    /// `np.percentile(x, 75)`, linear (the paper's unused Advanced experiment computed 70 here
+    /// by mistake; this is the true 75th percentile).
+    pub p75: f64,
+    /// `np.percentile(x, 90)`, linear.
+    pub p90: f64,
+    /// `scipy.stats.kurtosis` default: Fisher (normal = 0), biased: `m4 / m2^2 - 3`.
+    pub kurtosis: f64,
+    /// `scipy.stats.skew` default, biased: `m3 / m2^1.5`.
+    pub skewness: f64,
+    /// Lag-1 autocorrelation as statsmodels `acf`: `sum_t d_t d_{t+1} / sum_t d_t^2`,
+    /// `d = x - mean` (statsmodels uses an FFT, so it agrees to ~1e-15, not bit for bit).
+    pub acf1: f64,
+}
+
+/// Computes [`SeriesStats`] of `values` (in order; order matters only for `acf1`).
+pub fn series_stats(values: &[f64]) -> SeriesStats {
+    let n = values.len();
+    if n == 0 {
+        let nan = f64::NAN;
+        return SeriesStats {
+            steps: 0,
+            mean: nan,
+            median: nan,
+            std: nan,
+            iqr: nan,
+            range: nan,
+            p10: nan,
+            p25: nan,
+            p75: nan,
+            p90: nan,
+            kurtosis: nan,
+            skewness: nan,
+            acf1: nan,
+        };
+    }
+    let nf = n as f64;
+    let mean = numpy::mean(values);
+    let dev: Vec<f64> = values.iter().map(|&x| x - mean).collect();
+    let sq: Vec<f64> = dev.iter().map(|&d| d * d).collect();
+    let m2 = numpy::sum(&sq) / nf;
+    let cubes: Vec<f64> = sq.iter().zip(&dev).map(|(&s, &d)| s * d).collect();
+    let fourths: Vec<f64> = sq.iter().map(|&s| s * s).collect();
+    let m3 = numpy::sum(&cubes) / nf;
+    let m4 = numpy::sum(&fourths) / nf;
+
+    let mut sorted = values.to_vec();
+    sorted.sort_unstable_by(f64::total_cmp);
+    let p25 = numpy::percentile_sorted(&sorted, 25.0);
+    let p75 = numpy::percentile_sorted(&sorted, 75.0);
+
+    let degenerate = m2 <= (f64::EPSILON * mean).powi(2);
+    let (kurtosis, skewness) = if degenerate {
+        (f64::NAN, f64::NAN)
+    } else {
+        (m4 / m2.powf(2.0) - 3.0, m3 / m2.powf(1.5))
+    };
+    let lagged: Vec<f64> = dev.windows(2).map(|w| w[0] * w[1]).collect();
+    let denom = numpy::sum(&sq);
+    let acf1 = if denom == 0.0 {
+        f64::NAN
+    } else {
+        numpy::sum(&lagged) / denom
+    };
+
+    SeriesStats {
+        steps: n,
+        mean,
+        median: numpy::median_sorted(&sorted),
+        std: m2.sqrt(),
+        iqr: p75 - p25,
+        range: (sorted[n - 1] - sorted[0]).abs(),
+        p10: numpy::percentile_sorted(&sorted, 10.0),
+        p25,
+        p75,
+        p90: numpy::percentile_sorted(&sorted, 90.0),
+        kurtosis,
+        skewness,
+        acf1,
+    }
+}
