@@ -2,6 +2,7 @@
 
 pub mod algebra;
 pub mod anchors;
+pub mod skope;
 
 pub use algebra::{
     Condition, Confusion, FlatRows, Op, Rows, Rule, RuleError, RuleMetrics, RuleSet,

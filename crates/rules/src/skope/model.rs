@@ -1,0 +1,161 @@
+//! The fitted SkopeRules model: rule aggregation over trees, filtering, de-duplication, ranking,
+//! and OR prediction.
+
+use super::bank::TreeBank;
+use super::dedup::deduplicate;
+use super::error::SkopeError;
+use super::matrix::Matrix;
+use super::params::SkopeParams;
+use crate::algebra::{Rows, Rule, RuleError, RuleSet};
+use serde::Serialize;
+use std::collections::HashMap;
+
+/// A kept rule with its scores averaged over the trees in which it passed the thresholds.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ScoredRule {
+    pub rule: Rule,
+    /// Mean precision on the trees' evaluation (OOB) rows.
+    pub precision: f64,
+    /// Mean recall on the trees' evaluation rows.
+    pub recall: f64,
+    /// Number of trees (of both ensembles) whose version of the rule passed the thresholds.
+    pub support: usize,
+    /// Set for the select-all rule (see skope-rules' `__C__k == __C__k`): the column k.
+    #[serde(skip)]
+    pub always_col: Option<usize>,
+}
+
+impl ScoredRule {
+    /// skope-rules' `f1_score`: 2PR/(P+R), 0 if P+R = 0.
+    pub fn f1(&self) -> f64 {
+        let (p, r) = (self.precision, self.recall);
+        if p + r > 0.0 {
+            2.0 * p * r / (p + r)
+        } else {
+            0.0
+        }
+    }
+}
+
+/// A fitted SkopeRules model (binary; the target class is `true` in the labels it was fitted on).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SkopeRules {
+    /// Kept rules, best first (F1 descending).
+    pub rules: Vec<ScoredRule>,
+    pub feature_names: Vec<String>,
+}
+
+fn validate(x: &Matrix, y: &[bool]) -> Result<(), SkopeError> {
+    if y.len() != x.n_rows {
+        return Err(SkopeError::LengthMismatch {
+            rows: x.n_rows,
+            labels: y.len(),
+        });
+    }
+    let positives = y.iter().filter(|&&b| b).count();
+    if positives == 0 || positives == y.len() {
+        return Err(SkopeError::OneClass {
+            positives,
+            rows: y.len(),
+        });
+    }
+    Ok(())
+}
+
+impl SkopeRules {
+    /// Fits on rows `x` (named columns) with target flags `y` (`true` = the class the rules scope).
+    pub fn fit<R: Rows + ?Sized>(
+        x: &R,
+        y: &[bool],
+        feature_names: &[String],
+        params: &SkopeParams,
+    ) -> Result<SkopeRules, SkopeError> {
+        let m = Matrix::new(x, feature_names)?;
+        Self::fit_matrix(&m, y, feature_names, params)
+    }
+
+    pub(crate) fn fit_matrix(
+        m: &Matrix,
+        y: &[bool],
+        feature_names: &[String],
+        params: &SkopeParams,
+    ) -> Result<SkopeRules, SkopeError> {
+        validate(m, y)?;
+        let bank = TreeBank::build(m, y, feature_names, params)?;
+        Ok(Self::from_bank(&bank, params, feature_names))
+    }
+
+    /// Aggregation, filtering, de-duplication and ranking over the first `params.n_estimators`
+    /// trees of each ensemble of `bank`.
+    pub(crate) fn from_bank(bank: &TreeBank, params: &SkopeParams, names: &[String]) -> SkopeRules {
+        let mut index: HashMap<(Vec<(usize, crate::algebra::Op, u64)>, Option<usize>), usize> =
+            HashMap::new();
+        let mut kept: Vec<ScoredRule> = Vec::new();
+        for tr in bank.rules(params.n_estimators) {
+            if !(tr.precision >= params.precision_min && tr.recall >= params.recall_min) {
+                continue;
+            }
+            let key = (tr.rule.key(), tr.always_col);
+            match index.get(&key) {
+                Some(&k) => {
+                    let e = &mut kept[k];
+                    e.support += 1;
+                    let c = e.support as f64;
+                    e.recall += 1.0 / c * (tr.recall - e.recall);
+                    e.precision += 1.0 / c * (tr.precision - e.precision);
+                }
+                None => {
+                    index.insert(key, kept.len());
+                    kept.push(ScoredRule {
+                        rule: tr.rule.clone(),
+                        precision: tr.precision,
+                        recall: tr.recall,
+                        support: 1,
+                        always_col: tr.always_col,
+                    });
+                }
+            }
+        }
+        kept.sort_by(|a, b| {
+            (b.precision, b.recall)
+                .partial_cmp(&(a.precision, a.recall))
+                .expect("finite scores")
+        });
+        if let Some(d) = params.max_depth_duplication {
+            kept = deduplicate(kept, d);
+        }
+        kept.sort_by(|a, b| b.f1().partial_cmp(&a.f1()).expect("finite scores"));
+        SkopeRules {
+            rules: kept,
+            feature_names: names.to_vec(),
+        }
+    }
+
+    /// The kept rules as an OR.
+    pub fn rule_set(&self) -> RuleSet {
+        RuleSet::new(self.rules.iter().map(|r| r.rule.clone()).collect())
+    }
+
+    /// `true` iff at least one kept rule fires (skope-rules `predict`).
+    pub fn predict<R: Rows + ?Sized>(&self, x: &R) -> Result<Vec<bool>, RuleError> {
+        self.rule_set().evaluate(x)
+    }
+
+    /// Sum of the precisions of the firing rules (skope-rules `decision_function`).
+    pub fn decision_function<R: Rows + ?Sized>(&self, x: &R) -> Result<Vec<f64>, RuleError> {
+        let set = self.rule_set();
+        if let Some(w) = x.width()? {
+            set.check_width(w)?;
+        }
+        Ok((0..x.n_rows())
+            .map(|i| {
+                let row = x.row(i);
+                self.rules
+                    .iter()
+                    .filter(|r| r.rule.fires(row))
+                    .map(|r| r.precision)
+                    .sum()
+            })
+            .collect())
+    }
+}

@@ -1,0 +1,54 @@
+//! Shared helpers of the SkopeRules tests: paper split loading, CSV writing for the Python peer.
+#![allow(dead_code)]
+
+use std::path::{Path, PathBuf};
+
+pub const TOPO: [&str; 4] = ["meanEntropy", "medianEntropy", "stdsEntropy", "iqrsEntropy"];
+
+/// (rows of the 4 topological features, collided flag) of a paper split CSV.
+pub fn paper_split(exp: &str, split: &str) -> (Vec<Vec<f64>>, Vec<bool>) {
+    let path = testkit::reference(&format!("paper-data/repo_csv/{exp}/{split}.csv"));
+    let text = std::fs::read_to_string(&path).unwrap();
+    let mut lines = text.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let idx: Vec<usize> = TOPO
+        .iter()
+        .map(|n| header.iter().position(|h| h == n).unwrap())
+        .collect();
+    let out = header.iter().position(|h| *h == "output").unwrap();
+    let mut x = Vec::new();
+    let mut y = Vec::new();
+    for l in lines.filter(|l| !l.is_empty()) {
+        let v: Vec<f64> = l.split(',').map(|s| s.parse().unwrap()).collect();
+        x.push(idx.iter().map(|&i| v[i]).collect());
+        y.push(v[out] > 0.0);
+    }
+    (x, y)
+}
+
+pub fn names(n: &[&str]) -> Vec<String> {
+    n.iter().map(|s| s.to_string()).collect()
+}
+
+/// Writes `names..., y` with f64 values in shortest round-trip form.
+pub fn write_csv(path: &Path, names: &[String], x: &[Vec<f64>], y: &[bool]) {
+    let mut s = names.join(",");
+    s.push_str(",y\n");
+    for (r, &t) in x.iter().zip(y) {
+        for v in r {
+            s.push_str(&format!("{v:?},"));
+        }
+        s.push_str(if t { "1\n" } else { "0\n" });
+    }
+    std::fs::write(path, s).unwrap();
+}
+
+pub fn tmp(tag: &str) -> PathBuf {
+    testkit::temp_dir(tag)
+}
+
+/// Runs scripts/skope_ref.py with the xai venv and parses its JSON.
+pub fn skope_ref(args: &[&str]) -> serde_json::Value {
+    let out = testkit::run_python("xai", "scripts/skope_ref.py", args);
+    serde_json::from_str(&out).unwrap()
+}
