@@ -26,3 +26,5 @@ pub use error::Error;
 pub use figure::Figure;
 pub use provenance::{Provenance, StageTiming};
 pub use table::{Cell, Table};
+pub mod reproduction;
+pub mod results;

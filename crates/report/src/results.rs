@@ -1,0 +1,293 @@
+//! Plain result types of one reproduction (filled by `toposafe reproduce`, read by
+//! [`crate::reproduction::build`]). Every stage result is a [`Stage`]: done, or not run with a reason.
+//! Confusion counts are on the test part; positive = +1 = the good outcome unless a type says
+//! otherwise (SkopeRules: positive = the model's target class).
+
+/// A stage's output, or why it is missing.
+#[derive(Debug, Clone)]
+pub enum Stage<T> {
+    Done(T),
+    NotRun(String),
+}
+
+impl<T> Stage<T> {
+    pub fn as_done(&self) -> Option<&T> {
+        match self {
+            Stage::Done(t) => Some(t),
+            Stage::NotRun(_) => None,
+        }
+    }
+
+    /// The reason it did not run, or "" when done.
+    pub fn reason(&self) -> &str {
+        match self {
+            Stage::Done(_) => "",
+            Stage::NotRun(r) => r,
+        }
+    }
+}
+
+/// The prediction target: +1 = safe (no collision), efficient (no deadlock), compliant (neither).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Target {
+    Safe,
+    Efficient,
+    Compliant,
+}
+
+impl Target {
+    pub fn name(self) -> &'static str {
+        match self {
+            Target::Safe => "safe",
+            Target::Efficient => "efficient",
+            Target::Compliant => "compliant",
+        }
+    }
+    /// What −1 means.
+    pub fn bad(self) -> &'static str {
+        match self {
+            Target::Safe => "collision",
+            Target::Efficient => "deadlock",
+            Target::Compliant => "collision or deadlock",
+        }
+    }
+}
+
+/// Model inputs.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Features {
+    /// mean, median, population std and IQR of the per-step persistent entropy.
+    Topological,
+    /// σ (safety margin), η, τ.
+    Behaviour,
+}
+
+impl Features {
+    pub fn name(self) -> &'static str {
+        match self {
+            Features::Topological => "topological",
+            Features::Behaviour => "behaviour parameters",
+        }
+    }
+}
+
+/// TP, FP, TN, FN.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct Counts {
+    pub tp: u64,
+    pub fp: u64,
+    pub tn: u64,
+    pub fn_: u64,
+}
+
+fn ratio(a: u64, b: u64) -> f64 {
+    if b == 0 {
+        f64::NAN
+    } else {
+        a as f64 / b as f64
+    }
+}
+
+impl Counts {
+    pub fn n(&self) -> u64 {
+        self.tp + self.fp + self.tn + self.fn_
+    }
+    pub fn acc(&self) -> f64 {
+        ratio(self.tp + self.tn, self.n())
+    }
+    pub fn f1(&self) -> f64 {
+        ratio(2 * self.tp, 2 * self.tp + self.fp + self.fn_)
+    }
+    pub fn tpr(&self) -> f64 {
+        ratio(self.tp, self.tp + self.fn_)
+    }
+    pub fn fpr(&self) -> f64 {
+        ratio(self.fp, self.fp + self.tn)
+    }
+    pub fn fnr(&self) -> f64 {
+        ratio(self.fn_, self.fn_ + self.tp)
+    }
+    pub fn tnr(&self) -> f64 {
+        ratio(self.tn, self.tn + self.fp)
+    }
+    /// ACC, F1, TPR, FPR, FNR, TNR in % (the order of [`crate::paper::RATE_NAMES`]).
+    pub fn rates_pct(&self) -> [f64; 6] {
+        [
+            self.acc(),
+            self.f1(),
+            self.tpr(),
+            self.fpr(),
+            self.fnr(),
+            self.tnr(),
+        ]
+        .map(|v| 100.0 * v)
+    }
+    /// Anchors' "covering" = TP/(TP+FN).
+    pub fn covering(&self) -> f64 {
+        self.tpr()
+    }
+    /// The union "error" of the paper's Table 3 = FP/(FP+TP).
+    pub fn error_fdr(&self) -> f64 {
+        ratio(self.fp, self.fp + self.tp)
+    }
+}
+
+/// One SkopeRules model (one target class).
+#[derive(Debug, Clone)]
+pub struct SkopeModel {
+    /// e.g. "collision" (target = the bad class) or "no collision".
+    pub target_class: String,
+    /// Chosen hyper-parameters, readable ("precision_min 0.5, n_estimators 100, ...").
+    pub params: String,
+    /// Rules in readable form, best first.
+    pub rules: Vec<String>,
+    /// Positive = this model's target class.
+    pub counts: Counts,
+}
+
+/// The two SkopeRules models of one experiment (bad class first, then good class).
+#[derive(Debug, Clone)]
+pub struct SkopeResult {
+    pub models: Vec<SkopeModel>,
+}
+
+impl SkopeResult {
+    pub fn n_rules(&self) -> usize {
+        self.models.iter().map(|m| m.rules.len()).sum()
+    }
+    /// Unweighted mean of the models' rates in % (the paper's Table 1 convention).
+    pub fn mean_rates_pct(&self) -> Option<[f64; 6]> {
+        if self.models.is_empty() {
+            return None;
+        }
+        let mut out = [0.0; 6];
+        for m in &self.models {
+            for (o, v) in out.iter_mut().zip(m.counts.rates_pct()) {
+                *o += v / self.models.len() as f64;
+            }
+        }
+        Some(out)
+    }
+}
+
+/// One safety region evaluated on the test part.
+#[derive(Debug, Clone)]
+pub struct RegionResult {
+    /// "classic", "PS" or "CP".
+    pub method: String,
+    pub rho: f64,
+    pub counts: Counts,
+}
+
+/// The classic / PS / CP regions of one experiment.
+#[derive(Debug, Clone)]
+pub struct RegionsResult {
+    /// Where the SVM came from ("the paper's exported SVM", "libsvm fit, C = 0.15, γ = 2").
+    pub model: String,
+    pub regions: Vec<RegionResult>,
+}
+
+impl RegionsResult {
+    pub fn method(&self, name: &str) -> Option<&RegionResult> {
+        self.regions
+            .iter()
+            .find(|r| r.method.eq_ignore_ascii_case(name))
+    }
+}
+
+/// Anchors of the border points of one region, their union and its metrics (positive = +1).
+#[derive(Debug, Clone)]
+pub struct AnchorsResult {
+    pub method: String,
+    pub border_points: usize,
+    /// Distinct anchors with output +1 (readable), with how many border points gave each.
+    pub anchors: Vec<(String, usize)>,
+    /// The union as evaluated (readable).
+    pub union: String,
+    /// Against the region's own labels.
+    pub vs_method: Counts,
+    /// Against the ground truth labels.
+    pub vs_truth: Counts,
+}
+
+/// Everything computed for one (target, features) pair.
+#[derive(Debug, Clone)]
+pub struct Experiment {
+    pub target: Target,
+    pub features: Features,
+    /// Where the data came from ("published ExpTopologicalCollision, its split", ...).
+    pub data: String,
+    pub skope: Stage<SkopeResult>,
+    pub regions: Stage<RegionsResult>,
+    /// One per method (PS, CP).
+    pub anchors: Stage<Vec<AnchorsResult>>,
+}
+
+/// The compliant rule from the safe and efficient anchors, evaluated on the compliant test part.
+#[derive(Debug, Clone)]
+pub struct CompliantRule {
+    pub method: String,
+    pub rule: String,
+    /// Against the compliant ground truth (positive = compliant).
+    pub vs_truth: Counts,
+}
+
+/// All results of a reproduction.
+#[derive(Debug, Clone)]
+pub struct Results {
+    /// "published data" or "simulated".
+    pub source: String,
+    /// `--compat paper`?
+    pub compat_paper: bool,
+    pub experiments: Vec<Experiment>,
+    pub compliant_rules: Stage<Vec<CompliantRule>>,
+    /// Free-text explanations of known gaps (navground version, labels, split...).
+    pub gaps: Vec<String>,
+}
+
+impl Results {
+    pub fn experiment(&self, target: Target, features: Features) -> Option<&Experiment> {
+        self.experiments
+            .iter()
+            .find(|e| e.target == target && e.features == features)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    // Spec §9, topological collision CP: TP 508, FP 67, TN 329, FN 96 gives ACC 0.837,
+    // F1 0.8617, TPR 0.8411, FPR 0.1692 (hand-checked in the spec's table).
+    #[test]
+    fn rates_from_counts() {
+        let c = Counts {
+            tp: 508,
+            fp: 67,
+            tn: 329,
+            fn_: 96,
+        };
+        let r = c.rates_pct();
+        assert!((r[0] - 83.7).abs() < 1e-9);
+        assert!((r[1] - 86.17).abs() < 0.005);
+        assert!((r[2] - 84.11).abs() < 0.005);
+        assert!((r[3] - 16.92).abs() < 0.005);
+        assert!((c.error_fdr() - 67.0 / 575.0).abs() < 1e-15);
+    }
+
+    // Spec §5.4: topological collision average ACC (0.837 + 0.855) / 2 = 0.846.
+    #[test]
+    fn skope_average_is_unweighted_mean() {
+        let m = |tp, fp, tn, fn_| SkopeModel {
+            target_class: String::new(),
+            params: String::new(),
+            rules: vec![String::new()],
+            counts: Counts { tp, fp, tn, fn_ },
+        };
+        let s = SkopeResult {
+            models: vec![m(356, 96, 481, 67), m(520, 88, 335, 57)],
+        };
+        assert!((s.mean_rates_pct().unwrap()[0] - 84.6).abs() < 1e-9);
+        assert_eq!(s.n_rules(), 2);
+    }
+}
