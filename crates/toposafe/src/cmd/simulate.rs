@@ -1,9 +1,367 @@
-//! `toposafe simulate` (not implemented yet).
+//! `toposafe simulate`: runs a navground experiment (Cross / HL / 2WDiff) with navsim, computes each
+//! run's persistent-entropy series on the fly and writes the runs table (`runs.csv`,
+//! `runs.parquet`, one row per run sorted by seed) and optionally per-run positions.
+//!
+//! The output directory is built in a staging sibling and renamed into place at the end, so a
+//! failed or interrupted command leaves no partial `--out`.
+
+use crate::exit::bad_input_msg;
+use anyhow::{Context, Result};
+use navsim::positions::{self, Positions};
+use navsim::{ExperimentConfig, Semantics};
+use rayon::prelude::*;
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
 
 /// Arguments of `toposafe simulate`.
-#[derive(clap::Args)]
-pub struct Args {}
+#[derive(clap::Args, Debug)]
+pub struct Args {
+    /// Experiment in navground's YAML schema (default: the paper's collision config, sigma_max 0.1).
+    #[arg(long, conflicts_with = "preset")]
+    pub config: Option<PathBuf>,
+    /// One of the paper's embedded configs: collision (sigma_max 0.1) or deadlock (sigma_max 0.5).
+    #[arg(long, value_enum)]
+    pub preset: Option<Preset>,
+    /// Number of runs (overrides the config's `runs`).
+    #[arg(long)]
+    pub runs: Option<u32>,
+    /// First run index = first seed (overrides `run_index`); run i uses seed run_index + i.
+    #[arg(long)]
+    pub run_index: Option<u32>,
+    /// Worker threads (0 = one per CPU). Output does not depend on it.
+    #[arg(long, default_value_t = 0)]
+    pub threads: usize,
+    /// Maximal steps per run (overrides `steps`; also sets T_max of the deadlock count).
+    #[arg(long)]
+    pub steps: Option<u32>,
+    /// navground semantics: navground-0.2 (the paper's data; default) or navground-0.7.
+    #[arg(long)]
+    pub semantics: Option<Semantics>,
+    /// Also write per-run positions to DIR/positions/run_<seed>.csv (`step,agent,x,y`) or .bin
+    /// (compact binary, see docs/simulator.md).
+    #[arg(long, value_enum)]
+    pub record_positions: Option<PositionsFormat>,
+    /// Output directory (must not exist or be empty, unless --force).
+    #[arg(long)]
+    pub out: PathBuf,
+    /// Replace an existing non-empty output directory.
+    #[arg(long)]
+    pub force: bool,
+    /// No progress bar.
+    #[arg(long)]
+    pub quiet: bool,
+}
 
-pub fn run(_args: Args) -> anyhow::Result<()> {
-    anyhow::bail!("toposafe simulate is not implemented yet")
+/// The paper's embedded experiments.
+#[derive(clap::ValueEnum, Clone, Copy, Debug)]
+pub enum Preset {
+    Collision,
+    Deadlock,
+}
+
+/// Per-run positions file format.
+#[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum PositionsFormat {
+    Csv,
+    Bin,
+}
+
+/// Header of `runs.csv`.
+pub const RUNS_HEADER: &str = "seed,safety_margin,eta,tau,steps,collisions,deadlocks,\
+mean_entropy,median_entropy,std_entropy,iqr_entropy,range_entropy,p10_entropy,p25_entropy,\
+p75_entropy,p90_entropy,kurtosis_entropy,skewness_entropy,acf1_entropy";
+
+/// One row of the runs table.
+#[derive(Debug, Clone)]
+pub struct RunRow {
+    pub outcome: navsim::RunOutcome,
+    pub stats: topo::SeriesStats,
+}
+
+impl RunRow {
+    /// The CSV line (no newline). f32 parameters are written as their exact f64 value in shortest
+    /// round-trip form (as the paper's dataset.csv), f64 statistics in shortest round-trip form.
+    pub fn csv_line(&self) -> String {
+        let o = &self.outcome;
+        let s = &self.stats;
+        let mut l = String::with_capacity(256);
+        let _ = write!(
+            l,
+            "{},{},{},{},{},{},{}",
+            o.seed,
+            o.params.safety_margin as f64,
+            o.params.eta as f64,
+            o.params.tau as f64,
+            o.steps,
+            o.collisions.len(),
+            o.deadlocks
+        );
+        for v in [
+            s.mean, s.median, s.std, s.iqr, s.range, s.p10, s.p25, s.p75, s.p90, s.kurtosis,
+            s.skewness, s.acf1,
+        ] {
+            let _ = write!(l, ",{v}");
+        }
+        l
+    }
+}
+
+/// Simulates one run and its entropy statistics; with `keep_positions` also returns its positions.
+/// Entropy per step: H0 Vietoris-Rips persistent entropy of the agents' (x, y), each f32
+/// coordinate converted exactly to f64, with the paper's options (capped infinite bar, rounded
+/// to 4 decimals).
+pub fn simulate_one(
+    cfg: &ExperimentConfig,
+    seed: u32,
+    sem: Semantics,
+    keep_positions: bool,
+) -> (RunRow, Option<Positions>) {
+    let n = cfg.agents();
+    let opts = topo::EntropyOptions::paper();
+    let mut ws = topo::EntropyWorkspace::new();
+    let mut points = vec![[0.0f64; 2]; n];
+    let mut series = Vec::with_capacity(cfg.steps as usize);
+    let mut pos = keep_positions.then(|| Positions::new(n));
+    let outcome = navsim::run_with(cfg, seed, sem, |_, w| {
+        for (p, a) in points.iter_mut().zip(&w.agents) {
+            *p = [a.pos[0] as f64, a.pos[1] as f64];
+        }
+        series.push(ws.persistent_entropy(&points, &opts));
+        if let Some(pos) = pos.as_mut() {
+            pos.push_step(w.agents.iter().map(|a| a.pos));
+        }
+    });
+    let stats = topo::series_stats(&series);
+    (RunRow { outcome, stats }, pos)
+}
+
+fn load_config(args: &Args) -> Result<(ExperimentConfig, String)> {
+    let (text, name) = match (&args.config, args.preset) {
+        (Some(path), _) => {
+            let text = std::fs::read_to_string(path).map_err(|e| {
+                bad_input_msg(format!("{}: cannot read config: {e}", path.display()))
+            })?;
+            (text, path.display().to_string())
+        }
+        (None, Some(Preset::Deadlock)) => (
+            navsim::config::DEADLOCK_YAML.to_string(),
+            "<preset deadlock>".into(),
+        ),
+        (None, _) => (
+            navsim::config::COLLISION_YAML.to_string(),
+            "<preset collision>".into(),
+        ),
+    };
+    let (mut cfg, warnings) =
+        navsim::parse(&text).map_err(|e| bad_input_msg(format!("{name}: {e}")))?;
+    for w in warnings {
+        eprintln!("warning: {name}: key `{}`: {}", w.path, w.message);
+    }
+    if let Some(r) = args.runs {
+        cfg.runs = r;
+    }
+    if let Some(r) = args.run_index {
+        cfg.run_index = r;
+    }
+    if let Some(s) = args.steps {
+        cfg.steps = s;
+    }
+    if (cfg.run_index as u64) + (cfg.runs as u64) > (u32::MAX as u64) + 1 {
+        return Err(bad_input_msg(format!(
+            "run_index {} + runs {} exceeds the 32-bit seed range",
+            cfg.run_index, cfg.runs
+        )));
+    }
+    Ok((cfg, text))
+}
+
+fn check_out(out: &Path, force: bool) -> Result<()> {
+    if out.is_file() {
+        return Err(bad_input_msg(format!(
+            "--out {}: is a file, expected a directory",
+            out.display()
+        )));
+    }
+    if out.is_dir() {
+        let non_empty = std::fs::read_dir(out)
+            .with_context(|| format!("reading {}", out.display()))?
+            .next()
+            .is_some();
+        if non_empty && !force {
+            return Err(bad_input_msg(format!(
+                "--out {}: directory exists and is not empty (use --force to replace it)",
+                out.display()
+            )));
+        }
+    }
+    Ok(())
+}
+
+fn staging_dir(out: &Path) -> PathBuf {
+    let name = out
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    out.with_file_name(format!(".{name}.partial-{}", std::process::id()))
+}
+
+fn write_parquet(rows: &[RunRow], path: &Path) -> Result<()> {
+    use arrow_array::{
+        ArrayRef, Float32Array, Float64Array, RecordBatch, UInt32Array, UInt64Array,
+    };
+    use arrow_schema::{DataType, Field, Schema};
+    use std::sync::Arc;
+    let u32col = |f: &dyn Fn(&RunRow) -> u32| -> ArrayRef {
+        Arc::new(UInt32Array::from(rows.iter().map(f).collect::<Vec<_>>()))
+    };
+    let f32col = |f: &dyn Fn(&RunRow) -> f32| -> ArrayRef {
+        Arc::new(Float32Array::from(rows.iter().map(f).collect::<Vec<_>>()))
+    };
+    let f64col = |f: &dyn Fn(&RunRow) -> f64| -> ArrayRef {
+        Arc::new(Float64Array::from(rows.iter().map(f).collect::<Vec<_>>()))
+    };
+    let mut fields = vec![
+        Field::new("seed", DataType::UInt32, false),
+        Field::new("safety_margin", DataType::Float32, false),
+        Field::new("eta", DataType::Float32, false),
+        Field::new("tau", DataType::Float32, false),
+        Field::new("steps", DataType::UInt32, false),
+        Field::new("collisions", DataType::UInt64, false),
+        Field::new("deadlocks", DataType::UInt32, false),
+    ];
+    let mut cols: Vec<ArrayRef> = vec![
+        u32col(&|r| r.outcome.seed),
+        f32col(&|r| r.outcome.params.safety_margin),
+        f32col(&|r| r.outcome.params.eta),
+        f32col(&|r| r.outcome.params.tau),
+        u32col(&|r| r.outcome.steps),
+        Arc::new(UInt64Array::from(
+            rows.iter()
+                .map(|r| r.outcome.collisions.len() as u64)
+                .collect::<Vec<_>>(),
+        )),
+        u32col(&|r| r.outcome.deadlocks),
+    ];
+    type Getter = fn(&topo::SeriesStats) -> f64;
+    let stats: [(&str, Getter); 12] = [
+        ("mean_entropy", |s| s.mean),
+        ("median_entropy", |s| s.median),
+        ("std_entropy", |s| s.std),
+        ("iqr_entropy", |s| s.iqr),
+        ("range_entropy", |s| s.range),
+        ("p10_entropy", |s| s.p10),
+        ("p25_entropy", |s| s.p25),
+        ("p75_entropy", |s| s.p75),
+        ("p90_entropy", |s| s.p90),
+        ("kurtosis_entropy", |s| s.kurtosis),
+        ("skewness_entropy", |s| s.skewness),
+        ("acf1_entropy", |s| s.acf1),
+    ];
+    for (name, get) in stats {
+        fields.push(Field::new(name, DataType::Float64, false));
+        cols.push(f64col(&|r| get(&r.stats)));
+    }
+    let batch = RecordBatch::try_new(Arc::new(Schema::new(fields)), cols)?;
+    crate::output::write_atomic_with(path, |w| {
+        let props = parquet::file::properties::WriterProperties::builder()
+            .set_compression(parquet::basic::Compression::ZSTD(Default::default()))
+            .build();
+        let mut writer = parquet::arrow::ArrowWriter::try_new(w, batch.schema(), Some(props))?;
+        writer.write(&batch)?;
+        writer.close()?;
+        Ok(())
+    })
+}
+
+fn write_positions(dir: &Path, seed: u32, fmt: PositionsFormat, p: &Positions) -> Result<()> {
+    let (ext, csv) = match fmt {
+        PositionsFormat::Csv => ("csv", true),
+        PositionsFormat::Bin => ("bin", false),
+    };
+    let path = dir.join("positions").join(format!("run_{seed}.{ext}"));
+    crate::output::write_atomic_with(&path, |w| {
+        if csv {
+            positions::write_csv(w, p)?;
+        } else {
+            positions::write_compact(w, p)?;
+        }
+        Ok(())
+    })
+}
+
+pub fn run(args: Args) -> Result<()> {
+    let (cfg, yaml) = load_config(&args)?;
+    let sem = args.semantics.or(cfg.semantics).unwrap_or_default();
+    check_out(&args.out, args.force)?;
+    let stage = staging_dir(&args.out);
+    if stage.exists() {
+        std::fs::remove_dir_all(&stage)
+            .with_context(|| format!("removing stale {}", stage.display()))?;
+    }
+    std::fs::create_dir_all(&stage).with_context(|| format!("creating {}", stage.display()))?;
+    let result = (|| -> Result<()> {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(args.threads)
+            .build()
+            .context("building the thread pool")?;
+        let bar = if args.quiet {
+            indicatif::ProgressBar::hidden()
+        } else {
+            indicatif::ProgressBar::new(cfg.runs as u64)
+        };
+        bar.set_style(
+            indicatif::ProgressStyle::with_template(
+                "{elapsed_precise} [{bar:40}] {pos}/{len} runs ({per_sec}, eta {eta})",
+            )
+            .expect("valid template"),
+        );
+        let fmt = args.record_positions;
+        let rows: Vec<RunRow> = pool.install(|| {
+            (0..cfg.runs)
+                .into_par_iter()
+                .map(|i| -> Result<RunRow> {
+                    let seed = cfg.run_index + i;
+                    let (row, pos) = simulate_one(&cfg, seed, sem, fmt.is_some());
+                    if let (Some(fmt), Some(pos)) = (fmt, pos) {
+                        write_positions(&stage, seed, fmt, &pos)?;
+                    }
+                    bar.inc(1);
+                    Ok(row)
+                })
+                .collect::<Result<Vec<_>>>()
+        })?;
+        bar.finish_and_clear();
+        let mut csv = String::with_capacity(rows.len() * 300 + 400);
+        csv.push_str(RUNS_HEADER);
+        csv.push('\n');
+        for r in &rows {
+            csv.push_str(&r.csv_line());
+            csv.push('\n');
+        }
+        crate::output::write_atomic(&stage.join("runs.csv"), csv.as_bytes())?;
+        write_parquet(&rows, &stage.join("runs.parquet"))?;
+        let mut used = format!(
+            "# toposafe simulate: semantics {sem}, runs {}, run_index {}, steps {}\n",
+            cfg.runs, cfg.run_index, cfg.steps
+        );
+        used.push_str(&yaml);
+        crate::output::write_atomic(&stage.join("config.yaml"), used.as_bytes())?;
+        Ok(())
+    })();
+    if let Err(e) = result {
+        let _ = std::fs::remove_dir_all(&stage);
+        return Err(e);
+    }
+    if args.out.exists() {
+        std::fs::remove_dir_all(&args.out)
+            .with_context(|| format!("removing old {}", args.out.display()))?;
+    }
+    std::fs::rename(&stage, &args.out)
+        .with_context(|| format!("renaming {} to {}", stage.display(), args.out.display()))?;
+    eprintln!(
+        "simulate: {} runs ({sem}) -> {}",
+        cfg.runs,
+        args.out.display()
+    );
+    Ok(())
 }
