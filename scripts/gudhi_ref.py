@@ -13,13 +13,12 @@
   gudhi_ref.py stats SERIES.csv     # CSV `series,value` -> JSON lines of numpy/scipy/statsmodels statistics
       computed as getdataset_TopologicalFeatures.py does (mean, np.median, std, scipy iqr, np.percentile,
       scipy kurtosis/skew defaults, statsmodels acf(x, nlags=1)[1]).
-  gudhi_ref.py time CLOUDS.csv REPEATS  # seconds per cloud of the paper's per-step computation (bench)
+The bench script scripts/bench_entropy.py imports paper_diagram / entropy_of from here.
 Floats are printed with repr (shortest round trip); NaN as `nan`.
 """
 import csv
 import json
 import sys
-import time
 import warnings
 
 import numpy as np
@@ -98,26 +97,11 @@ def cmd_stats(path):
         print(json.dumps({k: (repr(float(v)) if k not in ("series", "steps") else v) for k, v in res.items()}))
 
 
-def cmd_time(path, repeats):
-    clouds = [np.array(p, dtype=np.float32) for p in read_groups(path, "cloud", ["x", "y"]).values()]
-    best = float("inf")
-    for _ in range(repeats):
-        start = time.perf_counter()
-        for points in clouds:
-            maxd, diag = paper_diagram(points)
-            diag[np.isinf(diag)] = maxd
-            round(entropy_of(diag, sum), 4)
-        best = min(best, time.perf_counter() - start)
-    print(repr(best / len(clouds)))
-
-
 if __name__ == "__main__":
     mode = sys.argv[1]
     if mode == "entropy":
         cmd_entropy(sys.argv[2])
     elif mode == "stats":
         cmd_stats(sys.argv[2])
-    elif mode == "time":
-        cmd_time(sys.argv[2], int(sys.argv[3]))
     else:
         sys.exit(f"unknown mode {mode}")

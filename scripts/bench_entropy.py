@@ -1,0 +1,72 @@
+#!/usr/bin/env python3
+"""Times persistent entropy per 20-point cloud: toposafe's `topo` crate (criterion bench
+`crates/topo/benches/entropy.rs`) against the paper's way (gudhi RipsComplex + persistence() +
+capped infinite bar + entropy in Python, scipy distance_matrix for the diameter), on the same
+clouds in the same run; prints both and the ratio.
+
+Usage (from the workspace root; needs the `peers` venv, made by scripts/pyenv.sh peers):
+    target/pyenv/peers/bin/python scripts/bench_entropy.py [--clouds 1000] [--repeats 3]
+"""
+import argparse
+import json
+import os
+import pathlib
+import subprocess
+import sys
+
+import numpy as np
+
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT / "scripts"))
+import gudhi_ref  # noqa: E402
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--clouds", type=int, default=1000)
+    ap.add_argument("--repeats", type=int, default=3)
+    args = ap.parse_args()
+
+    # Robot-like clouds: 20 float32 positions in a 4 x 4 m square, seeded.
+    rng = np.random.default_rng(2025)
+    pts = rng.uniform(-2.0, 2.0, size=(args.clouds, 20, 2)).astype(np.float32)
+    out_dir = ROOT / "target" / "bench-entropy"
+    out_dir.mkdir(parents=True, exist_ok=True)
+    path = out_dir / "clouds.csv"
+    with open(path, "w") as f:
+        f.write("cloud,x,y\n")
+        for i, cloud in enumerate(pts):
+            for x, y in cloud:
+                f.write(f"c{i},{float(x)!r},{float(y)!r}\n")
+
+    env = dict(os.environ, TOPO_BENCH_CLOUDS=str(path))
+    subprocess.run(
+        ["cargo", "bench", "-p", "topo", "--bench", "entropy", "--", "--noplot",
+         "entropy_20pt/workspace_paper|entropy_20pt/persistent_entropy_paper"],
+        cwd=ROOT, env=env, check=True,
+    )
+    crit = ROOT / "target" / "criterion" / "entropy_20pt"
+    ours = {}
+    for name in ["workspace_paper", "persistent_entropy_paper"]:
+        est = json.loads((crit / name / "new" / "estimates.json").read_text())
+        ours[name] = est["mean"]["point_estimate"] * 1e-9
+
+    gudhi_s = float("inf")
+    import time
+    clouds = list(pts)
+    for _ in range(args.repeats):
+        start = time.perf_counter()
+        for points in clouds:
+            maxd, diag = gudhi_ref.paper_diagram(points)
+            diag[np.isinf(diag)] = maxd
+            round(gudhi_ref.entropy_of(diag, sum), 4)
+        gudhi_s = min(gudhi_s, (time.perf_counter() - start) / len(clouds))
+
+    print(f"clouds: {args.clouds} x 20 points (float32, uniform in [-2,2]^2), same file for both")
+    print(f"gudhi (paper's way, best of {args.repeats}): {gudhi_s * 1e6:9.2f} us/cloud")
+    for name, s in ours.items():
+        print(f"topo {name:<26}: {s * 1e6:9.3f} us/cloud   ratio gudhi/topo = {gudhi_s / s:8.0f}x")
+
+
+if __name__ == "__main__":
+    main()
