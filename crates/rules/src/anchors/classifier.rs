@@ -1,0 +1,22 @@
+//! The black box an anchor explains.
+
+/// A classifier explained by Anchors: labels for a batch of rows. Labels are small integers (the
+/// safety regions give +1 = safe/efficient/compliant, −1 = unsafe, 0 on an exact tie); only
+/// equality with the explained point's label matters. Must be a pure function of each row (the
+/// explainer caches the labels of unmodified training rows).
+pub trait Classifier: Sync {
+    /// Writes one label per row of `rows` (row-major, `n_features` values per row) into `out`
+    /// (cleared first).
+    fn predict(&self, rows: &[f64], n_features: usize, out: &mut Vec<i8>);
+}
+
+/// Any `Fn(&[f64]) -> i8` (one row in, one label out) is a classifier.
+impl<F> Classifier for F
+where
+    F: Fn(&[f64]) -> i8 + Sync,
+{
+    fn predict(&self, rows: &[f64], n_features: usize, out: &mut Vec<i8>) {
+        out.clear();
+        out.extend(rows.chunks_exact(n_features).map(self));
+    }
+}

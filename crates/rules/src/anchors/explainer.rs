@@ -1,0 +1,247 @@
+//! The public explainer: fit on training data, explain points of any classifier.
+
+use super::beam::Search;
+use super::cache::LabelCache;
+use super::classifier::Classifier;
+use super::config::AnchorConfig;
+use super::discretizer::Quartiles;
+use super::error::AnchorError;
+use super::predicates::{Predicate, instance_predicates};
+use super::rng::point_rng;
+use super::sampler::TrainPool;
+use crate::algebra::{Condition, Op, Rule};
+use rayon::prelude::*;
+use serde::Serialize;
+
+/// Anchors for tabular data, fitted on a training set (the sampling distribution and the quartile
+/// cuts). Explanations are a pure function of (training data, classifier, point, config, seed,
+/// point index).
+#[derive(Debug, Clone)]
+pub struct AnchorExplainer {
+    names: Vec<String>,
+    disc: Quartiles,
+    pool: TrainPool,
+}
+
+/// The anchor of one point.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Explanation {
+    /// The classifier's label of the point (the class the anchor explains).
+    pub label: i8,
+    /// The anchor with its exact cut thresholds (training quartiles), canonical order; empty when
+    /// the empty anchor already reached the threshold.
+    pub rule: Rule,
+    /// anchor-exp's display: one term per feature in the order the features were first added,
+    /// thresholds printed with 2 decimals (`medianEntropy > 2.68`, `2.60 < x <= 2.70`).
+    pub names: Vec<String>,
+    /// Estimated precision of the full anchor (of the empty anchor when `rule` is empty).
+    pub precision: f64,
+    /// Coverage estimate on resampled training rows (1 for the empty anchor).
+    pub coverage: f64,
+    /// Precision and coverage of each prefix, in insertion order.
+    pub prefix_precision: Vec<f64>,
+    pub prefix_coverage: Vec<f64>,
+    /// False when no candidate met the threshold and the best candidate was returned instead.
+    pub valid: bool,
+    /// Number of perturbation samples labelled.
+    pub n_samples: usize,
+}
+
+impl Explanation {
+    /// The anchor's display as anchor-exp joins it (`a AND b`); empty string for the empty anchor.
+    pub fn display(&self) -> String {
+        self.names.join(" AND ")
+    }
+}
+
+impl AnchorExplainer {
+    /// Fits the quartile discretiser on `train` (row-major, `names.len()` features per row).
+    pub fn new(names: Vec<String>, train: &[f64]) -> Result<Self, AnchorError> {
+        let n_features = names.len();
+        if n_features == 0 {
+            return Err(AnchorError::NoFeatures);
+        }
+        if !train.len().is_multiple_of(n_features) {
+            return Err(AnchorError::BadShape {
+                len: train.len(),
+                n_features,
+            });
+        }
+        if train.is_empty() {
+            return Err(AnchorError::EmptyTrain);
+        }
+        if let Some(k) = train.iter().position(|v| !v.is_finite()) {
+            return Err(AnchorError::NonFinite {
+                what: "training",
+                row: k / n_features,
+                feature: names[k % n_features].clone(),
+                value: train[k],
+            });
+        }
+        let disc = Quartiles::fit(train, n_features);
+        let used: usize = (0..n_features).map(|j| disc.cuts(j).len()).sum();
+        if used > 128 {
+            return Err(AnchorError::TooManyPredicates { predicates: used });
+        }
+        let pool = TrainPool::new(train.to_vec(), n_features, &disc);
+        Ok(AnchorExplainer { names, disc, pool })
+    }
+
+    pub fn feature_names(&self) -> &[String] {
+        &self.names
+    }
+
+    pub fn n_features(&self) -> usize {
+        self.names.len()
+    }
+
+    /// The quartile cuts of feature `j`.
+    pub fn cuts(&self, j: usize) -> &[f64] {
+        self.disc.cuts(j)
+    }
+
+    /// Explains one point with the generator of (seed, `index`).
+    pub fn explain<C: Classifier>(
+        &self,
+        x: &[f64],
+        model: &C,
+        config: &AnchorConfig,
+        seed: u64,
+        index: u64,
+    ) -> Result<Explanation, AnchorError> {
+        config.validate()?;
+        let cache = LabelCache::new(self.pool.n_rows);
+        self.explain_cached(x, model, config, seed, index, &cache)
+    }
+
+    /// Explains every point (row-major `points`); point i uses the generator of (seed, i). Runs in
+    /// parallel (rayon); the result does not depend on the number of threads.
+    pub fn explain_many<C: Classifier>(
+        &self,
+        points: &[f64],
+        model: &C,
+        config: &AnchorConfig,
+        seed: u64,
+    ) -> Result<Vec<Explanation>, AnchorError> {
+        config.validate()?;
+        let f = self.n_features();
+        if !points.len().is_multiple_of(f) {
+            return Err(AnchorError::BadShape {
+                len: points.len(),
+                n_features: f,
+            });
+        }
+        let cache = LabelCache::new(self.pool.n_rows);
+        points
+            .par_chunks_exact(f)
+            .enumerate()
+            .map(|(i, x)| self.explain_cached(x, model, config, seed, i as u64, &cache))
+            .collect()
+    }
+
+    fn explain_cached<C: Classifier>(
+        &self,
+        x: &[f64],
+        model: &C,
+        config: &AnchorConfig,
+        seed: u64,
+        index: u64,
+        cache: &LabelCache,
+    ) -> Result<Explanation, AnchorError> {
+        let f = self.n_features();
+        if x.len() != f {
+            return Err(AnchorError::PointWidth {
+                point: index as usize,
+                len: x.len(),
+                n_features: f,
+            });
+        }
+        if let Some(j) = x.iter().position(|v| !v.is_finite()) {
+            return Err(AnchorError::NonFinite {
+                what: "point",
+                row: index as usize,
+                feature: self.names[j].clone(),
+                value: x[j],
+            });
+        }
+        let mut out = Vec::new();
+        model.predict(x, f, &mut out);
+        if out.len() != 1 {
+            return Err(AnchorError::ClassifierOutput {
+                got: out.len(),
+                expected: 1,
+            });
+        }
+        let label = out[0];
+        let preds = instance_predicates(&self.disc, x);
+        let x_bins: Vec<u8> = x
+            .iter()
+            .enumerate()
+            .map(|(j, &v)| self.disc.bin(j, v))
+            .collect();
+        let rng = point_rng(seed, index);
+        let search = Search::new(
+            &self.pool, &preds, x, &x_bins, label, model, cache, config, rng,
+        );
+        let res = search.run()?;
+        let chosen: Vec<Predicate> = res.order.iter().map(|&i| preds[i as usize]).collect();
+        Ok(Explanation {
+            label,
+            rule: self.rule_of(&chosen),
+            names: self.names_of(&chosen),
+            precision: res.precision,
+            coverage: res.coverage,
+            prefix_precision: res.prefix_precision,
+            prefix_coverage: res.prefix_coverage,
+            valid: res.valid,
+            n_samples: res.n_samples,
+        })
+    }
+
+    fn rule_of(&self, preds: &[Predicate]) -> Rule {
+        Rule::new(preds.iter().map(|p| {
+            Condition::new(
+                p.feature,
+                self.names[p.feature].clone(),
+                p.op,
+                self.disc.cuts(p.feature)[p.cut as usize],
+            )
+        }))
+    }
+
+    /// anchor-exp's names: per feature (first-added order) the interval of its predicates.
+    fn names_of(&self, preds: &[Predicate]) -> Vec<String> {
+        let mut features: Vec<usize> = Vec::new();
+        for p in preds {
+            if !features.contains(&p.feature) {
+                features.push(p.feature);
+            }
+        }
+        features
+            .iter()
+            .map(|&j| {
+                let cuts = self.disc.cuts(j);
+                let lo = preds
+                    .iter()
+                    .filter(|p| p.feature == j && p.op == Op::Gt)
+                    .map(|p| p.cut)
+                    .max();
+                let hi = preds
+                    .iter()
+                    .filter(|p| p.feature == j && p.op == Op::Le)
+                    .map(|p| p.cut)
+                    .min();
+                let name = &self.names[j];
+                match (lo, hi) {
+                    (Some(l), Some(h)) => format!(
+                        "{:.2} < {name} <= {:.2}",
+                        cuts[l as usize], cuts[h as usize]
+                    ),
+                    (Some(l), None) => format!("{name} > {:.2}", cuts[l as usize]),
+                    (None, Some(h)) => format!("{name} <= {:.2}", cuts[h as usize]),
+                    (None, None) => unreachable!("a feature in the anchor has a predicate"),
+                }
+            })
+            .collect()
+    }
+}

@@ -1,0 +1,244 @@
+//! Anchors on synthetic problems whose answer is known by construction, determinism, and bad input.
+
+use rules::anchors::{AnchorConfig, AnchorError, AnchorExplainer, Explanation};
+use rules::{Op, Rule};
+
+/// A tiny LCG for test data (not the code under test's RNG).
+struct Lcg(u64);
+impl Lcg {
+    fn next(&mut self) -> u64 {
+        self.0 = self
+            .0
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        self.0 >> 33
+    }
+    fn below(&mut self, n: usize) -> usize {
+        (self.next() % n as u64) as usize
+    }
+    fn shuffle(&mut self, v: &mut [f64]) {
+        for i in (1..v.len()).rev() {
+            let j = self.below(i + 1);
+            v.swap(i, j);
+        }
+    }
+}
+
+/// 401 rows, 3 features, each column an independent permutation of 0, 1, ..., 400. By hand: the
+/// quartile cuts of 0..=400 are exactly 100, 200, 300 (numpy virtual index 400·p/100).
+fn grid_train(seed: u64) -> Vec<f64> {
+    let mut rng = Lcg(seed);
+    let cols: Vec<Vec<f64>> = (0..3)
+        .map(|_| {
+            let mut c: Vec<f64> = (0..=400).map(|v| v as f64).collect();
+            rng.shuffle(&mut c);
+            c
+        })
+        .collect();
+    (0..401)
+        .flat_map(|i| cols.iter().map(move |c| c[i]))
+        .collect()
+}
+
+fn names() -> Vec<String> {
+    ["a", "b", "c"].iter().map(|s| s.to_string()).collect()
+}
+
+/// +1 inside the box a > 200 and b <= 300, −1 elsewhere.
+fn boxed(x: &[f64]) -> i8 {
+    if x[0] > 200.0 && x[1] <= 300.0 { 1 } else { -1 }
+}
+
+fn cond(f: usize, name: &str, op: Op, t: f64) -> rules::Condition {
+    rules::Condition::new(f, name, op, t)
+}
+
+// Known answer by construction: the only anchors of precision 1 for a point inside the box
+// must imply a > 200 and b <= 300; the one of largest coverage among the quartile predicates is
+// exactly {a > 200, b <= 300} (coverage ≈ 0.5 · 0.75). Any smaller anchor has precision ≤ 0.75.
+#[test]
+fn recovers_a_known_box() {
+    let ex = AnchorExplainer::new(names(), &grid_train(7)).unwrap();
+    assert_eq!(ex.cuts(0), &[100.0, 200.0, 300.0]);
+    let want = Rule::new([cond(0, "a", Op::Gt, 200.0), cond(1, "b", Op::Le, 300.0)]);
+    let points = [250.0, 50.0, 10.0, 380.0, 120.0, 390.0, 210.0, 290.0, 200.0];
+    for beam in [1, 4] {
+        let cfg = AnchorConfig {
+            beam_size: beam,
+            ..AnchorConfig::default()
+        };
+        let exps = ex.explain_many(&points, &boxed, &cfg, 3).unwrap();
+        for e in &exps {
+            assert_eq!(e.label, 1);
+            assert_eq!(e.rule, want, "beam {beam}: {}", e.display());
+            assert!(e.precision >= 0.95 && e.valid);
+            assert!((e.coverage - 0.375).abs() < 0.03, "coverage {}", e.coverage);
+        }
+        assert_eq!(
+            exps[0].names,
+            vec!["a > 200.00".to_string(), "b <= 300.00".to_string()]
+        );
+    }
+}
+
+/// Fresh perturbation samples of D(z|A) drawn by the test itself (training rows with every
+/// constrained feature re-drawn from the training values that satisfy the anchor), to check the
+/// anchors' precision independently of the explainer's own estimates.
+fn fresh_precision(
+    train: &[f64],
+    f: usize,
+    rule: &Rule,
+    label: i8,
+    model: fn(&[f64]) -> i8,
+) -> f64 {
+    let n_rows = train.len() / f;
+    let mut rng = Lcg(12345);
+    let mut hits = 0;
+    let n = 20_000;
+    let options: Vec<Vec<f64>> = (0..f)
+        .map(|j| {
+            (0..n_rows)
+                .map(|r| train[r * f + j])
+                .filter(|&v| {
+                    rule.conditions()
+                        .iter()
+                        .filter(|c| c.feature == j)
+                        .all(|c| c.op.holds(v, c.threshold))
+                })
+                .collect()
+        })
+        .collect();
+    for _ in 0..n {
+        let r = rng.below(n_rows);
+        let mut z = train[r * f..(r + 1) * f].to_vec();
+        for c in rule.conditions() {
+            if !c.holds(&z) {
+                let o = &options[c.feature];
+                z[c.feature] = o[rng.below(o.len())];
+            }
+        }
+        hits += (model(&z) == label) as usize;
+    }
+    hits as f64 / n as f64
+}
+
+/// +1 inside the disc (a − 200)² + (b − 200)² < 150², −1 outside: no box matches it exactly.
+fn disc(x: &[f64]) -> i8 {
+    let (a, b) = (x[0] - 200.0, x[1] - 200.0);
+    if a * a + b * b < 150.0 * 150.0 { 1 } else { -1 }
+}
+
+// Property of an anchor: its precision, re-estimated on fresh samples drawn by this test, is at
+// least the threshold minus the search's tolerance epsilon_stop (it was accepted with a lower
+// confidence bound above threshold − epsilon_stop), and on average at least the threshold.
+#[test]
+fn precision_holds_on_fresh_samples() {
+    let train = grid_train(11);
+    let ex = AnchorExplainer::new(names(), &train).unwrap();
+    let cfg = AnchorConfig::default();
+    let mut rng = Lcg(99);
+    let points: Vec<f64> = (0..30)
+        .flat_map(|_| {
+            [
+                rng.below(401) as f64,
+                rng.below(401) as f64,
+                rng.below(401) as f64,
+            ]
+        })
+        .collect();
+    let exps = ex.explain_many(&points, &disc, &cfg, 5).unwrap();
+    let mut sum = 0.0;
+    let mut n = 0;
+    for e in exps.iter().filter(|e| e.valid && !e.rule.is_empty()) {
+        let p = fresh_precision(&train, 3, &e.rule, e.label, disc);
+        assert!(
+            p >= cfg.threshold - cfg.epsilon_stop,
+            "{} label {} fresh precision {p}",
+            e.display(),
+            e.label
+        );
+        sum += p;
+        n += 1;
+    }
+    assert!(n >= 10, "only {n} non-empty valid anchors");
+    assert!(
+        sum / n as f64 >= cfg.threshold,
+        "mean fresh precision {}",
+        sum / n as f64
+    );
+}
+
+fn run_with_threads(threads: usize, seed: u64) -> Vec<Explanation> {
+    let ex = AnchorExplainer::new(names(), &grid_train(11)).unwrap();
+    let mut rng = Lcg(5);
+    let points: Vec<f64> = (0..12)
+        .flat_map(|_| [rng.below(401) as f64, rng.below(401) as f64, 7.0])
+        .collect();
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .unwrap();
+    pool.install(|| {
+        ex.explain_many(&points, &disc, &AnchorConfig::default(), seed)
+            .unwrap()
+    })
+}
+
+// Determinism: the same seed gives bit-identical explanations with 1 and 3 threads and across
+// runs; another seed changes the sampling (the sample counts differ somewhere).
+#[test]
+fn seeded_and_thread_count_independent() {
+    let one = run_with_threads(1, 42);
+    let three = run_with_threads(3, 42);
+    assert_eq!(one, three);
+    assert_eq!(one, run_with_threads(2, 42));
+    let other = run_with_threads(1, 43);
+    assert_ne!(
+        one.iter().map(|e| e.n_samples).collect::<Vec<_>>(),
+        other.iter().map(|e| e.n_samples).collect::<Vec<_>>()
+    );
+}
+
+// A point explained alone equals the same point inside explain_many (same (seed, index) stream).
+#[test]
+fn single_and_batch_agree() {
+    let ex = AnchorExplainer::new(names(), &grid_train(11)).unwrap();
+    let pts = [10.0, 20.0, 30.0, 200.0, 210.0, 5.0];
+    let many = ex
+        .explain_many(&pts, &disc, &AnchorConfig::default(), 9)
+        .unwrap();
+    let second = ex
+        .explain(&pts[3..6], &disc, &AnchorConfig::default(), 9, 1)
+        .unwrap();
+    assert_eq!(many[1], second);
+}
+
+#[test]
+fn bad_input_is_an_error() {
+    assert_eq!(
+        AnchorExplainer::new(names(), &[]).unwrap_err(),
+        AnchorError::EmptyTrain
+    );
+    assert!(matches!(
+        AnchorExplainer::new(names(), &[1.0, 2.0]),
+        Err(AnchorError::BadShape { .. })
+    ));
+    let err = AnchorExplainer::new(names(), &[1.0, f64::NAN, 3.0]).unwrap_err();
+    assert!(err.to_string().contains("feature `b`"), "{err}");
+    let ex = AnchorExplainer::new(names(), &grid_train(1)).unwrap();
+    assert!(matches!(
+        ex.explain(&[1.0, 2.0], &boxed, &AnchorConfig::default(), 0, 0),
+        Err(AnchorError::PointWidth { .. })
+    ));
+    let bad = AnchorConfig {
+        threshold: 1.5,
+        ..AnchorConfig::default()
+    };
+    assert!(matches!(
+        ex.explain(&[1.0, 2.0, 3.0], &boxed, &bad, 0, 0),
+        Err(AnchorError::BadConfig {
+            name: "threshold",
+            ..
+        })
+    ));
+}
