@@ -1,11 +1,8 @@
 //! `toposafe`: the command-line front end. It wires the library crates together and owns argument
 //! parsing, progress bars, file output and exit codes (0 success, 1 internal error, 2 bad input).
 
-mod cmd;
-mod exit;
-mod output;
-
 use clap::{Parser, Subcommand};
+use toposafe::{cmd, exit};
 
 /// Topological features and explainable safety regions for multi-robot navigation.
 #[derive(Parser)]

@@ -1,9 +1,29 @@
-//! `toposafe merge` (not implemented yet).
+//! `toposafe merge`: one dataset from the shard directories of a sweep.
+
+use std::path::PathBuf;
 
 /// Arguments of `toposafe merge`.
 #[derive(clap::Args)]
-pub struct Args {}
+pub struct Args {
+    /// Shard directories written by `toposafe simulate --shard I/K` (any order).
+    #[arg(required = true)]
+    pub dirs: Vec<PathBuf>,
+    /// Output directory: runs.csv (byte-identical to an unsharded run's), runs.parquet, manifest.json.
+    #[arg(long)]
+    pub out: PathBuf,
+    /// Replace an existing non-empty output directory.
+    #[arg(long)]
+    pub force: bool,
+}
 
-pub fn run(_args: Args) -> anyhow::Result<()> {
-    anyhow::bail!("toposafe merge is not implemented yet")
+pub fn run(args: Args) -> anyhow::Result<()> {
+    let merged = crate::sweep::merge_dirs(&args.dirs, &args.out, args.force)?;
+    eprintln!(
+        "merged {} shard(s): seeds {}..{} -> {}",
+        args.dirs.len(),
+        merged.seed_start,
+        merged.seed_end,
+        args.out.display()
+    );
+    Ok(())
 }

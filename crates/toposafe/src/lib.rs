@@ -1,0 +1,9 @@
+//! toposafe's command layer as a library: the subcommands, error reporting, crash-safe output and
+//! sweep bookkeeping. The `toposafe` binary is a thin `main` over it; fuzz targets and integration
+//! tests call the readers here directly.
+
+pub mod cmd;
+pub mod exit;
+pub mod output;
+pub mod runs_parquet;
+pub mod sweep;

@@ -1,0 +1,72 @@
+//! The runs table as Parquet (the only module that touches the parquet/arrow API, which changes with
+//! every major release).
+//!
+//! Column types follow the runs-table schema: the integer columns `seed`, `steps`, `collisions` and
+//! `deadlocks` are `Int64`; every other column is `Float64`. Values are parsed from the runs table's
+//! CSV text, whose floats are written in shortest round-trip form, so the Parquet file holds exactly
+//! the same numbers as `runs.csv`.
+
+use anyhow::{Context, Result, bail};
+use arrow_array::{ArrayRef, Float64Array, Int64Array, RecordBatch};
+use arrow_schema::{DataType, Field, Schema};
+use parquet::arrow::ArrowWriter;
+use parquet::basic::{Compression, ZstdLevel};
+use parquet::file::properties::WriterProperties;
+use std::path::Path;
+use std::sync::Arc;
+
+const INTEGER_COLUMNS: [&str; 4] = ["seed", "steps", "collisions", "deadlocks"];
+
+/// Writes `csv_text` (a runs table with a header line) to `path` as Parquet, atomically.
+pub fn write_runs_parquet(csv_text: &str, path: &Path) -> Result<()> {
+    let batch = runs_batch(csv_text)?;
+    crate::output::write_atomic_with(path, |w| {
+        let props = WriterProperties::builder()
+            .set_compression(Compression::ZSTD(ZstdLevel::default()))
+            .build();
+        let mut writer = ArrowWriter::try_new(w, batch.schema(), Some(props))?;
+        writer.write(&batch)?;
+        writer.close()?;
+        Ok(())
+    })
+}
+
+fn runs_batch(csv_text: &str) -> Result<RecordBatch> {
+    let mut reader = csv::ReaderBuilder::new().from_reader(csv_text.as_bytes());
+    let header: Vec<String> = reader.headers()?.iter().map(str::to_owned).collect();
+    let mut ints: Vec<Vec<i64>> = vec![Vec::new(); header.len()];
+    let mut floats: Vec<Vec<f64>> = vec![Vec::new(); header.len()];
+    let is_int: Vec<bool> = header
+        .iter()
+        .map(|h| INTEGER_COLUMNS.contains(&h.as_str()))
+        .collect();
+    for (line, record) in reader.records().enumerate() {
+        let record = record?;
+        if record.len() != header.len() {
+            bail!("runs table line {}: {} fields, expected {}", line + 2, record.len(), header.len());
+        }
+        for (c, field) in record.iter().enumerate() {
+            let what = || format!("runs table line {}, column {}", line + 2, header[c]);
+            if is_int[c] {
+                ints[c].push(field.parse().with_context(what)?);
+            } else {
+                floats[c].push(field.parse().with_context(what)?);
+            }
+        }
+    }
+    let fields: Vec<Field> = header
+        .iter()
+        .zip(&is_int)
+        .map(|(h, &int)| Field::new(h, if int { DataType::Int64 } else { DataType::Float64 }, false))
+        .collect();
+    let columns: Vec<ArrayRef> = (0..header.len())
+        .map(|c| -> ArrayRef {
+            if is_int[c] {
+                Arc::new(Int64Array::from(std::mem::take(&mut ints[c])))
+            } else {
+                Arc::new(Float64Array::from(std::mem::take(&mut floats[c])))
+            }
+        })
+        .collect();
+    Ok(RecordBatch::try_new(Arc::new(Schema::new(fields)), columns)?)
+}
