@@ -71,12 +71,23 @@ def load_skope_rules(oob_mode):
 
     srmod.BaggingClassifier = make_factory(BaggingClassifier)
     srmod.BaggingRegressor = make_factory(BaggingRegressor)
+    # fit() iterates `set(rules_from_tree)`, whose order follows PYTHONHASHSEED; rules tied in
+    # (precision, recall) are then ordered (and de-duplicated) differently from run to run.
+    # An insertion-ordered "set" (root-to-leaf paths, left first) makes the run deterministic and
+    # is the order the Rust port uses. Its other uses (comparing class sets) are unaffected.
+    srmod.set = lambda items=(): list(dict.fromkeys(items))
     return srmod.SkopeRules
 
 
 PAPER_GRID = {"n_estimators": [10, 50, 100],
               "max_depth_duplication": [2, 3, 5, 7],
               "precision_min": [0.5, 0.6, 0.7, 0.8, 0.9]}
+
+
+# A small grid for fast parity tests (same sampler and CV as the paper's search).
+SMALL_GRID = {"n_estimators": [5, 10],
+              "max_depth_duplication": [2, 3],
+              "precision_min": [0.5, 0.6, 0.7]}
 
 
 def read(path):
@@ -128,7 +139,8 @@ def cmd_search(a):
     X_test = read(a.test)[0] if a.test else None
     t0 = time.perf_counter()
     base = SkopeRules(feature_names=list(X.columns), random_state=a.seed)
-    search = RandomizedSearchCV(base, PAPER_GRID, cv=5, scoring="f1",
+    grid = PAPER_GRID if a.grid == "paper" else SMALL_GRID
+    search = RandomizedSearchCV(base, grid, n_iter=a.n_iter, cv=5, scoring="f1",
                                 return_train_score=True, random_state=a.search_seed)
     search.fit(X, y)
     model = SkopeRules(feature_names=list(X.columns), random_state=a.seed)
@@ -162,6 +174,8 @@ def main():
         f.add_argument("--recall-min", type=float, default=0.01)
         f.add_argument("--max-depth", type=int, default=3)
         f.add_argument("--max-depth-duplication", type=int, default=None)
+        f.add_argument("--grid", choices=["paper", "small"], default="paper")
+        f.add_argument("--n-iter", type=int, default=10)
     a = ap.parse_args()
     {"cart": cmd_cart, "fit": cmd_fit, "search": cmd_search}[a.cmd](a)
 

@@ -68,7 +68,6 @@ impl Matrix {
     }
 
     /// The rows `idx` (in that order) as a new matrix.
-    #[allow(dead_code)]
     pub fn subset(&self, idx: &[usize]) -> Matrix {
         let mut data = Vec::with_capacity(idx.len() * self.n_features);
         for &i in idx {
