@@ -65,6 +65,14 @@ struct FileRow {
     output: Option<f64>,
 }
 
+/// A split file as read: its path, the line of each row and the row contents.
+#[derive(Debug, Clone)]
+struct SplitFile {
+    path: PathBuf,
+    lines: Vec<u64>,
+    rows: Vec<FileRow>,
+}
+
 /// A split of a dataset's rows into train, test and calibration parts (dataset row numbers).
 #[derive(Debug, Clone)]
 pub struct Split {
@@ -72,7 +80,7 @@ pub struct Split {
     pub test: Vec<usize>,
     pub calib: Vec<usize>,
     pub origin: SplitOrigin,
-    files: Option<[(PathBuf, Vec<u64>, Vec<FileRow>); 3]>,
+    files: Option<[SplitFile; 3]>,
 }
 
 impl Split {
@@ -151,7 +159,7 @@ impl Split {
         let run_map = read_run_map(&dir.join(RUN_INDEX_FILE))?;
         let matcher = ParamMatcher::new(dataset);
         let mut rows_by_part: [Vec<usize>; 3] = Default::default();
-        let mut files: Vec<(PathBuf, Vec<u64>, Vec<FileRow>)> = Vec::new();
+        let mut files: Vec<SplitFile> = Vec::new();
         let mut used: HashMap<usize, (PathBuf, u64)> = HashMap::new();
         for part in Part::ALL {
             let path = dir.join(part.file_name());
@@ -205,7 +213,7 @@ impl Split {
                 for (&(f, v), &(_, j, _)) in values.iter().zip(&cols) {
                     if let Some(col) = dataset.column(f) {
                         let d = col[row];
-                        if !(v.is_nan() && d.is_nan()) && !close(v, d) {
+                        if !(close(v, d) || v.is_nan() && d.is_nan()) {
                             return Err(Error::SplitMismatch {
                                 path: path.clone(),
                                 line,
@@ -237,11 +245,14 @@ impl Split {
                 });
             }
             rows_by_part[part.index()] = rows;
-            files.push((path, table.lines.clone(), file_rows));
+            files.push(SplitFile {
+                path,
+                lines: table.lines.clone(),
+                rows: file_rows,
+            });
         }
         let [train, test, calib] = rows_by_part;
-        let files: [(PathBuf, Vec<u64>, Vec<FileRow>); 3] =
-            files.try_into().expect("three parts were read");
+        let files: [SplitFile; 3] = files.try_into().expect("three parts were read");
         Ok(Split {
             train,
             test,
@@ -256,8 +267,7 @@ impl Split {
     /// The value of `f` in row `i` of `part`'s split file, if the split was read from files that
     /// have that column.
     pub fn file_value(&self, part: Part, i: usize, f: Feature) -> Option<f64> {
-        let (_, _, rows) = &self.files.as_ref()?[part.index()];
-        rows[i]
+        self.files.as_ref()?[part.index()].rows[i]
             .values
             .iter()
             .find(|(g, _)| *g == f)
@@ -266,21 +276,20 @@ impl Split {
 
     /// The `output` count of row `i` of `part`'s split file, if any.
     pub fn file_output(&self, part: Part, i: usize) -> Option<f64> {
-        let (_, _, rows) = &self.files.as_ref()?[part.index()];
-        rows[i].output
+        self.files.as_ref()?[part.index()].rows[i].output
     }
 
     /// The split file of `part` and the line of its row `i`, if the split was read from files.
     pub fn file_location(&self, part: Part, i: usize) -> Option<(&Path, u64)> {
-        let (path, lines, _) = &self.files.as_ref()?[part.index()];
-        Some((path.as_path(), lines[i]))
+        let file = &self.files.as_ref()?[part.index()];
+        Some((file.path.as_path(), file.lines[i]))
     }
 
     /// True when every split file has an `output` column.
     pub fn has_file_output(&self) -> bool {
         self.files.as_ref().is_some_and(|f| {
             f.iter()
-                .all(|(_, _, rows)| rows.iter().all(|r| r.output.is_some()))
+                .all(|file| file.rows.iter().all(|r| r.output.is_some()))
         })
     }
 }
