@@ -53,9 +53,12 @@ fn cond(f: usize, name: &str, op: Op, t: f64) -> rules::Condition {
     rules::Condition::new(f, name, op, t)
 }
 
-// Known answer by construction: the only anchors of precision 1 for a point inside the box
-// must imply a > 200 and b <= 300; the one of largest coverage among the quartile predicates is
-// exactly {a > 200, b <= 300} (coverage ≈ 0.5 · 0.75). Any smaller anchor has precision ≤ 0.75.
+// Known answer by construction: an anchor of precision ≥ 0.95 for a point inside the box must
+// imply a > 200 and b <= 300 (any anchor missing one side has precision ≤ 0.75), and the one of
+// largest coverage among the quartile predicates is exactly {a > 200, b <= 300} (coverage ≈
+// 0.5 · 0.75). The beam search (B = 4) finds that one; the greedy search (B = 1, anchor-exp's
+// effective setting) may settle on a tighter box (a > 300 ties with a > 200 at precision 0.75 in
+// the first round), but always one inside the true box.
 #[test]
 fn recovers_a_known_box() {
     let ex = AnchorExplainer::new(names(), &grid_train(7)).unwrap();
@@ -70,14 +73,23 @@ fn recovers_a_known_box() {
         let exps = ex.explain_many(&points, &boxed, &cfg, 3).unwrap();
         for e in &exps {
             assert_eq!(e.label, 1);
-            assert_eq!(e.rule, want, "beam {beam}: {}", e.display());
             assert!(e.precision >= 0.95 && e.valid);
-            assert!((e.coverage - 0.375).abs() < 0.03, "coverage {}", e.coverage);
+            if beam == 4 {
+                assert_eq!(e.rule, want, "beam {beam}: {}", e.display());
+                assert!((e.coverage - 0.375).abs() < 0.03, "coverage {}", e.coverage);
+            } else {
+                let c = e.rule.conditions();
+                assert_eq!(c.len(), 2, "{}", e.display());
+                assert!(c[0].feature == 0 && c[0].op == Op::Gt && c[0].threshold >= 200.0);
+                assert!(c[1].feature == 1 && c[1].op == Op::Le && c[1].threshold <= 300.0);
+            }
         }
-        assert_eq!(
-            exps[0].names,
-            vec!["a > 200.00".to_string(), "b <= 300.00".to_string()]
-        );
+        if beam == 4 {
+            // anchor-exp's display: one term per feature, 2 decimals, in insertion order.
+            let mut names = exps[0].names.clone();
+            names.sort();
+            assert_eq!(names, vec!["a > 200.00".to_string(), "b <= 300.00".to_string()]);
+        }
     }
 }
 

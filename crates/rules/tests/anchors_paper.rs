@@ -86,7 +86,16 @@ impl Classifier for PaperSvm {
     }
 }
 
-fn border_anchor_set(exp: &str, method: &str, seed: u64) -> (usize, BTreeSet<String>) {
+/// Test rows for which the paper's run found a non-empty anchor (the rows its anchors CSV lists).
+fn paper_nonempty_rows(exp: &str, method: &str) -> BTreeSet<usize> {
+    let tag = if method == "ps" { "psr" } else { "csr" };
+    let path = testkit::reference(&format!("paper-data/repo_csv/{exp}/anchors/anchors-{tag}.csv"));
+    read_columns(&path, &["Index"]).iter().map(|&v| v as usize).collect()
+}
+
+/// (number of border points, distinct border anchors over all of them, distinct border anchors
+/// over the border points the paper's run did not leave empty).
+fn border_anchor_set(exp: &str, method: &str, seed: u64) -> (usize, BTreeSet<String>, BTreeSet<String>) {
     let dir = testkit::reference(&format!("paper-data/repo_csv/{exp}"));
     let train = read_columns(&dir.join("train.csv"), &FEATURES);
     let test = read_columns(&dir.join("test.csv"), &FEATURES);
@@ -116,46 +125,69 @@ fn border_anchor_set(exp: &str, method: &str, seed: u64) -> (usize, BTreeSet<Str
         );
     }
     let explained: Vec<_> = border.iter().copied().zip(exps).collect();
-    let set = distinct_anchors(&explained, Thresholds::TwoDecimals)
-        .into_iter()
-        .map(|d| d.rule.display_with(Some(2)))
+    let distinct = |items: &[(usize, rules::anchors::Explanation)]| -> BTreeSet<String> {
+        distinct_anchors(items, Thresholds::TwoDecimals)
+            .into_iter()
+            .map(|d| d.rule.display_with(Some(2)))
+            .collect()
+    };
+    let keep = paper_nonempty_rows(exp, method);
+    let paper_points: Vec<_> = explained
+        .iter()
+        .filter(|(i, _)| keep.contains(i))
+        .cloned()
         .collect();
-    (border.len(), set)
+    (border.len(), distinct(&explained), distinct(&paper_points))
 }
 
 fn set(items: &[&str]) -> BTreeSet<String> {
     items.iter().map(|s| s.to_string()).collect()
 }
 
-// Paper: collision PS anchors meanEntropy > 2.68, medianEntropy > 2.68 (22 border points).
+// Paper: collision PS anchors meanEntropy > 2.68, medianEntropy > 2.68 (22 border points, none
+// empty in the paper's run).
 #[test]
 fn collision_ps_border_anchors() {
-    let (n, got) = border_anchor_set("ExpTopologicalCollision", "ps", 0);
+    let (n, all, on_paper_points) = border_anchor_set("ExpTopologicalCollision", "ps", 0);
     assert_eq!(n, 22);
-    assert_eq!(got, set(&["meanEntropy > 2.68", "medianEntropy > 2.68"]));
+    let want = set(&["meanEntropy > 2.68", "medianEntropy > 2.68"]);
+    assert_eq!(all, want);
+    assert_eq!(on_paper_points, want);
 }
 
-// Paper: collision CP anchors meanEntropy > 2.66, medianEntropy > 2.65 (19 border points).
+// Paper: collision CP anchors meanEntropy > 2.66, medianEntropy > 2.65 (19 border points; 4 got
+// an empty anchor in the paper's run, among them test row 341). Row 341 has
+// medianEntropy = 2.6752 > the median cut 2.675175, and the real anchor-exp gives it
+// `medianEntropy > 2.68` in 3 of 3 runs (scripts/anchors_ref.py, see docs/rules-anchors.md); the
+// paper's set lacks that anchor only because its run happened to return the empty anchor there
+// (probability ≈ 0.1). So the paper's set is compared on the points the paper did explain, and the
+// full set is the paper's plus that anchor.
 #[test]
 fn collision_cp_border_anchors() {
-    let (n, got) = border_anchor_set("ExpTopologicalCollision", "cp", 0);
+    let (n, all, on_paper_points) = border_anchor_set("ExpTopologicalCollision", "cp", 0);
     assert_eq!(n, 19);
-    assert_eq!(got, set(&["meanEntropy > 2.66", "medianEntropy > 2.65"]));
+    assert_eq!(on_paper_points, set(&["meanEntropy > 2.66", "medianEntropy > 2.65"]));
+    assert_eq!(
+        all,
+        set(&["meanEntropy > 2.66", "medianEntropy > 2.65", "medianEntropy > 2.68"])
+    );
 }
 
 // Paper: deadlock PS anchors meanEntropy <= 2.75, medianEntropy <= 2.75 (11 border points).
 #[test]
 fn deadlock_ps_border_anchors() {
-    let (n, got) = border_anchor_set("ExpTopologicalDeadlock", "ps", 0);
+    let (n, all, on_paper_points) = border_anchor_set("ExpTopologicalDeadlock", "ps", 0);
     assert_eq!(n, 11);
-    assert_eq!(got, set(&["meanEntropy <= 2.75", "medianEntropy <= 2.75"]));
+    let want = set(&["meanEntropy <= 2.75", "medianEntropy <= 2.75"]);
+    assert_eq!(all, want);
+    assert_eq!(on_paper_points, want);
 }
 
 // Paper: deadlock CP, one conjunctive anchor meanEntropy <= 2.75 AND medianEntropy <= 2.75 (7
 // border points; the paper's CSV lists it in both predicate orders, which is one rule).
 #[test]
 fn deadlock_cp_border_anchor() {
-    let (n, got) = border_anchor_set("ExpTopologicalDeadlock", "cp", 0);
+    let (n, all, _) = border_anchor_set("ExpTopologicalDeadlock", "cp", 0);
     assert_eq!(n, 7);
-    assert_eq!(got, set(&["meanEntropy <= 2.75 and medianEntropy <= 2.75"]));
+    assert_eq!(all, set(&["meanEntropy <= 2.75 and medianEntropy <= 2.75"]));
 }
