@@ -136,6 +136,8 @@ def cmd_search(a):
     from sklearn.model_selection import RandomizedSearchCV
     SkopeRules = load_skope_rules(a.oob)
     X, y = read(a.train)
+    if a.flip:
+        y = 1 - y
     X_test = read(a.test)[0] if a.test else None
     t0 = time.perf_counter()
     base = SkopeRules(feature_names=list(X.columns), random_state=a.seed)
@@ -176,6 +178,7 @@ def main():
         f.add_argument("--max-depth-duplication", type=int, default=None)
         f.add_argument("--grid", choices=["paper", "small"], default="paper")
         f.add_argument("--n-iter", type=int, default=10)
+        f.add_argument("--flip", action="store_true", help="target class = y == 0")
     a = ap.parse_args()
     {"cart": cmd_cart, "fit": cmd_fit, "search": cmd_search}[a.cmd](a)
 

@@ -88,7 +88,10 @@ fn recovers_a_known_box() {
             // anchor-exp's display: one term per feature, 2 decimals, in insertion order.
             let mut names = exps[0].names.clone();
             names.sort();
-            assert_eq!(names, vec!["a > 200.00".to_string(), "b <= 300.00".to_string()]);
+            assert_eq!(
+                names,
+                vec!["a > 200.00".to_string(), "b <= 300.00".to_string()]
+            );
         }
     }
 }

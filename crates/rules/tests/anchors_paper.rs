@@ -89,13 +89,22 @@ impl Classifier for PaperSvm {
 /// Test rows for which the paper's run found a non-empty anchor (the rows its anchors CSV lists).
 fn paper_nonempty_rows(exp: &str, method: &str) -> BTreeSet<usize> {
     let tag = if method == "ps" { "psr" } else { "csr" };
-    let path = testkit::reference(&format!("paper-data/repo_csv/{exp}/anchors/anchors-{tag}.csv"));
-    read_columns(&path, &["Index"]).iter().map(|&v| v as usize).collect()
+    let path = testkit::reference(&format!(
+        "paper-data/repo_csv/{exp}/anchors/anchors-{tag}.csv"
+    ));
+    read_columns(&path, &["Index"])
+        .iter()
+        .map(|&v| v as usize)
+        .collect()
 }
 
 /// (number of border points, distinct border anchors over all of them, distinct border anchors
 /// over the border points the paper's run did not leave empty).
-fn border_anchor_set(exp: &str, method: &str, seed: u64) -> (usize, BTreeSet<String>, BTreeSet<String>) {
+fn border_anchor_set(
+    exp: &str,
+    method: &str,
+    seed: u64,
+) -> (usize, BTreeSet<String>, BTreeSet<String>) {
     let dir = testkit::reference(&format!("paper-data/repo_csv/{exp}"));
     let train = read_columns(&dir.join("train.csv"), &FEATURES);
     let test = read_columns(&dir.join("test.csv"), &FEATURES);
@@ -166,10 +175,17 @@ fn collision_ps_border_anchors() {
 fn collision_cp_border_anchors() {
     let (n, all, on_paper_points) = border_anchor_set("ExpTopologicalCollision", "cp", 0);
     assert_eq!(n, 19);
-    assert_eq!(on_paper_points, set(&["meanEntropy > 2.66", "medianEntropy > 2.65"]));
+    assert_eq!(
+        on_paper_points,
+        set(&["meanEntropy > 2.66", "medianEntropy > 2.65"])
+    );
     assert_eq!(
         all,
-        set(&["meanEntropy > 2.66", "medianEntropy > 2.65", "medianEntropy > 2.68"])
+        set(&[
+            "meanEntropy > 2.66",
+            "medianEntropy > 2.65",
+            "medianEntropy > 2.68"
+        ])
     );
 }
 

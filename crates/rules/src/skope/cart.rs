@@ -280,6 +280,9 @@ impl Splitter<'_> {
     }
 }
 
+/// A node waiting to be grown: (start, end, depth, parent, is_left, impurity, n_constant_features).
+type StackRecord = (usize, usize, usize, Option<usize>, bool, f64, usize);
+
 impl Tree {
     /// Fits a tree on the rows with positive weight. `x` is column-major float32 (`x[j][i]` =
     /// feature j of row i), `y` and `weights` have one entry per row, `rng` is the splitter's
@@ -302,8 +305,7 @@ impl Tree {
         };
         let max_depth = params.max_depth.unwrap_or(usize::MAX);
         let mut nodes: Vec<Node> = Vec::new();
-        // (start, end, depth, parent, is_left, impurity, n_constant_features)
-        let mut stack: Vec<(usize, usize, usize, Option<usize>, bool, f64, usize)> =
+        let mut stack: Vec<StackRecord> =
             vec![(0, sp.samples.len(), 0, None, false, f64::INFINITY, 0)];
         let mut first = true;
         while let Some((start, end, depth, parent, is_left, mut impurity, mut n_const)) =

@@ -10,6 +10,9 @@ use crate::algebra::{Rows, Rule, RuleError, RuleSet};
 use serde::Serialize;
 use std::collections::HashMap;
 
+/// Identity of an aggregated rule: canonical bounds plus the select-all column.
+type RuleKey = (Vec<(usize, crate::algebra::Op, u64)>, Option<usize>);
+
 /// A kept rule with its scores averaged over the trees in which it passed the thresholds.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct ScoredRule {
@@ -88,8 +91,7 @@ impl SkopeRules {
     /// Aggregation, filtering, de-duplication and ranking over the first `params.n_estimators`
     /// trees of each ensemble of `bank`.
     pub(crate) fn from_bank(bank: &TreeBank, params: &SkopeParams, names: &[String]) -> SkopeRules {
-        let mut index: HashMap<(Vec<(usize, crate::algebra::Op, u64)>, Option<usize>), usize> =
-            HashMap::new();
+        let mut index: HashMap<RuleKey, usize> = HashMap::new();
         let mut kept: Vec<ScoredRule> = Vec::new();
         for tr in bank.rules(params.n_estimators) {
             if !(tr.precision >= params.precision_min && tr.recall >= params.recall_min) {

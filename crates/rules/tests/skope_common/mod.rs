@@ -5,13 +5,24 @@ use std::path::{Path, PathBuf};
 
 pub const TOPO: [&str; 4] = ["meanEntropy", "medianEntropy", "stdsEntropy", "iqrsEntropy"];
 
-/// (rows of the 4 topological features, collided flag) of a paper split CSV.
+pub const BEHAVIOR: [&str; 3] = ["SafetyMargin", "Eta", "Tau"];
+
+/// (rows of the 4 topological features, bad-outcome flag = `output > 0`) of a paper split CSV.
 pub fn paper_split(exp: &str, split: &str) -> (Vec<Vec<f64>>, Vec<bool>) {
+    paper_split_features(exp, split, &TOPO)
+}
+
+/// As [`paper_split`] with the given feature columns.
+pub fn paper_split_features(
+    exp: &str,
+    split: &str,
+    features: &[&str],
+) -> (Vec<Vec<f64>>, Vec<bool>) {
     let path = testkit::reference(&format!("paper-data/repo_csv/{exp}/{split}.csv"));
     let text = std::fs::read_to_string(&path).unwrap();
     let mut lines = text.lines();
     let header: Vec<&str> = lines.next().unwrap().split(',').collect();
-    let idx: Vec<usize> = TOPO
+    let idx: Vec<usize> = features
         .iter()
         .map(|n| header.iter().position(|h| h == n).unwrap())
         .collect();
