@@ -8,7 +8,7 @@
 //! result is never `-0.0`.
 
 use crate::barcode::Barcode;
-use crate::mst::prim_lengths_and_diameter;
+use crate::mst::{PrimScratch, prim_lengths_and_diameter};
 use crate::numpy;
 
 /// What to do with the infinite H0 bar.
@@ -94,11 +94,63 @@ pub fn barcode_entropy(barcode: &Barcode, opts: &EntropyOptions) -> f64 {
     )
 }
 
-/// Reusable scratch space for computing many entropies without allocating.
+/// Points up to which [`persistent_entropy`] works in stack buffers (no allocation).
+const STACK_POINTS: usize = 32;
+
+/// Entropy of the H0 barcode of `points`; every buffer has length >= n.
+fn h0_entropy_with(
+    points: &[[f64; 2]],
+    opts: &EntropyOptions,
+    scratch: PrimScratch<'_>,
+    lengths: &mut [f64],
+) -> f64 {
+    let n = points.len();
+    if n < 2 {
+        return 0.0;
+    }
+    let diameter = prim_lengths_and_diameter(points, scratch, lengths);
+    let mut kept = 0;
+    for i in 0..n - 1 {
+        let l = lengths[i];
+        if l > 0.0 {
+            lengths[kept] = l;
+            kept += 1;
+        }
+    }
+    sort_positive(&mut lengths[..kept]);
+    if opts.infinite_bar == InfiniteBar::Cap && diameter > 0.0 {
+        lengths[kept] = diameter;
+        kept += 1;
+    }
+    finish(entropy_in_place(&mut lengths[..kept]), opts)
+}
+
+/// Sorts positive floats ascending (gudhi's order of finite bars). For positive IEEE doubles the
+/// bit patterns order like the values, so an integer sort does it.
+fn sort_positive(values: &mut [f64]) {
+    let bits: &mut [u64] = &mut [0; STACK_POINTS];
+    if values.len() <= bits.len() {
+        let bits = &mut bits[..values.len()];
+        for (b, v) in bits.iter_mut().zip(values.iter()) {
+            *b = v.to_bits();
+        }
+        bits.sort_unstable();
+        for (v, b) in values.iter_mut().zip(bits.iter()) {
+            *v = f64::from_bits(*b);
+        }
+    } else {
+        values.sort_unstable_by(f64::total_cmp);
+    }
+}
+
+/// Reusable scratch space for computing many entropies of large clouds without allocating
+/// (clouds of up to 32 points never allocate anyway).
 #[derive(Default, Debug, Clone)]
 pub struct EntropyWorkspace {
-    remaining: Vec<usize>,
+    xs: Vec<f64>,
+    ys: Vec<f64>,
     best: Vec<f64>,
+    far: Vec<f64>,
     lengths: Vec<f64>,
 }
 
@@ -110,32 +162,25 @@ impl EntropyWorkspace {
     /// Same as [`persistent_entropy`], reusing this workspace's buffers.
     pub fn persistent_entropy(&mut self, points: &[[f64; 2]], opts: &EntropyOptions) -> f64 {
         let n = points.len();
-        if n == 0 {
-            return 0.0;
+        if n <= STACK_POINTS {
+            return persistent_entropy(points, opts);
         }
-        self.remaining.resize(n, 0);
-        self.best.resize(n, 0.0);
-        self.lengths.resize(n, 0.0);
-        let diameter = prim_lengths_and_diameter(
-            points,
-            &mut self.remaining,
+        for buf in [
+            &mut self.xs,
+            &mut self.ys,
             &mut self.best,
-            &mut self.lengths[..n - 1],
-        );
-        let mut kept = 0;
-        for i in 0..n - 1 {
-            let l = self.lengths[i];
-            if l > 0.0 {
-                self.lengths[kept] = l;
-                kept += 1;
-            }
+            &mut self.far,
+            &mut self.lengths,
+        ] {
+            buf.resize(n, 0.0);
         }
-        self.lengths[..kept].sort_unstable_by(f64::total_cmp);
-        if opts.infinite_bar == InfiniteBar::Cap && diameter > 0.0 {
-            self.lengths[kept] = diameter;
-            kept += 1;
-        }
-        finish(entropy_in_place(&mut self.lengths[..kept]), opts)
+        let scratch = PrimScratch {
+            xs: &mut self.xs,
+            ys: &mut self.ys,
+            best: &mut self.best,
+            far: &mut self.far,
+        };
+        h0_entropy_with(points, opts, scratch, &mut self.lengths)
     }
 }
 
@@ -143,7 +188,21 @@ impl EntropyWorkspace {
 /// exact arithmetic). Equals [`barcode_entropy`] of [`crate::h0_barcode`], without building the
 /// barcode.
 pub fn persistent_entropy(points: &[[f64; 2]], opts: &EntropyOptions) -> f64 {
-    EntropyWorkspace::new().persistent_entropy(points, opts)
+    if points.len() > STACK_POINTS {
+        return EntropyWorkspace::new().persistent_entropy(points, opts);
+    }
+    let mut xs = [0.0; STACK_POINTS];
+    let mut ys = [0.0; STACK_POINTS];
+    let mut best = [0.0; STACK_POINTS];
+    let mut far = [0.0; STACK_POINTS];
+    let mut lengths = [0.0; STACK_POINTS];
+    let scratch = PrimScratch {
+        xs: &mut xs,
+        ys: &mut ys,
+        best: &mut best,
+        far: &mut far,
+    };
+    h0_entropy_with(points, opts, scratch, &mut lengths)
 }
 
 #[cfg(test)]

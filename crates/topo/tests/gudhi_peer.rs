@@ -14,7 +14,8 @@ fn random_cloud(rng: &mut Rng, n: usize, half: f64) -> Vec<[f64; 2]> {
         .collect()
 }
 
-/// Random and degenerate clouds (seeded): uniform, various sizes, 2 points, collinear, duplicates,
+/// Random and degenerate clouds (seeded): uniform, various sizes (also beyond the 64-point stack
+/// buffers), 2 points, collinear, duplicates,
 /// clusters, a grid (many equal distances), float32 robot-like positions, scales 1e-3 and 1e3,
 /// one point and all-equal points.
 fn clouds() -> Vec<(String, Vec<[f64; 2]>)> {
@@ -26,6 +27,9 @@ fn clouds() -> Vec<(String, Vec<[f64; 2]>)> {
     for i in 0..15 {
         let n = 3 + rng.below(70);
         out.push((format!("uniform{n}_{i}"), random_cloud(&mut rng, n, 5.0)));
+    }
+    for n in [64, 65, 150] {
+        out.push((format!("large{n}"), random_cloud(&mut rng, n, 5.0)));
     }
     for i in 0..5 {
         out.push((format!("two_{i}"), random_cloud(&mut rng, 2, 1.0)));
