@@ -20,7 +20,8 @@ Prints one table row per test. Exit status: 0 if every p >= alpha, 1 if any p < 
 family-wise false-alarm rate <= 0.6 %), 2 on bad input (missing file or no comparable column).
 
 Informational (never fails): if both files identify seeds (a `seed` column, or row order for the
-paper's dataset) the number of common seeds whose sampled (safety_margin, eta, tau) are equal.
+paper's dataset) the number of common seeds whose sampled (safety_margin, eta, tau) are equal and
+the number whose compared metric columns are all equal (exact per-seed reproduction).
 """
 import argparse
 import math
@@ -132,6 +133,24 @@ def parameter_agreement(ours, paper, ours_path, paper_path):
     return len(common), same
 
 
+def row_agreement(ours, paper, ours_path, paper_path):
+    """(common seeds, seeds whose every shared metric column is equal, shared metric names)."""
+    names = [k for k in METRICS
+             if column(ours, ours_path, METRICS[k]) is not None
+             and column(paper, paper_path, METRICS[k]) is not None]
+    ia = {s: i for i, s in enumerate(seeds_of(ours))}
+    ib = {s: i for i, s in enumerate(seeds_of(paper))}
+    common = sorted(set(ia) & set(ib))
+    if not names or not common:
+        return None
+    a = np.column_stack([column(ours, ours_path, METRICS[k]) for k in names])
+    b = np.column_stack([column(paper, paper_path, METRICS[k]) for k in names])
+    ra = a[[ia[s] for s in common]]
+    rb = b[[ib[s] for s in common]]
+    same = ((ra == rb) | (np.isnan(ra) & np.isnan(rb))).all(axis=1)
+    return len(common), int(same.sum()), names
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -151,6 +170,7 @@ def main(argv=None):
             raise BadInput(f'{a.ours} and {a.paper} have no comparable metric column '
                            f'(expected one of {sorted(sum(METRICS.values(), []))})')
         agree = parameter_agreement(ours, paper, a.ours, a.paper)
+        rows = row_agreement(ours, paper, a.ours, a.paper)
     except BadInput as e:
         print(f'error: {e}', file=sys.stderr)
         return 2
@@ -158,6 +178,8 @@ def main(argv=None):
     print(f'paper: {a.paper} ({len(paper)} runs)')
     if agree is not None:
         print(f'sampled (safety_margin, eta, tau) identical for {agree[1]} of {agree[0]} common seeds')
+    if rows is not None:
+        print(f'all of {", ".join(rows[2])} identical for {rows[1]} of {rows[0]} common seeds')
     print(f'{"test":<18} {"method":<10} {"stat":>9} {"ours":>9} {"paper":>9} '
           f'{"n_ours":>7} {"n_paper":>7} {"p":>10}  verdict')
     failed = False
