@@ -29,7 +29,10 @@ def main(argv=None):
     ap.add_argument('--first-seed', type=int, default=0)
     ap.add_argument('--steps', type=int, default=None)
     a = ap.parse_args(argv)
-    exp, _ = common.load_experiment(a.config, a.steps)
+    try:
+        exp, _ = common.load_experiment(a.config, a.steps)
+    except OSError as e:
+        ap.error(f'--config: cannot read {a.config}: {e.strerror}')
     exp.number_of_runs = a.runs
     exp.run_index = a.first_seed
     t0 = time.perf_counter()

@@ -306,7 +306,10 @@ def main(argv=None):
         ap.error(f'--seeds: {e}')
     if a.steps is not None and a.steps < 0:
         ap.error('--steps: expected a non-negative integer')
-    exp, text = common.load_experiment(a.config, a.steps)
+    try:
+        exp, text = common.load_experiment(a.config, a.steps)
+    except OSError as e:
+        ap.error(f'--config: cannot read {a.config}: {e.strerror}')
     steps = int(exp.steps)
     terminate = bool(exp.terminate_when_all_idle_or_stuck) and not a.no_terminate
     name = common.config_name(a.config, a.name)

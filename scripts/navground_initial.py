@@ -42,7 +42,10 @@ def main(argv=None):
         seeds = common.parse_seeds(a.seeds)
     except ValueError as e:
         ap.error(f'--seeds: {e}')
-    exp, _ = common.load_experiment(a.config)
+    try:
+        exp, _ = common.load_experiment(a.config)
+    except OSError as e:
+        ap.error(f'--config: cannot read {a.config}: {e.strerror}')
     fmt = common.f32_hex if a.format == 'hex' else common.f32_repr
     out = sys.stdout
     out.write(','.join(COLUMNS) + '\n')
