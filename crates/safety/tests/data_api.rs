@@ -107,3 +107,23 @@ fn random_split_is_seeded_and_proportional() {
     let neg = |rows: &[usize]| rows.iter().filter(|&&r| y[r] < 0).count();
     assert_eq!((neg(&s.train), neg(&s.test), neg(&s.calib)), (120, 30, 150));
 }
+
+#[test]
+fn compliant_split_of_the_victosdur77_experiment_matches_by_parameters() {
+    // The [V] SafeNavigation folder has no split_run_indices.csv: rows are matched by (sigma, eta,
+    // tau) to the deadlock dataset. Spec §9, row "[V] SafeNav": TP + FN = 264 + 60 = 324 compliant
+    // and FP + TN = 114 + 562 = 676 non-compliant test runs.
+    let dir = exp("ExpTopologicalSafeNavigation_victosdur77_only");
+    let ds = Dataset::load(&dir.join("dataset.csv")).unwrap();
+    let split = Split::from_dir(&dir, &ds).unwrap();
+    let data = SplitData::new(
+        &ds,
+        &split,
+        FeatureSet::Topological,
+        Label::Compliant,
+        LabelMapping::Paper,
+    )
+    .unwrap();
+    assert_eq!(data.test.n_positive(), 324);
+    assert_eq!(data.test.len(), 1000);
+}
