@@ -116,6 +116,19 @@ impl SplitData {
         })
     }
 
+    /// Shorthand for the paper's experiment folders (`repo_csv/<exp>/`): loads `dir/dataset.csv`
+    /// and the split files in `dir`, then [`SplitData::new`].
+    pub fn from_paper_dir(
+        dir: &std::path::Path,
+        set: FeatureSet,
+        label: Label,
+        mapping: LabelMapping,
+    ) -> Result<SplitData> {
+        let dataset = Dataset::load(&dir.join("dataset.csv"))?;
+        let split = Split::from_dir(dir, &dataset)?;
+        SplitData::new(&dataset, &split, set, label, mapping)
+    }
+
     /// The data of `part`.
     pub fn part(&self, part: Part) -> &PartData {
         match part {

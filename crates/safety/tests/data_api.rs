@@ -126,4 +126,12 @@ fn compliant_split_of_the_victosdur77_experiment_matches_by_parameters() {
     .unwrap();
     assert_eq!(data.test.n_positive(), 324);
     assert_eq!(data.test.len(), 1000);
+    let again = SplitData::from_paper_dir(
+        &dir,
+        FeatureSet::Topological,
+        Label::Compliant,
+        LabelMapping::Paper,
+    )
+    .unwrap();
+    assert_eq!(again.test.rows, data.test.rows);
 }
