@@ -8,7 +8,7 @@ use rules::skope::{OobMode, SearchParams, SkopeParams, run_experiment};
 use skope_common::*;
 
 fn file_rules(exp: &str, file: &str, names: &[String]) -> Vec<String> {
-    let path = testkit::reference(&format!("paper-data/repo_csv/{exp}/skope/{file}"));
+    let path = reference(&format!("paper-data/repo_csv/{exp}/skope/{file}"));
     std::fs::read_to_string(path)
         .unwrap()
         .lines()

@@ -2,6 +2,25 @@
 #![allow(dead_code)]
 
 use std::path::{Path, PathBuf};
+use std::process::Command;
+
+/// The workspace root, from this crate's own manifest dir (not testkit's compiled-in one, which
+/// is wrong when testkit was last built from another checkout sharing `target/`).
+pub fn root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .ancestors()
+        .nth(2)
+        .unwrap()
+        .to_path_buf()
+}
+
+/// `shared/reference/<rel>` (TOPOSAFE_SHARED overrides `../shared`).
+pub fn reference(rel: &str) -> PathBuf {
+    let shared = std::env::var("TOPOSAFE_SHARED")
+        .map(PathBuf::from)
+        .unwrap_or_else(|_| root().join("..").join("shared"));
+    shared.join("reference").join(rel)
+}
 
 pub const TOPO: [&str; 4] = ["meanEntropy", "medianEntropy", "stdsEntropy", "iqrsEntropy"];
 
@@ -18,7 +37,7 @@ pub fn paper_split_features(
     split: &str,
     features: &[&str],
 ) -> (Vec<Vec<f64>>, Vec<bool>) {
-    let path = testkit::reference(&format!("paper-data/repo_csv/{exp}/{split}.csv"));
+    let path = reference(&format!("paper-data/repo_csv/{exp}/{split}.csv"));
     let text = std::fs::read_to_string(&path).unwrap();
     let mut lines = text.lines();
     let header: Vec<&str> = lines.next().unwrap().split(',').collect();
@@ -54,12 +73,40 @@ pub fn write_csv(path: &Path, names: &[String], x: &[Vec<f64>], y: &[bool]) {
     std::fs::write(path, s).unwrap();
 }
 
+/// A fresh scratch folder under `target/test-tmp`.
 pub fn tmp(tag: &str) -> PathBuf {
-    testkit::temp_dir(tag)
+    use std::sync::atomic::{AtomicUsize, Ordering};
+    static N: AtomicUsize = AtomicUsize::new(0);
+    let n = N.fetch_add(1, Ordering::SeqCst);
+    let dir = root()
+        .join("target")
+        .join("test-tmp")
+        .join(format!("{tag}-{}-{n}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+/// The xai venv's Python (created through testkit if it does not exist yet).
+fn xai_python() -> PathBuf {
+    let py = root().join("target/pyenv/xai/bin/python");
+    if root().join("target/pyenv/xai/.ready").exists() && py.exists() {
+        py
+    } else {
+        testkit::python("xai")
+    }
 }
 
 /// Runs scripts/skope_ref.py with the xai venv and parses its JSON.
 pub fn skope_ref(args: &[&str]) -> serde_json::Value {
-    let out = testkit::run_python("xai", "scripts/skope_ref.py", args);
-    serde_json::from_str(&out).unwrap()
+    let out = Command::new(xai_python())
+        .arg(root().join("scripts/skope_ref.py"))
+        .args(args)
+        .output()
+        .expect("spawn python");
+    assert!(
+        out.status.success(),
+        "skope_ref.py failed:\n{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_str(&String::from_utf8(out.stdout).unwrap()).unwrap()
 }
