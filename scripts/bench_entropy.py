@@ -11,8 +11,10 @@ import argparse
 import json
 import os
 import pathlib
+import resource
 import subprocess
 import sys
+import time
 
 import numpy as np
 
@@ -51,21 +53,39 @@ def main():
         est = json.loads((crit / name / "new" / "estimates.json").read_text())
         ours[name] = est["mean"]["point_estimate"] * 1e-9
 
-    gudhi_s = float("inf")
-    import time
+    # CPU time (user + sys) per cloud: less sensitive than wall time to other jobs on the machine.
+    build = subprocess.run(
+        ["cargo", "bench", "-p", "topo", "--bench", "entropy", "--no-run", "--message-format=json"],
+        cwd=ROOT, check=True, capture_output=True, text=True,
+    )
+    exe = [json.loads(l)["executable"] for l in build.stdout.splitlines()
+           if '"executable":"' in l and json.loads(l).get("target", {}).get("name") == "entropy"][-1]
+    loop_n = 2_000_000
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
+    subprocess.run([exe], env=dict(env, TOPO_BENCH_LOOP=str(loop_n)), check=True, capture_output=True)
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    ours_cpu = (after.ru_utime + after.ru_stime - before.ru_utime - before.ru_stime) / loop_n
+
+    gudhi_wall = gudhi_cpu = float("inf")
     clouds = list(pts)
     for _ in range(args.repeats):
-        start = time.perf_counter()
+        start, start_cpu = time.perf_counter(), time.process_time()
         for points in clouds:
             maxd, diag = gudhi_ref.paper_diagram(points)
             diag[np.isinf(diag)] = maxd
             round(gudhi_ref.entropy_of(diag, sum), 4)
-        gudhi_s = min(gudhi_s, (time.perf_counter() - start) / len(clouds))
+        gudhi_wall = min(gudhi_wall, (time.perf_counter() - start) / len(clouds))
+        gudhi_cpu = min(gudhi_cpu, (time.process_time() - start_cpu) / len(clouds))
 
     print(f"clouds: {args.clouds} x 20 points (float32, uniform in [-2,2]^2), same file for both")
-    print(f"gudhi (paper's way, best of {args.repeats}): {gudhi_s * 1e6:9.2f} us/cloud")
+    print(f"load average at the end: {os.getloadavg()[0]:.1f} on {os.cpu_count()} CPUs")
+    print(f"gudhi, paper's way (best of {args.repeats}): wall {gudhi_wall * 1e6:8.2f} us/cloud, "
+          f"CPU {gudhi_cpu * 1e6:8.2f} us/cloud")
     for name, s in ours.items():
-        print(f"topo {name:<26}: {s * 1e6:9.3f} us/cloud   ratio gudhi/topo = {gudhi_s / s:8.0f}x")
+        print(f"topo {name} (criterion mean, wall): {s * 1e6:7.3f} us/cloud, "
+              f"ratio gudhi/topo = {gudhi_wall / s:5.0f}x")
+    print(f"topo persistent_entropy (CPU, {loop_n} calls): {ours_cpu * 1e6:7.3f} us/cloud, "
+          f"ratio gudhi/topo = {gudhi_cpu / ours_cpu:5.0f}x")
 
 
 if __name__ == "__main__":

@@ -5,7 +5,7 @@
 //! 20-point clouds in [-2, 2]^2 rounded to f32 like robot positions. Each iteration computes one
 //! cloud's entropy, cycling through the set.
 
-use criterion::{Criterion, criterion_group, criterion_main};
+use criterion::{Criterion, criterion_group};
 use std::hint::black_box;
 use topo::{EntropyOptions, EntropyWorkspace, h0_barcode, persistent_entropy};
 
@@ -80,5 +80,26 @@ fn bench(c: &mut Criterion) {
     g.finish();
 }
 
+fn plain_loop(iterations: usize) {
+    let clouds = clouds();
+    let paper = EntropyOptions::paper();
+    let mut sum = 0.0;
+    for i in 0..iterations {
+        sum += persistent_entropy(black_box(&clouds[i % clouds.len()]), &paper);
+    }
+    println!("checksum {sum}");
+}
+
 criterion_group!(benches, bench);
-criterion_main!(benches);
+
+fn main() {
+    if let Some(n) = std::env::var("TOPO_BENCH_LOOP")
+        .ok()
+        .and_then(|v| v.parse().ok())
+    {
+        plain_loop(n);
+        return;
+    }
+    benches();
+    Criterion::default().configure_from_args().final_summary();
+}

@@ -31,7 +31,7 @@ fn series() -> Vec<(String, Vec<f64>)> {
     }
     let skewed: Vec<f64> = (0..999).map(|_| rng.unit().powi(4) * 3.0).collect();
     out.push(("skewed".into(), skewed));
-    out.push(("constant".into(), vec![2.7183; 50]));
+    out.push(("constant".into(), vec![2.6931; 50]));
     out
 }
 

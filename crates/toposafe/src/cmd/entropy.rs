@@ -76,10 +76,10 @@ pub(crate) fn read_csv(path: &Path, header: &[&str]) -> Result<Vec<Row>> {
             fields.push(s.to_string());
         }
         if !seen_header {
-            if let Some(first) = fields.first_mut() {
-                if let Some(rest) = first.strip_prefix('\u{feff}') {
-                    *first = rest.to_string();
-                }
+            if let Some(first) = fields.first_mut()
+                && let Some(rest) = first.strip_prefix('\u{feff}')
+            {
+                *first = rest.to_string();
             }
             if fields != header {
                 return Err(bad_input_msg(format!(
