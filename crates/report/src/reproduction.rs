@@ -575,6 +575,35 @@ fn rules_found(results: &Results) -> Section {
             }
         }
     }
+    let mut found = Table::new(
+        "anchors_found",
+        "Distinct anchors (output +1) of the border points, this run",
+        &[
+            "target",
+            "features",
+            "method",
+            "border points",
+            "anchor",
+            "points with this anchor",
+        ],
+    );
+    for e in &results.experiments {
+        if let Stage::Done(list) = &e.anchors {
+            for a in list {
+                for (rule, n) in &a.anchors {
+                    let _ = found.push(vec![
+                        Cell::text(e.target.name()),
+                        Cell::text(e.features.name()),
+                        Cell::text(a.method.clone()),
+                        Cell::Int(a.border_points as i64),
+                        Cell::text(rule.clone()),
+                        Cell::Int(*n as i64),
+                    ]);
+                }
+            }
+        }
+    }
+    s.table(found);
     let mut printed = Table::new(
         "paper_anchors",
         "The anchors the paper prints",
