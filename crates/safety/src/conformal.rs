@@ -41,23 +41,6 @@ pub fn nonconformity_scores(scores: &[f64], y: &[i8]) -> Vec<f64> {
         .collect()
 }
 
-/// numpy's default (`method="linear"`) quantile of ascending-sorted `sorted` at level `q` in [0, 1],
-/// with numpy's two-sided lerp.
-pub fn numpy_linear_quantile(sorted: &[f64], q: f64) -> f64 {
-    let n = sorted.len();
-    let h = (n - 1) as f64 * q;
-    let lo = (h.floor() as usize).min(n - 1);
-    let hi = (lo + 1).min(n - 1);
-    let t = h - lo as f64;
-    let (a, b) = (sorted[lo], sorted[hi]);
-    let diff = b - a;
-    if t >= 0.5 {
-        b - diff * (1.0 - t)
-    } else {
-        a + diff * t
-    }
-}
-
 /// Calibrates the CP threshold from calibration scores rho_bar(x_i) and labels y_i (±1).
 pub fn conformal(
     scores: &[f64],
@@ -79,7 +62,7 @@ pub fn conformal(
     let level = k as f64 / n as f64;
     let s_eps = match rule {
         QuantileRule::OrderStatistic => s[k - 1],
-        QuantileRule::NumpyLinear => numpy_linear_quantile(&s, level),
+        QuantileRule::NumpyLinear => crate::compat::numpy_linear_quantile(&s, level),
     };
     Ok(CpCalibration {
         rho_eps: s_eps.abs(),
