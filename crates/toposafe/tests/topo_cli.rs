@@ -345,3 +345,66 @@ fn noncontiguous_cloud_is_one_cloud() {
     let out = stdout(&toposafe(&["entropy", "--points", path.to_str().unwrap()]));
     assert_eq!(out, format!("cloud,n,entropy\nk,2,{}\nz,1,0\n", 2f64.ln()));
 }
+
+// Fixture's unrounded per-step column (gudhi + numpy sums, see docs/topology.md): `--no-round`
+// reproduces it bit for bit; `--round 2` gives numpy's 2-decimal rounding of the same values.
+#[test]
+fn features_no_round_and_round_k() {
+    let dir = testkit::temp_dir("cli_features_round");
+    let pos = fixture("collision_run2_positions.csv");
+    let want = fixture_column("collision_run2_entropy_per_step.csv", 3);
+    let (raw, two) = (dir.join("raw"), dir.join("two"));
+    let p = pos.to_str().unwrap();
+    stdout(&toposafe(&[
+        "features",
+        "--positions",
+        p,
+        "--no-round",
+        "--out",
+        raw.to_str().unwrap(),
+    ]));
+    stdout(&toposafe(&[
+        "features",
+        "--positions",
+        p,
+        "--round",
+        "2",
+        "--out",
+        two.to_str().unwrap(),
+    ]));
+    let read = |d: &Path| -> Vec<f64> {
+        std::fs::read_to_string(d.join("entropy.csv"))
+            .unwrap()
+            .lines()
+            .skip(1)
+            .map(|l| l.split_once(',').unwrap().1.parse().unwrap())
+            .collect()
+    };
+    let (raw, two) = (read(&raw), read(&two));
+    assert_eq!(raw.len(), want.len());
+    for (k, (r, w)) in raw.iter().zip(&want).enumerate() {
+        let w: f64 = w.parse().unwrap();
+        assert_eq!(r.to_bits(), w.to_bits(), "step {k}");
+        // numpy: rint(x * 100) / 100
+        assert_eq!(two[k], (w * 100.0).round_ties_even() / 100.0, "step {k}");
+    }
+    let o = toposafe(&["features", "--positions", p, "--round", "3", "--no-round"]);
+    assert_eq!(
+        o.status.code(),
+        Some(2),
+        "conflicting flags are a usage error"
+    );
+}
+
+// A UTF-8 BOM, spaces around fields and CRLF line ends are accepted.
+#[test]
+fn bom_spaces_and_crlf_are_accepted() {
+    let dir = testkit::temp_dir("cli_bom");
+    let path = write(
+        &dir,
+        "c.csv",
+        b"\xef\xbb\xbfcloud, x, y\r\nk, 0, 0\r\nk,3 ,4\r\n",
+    );
+    let out = stdout(&toposafe(&["entropy", "--points", path.to_str().unwrap()]));
+    assert_eq!(out, format!("cloud,n,entropy\nk,2,{}\n", 2f64.ln()));
+}
