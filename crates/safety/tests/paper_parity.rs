@@ -141,3 +141,62 @@ fn refitted_svm_is_close_to_the_paper() {
         }
     }
 }
+
+/// The paper's stored per-row predictions (`test_ps.csv` / `test_cp.csv`, column `y_conformal`)
+/// equal our region membership with the paper's model. In the collision folder `test_ps.csv` holds
+/// CP predictions (spec §13.3), so only CP is compared there.
+#[test]
+fn paper_model_reproduces_stored_test_predictions() {
+    let cases = [
+        (
+            "ExpTopologicalCollision",
+            Label::Safe,
+            FeatureSet::Topological,
+            false,
+        ),
+        (
+            "ExpTopologicalDeadlock",
+            Label::Efficient,
+            FeatureSet::Topological,
+            true,
+        ),
+        (
+            "ExpBehaviorCollision",
+            Label::Safe,
+            FeatureSet::Behavior,
+            true,
+        ),
+    ];
+    for (exp, label, set, check_ps) in cases {
+        let dir = testkit::reference(&format!("paper-data/repo_csv/{exp}"));
+        let data = SplitData::from_paper_dir(&dir, set, label, LabelMapping::Paper).unwrap();
+        let model = load_paper_model(&testkit::reference(&format!(
+            "paper-data/svm_models/{exp}_svm_params.json"
+        )))
+        .unwrap();
+        let res = calibrate_and_evaluate(&model, &data, &RegionConfig::paper(0.1)).unwrap();
+        let mut files = vec![("test_cp.csv", Method::Cp)];
+        if check_ps {
+            files.push(("test_ps.csv", Method::Ps));
+        }
+        for (file, method) in files {
+            let text = std::fs::read_to_string(dir.join(file)).unwrap();
+            let mut lines = text.lines();
+            let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+            let (jt, jc) = (
+                header.iter().position(|h| *h == "y_true").unwrap(),
+                header.iter().position(|h| *h == "y_conformal").unwrap(),
+            );
+            let eval = res.evaluation(method);
+            for (i, line) in lines.enumerate() {
+                let cells: Vec<f64> = line.split(',').map(|c| c.parse().unwrap()).collect();
+                assert_eq!(
+                    cells[jt],
+                    f64::from(data.test.y[i]),
+                    "{exp} {file} row {i} y_true"
+                );
+                assert_eq!(cells[jc] > 0.0, eval.in_region[i], "{exp} {file} row {i}");
+            }
+        }
+    }
+}

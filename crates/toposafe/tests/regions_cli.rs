@@ -339,3 +339,47 @@ fn bad_input_is_exit_2_with_location_and_no_output() {
         assert!(!out.exists(), "{case}: output written");
     }
 }
+
+#[test]
+fn paper_compat_refit_is_close_to_the_paper() {
+    // Refitted libsvm under --compat paper on the paper's collision split: rho_eps within 2e-3 and
+    // every count within 3 of spec §9 (paper: PS 0.42341, CP 0.21313).
+    let out = testkit::temp_dir("regions-refit");
+    let o = toposafe(&[
+        "--dataset",
+        &paper("repo_csv/ExpTopologicalCollision/dataset.csv"),
+        "--split-dir",
+        &paper("repo_csv/ExpTopologicalCollision"),
+        "--label",
+        "safe",
+        "--compat",
+        "paper",
+        "--sigma",
+        "0.5",
+        "--eta",
+        "0.3",
+        "--tau",
+        "0.5",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let regions: serde_json::Value =
+        serde_json::from_str(&read(&out.join("regions.json"))).unwrap();
+    assert!((regions["ps"]["rho_eps"].as_f64().unwrap() - 0.42341).abs() < 2e-3);
+    assert!((regions["cp"]["rho_eps"].as_f64().unwrap() - 0.21313).abs() < 2e-3);
+    let want = [
+        ("classic", [553, 99, 297, 51]),
+        ("ps", [449, 47, 349, 155]),
+        ("cp", [508, 67, 329, 96]),
+    ];
+    for (m, w) in want {
+        for (k, v) in ["TP", "FP", "TN", "FN"].iter().zip(w) {
+            let got = regions["test"][m][k].as_u64().unwrap();
+            assert!(got.abs_diff(v) <= 3, "{m} {k}: {got} vs {v}");
+        }
+    }
+    let model: serde_json::Value = serde_json::from_str(&read(&out.join("model.json"))).unwrap();
+    assert_eq!(model["model"]["source"], "libsvm");
+    assert_eq!(model["model"]["gamma"], 2.0);
+}
