@@ -102,6 +102,17 @@ struct PeerRow {
     pe_round4: f64,
 }
 
+/// The test clouds and gudhi's rows for them, computed once for all tests of this file.
+fn clouds_and_peer() -> &'static (Vec<(String, Vec<[f64; 2]>)>, Vec<PeerRow>) {
+    static CELL: std::sync::OnceLock<(Vec<(String, Vec<[f64; 2]>)>, Vec<PeerRow>)> =
+        std::sync::OnceLock::new();
+    CELL.get_or_init(|| {
+        let clouds = clouds();
+        let rows = peer(&clouds);
+        (clouds, rows)
+    })
+}
+
 fn peer(clouds: &[(String, Vec<[f64; 2]>)]) -> Vec<PeerRow> {
     let dir = testkit::temp_dir("gudhi_peer");
     let path = dir.join("clouds.csv");
@@ -136,8 +147,7 @@ fn peer(clouds: &[(String, Vec<[f64; 2]>)]) -> Vec<PeerRow> {
 
 #[test]
 fn barcodes_and_entropies_match_gudhi() {
-    let clouds = clouds();
-    let rows = peer(&clouds);
+    let (clouds, rows) = clouds_and_peer();
     assert_eq!(rows.len(), clouds.len());
     let cap = EntropyOptions::unrounded();
     let drop = EntropyOptions {
@@ -145,7 +155,7 @@ fn barcodes_and_entropies_match_gudhi() {
         round: None,
     };
     let mut bit_exact = 0;
-    for ((name, pts), row) in clouds.iter().zip(&rows) {
+    for ((name, pts), row) in clouds.iter().zip(rows) {
         assert_eq!(name, &row.cloud);
         assert_eq!(pts.len(), row.n);
         let bc = h0_barcode(pts);
@@ -195,9 +205,8 @@ fn barcodes_and_entropies_match_gudhi() {
 
 #[test]
 fn bar_counts_match_gudhi_without_duplicates() {
-    let clouds = clouds();
-    let rows = peer(&clouds);
-    for ((name, pts), row) in clouds.iter().zip(&rows) {
+    let (clouds, rows) = clouds_and_peer();
+    for ((name, pts), row) in clouds.iter().zip(rows) {
         let distinct = {
             let mut v: Vec<(u64, u64)> = pts
                 .iter()

@@ -408,3 +408,29 @@ fn bom_spaces_and_crlf_are_accepted() {
     let out = stdout(&toposafe(&["entropy", "--points", path.to_str().unwrap()]));
     assert_eq!(out, format!("cloud,n,entropy\nk,2,{}\n", 2f64.ln()));
 }
+
+// Hand-checked: the same 3 points (0,0), (3,4), (0,4) at every step: MST lengths 3, 4, diameter 5,
+// PE = -(1/4 ln 1/4 + 1/3 ln 1/3 + 5/12 ln 5/12) = 1.07756 -> 1.0776; a constant series has std
+// and IQR 0 and undefined kurtosis, skewness and acf1 (null in JSON; scipy/statsmodels give NaN).
+#[test]
+fn constant_series_gives_null_moments() {
+    let dir = testkit::temp_dir("cli_constant");
+    let mut csv = String::from("step,agent,x,y\n");
+    for s in 0..5 {
+        csv += &format!("{s},0,0,0\n{s},1,3,4\n{s},2,0,4\n");
+    }
+    let path = write(&dir, "p.csv", csv.as_bytes());
+    let out = stdout(&toposafe(&[
+        "features",
+        "--positions",
+        path.to_str().unwrap(),
+    ]));
+    let j: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(j["steps"], 5);
+    assert_eq!(j["mean_entropy"], 1.0776);
+    assert_eq!(j["std_entropy"], 0.0);
+    assert_eq!(j["iqr_entropy"], 0.0);
+    for k in ["kurtosis_entropy", "skewness_entropy", "acf1_entropy"] {
+        assert!(j[k].is_null(), "{k}: {}", j[k]);
+    }
+}
