@@ -18,7 +18,7 @@ fn random_cloud(rng: &mut Rng, n: usize, half: f64) -> Vec<[f64; 2]> {
 /// buffers), 2 points, collinear, duplicates,
 /// clusters, a grid (many equal distances), float32 robot-like positions, scales 1e-3 and 1e3,
 /// one point and all-equal points.
-fn clouds() -> Vec<(String, Vec<[f64; 2]>)> {
+fn clouds() -> Clouds {
     let mut rng = Rng::new(20250611);
     let mut out = Vec::new();
     for i in 0..25 {
@@ -102,10 +102,11 @@ struct PeerRow {
     pe_round4: f64,
 }
 
+type Clouds = Vec<(String, Vec<[f64; 2]>)>;
+
 /// The test clouds and gudhi's rows for them, computed once for all tests of this file.
-fn clouds_and_peer() -> &'static (Vec<(String, Vec<[f64; 2]>)>, Vec<PeerRow>) {
-    static CELL: std::sync::OnceLock<(Vec<(String, Vec<[f64; 2]>)>, Vec<PeerRow>)> =
-        std::sync::OnceLock::new();
+fn clouds_and_peer() -> &'static (Clouds, Vec<PeerRow>) {
+    static CELL: std::sync::OnceLock<(Clouds, Vec<PeerRow>)> = std::sync::OnceLock::new();
     CELL.get_or_init(|| {
         let clouds = clouds();
         let rows = peer(&clouds);
