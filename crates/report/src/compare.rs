@@ -25,6 +25,8 @@ impl Measured {
 pub struct ComparisonTable {
     table: Table,
     keys: usize,
+    /// Distinct not-run reasons, footnoted once each as `[k] not run: reason`.
+    reasons: Vec<String>,
 }
 
 impl ComparisonTable {
@@ -35,6 +37,7 @@ impl ComparisonTable {
         ComparisonTable {
             table: Table::new(id, title, &columns),
             keys: key_columns.len(),
+            reasons: Vec::new(),
         }
     }
 
@@ -49,7 +52,19 @@ impl ComparisonTable {
         });
         match &ours {
             Measured::Value(v) => row.push(Cell::num(*v, decimals)),
-            Measured::NotRun(r) => row.push(Cell::NotRun(r.clone())),
+            Measured::NotRun(r) => {
+                let key = match self.reasons.iter().position(|x| x == r) {
+                    Some(k) => k + 1,
+                    None => {
+                        self.reasons.push(r.clone());
+                        self.reasons.len()
+                    }
+                };
+                row.push(Cell::NotRunRef {
+                    key,
+                    reason: r.clone(),
+                });
+            }
         }
         row.push(match (paper, &ours) {
             (Some(p), Measured::Value(v)) => Cell::num(v - p, decimals),
@@ -63,8 +78,11 @@ impl ComparisonTable {
         self.table.note(note);
     }
 
-    /// The finished table.
-    pub fn finish(self) -> Table {
+    /// The finished table (not-run reasons appended as footnotes).
+    pub fn finish(mut self) -> Table {
+        for (k, r) in self.reasons.iter().enumerate() {
+            self.table.notes.push(format!("[{}] not run: {r}", k + 1));
+        }
         self.table
     }
 }
@@ -96,7 +114,9 @@ mod tests {
             .map(|r| r.iter().map(Cell::display).collect())
             .collect();
         assert_eq!(shown[0], ["CP", "ACC", "83.7", "84.1", "0.4"]);
-        assert_eq!(shown[1], ["CP", "TPR", "84.1", "not run: no SVM", "—"]);
+        assert_eq!(shown[1], ["CP", "TPR", "84.1", "not run [1]", "—"]);
+        assert_eq!(t.notes.last().unwrap(), "[1] not run: no SVM");
+        assert_eq!(t.rows[1][3].csv(), "not run: no SVM");
         assert_eq!(
             shown[2],
             ["compliant", "ACC", "ours (not in the paper)", "80.0", "—"]

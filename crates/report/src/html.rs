@@ -126,7 +126,7 @@ fn table(h: &mut String, t: &Table) {
         for c in row {
             let class = match c {
                 Cell::Num { .. } | Cell::Int(_) => " class=\"num\"",
-                Cell::NotRun(_) => " class=\"notrun\"",
+                Cell::NotRun(_) | Cell::NotRunRef { .. } => " class=\"notrun\"",
                 _ => "",
             };
             let _ = write!(h, "<td{class}>{}</td>", esc(&c.display()));

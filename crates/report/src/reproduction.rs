@@ -694,23 +694,29 @@ mod tests {
             .unwrap();
         assert_eq!(cell(t2, &["topological", "PS", "ACC"], "this run"), "79.8");
         assert_eq!(cell(t2, &["topological", "PS", "ACC"], "difference"), "0.0");
+        // Footnotes in order of first appearance: behaviour rows (no experiment), the topological
+        // classic row (no classic region), the topological CP row.
         assert_eq!(
             cell(t2, &["topological", "CP", "ACC"], "this run"),
-            "not run: no CP region"
+            "not run [3]"
         );
         assert_eq!(
             cell(t2, &["behaviour parameters", "PS", "ACC"], "this run"),
-            "not run: no safe / behaviour parameters experiment in this run"
+            "not run [1]"
         );
+        assert!(t2.notes.contains(&"[3] not run: no CP region".to_string()));
+        let no_exp = "[1] not run: no safe / behaviour parameters experiment in this run";
+        assert!(t2.notes.contains(&no_exp.to_string()));
         let counts = tables.iter().find(|t| t.id == "region_counts").unwrap();
         assert_eq!(cell(counts, &["collision", "PS", "TP"], "difference"), "0");
         let t1 = tables
             .iter()
             .find(|t| t.id == "table1_skope_rules")
             .unwrap();
-        assert_eq!(
-            cell(t1, &["topological", "ACC"], "this run"),
-            "not run: rules crate not wired"
+        assert_eq!(cell(t1, &["topological", "ACC"], "this run"), "not run [2]");
+        assert!(
+            t1.notes
+                .contains(&"[2] not run: rules crate not wired".to_string())
         );
         let html = report.to_html().unwrap();
         assert!(html.contains("<b>pair plot</b>: not run: no data"));

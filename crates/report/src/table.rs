@@ -13,6 +13,9 @@ pub enum Cell {
     Int(i64),
     /// A value a stage did not produce; shown as "not run: <reason>".
     NotRun(String),
+    /// A value a stage did not produce, whose reason is footnote `[key]` of the table: shown as
+    /// "not run [key]"; CSV keeps the full "not run: <reason>".
+    NotRunRef { key: usize, reason: String },
     /// Nothing to show (e.g. a paper value the paper does not give).
     Empty,
 }
@@ -35,6 +38,7 @@ impl Cell {
             Cell::Num { value, decimals } => format_num(*value, *decimals),
             Cell::Int(i) => i.to_string(),
             Cell::NotRun(reason) => format!("not run: {reason}"),
+            Cell::NotRunRef { key, .. } => format!("not run [{key}]"),
             Cell::Empty => "—".to_string(),
         }
     }
@@ -45,6 +49,7 @@ impl Cell {
         match self {
             Cell::Num { value, .. } => format!("{value}"),
             Cell::Empty => String::new(),
+            Cell::NotRunRef { reason, .. } => format!("not run: {reason}"),
             other => other.display(),
         }
     }

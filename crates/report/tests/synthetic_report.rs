@@ -69,7 +69,7 @@ fn html_is_self_contained() {
     }
     // Table text is escaped, "not run" is shown, never a number in its place.
     assert!(html.contains("Counts &lt;b&gt;escaped&lt;/b&gt;"));
-    assert!(html.contains("not run: rules crate missing"));
+    assert!(html.contains("not run [1]") && html.contains("[1] not run: rules crate missing"));
     assert!(html.contains("<b>Anchors</b>: not run: the rules crate has no Anchors API yet"));
 }
 

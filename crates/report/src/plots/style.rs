@@ -7,14 +7,17 @@ use plotters::style::{FontDesc, RGBColor, TextStyle};
 pub const GOOD: RGBColor = RGBColor(44, 160, 44);
 /// The bad outcome (−1: collision / deadlock / either).
 pub const BAD: RGBColor = RGBColor(214, 39, 40);
-/// A palette for lines and boundaries (tab10).
-pub const PALETTE: [RGBColor; 6] = [
+/// A palette for lines, boundaries and rectangles: tab10 without its green and red, which mean
+/// the two classes.
+pub const PALETTE: [RGBColor; 8] = [
     RGBColor(31, 119, 180),
     RGBColor(255, 127, 14),
     RGBColor(148, 103, 189),
     RGBColor(140, 86, 75),
-    RGBColor(23, 190, 207),
+    RGBColor(227, 119, 194),
+    RGBColor(127, 127, 127),
     RGBColor(188, 189, 34),
+    RGBColor(23, 190, 207),
 ];
 
 pub fn font(size: f64) -> FontDesc<'static> {
