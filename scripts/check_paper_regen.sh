@@ -43,8 +43,8 @@ for exp in collision deadlock; do
 import sys
 import numpy as np
 import pandas as pd
-ours = pd.read_csv(sys.argv[1])
-ref = pd.read_csv(sys.argv[2]).iloc[ours.seed.values]
+ours = pd.read_csv(sys.argv[1], float_precision='round_trip')
+ref = pd.read_csv(sys.argv[2], float_precision='round_trip').iloc[ours.seed.values]
 pairs = [('safety_margin', 'SafetyMargin'), ('eta', 'Eta'), ('tau', 'Tau'),
          ('collisions', 'NumberOfCollisions'), ('deadlocks', 'NumberOfDeadlocks'),
          ('mean_entropy', 'meanEntropy'), ('median_entropy', 'medianEntropy'),

@@ -3,6 +3,7 @@
 
 use crate::f32math::{cpp_min, norm2};
 use crate::semantics::Semantics;
+use wide::f32x8;
 
 /// Per-agent HL constants (derived once per run).
 #[derive(Debug, Clone)]
@@ -42,6 +43,69 @@ pub struct Angle {
     pub sin: f32,
     pub lower_bound: f64,
 }
+
+/// Number of neighbours processed together by the dynamic free distance.
+pub const LANES: usize = 8;
+
+/// [`LANES`] neighbours in structure-of-arrays form; unused lanes hold a neighbour that never
+/// constrains (`δ = 0`, so `B = 0`, and `C = 1 > 0`).
+#[derive(Debug, Clone, Copy)]
+pub struct Lanes {
+    pub dx: f32x8,
+    pub dy: f32x8,
+    pub vx: f32x8,
+    pub vy: f32x8,
+    pub c: f32x8,
+    /// `|δ|`
+    pub nd: f32x8,
+}
+
+/// The perceived neighbours of one agent: a list (static free distance) and lanes (dynamic).
+#[derive(Debug, Clone, Default)]
+pub struct Neighbours {
+    pub list: Vec<Neighbour>,
+    pub lanes: Vec<Lanes>,
+}
+
+impl Neighbours {
+    pub fn clear(&mut self) {
+        self.list.clear();
+        self.lanes.clear();
+    }
+
+    /// Adds a neighbour to the list; call [`Neighbours::pack`] when the list is complete.
+    pub fn push(&mut self, n: Neighbour) {
+        self.list.push(n);
+    }
+
+    /// Rebuilds the lanes from the list.
+    pub fn pack(&mut self) {
+        self.lanes.clear();
+        for chunk in self.list.chunks(LANES) {
+            let mut a = [[0.0f32; LANES]; 6];
+            a[4] = [1.0; LANES];
+            for (k, n) in chunk.iter().enumerate() {
+                a[0][k] = n.dx;
+                a[1][k] = n.dy;
+                a[2][k] = n.vx;
+                a[3][k] = n.vy;
+                a[4][k] = n.c;
+                a[5][k] = norm2(n.dx, n.dy);
+            }
+            let [dx, dy, vx, vy, c, nd] = a.map(f32x8::from);
+            self.lanes.push(Lanes {
+                dx,
+                dy,
+                vx,
+                vy,
+                c,
+                nd,
+            });
+        }
+    }
+}
+
+const ZERO: f32x8 = f32x8::ZERO;
 
 /// A perceived neighbour relative to the agent (HL cache).
 #[derive(Debug, Clone, Copy)]
@@ -140,40 +204,41 @@ impl Hl {
         }
     }
 
-    /// Dynamic free distance along direction `(ex, ey)` at the target speed, starting from the
-    /// horizon; 0 as soon as one neighbour blocks.
+    /// Dynamic free distance along direction `(ex, ey)` at the target speed: the minimum over
+    /// neighbours of the distance travelled until first contact with the inflated disc, starting
+    /// from the horizon; 0 if one neighbour blocks (already overlapping and not moving away).
+    /// Element-wise f32 operations per lane (IEEE exact, as navground's scalar loop); the minimum
+    /// does not depend on the order.
     #[inline]
-    fn dynamic_free_distance(&self, ex: f32, ey: f32, ns: &[Neighbour]) -> f32 {
+    fn dynamic_free_distance(&self, ex: f32, ey: f32, ns: &[Lanes]) -> f32 {
         let s = self.speed;
         let vx = s * ex;
         let vy = s * ey;
-        let mut free = self.horizon;
-        for n in ns {
-            let dvx = vx - n.vx;
-            let dvy = vy - n.vy;
-            let b = n.dx * dvx + n.dy * dvy;
-            if n.c < 0.0 {
-                let a = dvx * dvx + dvy * dvy;
-                let thr = a.sqrt() * norm2(n.dx, n.dy) * self.cos_barrier;
-                if b < thr {
-                    continue;
-                }
-                return 0.0;
-            }
-            if !(b > 0.0) {
-                continue;
-            }
+        let (vx, vy, sv) = (f32x8::splat(vx), f32x8::splat(vy), f32x8::splat(s));
+        let cos_b = f32x8::splat(self.cos_barrier);
+        let inf = f32x8::splat(f32::INFINITY);
+        let mut acc = inf;
+        for l in ns {
+            let dvx = vx - l.vx;
+            let dvy = vy - l.vy;
+            let b = l.dx * dvx + l.dy * dvy;
             let a = dvx * dvx + dvy * dvy;
-            let d = b * b - a * n.c;
-            if !(d >= 0.0) {
-                continue;
-            }
-            let dist = s * (b - d.sqrt()) / a;
-            if !(dist >= 0.0) {
-                continue;
-            }
-            if dist < free {
-                free = dist;
+            let thr = a.sqrt() * l.nd * cos_b;
+            let d = b * b - a * l.c;
+            let dist = sv * (b - d.sqrt()) / a;
+            // outside the inflated disc: a contact ahead, else none (+inf)
+            let ahead = b.simd_gt(ZERO) & d.simd_ge(ZERO) & dist.simd_ge(ZERO);
+            let outside = ahead.bitselect(dist, inf);
+            // inside: blocked (0) unless moving away enough
+            let inside = b.simd_lt(thr).bitselect(inf, ZERO);
+            let v = l.c.simd_lt(ZERO).bitselect(inside, outside);
+            acc = v.simd_lt(acc).bitselect(v, acc);
+        }
+        let acc = acc.to_array();
+        let mut free = self.horizon;
+        for v in acc {
+            if v < free {
+                free = v;
             }
         }
         free
@@ -229,7 +294,7 @@ impl Hl {
         p: [f32; 2],
         theta: f32,
         target: [f32; 2],
-        ns: &[Neighbour],
+        ns: &Neighbours,
     ) -> [f32; 2] {
         let h = self.horizon;
         let start = (target[1] - p[1]).atan2(target[0] - p[0]);
@@ -245,19 +310,19 @@ impl Hl {
                 break;
             }
             let ang = t.ang;
-            for k in 0..2 {
+            for (k, state) in out.iter_mut().enumerate() {
                 let off = if k == 0 { ang } else { -ang };
                 let inside = sem.normalize(rel + off).abs() < self.aperture;
-                if out[k] == 1 && !inside {
-                    out[k] = 2;
+                if *state == 1 && !inside {
+                    *state = 2;
                 }
-                if out[k] == 0 && inside {
-                    out[k] = 1;
+                if *state == 0 && inside {
+                    *state = 1;
                 }
                 if inside {
                     let a = start + off;
                     let (ex, ey) = (a.cos(), a.sin());
-                    let f = self.dynamic_free_distance(ex, ey, ns);
+                    let f = self.dynamic_free_distance(ex, ey, &ns.lanes);
                     let d = if t.cos * h < f {
                         (t.sin * h).abs()
                     } else {
@@ -276,8 +341,101 @@ impl Hl {
         let Some((a, ex, ey)) = best else {
             return [0.0, 0.0];
         };
-        let sd = self.static_free_distance(sem, a, ex, ey, ns);
+        let sd = self.static_free_distance(sem, a, ex, ey, &ns.list);
         let v = cpp_min(self.speed, sd / self.eta);
         [v * ex, v * ey]
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn pack_keeps_values() {
+        let mut ns = Neighbours::default();
+        for k in 0..11 {
+            ns.push(Neighbour {
+                dx: k as f32,
+                dy: 2.0 * k as f32,
+                vx: 0.5,
+                vy: -0.5,
+                c: k as f32 - 3.0,
+            });
+        }
+        ns.pack();
+        assert_eq!(ns.lanes.len(), 2);
+        let dx = ns.lanes[1].dx.to_array();
+        assert_eq!(dx, [8.0, 9.0, 10.0, 0.0, 0.0, 0.0, 0.0, 0.0]);
+        assert_eq!(ns.lanes[1].c.to_array()[3], 1.0);
+        assert_eq!(ns.lanes[0].c.to_array()[0], -3.0);
+    }
+
+    /// navground.md §6.2 read as a scalar loop.
+    fn scalar_dynamic(hl: &Hl, ex: f32, ey: f32, ns: &[Neighbour]) -> f32 {
+        let s = hl.speed;
+        let (vx, vy) = (s * ex, s * ey);
+        let mut free = hl.horizon;
+        for n in ns {
+            let (dvx, dvy) = (vx - n.vx, vy - n.vy);
+            let b = n.dx * dvx + n.dy * dvy;
+            if n.c < 0.0 {
+                let a = dvx * dvx + dvy * dvy;
+                if b < a.sqrt() * norm2(n.dx, n.dy) * hl.cos_barrier {
+                    continue;
+                }
+                return 0.0;
+            }
+            if b <= 0.0 {
+                continue;
+            }
+            let a = dvx * dvx + dvy * dvy;
+            let d = b * b - a * n.c;
+            if d < 0.0 {
+                continue;
+            }
+            let dist = s * (b - d.sqrt()) / a;
+            if dist >= 0.0 && dist < free {
+                free = dist;
+            }
+        }
+        free
+    }
+
+    #[test]
+    fn lanes_equal_scalar_loop() {
+        let hl = Hl::new(
+            0.12,
+            3.5,
+            5.0,
+            0.05,
+            0.5,
+            0.5,
+            std::f32::consts::PI,
+            101.0,
+            std::f32::consts::FRAC_PI_2,
+            0.0,
+            0.5,
+        );
+        let mut rng = crate::rng::WorldRng::new(7);
+        for trial in 0..2000 {
+            let mut ns = Neighbours::default();
+            let count = 1 + trial % 19;
+            for _ in 0..count {
+                let pj = [rng.uniform_f32(-2.0, 2.0), rng.uniform_f32(-2.0, 2.0)];
+                let vj = [rng.uniform_f32(-0.15, 0.15), rng.uniform_f32(-0.15, 0.15)];
+                ns.push(hl.neighbour([0.0, 0.0], 0.08, pj, 0.08, vj));
+            }
+            ns.pack();
+            let a = rng.uniform_f32(-3.0, 3.0);
+            let (ex, ey) = (a.cos(), a.sin());
+            let v = hl.dynamic_free_distance(ex, ey, &ns.lanes);
+            let r = scalar_dynamic(&hl, ex, ey, &ns.list);
+            assert_eq!(
+                v.to_bits(),
+                r.to_bits(),
+                "trial {trial}: lanes {v} scalar {r}"
+            );
+        }
     }
 }

@@ -31,11 +31,7 @@ impl Positions {
         }
     }
     pub fn steps(&self) -> usize {
-        if self.agents == 0 {
-            0
-        } else {
-            self.xy.len() / self.agents
-        }
+        self.xy.len().checked_div(self.agents).unwrap_or(0)
     }
     /// Positions of one step.
     pub fn step(&self, k: usize) -> &[[f32; 2]] {

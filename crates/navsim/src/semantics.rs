@@ -108,7 +108,8 @@ impl Semantics {
     /// with the double π, 0.7.0 with the f32 π (differs only for a remainder of exactly ±π_f).
     #[inline]
     pub fn normalize(self, a: f32) -> f32 {
-        let r = a % TWO_PI_F;
+        // fmod(a, 2π) is exact; it is `a` itself when |a| < 2π
+        let r = if a.abs() < TWO_PI_F { a } else { a % TWO_PI_F };
         let (below, above) = match self {
             Semantics::V022 => (
                 (r as f64) < -std::f64::consts::PI,

@@ -3,7 +3,7 @@
 //! navground's order. Where navground 0.2.2 and 0.7.0 differ, [`Semantics`] decides.
 
 use crate::f32math::{cpp_clamp, norm2, rotate};
-use crate::hl::{Hl, Neighbour};
+use crate::hl::{Hl, Neighbours};
 use crate::kinematics::TwoWheels;
 use crate::semantics::{Semantics, StillTolerance};
 
@@ -82,7 +82,7 @@ pub struct World {
 
 #[derive(Debug, Clone, Default)]
 struct Scratch {
-    neighbours: Vec<Neighbour>,
+    neighbours: Neighbours,
     twists: Vec<[f32; 3]>,
     cmds: Vec<([f32; 3], bool)>,
     order: Vec<usize>,
@@ -198,6 +198,7 @@ impl World {
                     .push(hl.neighbour(p, r, b.pos, rj, b.vel));
             }
         }
+        self.scratch.neighbours.pack();
     }
 
     /// Behavior::compute_cmd for HL; returns (command, absolute frame?).
