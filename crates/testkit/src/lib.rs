@@ -8,12 +8,17 @@
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-/// The workspace root (the folder holding the top-level `Cargo.toml`).
+/// The workspace root (the folder holding the top-level `Cargo.toml`). Taken from the run-time
+/// `CARGO_MANIFEST_DIR` (cargo sets it to `crates/<crate>` when it runs a test), so a build of this
+/// crate reused from another checkout still points at the checkout under test.
 pub fn workspace_root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
+    let manifest = std::env::var_os("CARGO_MANIFEST_DIR")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")));
+    manifest
         .ancestors()
         .nth(2)
-        .expect("testkit lives in crates/testkit")
+        .expect("crates live in crates/<name>")
         .to_path_buf()
 }
 
