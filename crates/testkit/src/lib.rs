@@ -5,7 +5,7 @@
 //! `scripts/requirements-NAME.txt`) under `target/pyenv/NAME` and reused afterwards. They are never a
 //! runtime dependency of toposafe: only tests and bench scripts call them.
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::process::Command;
 
 /// The workspace root (the folder holding the top-level `Cargo.toml`). Taken from the run-time
