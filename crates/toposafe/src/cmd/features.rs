@@ -33,11 +33,53 @@ pub struct Args {
     pub no_round: bool,
 }
 
-/// Loads a positions file as one point per agent (in agent order) per step (steps 0, 1, ...).
-/// Today: CSV `step,agent,x,y`; a binary format can be recognised here by its magic header.
-/// Errors are bad input naming the file and line.
+/// Loads a positions file as one point per agent (in agent order) per step (steps 0, 1, ...):
+/// CSV `step,agent,x,y`, or navsim's compact binary (recognised by its magic header
+/// `NAVPOS1\0`, see `navsim::positions`). Errors are bad input naming the file and line (CSV) or
+/// byte offset (binary).
 pub fn load_positions(path: &Path) -> Result<Vec<Vec<[f64; 2]>>> {
-    load_positions_csv(path)
+    let mut head = [0u8; 8];
+    let is_compact = std::fs::File::open(path)
+        .and_then(|mut f| std::io::Read::read_exact(&mut f, &mut head))
+        .is_ok()
+        && &head == navsim::positions::MAGIC;
+    if is_compact {
+        load_positions_compact(path)
+    } else {
+        load_positions_csv(path)
+    }
+}
+
+fn load_positions_compact(path: &Path) -> Result<Vec<Vec<[f64; 2]>>> {
+    let file = path.display();
+    let bytes =
+        std::fs::read(path).map_err(|e| bad_input_msg(format!("{file}: cannot read: {e}")))?;
+    let positions = navsim::positions::read_compact(&mut bytes.as_slice())
+        .map_err(|e| bad_input_msg(format!("{file}: compact positions file: {e}")))?;
+    if positions.agents == 0 || positions.steps() == 0 {
+        return Err(bad_input_msg(format!(
+            "{file}: compact positions file holds no positions"
+        )));
+    }
+    let header = navsim::positions::MAGIC.len() + 8;
+    for (i, xy) in positions.xy.iter().enumerate() {
+        if !(xy[0].is_finite() && xy[1].is_finite()) {
+            let (step, agent) = (i / positions.agents, i % positions.agents);
+            return Err(bad_input_msg(format!(
+                "{file}: byte {}: step {step}, agent {agent}: coordinate is not a finite number",
+                header + i * 8
+            )));
+        }
+    }
+    Ok((0..positions.steps())
+        .map(|k| {
+            positions
+                .step(k)
+                .iter()
+                .map(|p| [f64::from(p[0]), f64::from(p[1])])
+                .collect()
+        })
+        .collect())
 }
 
 fn load_positions_csv(path: &Path) -> Result<Vec<Vec<[f64; 2]>>> {
