@@ -43,7 +43,12 @@ fn runs_batch(csv_text: &str) -> Result<RecordBatch> {
     for (line, record) in reader.records().enumerate() {
         let record = record?;
         if record.len() != header.len() {
-            bail!("runs table line {}: {} fields, expected {}", line + 2, record.len(), header.len());
+            bail!(
+                "runs table line {}: {} fields, expected {}",
+                line + 2,
+                record.len(),
+                header.len()
+            );
         }
         for (c, field) in record.iter().enumerate() {
             let what = || format!("runs table line {}, column {}", line + 2, header[c]);
@@ -57,7 +62,17 @@ fn runs_batch(csv_text: &str) -> Result<RecordBatch> {
     let fields: Vec<Field> = header
         .iter()
         .zip(&is_int)
-        .map(|(h, &int)| Field::new(h, if int { DataType::Int64 } else { DataType::Float64 }, false))
+        .map(|(h, &int)| {
+            Field::new(
+                h,
+                if int {
+                    DataType::Int64
+                } else {
+                    DataType::Float64
+                },
+                false,
+            )
+        })
         .collect();
     let columns: Vec<ArrayRef> = (0..header.len())
         .map(|c| -> ArrayRef {
@@ -68,5 +83,8 @@ fn runs_batch(csv_text: &str) -> Result<RecordBatch> {
             }
         })
         .collect();
-    Ok(RecordBatch::try_new(Arc::new(Schema::new(fields)), columns)?)
+    Ok(RecordBatch::try_new(
+        Arc::new(Schema::new(fields)),
+        columns,
+    )?)
 }

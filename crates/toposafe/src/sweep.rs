@@ -109,9 +109,11 @@ impl Manifest {
         if !path.exists() {
             return Ok(None);
         }
-        let text = fs::read_to_string(&path).with_context(|| format!("reading {}", path.display()))?;
-        let manifest: Manifest = serde_json::from_str(&text)
-            .map_err(|e| bad_input_msg(format!("{}: not a toposafe manifest: {e}", path.display())))?;
+        let text =
+            fs::read_to_string(&path).with_context(|| format!("reading {}", path.display()))?;
+        let manifest: Manifest = serde_json::from_str(&text).map_err(|e| {
+            bad_input_msg(format!("{}: not a toposafe manifest: {e}", path.display()))
+        })?;
         if manifest.format != FORMAT {
             return Err(bad_input_msg(format!(
                 "{}: format '{}', expected '{FORMAT}'",
@@ -130,9 +132,21 @@ impl Manifest {
     /// The first difference that forbids resuming `self` from `other`, as `field: a vs b`.
     pub fn difference(&self, other: &Manifest) -> Option<String> {
         let pairs = [
-            ("config_sha256", self.config_sha256.clone(), other.config_sha256.clone()),
-            ("sweep run_index", self.sweep_run_index.to_string(), other.sweep_run_index.to_string()),
-            ("sweep runs", self.sweep_runs.to_string(), other.sweep_runs.to_string()),
+            (
+                "config_sha256",
+                self.config_sha256.clone(),
+                other.config_sha256.clone(),
+            ),
+            (
+                "sweep run_index",
+                self.sweep_run_index.to_string(),
+                other.sweep_run_index.to_string(),
+            ),
+            (
+                "sweep runs",
+                self.sweep_runs.to_string(),
+                other.sweep_runs.to_string(),
+            ),
             (
                 "shard",
                 format!("{}/{}", self.shard.index, self.shard.count),
@@ -148,7 +162,10 @@ impl Manifest {
 
 /// SHA-256 of `bytes`, lower-case hex.
 pub fn sha256_hex(bytes: &[u8]) -> String {
-    Sha256::digest(bytes).iter().map(|b| format!("{b:02x}")).collect()
+    Sha256::digest(bytes)
+        .iter()
+        .map(|b| format!("{b:02x}"))
+        .collect()
 }
 
 /// Opens `dir` for a run described by `wanted`: creates it with an incomplete manifest, or resumes
@@ -196,17 +213,23 @@ fn read_chunks(dir: &Path, seeds: &Range<u64>) -> Result<BTreeMap<u64, String>> 
     fs::create_dir_all(&chunk_dir)?;
     for entry in fs::read_dir(&chunk_dir)? {
         let path = entry?.path();
-        let name = path.file_name().and_then(|n| n.to_str()).unwrap_or_default();
+        let name = path
+            .file_name()
+            .and_then(|n| n.to_str())
+            .unwrap_or_default();
         if !name.ends_with(".csv") || name.starts_with('.') {
             continue; // a temporary file of a write that was interrupted
         }
-        let text = fs::read_to_string(&path).with_context(|| format!("reading {}", path.display()))?;
+        let text =
+            fs::read_to_string(&path).with_context(|| format!("reading {}", path.display()))?;
         for (n, line) in text.lines().enumerate() {
             let seed: u64 = line
                 .split(',')
                 .next()
                 .and_then(|s| s.parse().ok())
-                .ok_or_else(|| bad_input_msg(format!("{} line {}: no seed", path.display(), n + 1)))?;
+                .ok_or_else(|| {
+                    bad_input_msg(format!("{} line {}: no seed", path.display(), n + 1))
+                })?;
             if !seeds.contains(&seed) {
                 return Err(bad_input_msg(format!(
                     "{} line {}: seed {seed} outside this run's seeds {}..{}",
@@ -232,7 +255,10 @@ pub fn write_chunk(dir: &Path, rows: &[(u64, String)]) -> Result<()> {
         text.push_str(line);
         text.push('\n');
     }
-    crate::output::write_atomic(&dir.join(CHUNKS).join(format!("{first:020}.csv")), text.as_bytes())
+    crate::output::write_atomic(
+        &dir.join(CHUNKS).join(format!("{first:020}.csv")),
+        text.as_bytes(),
+    )
 }
 
 /// Writes the final `runs.csv` + `runs.parquet`, completes the manifest and drops the chunks.
@@ -280,7 +306,10 @@ pub fn merge_dirs(inputs: &[PathBuf], out: &Path, force: bool) -> Result<Manifes
     let mut shards = Vec::new();
     for dir in inputs {
         let manifest = Manifest::load(dir)?.ok_or_else(|| {
-            bad_input_msg(format!("{}: no {MANIFEST} (not a toposafe simulate output)", dir.display()))
+            bad_input_msg(format!(
+                "{}: no {MANIFEST} (not a toposafe simulate output)",
+                dir.display()
+            ))
         })?;
         if !manifest.complete {
             return Err(bad_input_msg(format!(
@@ -334,7 +363,9 @@ pub fn merge_dirs(inputs: &[PathBuf], out: &Path, force: bool) -> Result<Manifes
     }
     let end = first.sweep_run_index + first.sweep_runs;
     if next != end {
-        return Err(bad_input_msg(format!("merge: seeds {next}..{end} are missing (no shard holds them)")));
+        return Err(bad_input_msg(format!(
+            "merge: seeds {next}..{end} are missing (no shard holds them)"
+        )));
     }
     let mut header: Option<String> = None;
     let mut lines: Vec<String> = Vec::new();
@@ -364,15 +395,33 @@ pub fn merge_dirs(inputs: &[PathBuf], out: &Path, force: bool) -> Result<Manifes
         }
         fs::remove_dir_all(out)?;
     }
-    let mut merged = Manifest::new(first.config_sha256.clone(), first.sweep_run_index, first.sweep_runs, ShardSpec::WHOLE);
+    let mut merged = Manifest::new(
+        first.config_sha256.clone(),
+        first.sweep_run_index,
+        first.sweep_runs,
+        ShardSpec::WHOLE,
+    );
     let rows: BTreeMap<u64, String> = lines
         .into_iter()
-        .map(|l| (l.split(',').next().and_then(|s| s.parse().ok()).unwrap_or(u64::MAX), l))
+        .map(|l| {
+            (
+                l.split(',')
+                    .next()
+                    .and_then(|s| s.parse().ok())
+                    .unwrap_or(u64::MAX),
+                l,
+            )
+        })
         .collect();
     let staging = staging_dir(out);
     let _ = fs::remove_dir_all(&staging);
     fs::create_dir_all(&staging)?;
-    finish_run_dir(&staging, &merged, header.as_deref().unwrap_or_default(), &rows)?;
+    finish_run_dir(
+        &staging,
+        &merged,
+        header.as_deref().unwrap_or_default(),
+        &rows,
+    )?;
     fs::rename(&staging, out).with_context(|| format!("renaming to {}", out.display()))?;
     merged.complete = true;
     Ok(merged)
@@ -380,7 +429,10 @@ pub fn merge_dirs(inputs: &[PathBuf], out: &Path, force: bool) -> Result<Manifes
 
 /// A sibling of `out` used to build a directory before renaming it into place.
 pub fn staging_dir(out: &Path) -> PathBuf {
-    let name = out.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+    let name = out
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_default();
     out.with_file_name(format!(".{name}.partial-{}", std::process::id()))
 }
 
@@ -400,7 +452,10 @@ mod tests {
 
     #[test]
     fn shard_parse_rejects_out_of_range() {
-        assert_eq!(ShardSpec::parse("2/4"), Ok(ShardSpec { index: 2, count: 4 }));
+        assert_eq!(
+            ShardSpec::parse("2/4"),
+            Ok(ShardSpec { index: 2, count: 4 })
+        );
         for bad in ["0/4", "5/4", "1/0", "x/2", "3", ""] {
             assert!(ShardSpec::parse(bad).is_err(), "{bad}");
         }
