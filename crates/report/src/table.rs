@@ -57,7 +57,8 @@ impl Cell {
 
 fn format_num(value: f64, decimals: usize) -> String {
     if value.is_nan() {
-        return "NaN".to_string();
+        // A rate with an empty denominator (e.g. error FP/(FP+TP) of a rule that never fires).
+        return "n/a".to_string();
     }
     let s = format!("{value:.decimals$}");
     // "-0.0" reads as a sign error in a difference column.
@@ -170,5 +171,6 @@ mod tests {
         assert_eq!(Cell::num(-0.00001, 2).display(), "0.00");
         assert_eq!(Cell::num(-0.5, 1).display(), "-0.5");
         assert_eq!(Cell::NotRun("x".into()).display(), "not run: x");
+        assert_eq!(Cell::num(f64::NAN, 1).display(), "n/a");
     }
 }
