@@ -27,7 +27,7 @@ pub fn build(
 ) -> Report {
     let summary = vec![
         format!(
-            "Data: {}. Mode: {}. Percentages are in %, on the 1000-row test part unless stated; \
+            "Data: {}. Mode: {}. Percentages are in %, on the test part (1000 rows at the paper's scale) unless stated; \
              +1 (positive) = the good outcome (safe / efficient / compliant) except in SkopeRules \
              per-model rows, where positive = the model's target class.",
             results.source,

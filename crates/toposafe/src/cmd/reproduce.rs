@@ -362,7 +362,7 @@ fn build(
             (
                 p,
                 format!(
-                    "simulated here ({runs} runs per experiment, seeds 0..{}, navground {} semantics, split seed {})",
+                    "simulated here ({runs} runs per experiment, seeds 0..{}, {} semantics, split seed {})",
                     runs - 1,
                     Semantics::default().name(),
                     args.split_seed
