@@ -1,5 +1,5 @@
 //! SkopeRules against the real skope-rules 1.0.1 (xai venv, scripts/skope_ref.py) on the paper's
-//! topological collision train split.
+//! topological collision split (fit on train, predict on test).
 
 mod skope_common;
 use rules::skope::{OobMode, SkopeParams, SkopeRules};
@@ -11,12 +11,17 @@ fn compare(oob: OobMode, n_estimators: usize, mdd: Option<usize>, precision_min:
     let dir = tmp("skope-parity");
     let train = dir.join("train.csv");
     write_csv(&train, &names, &x, &y);
+    let (tx, ty) = paper_split("ExpTopologicalCollision", "test");
+    let test = dir.join("test.csv");
+    write_csv(&test, &names, &tx, &ty);
     let ne = n_estimators.to_string();
     let pm = precision_min.to_string();
     let mut args = vec![
         "fit",
         "--train",
         train.to_str().unwrap(),
+        "--test",
+        test.to_str().unwrap(),
         "--oob",
         if oob == OobMode::PaperMirror {
             "pypi"
@@ -61,6 +66,13 @@ fn compare(oob: OobMode, n_estimators: usize, mdd: Option<usize>, precision_min:
         })
         .collect();
     assert_eq!(ours_txt, theirs_txt);
+    let their_pred: Vec<bool> = reference["test_pred"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|v| v.as_i64().unwrap() == 1)
+        .collect();
+    assert_eq!(ours.predict(&tx).unwrap(), their_pred, "test predictions");
 }
 
 /// The paper's refit configuration for the collision model (precision_min 0.5, 100 trees,
