@@ -32,6 +32,19 @@ impl RawTable {
             .iter()
             .map(|h| h.trim().to_string())
             .collect();
+        for (i, name) in header.iter().enumerate() {
+            if let Some(first) = header[..i].iter().position(|h| h == name) {
+                return Err(Error::Csv {
+                    path: path.to_path_buf(),
+                    line: 1,
+                    message: format!(
+                        "column `{name}` appears twice (columns {} and {})",
+                        first + 1,
+                        i + 1
+                    ),
+                });
+            }
+        }
         let mut rows = Vec::new();
         let mut lines = Vec::new();
         for record in reader.records() {
