@@ -49,7 +49,7 @@ fn indices(rs: &mut NumpyRandomState, bootstrap: bool, n_pop: usize, n: usize) -
     }
 }
 
-/// The draw of the tree with seed `tree_seed_source` (an entry of [`ensemble_seeds`]).
+/// The draw of the tree whose ensemble seed is `seed` (an entry of [`ensemble_seeds`]).
 pub fn draw_tree(spec: &BagSpec, seed: u32) -> TreeDraw {
     let tree_seed = NumpyRandomState::new(seed).randint(0, MAX_INT);
     let mut rs = NumpyRandomState::new(seed);
