@@ -117,3 +117,22 @@ fn v070_sm05_seeds_0_2() {
         check("0.7.0", "0.5", s);
     }
 }
+
+/// The comparison above can fail: navground-0.7 semantics do not reproduce navground 0.2.2's
+/// recorded run (seed 2, σ_max 0.1: 64 collision records in 0.2.2).
+#[test]
+fn wrong_semantics_is_detected() {
+    let arr = load_npz(&ref_dir("0.2.2", "0.1").join("poses/run_2.npz"));
+    let pose = &arr["pose_f32"];
+    let mut differs = false;
+    run_with(
+        &config("0.1"),
+        2,
+        navsim::Semantics::V070,
+        |k, w: &World| {
+            let o = k as usize * 20 * 3;
+            differs |= w.agents[0].pos[0].to_bits() != pose.f32[o].to_bits();
+        },
+    );
+    assert!(differs);
+}
