@@ -143,9 +143,10 @@ fn disc(x: &[f64]) -> i8 {
     if a * a + b * b < 150.0 * 150.0 { 1 } else { -1 }
 }
 
-// Property of an anchor: its precision, re-estimated on fresh samples drawn by this test, is at
-// least the threshold minus the search's tolerance epsilon_stop (it was accepted with a lower
-// confidence bound above threshold − epsilon_stop), and on average at least the threshold.
+// Property of an anchor: its precision, re-estimated on 20 000 fresh samples drawn by this test,
+// is at least the threshold (0.95). The search only guarantees a lower confidence bound above
+// threshold − epsilon_stop, so the mean is checked against the threshold too; the 19 anchors here
+// measure 0.992 and above.
 #[test]
 fn precision_holds_on_fresh_samples() {
     let train = grid_train(11);
