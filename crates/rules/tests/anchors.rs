@@ -168,7 +168,7 @@ fn precision_holds_on_fresh_samples() {
     for e in exps.iter().filter(|e| e.valid && !e.rule.is_empty()) {
         let p = fresh_precision(&train, 3, &e.rule, e.label, disc);
         assert!(
-            p >= cfg.threshold - cfg.epsilon_stop,
+            p >= cfg.threshold,
             "{} label {} fresh precision {p}",
             e.display(),
             e.label
