@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# Bounded fuzzing of the input readers (cargo-fuzz, libFuzzer) on the stable toolchain.
+#   bash fuzz/run.sh [SECONDS_PER_TARGET]     (default 30)
+# Seeds each corpus from the reference inputs, then replays fuzz/regressions/<target>/* (inputs that
+# once crashed) and fuzzes each target for the given time. Exits non-zero on any crash.
+set -euo pipefail
+cd "$(dirname "$0")"
+secs=${1:-30}
+export RUSTC_BOOTSTRAP=1
+command -v cargo-fuzz >/dev/null || cargo install cargo-fuzz --locked --version 0.13.2
+shared=${TOPOSAFE_SHARED:-../../shared}
+mkdir -p corpus/config_yaml corpus/dataset_csv corpus/positions
+cp ../crates/navsim/configs/*.yaml corpus/config_yaml/ 2>/dev/null || true
+cp "$shared"/reference/paper-data/repo_csv/*/configTopological.yaml corpus/config_yaml/ 2>/dev/null || true
+head -c 4000 "$shared/reference/paper-data/repo_csv/ExpTopologicalCollision/dataset.csv" > corpus/dataset_csv/paper.csv 2>/dev/null || true
+head -c 4000 "$shared/reference/paper-data/fixtures/collision_run2_positions.csv" > corpus/positions/fixture.csv 2>/dev/null || true
+for target in config_yaml dataset_csv positions; do
+  if [ -d "regressions/$target" ] && [ -n "$(ls -A "regressions/$target")" ]; then
+    cargo fuzz run --release "$target" "regressions/$target"/* -- -runs=0
+  fi
+  cargo fuzz run --release "$target" "corpus/$target" -- -max_total_time="$secs" -max_len=8192
+done
+echo "fuzz: all targets ran ${secs}s without a crash"
