@@ -35,6 +35,8 @@ pub struct DistinctAnchor {
     pub display: String,
     /// How many explained points got it.
     pub count: usize,
+    /// How many of those met the precision threshold (the others are the search's fallback).
+    pub valid: usize,
     /// Those points (indices into the explained set's original numbering).
     pub points: Vec<usize>,
     /// Mean of the per-point precision estimates.
@@ -63,6 +65,7 @@ pub fn distinct_anchors(
         match out.iter_mut().find(|d| d.rule == rule) {
             Some(d) => {
                 d.count += 1;
+                d.valid += e.valid as usize;
                 d.points.push(*point);
                 d.precision += e.precision;
                 d.coverage += e.coverage;
@@ -71,6 +74,7 @@ pub fn distinct_anchors(
                 rule,
                 display: e.display(),
                 count: 1,
+                valid: e.valid as usize,
                 points: vec![*point],
                 precision: e.precision,
                 coverage: e.coverage,

@@ -110,7 +110,7 @@ pub enum CompatArg {
 /// Speed: when it is provably safe, the label comes from [`TaylorRbf`], a polynomial form of the
 /// same kernel sum whose error bound is far below `GUARD`; only when that score lies within
 /// `GUARD` of rho_eps is the direct sum computed. Labels are therefore those of the direct sum.
-struct RegionClassifier {
+pub struct RegionClassifier {
     sv: Vec<f64>,
     coef: Vec<f64>,
     gamma: f64,
@@ -126,7 +126,9 @@ struct RegionClassifier {
 const GUARD: f64 = 1e-8;
 
 impl RegionClassifier {
-    fn new(model: &KernelModel, rho: f64, paper: bool, box_rows: &[Vec<f64>]) -> Self {
+    /// The classifier of region {x : rho_bar(x) > rho} of `model`; `box_rows` (normally the
+    /// training rows) bound where the fast form is used; `paper` makes a tie 0 instead of -1.
+    pub fn new(model: &KernelModel, rho: f64, paper: bool, box_rows: &[Vec<f64>]) -> Self {
         let sv: Vec<f64> = model.support.iter().flatten().copied().collect();
         let fast = TaylorRbf::build(model, box_rows, GUARD / 1000.0);
         RegionClassifier {
@@ -635,6 +637,7 @@ fn anchors_json(
                 "display": a.display,
                 "conditions": conditions_json(&a.rule),
                 "count": a.count,
+                "valid": a.valid,
                 "precision": a.precision,
                 "coverage": a.coverage,
                 "test_rows": a.points,
