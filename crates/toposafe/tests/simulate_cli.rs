@@ -450,3 +450,40 @@ fn bad_input_table() {
     assert_eq!(o.status.code(), Some(2));
     assert!(!dir.join("o").exists());
 }
+
+/// `--shard I/K` directories merged by `toposafe merge` give the unsharded runs.csv byte for byte,
+/// and a finished shard is not silently redone.
+#[test]
+fn shards_merge_to_the_unsharded_table() {
+    let dir = testkit::temp_dir("sim-shard");
+    let common = [
+        "simulate",
+        "--preset",
+        "collision",
+        "--steps",
+        "200",
+        "--runs",
+        "7",
+        "--run-index",
+        "3",
+        "--quiet",
+    ];
+    let whole = dir.join("whole");
+    ok(&[&common[..], &["--out", p(&whole)]].concat());
+    let (s1, s2) = (dir.join("s1"), dir.join("s2"));
+    ok(&[&common[..], &["--shard", "1/2", "--out", p(&s1)]].concat());
+    ok(&[&common[..], &["--shard", "2/2", "--out", p(&s2)]].concat());
+    let again = toposafe(&[&common[..], &["--shard", "2/2", "--out", p(&s2)]].concat());
+    assert_eq!(again.status.code(), Some(2));
+    let merged = dir.join("merged");
+    ok(&["merge", p(&s1), p(&s2), "--out", p(&merged)]);
+    assert_eq!(runs_csv(&merged), runs_csv(&whole));
+    let bad = toposafe(
+        &[
+            &common[..],
+            &["--shard", "3/2", "--out", p(&dir.join("s3"))],
+        ]
+        .concat(),
+    );
+    assert_eq!(bad.status.code(), Some(2));
+}

@@ -50,6 +50,10 @@ pub struct Args {
     /// No progress bar.
     #[arg(long)]
     pub quiet: bool,
+    /// Run only shard I of K (1-based) of the sweep's seeds, in a resumable run directory
+    /// (manifest.json + chunks; rerun the same command to resume), merged by `toposafe merge`.
+    #[arg(long, value_parser = crate::sweep::ShardSpec::parse)]
+    pub shard: Option<crate::sweep::ShardSpec>,
 }
 
 /// The paper's embedded experiments.
@@ -205,74 +209,6 @@ fn staging_dir(out: &Path) -> PathBuf {
     out.with_file_name(format!(".{name}.partial-{}", std::process::id()))
 }
 
-fn write_parquet(rows: &[RunRow], path: &Path) -> Result<()> {
-    use arrow_array::{
-        ArrayRef, Float32Array, Float64Array, RecordBatch, UInt32Array, UInt64Array,
-    };
-    use arrow_schema::{DataType, Field, Schema};
-    use std::sync::Arc;
-    let u32col = |f: &dyn Fn(&RunRow) -> u32| -> ArrayRef {
-        Arc::new(UInt32Array::from(rows.iter().map(f).collect::<Vec<_>>()))
-    };
-    let f32col = |f: &dyn Fn(&RunRow) -> f32| -> ArrayRef {
-        Arc::new(Float32Array::from(rows.iter().map(f).collect::<Vec<_>>()))
-    };
-    let f64col = |f: &dyn Fn(&RunRow) -> f64| -> ArrayRef {
-        Arc::new(Float64Array::from(rows.iter().map(f).collect::<Vec<_>>()))
-    };
-    let mut fields = vec![
-        Field::new("seed", DataType::UInt32, false),
-        Field::new("safety_margin", DataType::Float32, false),
-        Field::new("eta", DataType::Float32, false),
-        Field::new("tau", DataType::Float32, false),
-        Field::new("steps", DataType::UInt32, false),
-        Field::new("collisions", DataType::UInt64, false),
-        Field::new("deadlocks", DataType::UInt32, false),
-    ];
-    let mut cols: Vec<ArrayRef> = vec![
-        u32col(&|r| r.outcome.seed),
-        f32col(&|r| r.outcome.params.safety_margin),
-        f32col(&|r| r.outcome.params.eta),
-        f32col(&|r| r.outcome.params.tau),
-        u32col(&|r| r.outcome.steps),
-        Arc::new(UInt64Array::from(
-            rows.iter()
-                .map(|r| r.outcome.collisions.len() as u64)
-                .collect::<Vec<_>>(),
-        )),
-        u32col(&|r| r.outcome.deadlocks),
-    ];
-    type Getter = fn(&topo::SeriesStats) -> f64;
-    let stats: [(&str, Getter); 12] = [
-        ("mean_entropy", |s| s.mean),
-        ("median_entropy", |s| s.median),
-        ("std_entropy", |s| s.std),
-        ("iqr_entropy", |s| s.iqr),
-        ("range_entropy", |s| s.range),
-        ("p10_entropy", |s| s.p10),
-        ("p25_entropy", |s| s.p25),
-        ("p75_entropy", |s| s.p75),
-        ("p90_entropy", |s| s.p90),
-        ("kurtosis_entropy", |s| s.kurtosis),
-        ("skewness_entropy", |s| s.skewness),
-        ("acf1_entropy", |s| s.acf1),
-    ];
-    for (name, get) in stats {
-        fields.push(Field::new(name, DataType::Float64, false));
-        cols.push(f64col(&|r| get(&r.stats)));
-    }
-    let batch = RecordBatch::try_new(Arc::new(Schema::new(fields)), cols)?;
-    crate::output::write_atomic_with(path, |w| {
-        let props = parquet::file::properties::WriterProperties::builder()
-            .set_compression(parquet::basic::Compression::ZSTD(Default::default()))
-            .build();
-        let mut writer = parquet::arrow::ArrowWriter::try_new(w, batch.schema(), Some(props))?;
-        writer.write(&batch)?;
-        writer.close()?;
-        Ok(())
-    })
-}
-
 fn write_positions(dir: &Path, seed: u32, fmt: PositionsFormat, p: &Positions) -> Result<()> {
     let (ext, csv) = match fmt {
         PositionsFormat::Csv => ("csv", true),
@@ -289,9 +225,115 @@ fn write_positions(dir: &Path, seed: u32, fmt: PositionsFormat, p: &Positions) -
     })
 }
 
+/// Runs `seeds` on the pool; rows come back in the order of `seeds`.
+fn run_seeds(
+    pool: &rayon::ThreadPool,
+    cfg: &ExperimentConfig,
+    sem: Semantics,
+    seeds: &[u32],
+    positions_dir: &Path,
+    fmt: Option<PositionsFormat>,
+    bar: &indicatif::ProgressBar,
+) -> Result<Vec<RunRow>> {
+    pool.install(|| {
+        seeds
+            .par_iter()
+            .map(|&seed| -> Result<RunRow> {
+                let (row, pos) = simulate_one(cfg, seed, sem, fmt.is_some());
+                if let (Some(fmt), Some(pos)) = (fmt, pos) {
+                    write_positions(positions_dir, seed, fmt, &pos)?;
+                }
+                bar.inc(1);
+                Ok(row)
+            })
+            .collect()
+    })
+}
+
+fn progress_bar(quiet: bool, len: u64) -> indicatif::ProgressBar {
+    let bar = if quiet {
+        indicatif::ProgressBar::hidden()
+    } else {
+        indicatif::ProgressBar::new(len)
+    };
+    bar.set_style(
+        indicatif::ProgressStyle::with_template(
+            "{elapsed_precise} [{bar:40}] {pos}/{len} runs ({per_sec}, eta {eta})",
+        )
+        .expect("valid template"),
+    );
+    bar
+}
+
+fn thread_pool(threads: usize) -> Result<rayon::ThreadPool> {
+    rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .context("building the thread pool")
+}
+
+/// `--shard I/K`: a resumable run directory (see `crate::sweep`); finished blocks of rows are
+/// stored as chunks, so a rerun of the same command continues where it stopped.
+fn run_shard(
+    args: &Args,
+    cfg: &ExperimentConfig,
+    yaml: &str,
+    sem: Semantics,
+    shard: crate::sweep::ShardSpec,
+) -> Result<()> {
+    use crate::sweep;
+    let effective = format!("semantics: {sem}\nsteps: {}\n---\n{yaml}", cfg.steps);
+    let manifest = sweep::Manifest::new(
+        sweep::sha256_hex(effective.as_bytes()),
+        cfg.run_index as u64,
+        cfg.runs as u64,
+        shard,
+    );
+    let mut done = sweep::open_run_dir(&args.out, &manifest, args.force)?;
+    let todo: Vec<u32> = manifest
+        .seeds()
+        .filter(|s| !done.contains_key(s))
+        .map(|s| s as u32)
+        .collect();
+    let pool = thread_pool(args.threads)?;
+    let bar = progress_bar(args.quiet, todo.len() as u64);
+    const BLOCK: usize = 64;
+    for block in todo.chunks(BLOCK) {
+        let rows = run_seeds(
+            &pool,
+            cfg,
+            sem,
+            block,
+            &args.out,
+            args.record_positions,
+            &bar,
+        )?;
+        let lines: Vec<(u64, String)> = rows
+            .iter()
+            .map(|r| (r.outcome.seed as u64, r.csv_line()))
+            .collect();
+        sweep::write_chunk(&args.out, &lines)?;
+        done.extend(lines);
+    }
+    bar.finish_and_clear();
+    sweep::finish_run_dir(&args.out, &manifest, RUNS_HEADER, &done)?;
+    eprintln!(
+        "simulate: shard {}/{} seeds {}..{} ({sem}) -> {}",
+        shard.index,
+        shard.count,
+        manifest.seed_start,
+        manifest.seed_end,
+        args.out.display()
+    );
+    Ok(())
+}
+
 pub fn run(args: Args) -> Result<()> {
     let (cfg, yaml) = load_config(&args)?;
     let sem = args.semantics.or(cfg.semantics).unwrap_or_default();
+    if let Some(shard) = args.shard {
+        return run_shard(&args, &cfg, &yaml, sem, shard);
+    }
     check_out(&args.out, args.force)?;
     let stage = staging_dir(&args.out);
     if stage.exists() {
@@ -300,36 +342,18 @@ pub fn run(args: Args) -> Result<()> {
     }
     std::fs::create_dir_all(&stage).with_context(|| format!("creating {}", stage.display()))?;
     let result = (|| -> Result<()> {
-        let pool = rayon::ThreadPoolBuilder::new()
-            .num_threads(args.threads)
-            .build()
-            .context("building the thread pool")?;
-        let bar = if args.quiet {
-            indicatif::ProgressBar::hidden()
-        } else {
-            indicatif::ProgressBar::new(cfg.runs as u64)
-        };
-        bar.set_style(
-            indicatif::ProgressStyle::with_template(
-                "{elapsed_precise} [{bar:40}] {pos}/{len} runs ({per_sec}, eta {eta})",
-            )
-            .expect("valid template"),
-        );
-        let fmt = args.record_positions;
-        let rows: Vec<RunRow> = pool.install(|| {
-            (0..cfg.runs)
-                .into_par_iter()
-                .map(|i| -> Result<RunRow> {
-                    let seed = cfg.run_index + i;
-                    let (row, pos) = simulate_one(&cfg, seed, sem, fmt.is_some());
-                    if let (Some(fmt), Some(pos)) = (fmt, pos) {
-                        write_positions(&stage, seed, fmt, &pos)?;
-                    }
-                    bar.inc(1);
-                    Ok(row)
-                })
-                .collect::<Result<Vec<_>>>()
-        })?;
+        let pool = thread_pool(args.threads)?;
+        let bar = progress_bar(args.quiet, cfg.runs as u64);
+        let seeds: Vec<u32> = (0..cfg.runs).map(|i| cfg.run_index + i).collect();
+        let rows = run_seeds(
+            &pool,
+            &cfg,
+            sem,
+            &seeds,
+            &stage,
+            args.record_positions,
+            &bar,
+        )?;
         bar.finish_and_clear();
         let mut csv = String::with_capacity(rows.len() * 300 + 400);
         csv.push_str(RUNS_HEADER);
@@ -339,7 +363,7 @@ pub fn run(args: Args) -> Result<()> {
             csv.push('\n');
         }
         crate::output::write_atomic(&stage.join("runs.csv"), csv.as_bytes())?;
-        write_parquet(&rows, &stage.join("runs.parquet"))?;
+        crate::runs_parquet::write_runs_parquet(&csv, &stage.join("runs.parquet"))?;
         let mut used = format!(
             "# toposafe simulate: semantics {sem}, runs {}, run_index {}, steps {}\n",
             cfg.runs, cfg.run_index, cfg.steps
