@@ -5,6 +5,7 @@
 //! compliant rule (lower bounds of the safe anchors, upper bounds of the efficient ones) and
 //! evaluates it next to the compliant region. Formats: docs/rules-anchors.md.
 
+use super::regions::{CompatArg, FeaturesArg, LabelArg};
 use crate::exit::{bad_input, bad_input_msg};
 use crate::output::write_atomic;
 use anyhow::Result;
@@ -79,28 +80,9 @@ pub struct Args {
 }
 
 #[derive(Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
-pub enum LabelArg {
-    Safe,
-    Efficient,
-    Compliant,
-}
-
-#[derive(Clone, Copy, clap::ValueEnum)]
-pub enum FeaturesArg {
-    Topological,
-    TopologicalExtended,
-    Behavior,
-}
-
-#[derive(Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
 pub enum RegionArg {
     Ps,
     Cp,
-}
-
-#[derive(Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
-pub enum CompatArg {
-    Paper,
 }
 
 /// The region's classifier: sign(rho_bar(x) - rho_eps), with exactly the labels of
@@ -339,7 +321,7 @@ pub fn run(args: Args) -> Result<()> {
         FeaturesArg::TopologicalExtended => FeatureSet::TopologicalExtended,
         FeaturesArg::Behavior => FeatureSet::Behavior,
     };
-    let paper = args.compat == Some(CompatArg::Paper);
+    let paper = matches!(args.compat, Some(CompatArg::Paper));
     let mapping = if paper {
         LabelMapping::Paper
     } else {
@@ -363,7 +345,7 @@ pub fn run(args: Args) -> Result<()> {
             args.border
         )));
     }
-    if args.safe_anchors.is_some() && args.label != LabelArg::Compliant {
+    if args.safe_anchors.is_some() && !matches!(args.label, LabelArg::Compliant) {
         return Err(bad_input_msg(
             "--safe-anchors/--efficient-anchors combine rules for --label compliant only",
         ));
