@@ -3,7 +3,7 @@
 
 use crate::f32math::{cpp_min, norm2};
 use crate::semantics::Semantics;
-use wide::f32x8;
+use wide::f32x4;
 
 /// Per-agent HL constants (derived once per run).
 #[derive(Debug, Clone)]
@@ -45,19 +45,19 @@ pub struct Angle {
 }
 
 /// Number of neighbours processed together by the dynamic free distance.
-pub const LANES: usize = 8;
+pub const LANES: usize = 4;
 
 /// [`LANES`] neighbours in structure-of-arrays form; unused lanes hold a neighbour that never
 /// constrains (`δ = 0`, so `B = 0`, and `C = 1 > 0`).
 #[derive(Debug, Clone, Copy)]
 pub struct Lanes {
-    pub dx: f32x8,
-    pub dy: f32x8,
-    pub vx: f32x8,
-    pub vy: f32x8,
-    pub c: f32x8,
+    pub dx: f32x4,
+    pub dy: f32x4,
+    pub vx: f32x4,
+    pub vy: f32x4,
+    pub c: f32x4,
     /// `|δ|`
-    pub nd: f32x8,
+    pub nd: f32x4,
 }
 
 /// The perceived neighbours of one agent: a list (static free distance) and lanes (dynamic).
@@ -92,7 +92,7 @@ impl Neighbours {
                 a[4][k] = n.c;
                 a[5][k] = norm2(n.dx, n.dy);
             }
-            let [dx, dy, vx, vy, c, nd] = a.map(f32x8::from);
+            let [dx, dy, vx, vy, c, nd] = a.map(f32x4::from);
             self.lanes.push(Lanes {
                 dx,
                 dy,
@@ -105,7 +105,7 @@ impl Neighbours {
     }
 }
 
-const ZERO: f32x8 = f32x8::ZERO;
+const ZERO: f32x4 = f32x4::ZERO;
 
 /// A perceived neighbour relative to the agent (HL cache).
 #[derive(Debug, Clone, Copy)]
@@ -214,9 +214,9 @@ impl Hl {
         let s = self.speed;
         let vx = s * ex;
         let vy = s * ey;
-        let (vx, vy, sv) = (f32x8::splat(vx), f32x8::splat(vy), f32x8::splat(s));
-        let cos_b = f32x8::splat(self.cos_barrier);
-        let inf = f32x8::splat(f32::INFINITY);
+        let (vx, vy, sv) = (f32x4::splat(vx), f32x4::splat(vy), f32x4::splat(s));
+        let cos_b = f32x4::splat(self.cos_barrier);
+        let inf = f32x4::splat(f32::INFINITY);
         let mut acc = inf;
         for l in ns {
             let dvx = vx - l.vx;
@@ -364,10 +364,10 @@ mod tests {
             });
         }
         ns.pack();
-        assert_eq!(ns.lanes.len(), 2);
-        let dx = ns.lanes[1].dx.to_array();
-        assert_eq!(dx, [8.0, 9.0, 10.0, 0.0, 0.0, 0.0, 0.0, 0.0]);
-        assert_eq!(ns.lanes[1].c.to_array()[3], 1.0);
+        assert_eq!(ns.lanes.len(), 3);
+        let dx = ns.lanes[2].dx.to_array();
+        assert_eq!(dx, [8.0, 9.0, 10.0, 0.0]);
+        assert_eq!(ns.lanes[2].c.to_array()[3], 1.0);
         assert_eq!(ns.lanes[0].c.to_array()[0], -3.0);
     }
 
