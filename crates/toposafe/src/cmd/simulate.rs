@@ -2,8 +2,10 @@
 //! run's persistent-entropy series on the fly and writes the runs table (`runs.csv`,
 //! `runs.parquet`, one row per run sorted by seed) and optionally per-run positions.
 //!
-//! The output directory is built in a staging sibling and renamed into place at the end, so a
-//! failed or interrupted command leaves no partial `--out`.
+//! The output directory is a resumable run directory (see `crate::sweep`): `manifest.json` from the
+//! start, finished blocks of runs as chunks, and `runs.csv` / `runs.parquet` written atomically only
+//! when every run is done. A killed command leaves no `runs.csv`; rerunning it continues where it
+//! stopped. Bad input is detected before the directory is created.
 
 use crate::exit::bad_input_msg;
 use anyhow::{Context, Result};
@@ -179,36 +181,6 @@ fn load_config(args: &Args) -> Result<(ExperimentConfig, String)> {
     Ok((cfg, text))
 }
 
-fn check_out(out: &Path, force: bool) -> Result<()> {
-    if out.is_file() {
-        return Err(bad_input_msg(format!(
-            "--out {}: is a file, expected a directory",
-            out.display()
-        )));
-    }
-    if out.is_dir() {
-        let non_empty = std::fs::read_dir(out)
-            .with_context(|| format!("reading {}", out.display()))?
-            .next()
-            .is_some();
-        if non_empty && !force {
-            return Err(bad_input_msg(format!(
-                "--out {}: directory exists and is not empty (use --force to replace it)",
-                out.display()
-            )));
-        }
-    }
-    Ok(())
-}
-
-fn staging_dir(out: &Path) -> PathBuf {
-    let name = out
-        .file_name()
-        .map(|n| n.to_string_lossy().into_owned())
-        .unwrap_or_default();
-    out.with_file_name(format!(".{name}.partial-{}", std::process::id()))
-}
-
 fn write_positions(dir: &Path, seed: u32, fmt: PositionsFormat, p: &Positions) -> Result<()> {
     let (ext, csv) = match fmt {
         PositionsFormat::Csv => ("csv", true),
@@ -272,9 +244,10 @@ fn thread_pool(threads: usize) -> Result<rayon::ThreadPool> {
         .context("building the thread pool")
 }
 
-/// `--shard I/K`: a resumable run directory (see `crate::sweep`); finished blocks of rows are
-/// stored as chunks, so a rerun of the same command continues where it stopped.
-fn run_shard(
+/// Runs shard `shard` of the sweep (the whole sweep for 1/1) in a resumable run directory (see
+/// `crate::sweep`); finished blocks of rows are stored as chunks, so a rerun of the same command
+/// continues where it stopped.
+fn run_resumable(
     args: &Args,
     cfg: &ExperimentConfig,
     yaml: &str,
@@ -290,6 +263,20 @@ fn run_shard(
         shard,
     );
     let mut done = sweep::open_run_dir(&args.out, &manifest, args.force)?;
+    if !done.is_empty() {
+        eprintln!(
+            "simulate: resuming {}: {} of {} runs already done",
+            args.out.display(),
+            done.len(),
+            manifest.seed_end - manifest.seed_start
+        );
+    }
+    let mut used = format!(
+        "# toposafe simulate: semantics {sem}, runs {}, run_index {}, steps {}\n",
+        cfg.runs, cfg.run_index, cfg.steps
+    );
+    used.push_str(yaml);
+    crate::output::write_atomic(&args.out.join("config.yaml"), used.as_bytes())?;
     let todo: Vec<u32> = manifest
         .seeds()
         .filter(|s| !done.contains_key(s))
@@ -331,61 +318,12 @@ fn run_shard(
 pub fn run(args: Args) -> Result<()> {
     let (cfg, yaml) = load_config(&args)?;
     let sem = args.semantics.or(cfg.semantics).unwrap_or_default();
-    if let Some(shard) = args.shard {
-        return run_shard(&args, &cfg, &yaml, sem, shard);
+    if args.out.is_file() {
+        return Err(bad_input_msg(format!(
+            "--out {}: is a file, expected a directory",
+            args.out.display()
+        )));
     }
-    check_out(&args.out, args.force)?;
-    let stage = staging_dir(&args.out);
-    if stage.exists() {
-        std::fs::remove_dir_all(&stage)
-            .with_context(|| format!("removing stale {}", stage.display()))?;
-    }
-    std::fs::create_dir_all(&stage).with_context(|| format!("creating {}", stage.display()))?;
-    let result = (|| -> Result<()> {
-        let pool = thread_pool(args.threads)?;
-        let bar = progress_bar(args.quiet, cfg.runs as u64);
-        let seeds: Vec<u32> = (0..cfg.runs).map(|i| cfg.run_index + i).collect();
-        let rows = run_seeds(
-            &pool,
-            &cfg,
-            sem,
-            &seeds,
-            &stage,
-            args.record_positions,
-            &bar,
-        )?;
-        bar.finish_and_clear();
-        let mut csv = String::with_capacity(rows.len() * 300 + 400);
-        csv.push_str(RUNS_HEADER);
-        csv.push('\n');
-        for r in &rows {
-            csv.push_str(&r.csv_line());
-            csv.push('\n');
-        }
-        crate::output::write_atomic(&stage.join("runs.csv"), csv.as_bytes())?;
-        crate::runs_parquet::write_runs_parquet(&csv, &stage.join("runs.parquet"))?;
-        let mut used = format!(
-            "# toposafe simulate: semantics {sem}, runs {}, run_index {}, steps {}\n",
-            cfg.runs, cfg.run_index, cfg.steps
-        );
-        used.push_str(&yaml);
-        crate::output::write_atomic(&stage.join("config.yaml"), used.as_bytes())?;
-        Ok(())
-    })();
-    if let Err(e) = result {
-        let _ = std::fs::remove_dir_all(&stage);
-        return Err(e);
-    }
-    if args.out.exists() {
-        std::fs::remove_dir_all(&args.out)
-            .with_context(|| format!("removing old {}", args.out.display()))?;
-    }
-    std::fs::rename(&stage, &args.out)
-        .with_context(|| format!("renaming {} to {}", stage.display(), args.out.display()))?;
-    eprintln!(
-        "simulate: {} runs ({sem}) -> {}",
-        cfg.runs,
-        args.out.display()
-    );
-    Ok(())
+    let shard = args.shard.unwrap_or(crate::sweep::ShardSpec::WHOLE);
+    run_resumable(&args, &cfg, &yaml, sem, shard)
 }
