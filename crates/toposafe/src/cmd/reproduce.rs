@@ -1302,28 +1302,76 @@ fn region_figure(
             level: e.region.rho,
         })
         .collect();
-    let mut rects: Vec<Rect> = Vec::new();
+    // Anchors projected on the plane; anchors with the same projection (differing only in their
+    // stdsEntropy / iqrsEntropy bounds) share one rectangle.
+    type Bounds = (Option<f64>, Option<f64>);
+    let mut groups: Vec<(String, Bounds, Bounds, usize, bool)> = Vec::new();
     let mut other_features = false;
     for a in anchors.into_iter().flatten() {
         for r in &a.rules {
             let iv = r.intervals();
-            other_features |= iv.iter().any(|i| i.feature > 1);
+            let extra = iv.iter().any(|i| i.feature > 1);
+            other_features |= extra;
             let get = |j: usize| {
                 iv.iter()
                     .find(|i| i.feature == j)
                     .map_or((None, None), |i| (i.lower, i.upper))
             };
-            rects.push(Rect {
-                label: format!("{} anchor: {}", a.result.method, r.display_with(Some(2))),
-                x: get(0),
-                y: get(1),
-            });
+            let (x, y) = (get(0), get(1));
+            match groups
+                .iter_mut()
+                .find(|g| g.0 == a.result.method && g.1 == x && g.2 == y)
+            {
+                Some(g) => {
+                    g.3 += 1;
+                    g.4 |= extra;
+                }
+                None => groups.push((a.result.method.clone(), x, y, 1, extra)),
+            }
         }
+    }
+    let bound_text = |name: &str, (lo, hi): Bounds| match (lo, hi) {
+        (Some(l), Some(u)) => Some(format!("{l:.2} < {name} <= {u:.2}")),
+        (Some(l), None) => Some(format!("{name} > {l:.2}")),
+        (None, Some(u)) => Some(format!("{name} <= {u:.2}")),
+        (None, None) => None,
+    };
+    const MAX_RECTS: usize = 8;
+    let shown_groups = groups.len().min(MAX_RECTS);
+    let rects: Vec<Rect> = groups
+        .iter()
+        .take(MAX_RECTS)
+        .map(|(method, x, y, n, extra)| {
+            let proj: Vec<String> = [
+                bound_text("meanEntropy", *x),
+                bound_text("medianEntropy", *y),
+            ]
+            .into_iter()
+            .flatten()
+            .collect();
+            let proj = if proj.is_empty() {
+                "no bound in this plane".to_string()
+            } else {
+                proj.join(" and ")
+            };
+            Rect {
+                label: format!(
+                    "{method}: {n} anchor{}: {proj}{}",
+                    if *n == 1 { "" } else { "s" },
+                    if *extra { " (+ std/IQR bounds)" } else { "" }
+                ),
+                x: *x,
+                y: *y,
+            }
+        })
+        .collect();
+    if groups.len() > shown_groups {
+        other_features = true;
     }
     let anchor_note = match anchors {
         None => "Anchors: not run.".to_string(),
         Some(_) if rects.is_empty() => "No border anchor with output +1.".to_string(),
-        Some(_) if other_features => "Rectangles: the anchors' bounds on meanEntropy and medianEntropy (bounds on the other two features are not drawn).".to_string(),
+        Some(_) if other_features => format!("Rectangles: the anchors' bounds on meanEntropy and medianEntropy, anchors with the same bounds in this plane merged (their bounds on the other two features are not drawn){}.", if groups.len() > shown_groups { format!("; the first {shown_groups} of {} rectangles are drawn", groups.len()) } else { String::new() }),
         Some(_) => "Rectangles: the anchors of the border points (each the region of the plane its rule covers).".to_string(),
     };
     plots::region_plane(
