@@ -40,7 +40,12 @@ pub fn reference(rel: &str) -> PathBuf {
 /// must fail loudly, never skip silently.
 pub fn python(name: &str) -> PathBuf {
     let root = workspace_root();
-    let py = root.join("target").join("pyenv").join(name).join("bin").join("python");
+    let py = root
+        .join("target")
+        .join("pyenv")
+        .join(name)
+        .join("bin")
+        .join("python");
     let ready = root.join("target").join("pyenv").join(name).join(".ready");
     if ready.exists() && py.exists() {
         return py;
@@ -80,11 +85,14 @@ pub fn run_python(name: &str, script: &str, args: &[&str]) -> String {
 pub fn temp_dir(tag: &str) -> PathBuf {
     use std::sync::atomic::{AtomicUsize, Ordering};
     static N: AtomicUsize = AtomicUsize::new(0);
-    let dir = workspace_root().join("target").join("test-tmp").join(format!(
-        "{tag}-{}-{}",
-        std::process::id(),
-        N.fetch_add(1, Ordering::Relaxed)
-    ));
+    let dir = workspace_root()
+        .join("target")
+        .join("test-tmp")
+        .join(format!(
+            "{tag}-{}-{}",
+            std::process::id(),
+            N.fetch_add(1, Ordering::Relaxed)
+        ));
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).expect("create temp dir");
     dir

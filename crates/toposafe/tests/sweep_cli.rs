@@ -160,7 +160,8 @@ fn entrypoint() -> PathBuf {
 fn entrypoint_shards_from_scheduler_variables_merge_to_the_unsharded_run() {
     let dir = testkit::temp_dir("sweep-entrypoint");
     let whole = reference(&dir);
-    let schedulers: [(&str, Vec<Vec<(&str, String)>>); 2] = [
+    type Task = Vec<(&'static str, String)>;
+    let schedulers: [(&str, Vec<Task>); 2] = [
         // Slurm job array submitted as --array=1-3
         (
             "slurm",

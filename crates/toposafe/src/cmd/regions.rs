@@ -201,7 +201,11 @@ pub fn run(args: Args) -> Result<()> {
 }
 
 /// The model's inputs must be the requested feature set, in order (names may be paper or toposafe).
-fn check_model_features(model: &KernelModel, data: &SplitData, path: &Path) -> Result<()> {
+pub(crate) fn check_model_features(
+    model: &KernelModel,
+    data: &SplitData,
+    path: &Path,
+) -> Result<()> {
     let model_features: Vec<Option<safety::Feature>> = model
         .feature_names
         .iter()

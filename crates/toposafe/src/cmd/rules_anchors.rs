@@ -397,7 +397,7 @@ pub fn run(args: Args) -> Result<()> {
     let model = match &args.model_from {
         Some(path) => {
             let model = safety::load_paper_model(path).map_err(bad_input)?;
-            check_model_features(&model, &data, path)?;
+            super::regions::check_model_features(&model, &data, path)?;
             model
         }
         None => {
@@ -504,24 +504,6 @@ pub fn run(args: Args) -> Result<()> {
         &serde_json::to_vec_pretty(&doc)?,
     )?;
     write_atomic(&args.out.join("union_metrics.csv"), csv.as_bytes())?;
-    Ok(())
-}
-
-fn check_model_features(model: &KernelModel, data: &SplitData, path: &Path) -> Result<()> {
-    let got: Vec<Option<safety::Feature>> = model
-        .feature_names
-        .iter()
-        .map(|n| safety::Feature::from_column(n))
-        .collect();
-    let wanted: Vec<Option<safety::Feature>> = data.features.iter().map(|&f| Some(f)).collect();
-    if got != wanted {
-        return Err(bad_input_msg(format!(
-            "{}: model features [{}] differ from the requested feature set [{}]",
-            path.display(),
-            model.feature_names.join(", "),
-            data.feature_names.join(", ")
-        )));
-    }
     Ok(())
 }
 
