@@ -90,40 +90,81 @@ pub enum FeaturesArg {
     Behavior,
 }
 
+impl From<LabelArg> for Label {
+    fn from(arg: LabelArg) -> Label {
+        match arg {
+            LabelArg::Safe => Label::Safe,
+            LabelArg::Efficient => Label::Efficient,
+            LabelArg::Compliant => Label::Compliant,
+        }
+    }
+}
+
+impl From<FeaturesArg> for FeatureSet {
+    fn from(arg: FeaturesArg) -> FeatureSet {
+        match arg {
+            FeaturesArg::Topological => FeatureSet::Topological,
+            FeaturesArg::TopologicalExtended => FeatureSet::TopologicalExtended,
+            FeaturesArg::Behavior => FeatureSet::Behavior,
+        }
+    }
+}
+
+/// `--name value` must lie in the open interval (0, 1).
+pub(crate) fn check_open_unit(name: &str, value: f64) -> Result<()> {
+    if value > 0.0 && value < 1.0 {
+        Ok(())
+    } else {
+        Err(bad_input_msg(format!(
+            "--{name} {value}: expected 0 < {name} < 1"
+        )))
+    }
+}
+
+/// The dataset split the way every analysis command takes it: the paper's split files from
+/// `split_dir`, else a seeded 40/10/50 split (`seed`, default 0), stratified by `label` if asked.
+pub(crate) fn load_split_data(
+    dataset: &Path,
+    split_dir: Option<&Path>,
+    seed: Option<u64>,
+    stratify: bool,
+    label: Label,
+    set: FeatureSet,
+    mapping: LabelMapping,
+) -> Result<(Split, SplitData)> {
+    let dataset = Dataset::load(dataset).map_err(bad_input)?;
+    let split = match split_dir {
+        Some(dir) => Split::from_dir(dir, &dataset).map_err(bad_input)?,
+        None => {
+            let all: Vec<usize> = (0..dataset.len()).collect();
+            let y = if stratify {
+                Some(dataset.labels(label, mapping, &all).map_err(bad_input)?)
+            } else {
+                None
+            };
+            Split::random(dataset.len(), seed.unwrap_or(0), y.as_deref()).map_err(bad_input)?
+        }
+    };
+    let data = SplitData::new(&dataset, &split, set, label, mapping).map_err(bad_input)?;
+    Ok((split, data))
+}
+
 #[derive(Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
 pub enum CompatArg {
     Paper,
 }
 
 pub fn run(args: Args) -> Result<()> {
-    let label = match args.label {
-        LabelArg::Safe => Label::Safe,
-        LabelArg::Efficient => Label::Efficient,
-        LabelArg::Compliant => Label::Compliant,
-    };
-    let set = match args.features {
-        FeaturesArg::Topological => FeatureSet::Topological,
-        FeaturesArg::TopologicalExtended => FeatureSet::TopologicalExtended,
-        FeaturesArg::Behavior => FeatureSet::Behavior,
-    };
+    let label = Label::from(args.label);
+    let set = FeatureSet::from(args.features);
     let paper = args.compat == Some(CompatArg::Paper);
     let mapping = if paper {
         LabelMapping::Paper
     } else {
         LabelMapping::Correct
     };
-    if !(args.epsilon > 0.0 && args.epsilon < 1.0) {
-        return Err(bad_input_msg(format!(
-            "--epsilon {}: expected 0 < epsilon < 1",
-            args.epsilon
-        )));
-    }
-    if !(args.delta > 0.0 && args.delta < 1.0) {
-        return Err(bad_input_msg(format!(
-            "--delta {}: expected 0 < delta < 1",
-            args.delta
-        )));
-    }
+    check_open_unit("epsilon", args.epsilon)?;
+    check_open_unit("delta", args.delta)?;
     let params = match (args.c, args.gamma) {
         (Some(c), Some(gamma)) => SvmParams::Plain {
             c,
@@ -143,20 +184,15 @@ pub fn run(args: Args) -> Result<()> {
         ..SolverOptions::default()
     };
 
-    let dataset = Dataset::load(&args.dataset).map_err(bad_input)?;
-    let split = match &args.split_dir {
-        Some(dir) => Split::from_dir(dir, &dataset).map_err(bad_input)?,
-        None => {
-            let all: Vec<usize> = (0..dataset.len()).collect();
-            let y = if args.stratify {
-                Some(dataset.labels(label, mapping, &all).map_err(bad_input)?)
-            } else {
-                None
-            };
-            Split::random(dataset.len(), args.seed.unwrap_or(0), y.as_deref()).map_err(bad_input)?
-        }
-    };
-    let data = SplitData::new(&dataset, &split, set, label, mapping).map_err(bad_input)?;
+    let (split, data) = load_split_data(
+        &args.dataset,
+        args.split_dir.as_deref(),
+        args.seed,
+        args.stratify,
+        label,
+        set,
+        mapping,
+    )?;
     let model = match &args.model_from {
         Some(path) => {
             let model = safety::load_paper_model(path).map_err(bad_input)?;

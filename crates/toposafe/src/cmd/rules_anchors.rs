@@ -16,8 +16,8 @@ use rules::anchors::union::{
 use rules::anchors::{AnchorConfig, AnchorExplainer, Classifier, Explanation};
 use rules::{Condition, Op, Rule, RuleSet};
 use safety::{
-    Dataset, FeatureSet, KernelModel, Label, LabelMapping, Part, RegionConfig, SolverOptions,
-    Split, SplitData, SvmParams,
+    FeatureSet, KernelModel, Label, LabelMapping, Part, RegionConfig, SolverOptions, SplitData,
+    SvmParams,
 };
 use serde_json::json;
 use std::fmt::Write as _;
@@ -311,34 +311,16 @@ impl TaylorRbf {
 }
 
 pub fn run(args: Args) -> Result<()> {
-    let label = match args.label {
-        LabelArg::Safe => Label::Safe,
-        LabelArg::Efficient => Label::Efficient,
-        LabelArg::Compliant => Label::Compliant,
-    };
-    let set = match args.features {
-        FeaturesArg::Topological => FeatureSet::Topological,
-        FeaturesArg::TopologicalExtended => FeatureSet::TopologicalExtended,
-        FeaturesArg::Behavior => FeatureSet::Behavior,
-    };
+    let label = Label::from(args.label);
+    let set = FeatureSet::from(args.features);
     let paper = matches!(args.compat, Some(CompatArg::Paper));
     let mapping = if paper {
         LabelMapping::Paper
     } else {
         LabelMapping::Correct
     };
-    if !(args.epsilon > 0.0 && args.epsilon < 1.0) {
-        return Err(bad_input_msg(format!(
-            "--epsilon {}: expected 0 < epsilon < 1",
-            args.epsilon
-        )));
-    }
-    if !(args.delta > 0.0 && args.delta < 1.0) {
-        return Err(bad_input_msg(format!(
-            "--delta {}: expected 0 < delta < 1",
-            args.delta
-        )));
-    }
+    super::regions::check_open_unit("epsilon", args.epsilon)?;
+    super::regions::check_open_unit("delta", args.delta)?;
     if !(args.border > 0.0 && args.border.is_finite()) {
         return Err(bad_input_msg(format!(
             "--border {}: expected a positive number (score units)",
@@ -366,18 +348,15 @@ pub fn run(args: Args) -> Result<()> {
         .map_err(|e| bad_input_msg(format!("--threshold/--beam-size: {e}")))?;
     let anchor_seed = args.anchor_seed.or(args.seed).unwrap_or(0);
 
-    let dataset = Dataset::load(&args.dataset).map_err(bad_input)?;
-    if dataset.is_empty() {
-        return Err(bad_input_msg(format!(
-            "{}: no rows",
-            args.dataset.display()
-        )));
-    }
-    let split = match &args.split_dir {
-        Some(dir) => Split::from_dir(dir, &dataset).map_err(bad_input)?,
-        None => Split::random(dataset.len(), args.seed.unwrap_or(0), None).map_err(bad_input)?,
-    };
-    let data = SplitData::new(&dataset, &split, set, label, mapping).map_err(bad_input)?;
+    let (_, data) = super::regions::load_split_data(
+        &args.dataset,
+        args.split_dir.as_deref(),
+        args.seed,
+        false,
+        label,
+        set,
+        mapping,
+    )?;
     if data.train.is_empty() || data.test.is_empty() || data.calib.is_empty() {
         return Err(bad_input_msg(format!(
             "{}: the split has an empty part (train {}, test {}, calibration {} rows)",

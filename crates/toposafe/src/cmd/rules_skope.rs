@@ -9,7 +9,7 @@ use crate::output::write_atomic;
 use anyhow::Result;
 use rules::skope::{OobMode, SearchParams, SkopeParams, TableMetrics, Target, run_experiment};
 use rules::{Confusion, Rule};
-use safety::{Dataset, FeatureSet, Label, LabelMapping, Part, Split, SplitData};
+use safety::{FeatureSet, Label, LabelMapping, Part, SplitData};
 use serde_json::json;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -67,40 +67,21 @@ struct ModelOut {
 }
 
 pub fn run(args: Args) -> Result<()> {
-    use super::regions::{FeaturesArg, LabelArg};
-    let label = match args.label {
-        LabelArg::Safe => Label::Safe,
-        LabelArg::Efficient => Label::Efficient,
-        LabelArg::Compliant => Label::Compliant,
-    };
-    let set = match args.features {
-        FeaturesArg::Topological => FeatureSet::Topological,
-        FeaturesArg::TopologicalExtended => FeatureSet::TopologicalExtended,
-        FeaturesArg::Behavior => FeatureSet::Behavior,
-    };
+    let label = Label::from(args.label);
+    let set = FeatureSet::from(args.features);
     let paper = args.compat.is_some();
     if args.n_iter == 0 {
         return Err(bad_input_msg("--n-iter must be at least 1"));
     }
-    let dataset = Dataset::load(&args.dataset).map_err(bad_input)?;
-    let split = match &args.split_dir {
-        Some(dir) => Split::from_dir(dir, &dataset).map_err(bad_input)?,
-        None => {
-            let all: Vec<usize> = (0..dataset.len()).collect();
-            let y = if args.stratify {
-                Some(
-                    dataset
-                        .labels(label, LabelMapping::Correct, &all)
-                        .map_err(bad_input)?,
-                )
-            } else {
-                None
-            };
-            Split::random(dataset.len(), args.seed.unwrap_or(0), y.as_deref()).map_err(bad_input)?
-        }
-    };
-    let data =
-        SplitData::new(&dataset, &split, set, label, LabelMapping::Correct).map_err(bad_input)?;
+    let (_, data) = super::regions::load_split_data(
+        &args.dataset,
+        args.split_dir.as_deref(),
+        args.seed,
+        args.stratify,
+        label,
+        set,
+        LabelMapping::Correct,
+    )?;
     if data.test.is_empty() {
         return Err(bad_input_msg(format!(
             "{}: the test part is empty",
