@@ -14,10 +14,22 @@ cp ../crates/navsim/configs/*.yaml corpus/config_yaml/ 2>/dev/null || true
 cp "$shared"/reference/paper-data/repo_csv/*/configTopological.yaml corpus/config_yaml/ 2>/dev/null || true
 head -c 4000 "$shared/reference/paper-data/repo_csv/ExpTopologicalCollision/dataset.csv" > corpus/dataset_csv/paper.csv 2>/dev/null || true
 head -c 4000 "$shared/reference/paper-data/fixtures/collision_run2_positions.csv" > corpus/positions/fixture.csv 2>/dev/null || true
+mkdir -p logs
+# libFuzzer's progress goes to fuzz/logs/<target>.log; its tail is printed on a failure.
+run() {
+  local target=$1 log=logs/$1.log; shift
+  if ! cargo fuzz run --release "$target" "$@" > "$log" 2>&1; then
+    tail -n 60 "$log"
+    echo "fuzz: $target FAILED (crash input under fuzz/artifacts/$target; keep it in fuzz/regressions/$target)"
+    return 1
+  fi
+  echo "fuzz: $target: $(grep -E 'DONE|Done' "$log" | tail -n 1)"
+}
+cargo fuzz build --release >/dev/null 2>logs/build.log || { tail -n 40 logs/build.log; exit 1; }
 for target in config_yaml dataset_csv positions; do
   if [ -d "regressions/$target" ] && [ -n "$(ls -A "regressions/$target")" ]; then
-    cargo fuzz run --release "$target" "regressions/$target"/* -- -runs=0
+    run "$target" "regressions/$target"/* -- -runs=0
   fi
-  cargo fuzz run --release "$target" "corpus/$target" -- -max_total_time="$secs" -max_len=8192
+  run "$target" "corpus/$target" -- -max_total_time="$secs" -max_len=8192
 done
 echo "fuzz: all targets ran ${secs}s without a crash"
