@@ -43,10 +43,11 @@ pub struct Args {
     /// (compact binary, see docs/simulator.md).
     #[arg(long, value_enum)]
     pub record_positions: Option<PositionsFormat>,
-    /// Output directory (must not exist or be empty, unless --force).
+    /// Output run directory: new or empty starts the run; an interrupted run of the same experiment
+    /// and seeds is resumed; anything else is refused unless --force.
     #[arg(long)]
     pub out: PathBuf,
-    /// Replace an existing non-empty output directory.
+    /// Replace an existing output directory (another run's, a complete one, or any non-empty one).
     #[arg(long)]
     pub force: bool,
     /// No progress bar.
