@@ -8,12 +8,12 @@ cd "$(dirname "$0")"
 secs=${1:-30}
 export RUSTC_BOOTSTRAP=1
 command -v cargo-fuzz >/dev/null || cargo install cargo-fuzz --locked --version 0.13.2
-shared=${TOPOSAFE_SHARED:-../../shared}
+ref_root=${TOPOSAFE_REFERENCE:-../reference}
 mkdir -p corpus/config_yaml corpus/dataset_csv corpus/positions
 cp ../crates/navsim/configs/*.yaml corpus/config_yaml/ 2>/dev/null || true
-cp "$shared"/reference/paper-data/repo_csv/*/configTopological.yaml corpus/config_yaml/ 2>/dev/null || true
-head -c 4000 "$shared/reference/paper-data/repo_csv/ExpTopologicalCollision/dataset.csv" > corpus/dataset_csv/paper.csv 2>/dev/null || true
-head -c 4000 "$shared/reference/paper-data/fixtures/collision_run2_positions.csv" > corpus/positions/fixture.csv 2>/dev/null || true
+cp "$ref_root"/paper-data/repo_csv/*/configTopological.yaml corpus/config_yaml/ 2>/dev/null || true
+head -c 4000 "$ref_root/paper-data/repo_csv/ExpTopologicalCollision/dataset.csv" > corpus/dataset_csv/paper.csv 2>/dev/null || true
+head -c 4000 "$ref_root/paper-data/fixtures/collision_run2_positions.csv" > corpus/positions/fixture.csv 2>/dev/null || true
 mkdir -p logs
 # libFuzzer's progress goes to fuzz/logs/<target>.log; its tail is printed on a failure.
 run() {

@@ -14,7 +14,7 @@ Models (the black box explained):
 Examples:
   $PY scripts/anchors_ref.py --train train.csv --points pts.csv --model box --threshold 0.95 --seed 0
   $PY scripts/anchors_ref.py --train train.csv --points pts.csv --model paper-svm \
-      --svm-dir ../shared/reference/paper-data/svm_models --experiment ExpTopologicalCollision --method cp \
+      --svm-dir reference/paper-data/svm_models --experiment ExpTopologicalCollision --method cp \
       --threshold 0.5 --repeats 5
 """
 import argparse

@@ -13,8 +13,8 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 exp=${1:-ExpTopologicalCollision}
 method=${2:-ps}
 threads=${3:-1}
-shared=${TOPOSAFE_SHARED:-$root/../shared}
-ref="$shared/reference/paper-data"
+ref_root=${TOPOSAFE_REFERENCE:-$root/reference}
+ref="$ref_root/paper-data"
 label=safe; [ "$exp" = ExpTopologicalDeadlock ] && label=efficient
 features=topological; [ "$exp" = ExpBehaviorCollision ] && features=behavior
 cd "$root"

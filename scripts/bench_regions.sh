@@ -5,8 +5,8 @@
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 repeats="${1:-7}"
-shared="${TOPOSAFE_SHARED:-$root/../shared}"
-exp="$shared/reference/paper-data/repo_csv/ExpTopologicalCollision"
+ref_root="${TOPOSAFE_REFERENCE:-$root/reference}"
+exp="$ref_root/paper-data/repo_csv/ExpTopologicalCollision"
 py="$root/target/pyenv/peers/bin/python"
 [ -x "$py" ] || bash "$root/scripts/pyenv.sh" peers >/dev/null
 cargo build --release -q -p safety --example bench_regions --manifest-path "$root/Cargo.toml"

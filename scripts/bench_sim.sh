@@ -21,8 +21,7 @@
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 runs=20
-config="$root/../shared/reference/paper-data/repo_csv/ExpTopologicalCollision/configTopological.yaml"
-[ -f "$config" ] || config=/work/shared/reference/paper-data/repo_csv/ExpTopologicalCollision/configTopological.yaml
+config="${TOPOSAFE_REFERENCE:-$root/reference}/paper-data/repo_csv/ExpTopologicalCollision/configTopological.yaml"
 threads="1 2"
 repeat=1
 build=1

@@ -7,7 +7,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 N_ITER="${1:-10}"
-REF=../shared/reference/paper-data/repo_csv/ExpTopologicalCollision
+REF=${TOPOSAFE_REFERENCE:-reference}/paper-data/repo_csv/ExpTopologicalCollision
 TMP=$(mktemp -d)
 trap 'rm -rf "$TMP"' EXIT
 

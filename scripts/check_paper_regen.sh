@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Regenerates all 10,000 runs of both paper datasets with `toposafe simulate` (navground-0.2
 # semantics, the embedded paper configs) and compares them column by column with the published
-# dataset.csv files (../shared/reference/paper-data/repo_csv/ExpTopological{Collision,Deadlock}).
+# dataset.csv files (reference/paper-data/repo_csv/ExpTopological{Collision,Deadlock}).
 #
 # Usage: scripts/check_paper_regen.sh [--threads K] [--runs N] [--out DIR] [--bin PATH]
 # Prints, per dataset, the number of rows compared and the number of differing values per column,
@@ -22,7 +22,7 @@ while [ $# -gt 0 ]; do
     *) echo "unknown argument $1" >&2; exit 2 ;;
   esac
 done
-shared="${TOPOSAFE_SHARED:-$root/../shared}"
+ref_root="${TOPOSAFE_REFERENCE:-$root/reference}"
 if [ ! -x "$bin" ]; then
   (cd "$root" && cargo build --release -p toposafe)
 fi
@@ -32,8 +32,8 @@ mkdir -p "$out"
 status=0
 for exp in collision deadlock; do
   case $exp in
-    collision) ref="$shared/reference/paper-data/repo_csv/ExpTopologicalCollision/dataset.csv" ;;
-    deadlock) ref="$shared/reference/paper-data/repo_csv/ExpTopologicalDeadlock/dataset.csv" ;;
+    collision) ref="$ref_root/paper-data/repo_csv/ExpTopologicalCollision/dataset.csv" ;;
+    deadlock) ref="$ref_root/paper-data/repo_csv/ExpTopologicalDeadlock/dataset.csv" ;;
   esac
   start=$(date +%s.%N)
   "$bin" simulate --preset "$exp" --runs "$runs" --threads "$threads" --out "$out/$exp" --force --quiet

@@ -296,7 +296,7 @@ def main(argv=None):
     ap.add_argument('--out', required=True)
     ap.add_argument('--verify', metavar='REF_DIR', default=None,
                     help='also compare each run with a navground_ref.py folder (e.g. '
-                         '/work/shared/reference/navground/v0.2.2_sm0.1_seeds0-2); exit 1 on '
+                         'reference/navground/v0.2.2_sm0.1_seeds0-2); exit 1 on '
                          'any difference')
     a = ap.parse_args(argv)
 

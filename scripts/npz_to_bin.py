@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Converts a navground reference .npz (../shared/reference/navground/*/poses/run_<seed>.npz) into a
+"""Converts a navground reference .npz (reference/navground/*/poses/run_<seed>.npz) into a
 flat little-endian file the Rust tests can read without numpy:
 
     magic b"NPZBIN1\\0", u32 number of arrays, then per array:

@@ -3,7 +3,7 @@
 
 Run with the `xai` venv (numpy 1.25.1, scikit-learn 1.3.0, pandas, skope-rules 1.0.1, six).
 skope-rules 1.0.1 does not import on this stack as shipped; `load_skope_rules` installs runtime
-shims (same approach as shared/tools/xai_ref.py; no package file is modified).
+shims (same approach as the reference tooling's xai_ref.py; no package file is modified).
 
 Input CSV: header row, feature columns, and a 0/1 column `y` (1 = the target class).
 

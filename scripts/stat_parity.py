@@ -7,7 +7,7 @@ Usage (peers venv: numpy, scipy, pandas):
 Either file may be a toposafe `runs.csv` (seed, safety_margin, eta, tau, steps, collisions,
 deadlocks, mean_entropy, median_entropy, std_entropy, iqr_entropy, ...), the paper's `dataset.csv`
 (SafetyMargin, Eta, Tau, NumberOfCollisions, [NumberOfDeadlocks], meanEntropy, medianEntropy,
-stdsEntropy, iqrsEntropy; row i = seed i) or a /work/shared/tools/navground_ref.py `runs.csv`
+stdsEntropy, iqrsEntropy; row i = seed i) or a scripts/navground_ref.py `runs.csv`
 (n_collision_records, n_deadlocked_paper, meanEntropy, ...). Columns are matched by name.
 
 Tests (each only when both files have the column):

@@ -1,7 +1,7 @@
 //! The one place where navground 0.2.2 (the paper's data) and navground 0.7.0 (current) differ for
 //! the Cross / HL / 2WDiff experiment. Everything else in the simulator is shared code.
 //!
-//! See `docs/simulator.md` and `../shared/specs/navground-0.2.2.md` for the full list:
+//! See `docs/simulator.md` for the full list:
 //! pose integration, controller arrival and "still" test, command frame while braking,
 //! stuck-test timing and `speed_tolerance` handling.
 

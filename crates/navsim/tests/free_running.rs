@@ -1,5 +1,5 @@
 //! (c) Free-running whole runs against navground's recorded f32 poses, twists and commands
-//! (../shared/reference/navground, made with navground 0.2.2 and 0.7.0 by tools/navground_ref.py),
+//! (reference/navground, made with navground 0.2.2 and 0.7.0 by scripts/navground_ref.py),
 //! plus collision records and final stuck-since times from its runs.jsonl.
 
 mod common;

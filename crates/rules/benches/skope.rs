@@ -8,7 +8,7 @@ use std::path::Path;
 
 fn paper_train() -> (Vec<Vec<f64>>, Vec<bool>, Vec<String>) {
     let path = Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../../../shared/reference/paper-data/repo_csv/ExpTopologicalCollision/train.csv");
+        .join("../../reference/paper-data/repo_csv/ExpTopologicalCollision/train.csv");
     let text = std::fs::read_to_string(path).expect("paper train.csv");
     let mut lines = text.lines();
     let header: Vec<&str> = lines.next().unwrap().split(',').collect();

@@ -171,12 +171,7 @@ fn read_csv(path: &std::path::Path) -> (Vec<String>, Vec<Vec<f64>>) {
 /// no-collision model TP 520, FP 88, TN 335, FN 57.
 #[test]
 fn paper_rule_files_reproduce_the_papers_confusions() {
-    let dir = std::env::var("TOPOSAFE_SHARED")
-        .map(std::path::PathBuf::from)
-        .unwrap_or_else(|_| {
-            std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared")
-        })
-        .join("reference/paper-data/repo_csv/ExpTopologicalCollision");
+    let dir = testkit::reference("paper-data/repo_csv/ExpTopologicalCollision");
     let (header, rows) = read_csv(&dir.join("test.csv"));
     let out = header.iter().position(|h| h == "output").unwrap();
     let collided: Vec<bool> = rows.iter().map(|r| r[out] > 0.0).collect();

@@ -1,4 +1,4 @@
-//! Test support shared by every crate's tests: paths to `../shared/reference` and the cached Python
+//! Test support shared by every crate's tests: paths to the vendored `reference/` data and the cached Python
 //! venvs that hold the reference peers (gudhi, scikit-learn, navground, skope-rules, anchor-exp).
 //!
 //! The venvs are created on first use by `scripts/pyenv.sh NAME` (pinned requirements in
@@ -22,17 +22,19 @@ pub fn workspace_root() -> PathBuf {
         .to_path_buf()
 }
 
-/// `../shared` next to the workspace (override with `TOPOSAFE_SHARED`).
-pub fn shared_dir() -> PathBuf {
-    if let Ok(dir) = std::env::var("TOPOSAFE_SHARED") {
+/// The vendored reference data: `reference/` at the workspace root (override with
+/// `TOPOSAFE_REFERENCE`). Everything in it ships with the repository; `reference/README.md` gives
+/// each file's provenance and licence situation.
+pub fn reference_dir() -> PathBuf {
+    if let Ok(dir) = std::env::var("TOPOSAFE_REFERENCE") {
         return PathBuf::from(dir);
     }
-    workspace_root().join("..").join("shared")
+    workspace_root().join("reference")
 }
 
-/// `../shared/reference/<rel>`.
+/// `reference/<rel>`.
 pub fn reference(rel: &str) -> PathBuf {
-    shared_dir().join("reference").join(rel)
+    reference_dir().join(rel)
 }
 
 /// Path of the Python interpreter of venv `name`, creating the venv (once, under a file lock) if

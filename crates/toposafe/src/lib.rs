@@ -5,5 +5,6 @@
 pub mod cmd;
 pub mod exit;
 pub mod output;
+pub mod published;
 pub mod runs_parquet;
 pub mod sweep;

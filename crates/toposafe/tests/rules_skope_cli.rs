@@ -23,10 +23,7 @@ fn root() -> PathBuf {
 }
 
 fn exp(rel: &str) -> String {
-    std::env::var("TOPOSAFE_SHARED")
-        .map(PathBuf::from)
-        .unwrap_or_else(|_| root().join("..").join("shared"))
-        .join("reference/paper-data/repo_csv/ExpTopologicalCollision")
+    testkit::reference("paper-data/repo_csv/ExpTopologicalCollision")
         .join(rel)
         .display()
         .to_string()

@@ -1,5 +1,5 @@
 //! `toposafe simulate` end to end: exact regeneration of the paper's published datasets
-//! (../shared/reference/paper-data/repo_csv/*/dataset.csv, made by navground 0.2.2), the
+//! (reference/paper-data/repo_csv/*/dataset.csv, made by navground 0.2.2), the
 //! navground 0.2.2 position fixture, determinism across thread counts and batches, positions
 //! formats, and bad input (exit 2, key path in the message, no output directory).
 

@@ -1,4 +1,4 @@
-//! Readers for the navground reference runs in `../shared/reference/navground` (converted from
+//! Readers for the navground reference runs in `reference/navground` (converted from
 //! .npz by `scripts/npz_to_bin.py` through the `peers` venv's numpy).
 #![allow(dead_code)]
 
@@ -67,7 +67,7 @@ pub fn load_npz(npz: &Path) -> HashMap<String, Array> {
     m
 }
 
-/// `../shared/reference/navground/v<ver>_sm<sm>_seeds0-2`.
+/// `reference/navground/v<ver>_sm<sm>_seeds0-2`.
 pub fn ref_dir(ver: &str, sm: &str) -> PathBuf {
     testkit::reference(&format!("navground/v{ver}_sm{sm}_seeds0-2"))
 }

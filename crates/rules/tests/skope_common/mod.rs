@@ -14,12 +14,9 @@ pub fn root() -> PathBuf {
         .to_path_buf()
 }
 
-/// `shared/reference/<rel>` (TOPOSAFE_SHARED overrides `../shared`).
+/// `reference/<rel>`, the vendored reference data.
 pub fn reference(rel: &str) -> PathBuf {
-    let shared = std::env::var("TOPOSAFE_SHARED")
-        .map(PathBuf::from)
-        .unwrap_or_else(|_| root().join("..").join("shared"));
-    shared.join("reference").join(rel)
+    testkit::reference(rel)
 }
 
 pub const TOPO: [&str; 4] = ["meanEntropy", "medianEntropy", "stdsEntropy", "iqrsEntropy"];

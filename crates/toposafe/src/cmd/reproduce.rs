@@ -11,6 +11,7 @@
 
 use crate::exit::{bad_input, bad_input_msg};
 use crate::output::write_atomic;
+use crate::published::{Published, Source};
 use anyhow::{Context, Result};
 use indicatif::{MultiProgress, ProgressBar, ProgressStyle};
 use navsim::{ExperimentConfig, Semantics};
@@ -44,12 +45,11 @@ pub struct Args {
     /// Output folder (refused if it exists and is not empty, unless --force).
     #[arg(long, value_name = "DIR", default_value = "reproduce-out")]
     pub out: PathBuf,
-    /// Skip simulation: analyse the paper's published datasets and splits (a folder with
-    /// repo_csv/ and svm_models/, as ../shared/reference/paper-data, the default when no value is
-    /// given).
-    #[arg(long, value_name = "DIR", num_args = 0..=1,
-          default_missing_value = "../shared/reference/paper-data")]
-    pub from_published: Option<PathBuf>,
+    /// Skip simulation: analyse the paper's published datasets and splits. Without DIR: the copy
+    /// embedded in toposafe. DIR: a folder in the paper-data layout (repo_csv/<experiment>/ and
+    /// svm_models/) or a checkout of the paper's repository (<experiment>/[simulationVictor/]).
+    #[arg(long, value_name = "DIR", num_args = 0..=1)]
+    pub from_published: Option<Option<PathBuf>>,
     /// Reproduce the paper's numbers: its label mapping, PS index, CP quantile, SkopeRules build,
     /// its exported SVMs (with --from-published) and the 3000-step behaviour baseline.
     #[arg(long, value_enum)]
@@ -216,9 +216,16 @@ pub fn run(args: Args) -> Result<()> {
             .map(|n| n.get())
             .unwrap_or(1)
     });
-    if let Some(dir) = &args.from_published {
-        check_published(dir)?;
-    }
+    let published = args
+        .from_published
+        .as_ref()
+        .map(|d| {
+            Published::resolve(&match d {
+                Some(dir) => Source::Dir(dir.clone()),
+                None => Source::Embedded,
+            })
+        })
+        .transpose()?;
     check_out(&args.out, args.force)?;
     let staging = staging_dir(&args.out)?;
     let pool = rayon::ThreadPoolBuilder::new()
@@ -228,6 +235,7 @@ pub fn run(args: Args) -> Result<()> {
     let result = pool.install(|| {
         build(
             &args,
+            published.as_ref(),
             compat,
             runs,
             threads,
@@ -256,20 +264,6 @@ pub fn run(args: Args) -> Result<()> {
             Err(e)
         }
     }
-}
-
-fn check_published(dir: &Path) -> Result<()> {
-    for spec in SPECS {
-        let ds = dir.join("repo_csv").join(spec.folder).join("dataset.csv");
-        if !ds.is_file() {
-            return Err(bad_input_msg(format!(
-                "--from-published {}: missing {} (expected the paper-data layout repo_csv/<experiment>/dataset.csv)",
-                dir.display(),
-                ds.display()
-            )));
-        }
-    }
-    Ok(())
 }
 
 /// Refuses a non-empty output folder unless `force`.
@@ -325,8 +319,10 @@ fn publish(staging: &Path, out: &Path) -> Result<()> {
     Ok(())
 }
 
+#[allow(clippy::too_many_arguments)]
 fn build(
     args: &Args,
+    published: Option<&Published>,
     compat: bool,
     runs: u32,
     threads: usize,
@@ -341,16 +337,16 @@ fn build(
     let mut gaps: Vec<String> = Vec::new();
 
     // 1. Data: published CSVs, or simulation + features.
-    let (prepared, source) = match &args.from_published {
-        Some(dir) => {
+    let (prepared, source) = match published {
+        Some(data) => {
             let p = st.run("load published data", SPECS.len() as u64, |pb| {
-                load_published(dir, compat, runs, args.runs.is_some(), pb)
+                load_published(data, compat, runs, args.runs.is_some(), pb)
             })?;
             (
                 p,
                 format!(
                     "the paper's published datasets and splits ({})",
-                    dir.display()
+                    data.origin
                 ),
             )
         }
@@ -383,7 +379,7 @@ fn build(
     })?;
 
     // 3. SVM, PS and CP regions.
-    let published_models = args.from_published.as_ref().map(|d| d.join("svm_models"));
+    let published_models = published.map(|d| d.models().to_path_buf());
     let fitted: Vec<std::result::Result<(Fitted, String), String>> =
         st.run("SVM / PS / CP regions", prepared.len() as u64, |pb| {
             Ok(prepared
@@ -466,7 +462,7 @@ fn build(
         command: std::env::args().collect::<Vec<_>>().join(" "),
         config: json!({
             "runs": runs,
-            "from_published": args.from_published.as_ref().map(|p| p.display().to_string()),
+            "from_published": published.map(|p| p.origin.clone()),
             "compat": if compat { "paper" } else { "none" },
             "epsilon": EPSILON,
             "delta_ps": if compat { serde_json::Value::Null } else { json!(DELTA) },
@@ -531,7 +527,7 @@ fn git_commit() -> String {
 // Data
 
 fn load_published(
-    dir: &Path,
+    data: &Published,
     compat: bool,
     runs: u32,
     subset: bool,
@@ -540,7 +536,7 @@ fn load_published(
     let mut cache: Vec<(&str, std::sync::Arc<Dataset>, Split)> = Vec::new();
     let mut out = Vec::new();
     for spec in SPECS {
-        let folder = dir.join("repo_csv").join(spec.folder);
+        let folder = data.folder(spec.folder).to_path_buf();
         if !cache.iter().any(|(f, _, _)| *f == spec.folder) {
             let ds = Dataset::load(&folder.join("dataset.csv")).map_err(bad_input)?;
             let split = Split::from_dir(&folder, &ds).map_err(bad_input)?;
