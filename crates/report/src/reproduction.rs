@@ -6,7 +6,7 @@ use crate::document::{Report, Section};
 use crate::figure::Figure;
 use crate::paper::{self, RATE_NAMES};
 use crate::provenance::Provenance;
-use crate::results::{Counts, Features, Results, Stage, Target};
+use crate::results::{self as res, Counts, Features, Results, Stage, Target};
 use crate::table::{Cell, Table};
 
 /// A figure slot: its title and the figure, or why it was not drawn.
@@ -208,7 +208,7 @@ fn table2(results: &Results) -> Section {
         }
         for (k, (name, p)) in RATE_NAMES.iter().zip(row.rates.values()).enumerate() {
             let m = match &ours {
-                Ok(r) => Measured::Value(r.counts.rates_pct()[k]),
+                Ok(r) => Measured::Value(res::rates_pct(&r.counts)[k]),
                 Err(e) => Measured::NotRun(e.clone()),
             };
             c.row(&[row.features, row.method, name], Some(p), m, 1);
@@ -282,10 +282,10 @@ fn anchor_rows(
         let vals = ours.as_ref().map(|a| {
             [
                 a.anchors.len() as f64,
-                100.0 * a.vs_method.covering(),
-                100.0 * a.vs_method.error_fdr(),
-                100.0 * a.vs_truth.covering(),
-                100.0 * a.vs_truth.error_fdr(),
+                100.0 * res::covering(&a.vs_method),
+                100.0 * res::error_fdr(&a.vs_method),
+                100.0 * res::covering(&a.vs_truth),
+                100.0 * res::error_fdr(&a.vs_truth),
             ]
         });
         let names = [
@@ -386,7 +386,7 @@ fn deadlock(results: &Results) -> Section {
         ] {
             let v = ours
                 .as_ref()
-                .map(|r| r.counts.rates_pct()[k])
+                .map(|r| res::rates_pct(&r.counts)[k])
                 .map_err(|e| e.clone());
             c.row(&[&stage, name], Some(p), meas(&v), 1);
         }
@@ -423,7 +423,7 @@ fn push_counts(t: &mut Table, stage: &str, method: &str, c: &Counts) {
         Cell::Int(c.tn as i64),
         Cell::Int(c.fn_ as i64),
     ];
-    row.extend(c.rates_pct().iter().map(|v| Cell::num(*v, 1)));
+    row.extend(res::rates_pct(c).iter().map(|v| Cell::num(*v, 1)));
     let _ = t.push(row);
 }
 
@@ -457,9 +457,9 @@ fn compliant(results: &Results) -> Section {
                 Cell::text(method),
                 Cell::text(paper_rule),
                 Cell::text(r.rule.clone()),
-                Cell::num(100.0 * r.vs_truth.covering(), 1),
-                Cell::num(100.0 * r.vs_truth.error_fdr(), 1),
-                Cell::num(100.0 * r.vs_truth.acc(), 1),
+                Cell::num(100.0 * res::covering(&r.vs_truth), 1),
+                Cell::num(100.0 * res::error_fdr(&r.vs_truth), 1),
+                Cell::num(100.0 * res::accuracy(&r.vs_truth), 1),
             ],
             Err(e) => vec![
                 Cell::text(method),

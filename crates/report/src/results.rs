@@ -28,30 +28,7 @@ impl<T> Stage<T> {
 }
 
 /// The prediction target: +1 = safe (no collision), efficient (no deadlock), compliant (neither).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Target {
-    Safe,
-    Efficient,
-    Compliant,
-}
-
-impl Target {
-    pub fn name(self) -> &'static str {
-        match self {
-            Target::Safe => "safe",
-            Target::Efficient => "efficient",
-            Target::Compliant => "compliant",
-        }
-    }
-    /// What −1 means.
-    pub fn bad(self) -> &'static str {
-        match self {
-            Target::Safe => "collision",
-            Target::Efficient => "deadlock",
-            Target::Compliant => "collision or deadlock",
-        }
-    }
-}
+pub use vocab::Outcome as Target;
 
 /// Model inputs.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -71,65 +48,38 @@ impl Features {
     }
 }
 
-/// TP, FP, TN, FN.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub struct Counts {
-    pub tp: u64,
-    pub fp: u64,
-    pub tn: u64,
-    pub fn_: u64,
+/// TP, FP, TN, FN: the shared confusion counts. The report's rates treat 0/0 as NaN, shown as
+/// "—" (see [`Cell::num`](crate::Cell::num)).
+pub use vocab::Confusion as Counts;
+
+const Z: vocab::ZeroDivision = vocab::ZeroDivision::Nan;
+
+/// ACC, F1, TPR, FPR, FNR, TNR in % (the order of [`crate::paper::RATE_NAMES`]).
+pub fn rates_pct(c: &Counts) -> [f64; 6] {
+    [
+        c.accuracy(Z),
+        c.f1(Z),
+        c.tpr(Z),
+        c.fpr(Z),
+        c.fnr(Z),
+        c.tnr(Z),
+    ]
+    .map(|v| 100.0 * v)
 }
 
-fn ratio(a: u64, b: u64) -> f64 {
-    if b == 0 {
-        f64::NAN
-    } else {
-        a as f64 / b as f64
-    }
+/// Anchors' "covering" = TP/(TP+FN).
+pub fn covering(c: &Counts) -> f64 {
+    c.tpr(Z)
 }
 
-impl Counts {
-    pub fn n(&self) -> u64 {
-        self.tp + self.fp + self.tn + self.fn_
-    }
-    pub fn acc(&self) -> f64 {
-        ratio(self.tp + self.tn, self.n())
-    }
-    pub fn f1(&self) -> f64 {
-        ratio(2 * self.tp, 2 * self.tp + self.fp + self.fn_)
-    }
-    pub fn tpr(&self) -> f64 {
-        ratio(self.tp, self.tp + self.fn_)
-    }
-    pub fn fpr(&self) -> f64 {
-        ratio(self.fp, self.fp + self.tn)
-    }
-    pub fn fnr(&self) -> f64 {
-        ratio(self.fn_, self.fn_ + self.tp)
-    }
-    pub fn tnr(&self) -> f64 {
-        ratio(self.tn, self.tn + self.fp)
-    }
-    /// ACC, F1, TPR, FPR, FNR, TNR in % (the order of [`crate::paper::RATE_NAMES`]).
-    pub fn rates_pct(&self) -> [f64; 6] {
-        [
-            self.acc(),
-            self.f1(),
-            self.tpr(),
-            self.fpr(),
-            self.fnr(),
-            self.tnr(),
-        ]
-        .map(|v| 100.0 * v)
-    }
-    /// Anchors' "covering" = TP/(TP+FN).
-    pub fn covering(&self) -> f64 {
-        self.tpr()
-    }
-    /// The union "error" of the paper's Table 3 = FP/(FP+TP).
-    pub fn error_fdr(&self) -> f64 {
-        ratio(self.fp, self.fp + self.tp)
-    }
+/// The union "error" of the paper's Table 3 = FP/(FP+TP).
+pub fn error_fdr(c: &Counts) -> f64 {
+    c.fdr(Z)
+}
+
+/// Accuracy (TP + TN) / N.
+pub fn accuracy(c: &Counts) -> f64 {
+    c.accuracy(Z)
 }
 
 /// One SkopeRules model (one target class).
@@ -162,7 +112,7 @@ impl SkopeResult {
         }
         let mut out = [0.0; 6];
         for m in &self.models {
-            for (o, v) in out.iter_mut().zip(m.counts.rates_pct()) {
+            for (o, v) in out.iter_mut().zip(rates_pct(&m.counts)) {
                 *o += v / self.models.len() as f64;
             }
         }
@@ -267,12 +217,12 @@ mod tests {
             tn: 329,
             fn_: 96,
         };
-        let r = c.rates_pct();
+        let r = rates_pct(&c);
         assert!((r[0] - 83.7).abs() < 1e-9);
         assert!((r[1] - 86.17).abs() < 0.005);
         assert!((r[2] - 84.11).abs() < 0.005);
         assert!((r[3] - 16.92).abs() < 0.005);
-        assert!((c.error_fdr() - 67.0 / 575.0).abs() < 1e-15);
+        assert!((error_fdr(&c) - 67.0 / 575.0).abs() < 1e-15);
     }
 
     // Spec §5.4: topological collision average ACC (0.837 + 0.855) / 2 = 0.846.

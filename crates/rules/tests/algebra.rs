@@ -1,6 +1,9 @@
 //! Rule algebra: canonical form, display, parsing, evaluation and metrics.
 
-use rules::{Condition, Confusion, FlatRows, Op, Rule, RuleError, RuleSet};
+use rules::{
+    Condition, Confusion, FlatRows, Op, Rule, RuleError, RuleSet, confusion_from_flags,
+    confusion_from_pm1, rule_metrics,
+};
 
 const NAMES: [&str; 4] = ["meanEntropy", "medianEntropy", "stdsEntropy", "iqrsEntropy"];
 
@@ -116,13 +119,12 @@ fn evaluation_on_rows_and_flat() {
 /// C = 0.687, FP/(FP+TP) = 0.0859 and E = FP/(FP+TN) = 39/396 = 0.0985.
 #[test]
 fn metrics_match_the_papers_worked_example() {
-    let m = Confusion {
+    let m = rule_metrics(&Confusion {
         tp: 415,
         fp: 39,
         tn: 357,
         fn_: 189,
-    }
-    .rule_metrics();
+    });
     assert!((m.coverage - 415.0 / 604.0).abs() < 1e-12);
     assert!((m.coverage - 0.687).abs() < 5e-4);
     assert!((m.error_fdr - 0.0859).abs() < 5e-5);
@@ -131,7 +133,7 @@ fn metrics_match_the_papers_worked_example() {
     assert!((m.precision - 415.0 / 454.0).abs() < 1e-12);
     let pred = [true, true, false, false, true];
     let labels = [1i8, -1, -1, 1, 1];
-    let c1 = Confusion::from_pm1(&pred, &labels, 1).unwrap();
+    let c1 = confusion_from_pm1(&pred, &labels, 1).unwrap();
     assert_eq!(
         c1,
         Confusion {
@@ -141,7 +143,7 @@ fn metrics_match_the_papers_worked_example() {
             fn_: 1
         }
     );
-    let cneg = Confusion::from_pm1(&pred, &labels, -1).unwrap();
+    let cneg = confusion_from_pm1(&pred, &labels, -1).unwrap();
     assert_eq!(
         cneg,
         Confusion {
@@ -151,8 +153,8 @@ fn metrics_match_the_papers_worked_example() {
             fn_: 1
         }
     );
-    assert!(Confusion::from_pm1(&pred, &[1.0, 0.0, 1.0, 1.0, 1.0], 1.0).is_err());
-    assert!(Confusion::from_pm1(&pred, &[1i8], 1).is_err());
+    assert!(confusion_from_pm1(&pred, &[1.0, 0.0, 1.0, 1.0, 1.0], 1.0).is_err());
+    assert!(confusion_from_pm1(&pred, &[1i8], 1).is_err());
 }
 
 fn read_csv(path: &std::path::Path) -> (Vec<String>, Vec<Vec<f64>>) {
@@ -210,7 +212,7 @@ fn paper_rule_files_reproduce_the_papers_confusions() {
         let pred = set.evaluate(&rows).unwrap();
         let actual: Vec<bool> = collided.iter().map(|&c| c == target).collect();
         assert_eq!(
-            Confusion::from_flags(&pred, &actual).unwrap(),
+            confusion_from_flags(&pred, &actual).unwrap(),
             expected,
             "{file}"
         );

@@ -3,7 +3,7 @@
 //! Used by scripts/bench_regions.sh. usage: bench_regions DATASET SPLIT_DIR REPEATS
 
 use safety::{
-    Dataset, FeatureSet, Label, LabelMapping, RegionConfig, ScoreModel, SolverOptions, Split,
+    Dataset, FeatureSet, Outcome, LabelMapping, RegionConfig, ScoreModel, SolverOptions, Split,
     SplitData, SvmParams, conformal, fit_svm, probabilistic_scaling,
 };
 use std::time::Instant;
@@ -17,7 +17,7 @@ fn main() {
         &ds,
         &split,
         FeatureSet::Topological,
-        Label::Safe,
+        Outcome::Safe,
         LabelMapping::Paper,
     )
     .expect("split data");

@@ -62,7 +62,7 @@ pub fn conformal(
     let level = k as f64 / n as f64;
     let s_eps = match rule {
         QuantileRule::OrderStatistic => s[k - 1],
-        QuantileRule::NumpyLinear => crate::compat::numpy_linear_quantile(&s, level),
+        QuantileRule::NumpyLinear => vocab::numpy::quantile_sorted(&s, level),
     };
     Ok(CpCalibration {
         rho_eps: s_eps.abs(),

@@ -2,7 +2,7 @@
 
 use crate::error::{Error, Result};
 use crate::feature::{Feature, FeatureSet};
-use crate::label::{Label, LabelMapping};
+use crate::label::{Outcome, LabelMapping};
 use crate::table::RawTable;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -225,33 +225,33 @@ impl Dataset {
     }
 
     /// True if the file has the count column(s) that `label` needs.
-    pub fn has_counts_for(&self, label: Label) -> bool {
+    pub fn has_counts_for(&self, label: Outcome) -> bool {
         match label {
-            Label::Safe => self.collisions.is_some(),
-            Label::Efficient => self.deadlocks.is_some(),
-            Label::Compliant => self.collisions.is_some() && self.deadlocks.is_some(),
+            Outcome::Safe => self.collisions.is_some(),
+            Outcome::Efficient => self.deadlocks.is_some(),
+            Outcome::Compliant => self.collisions.is_some() && self.deadlocks.is_some(),
         }
     }
 
     /// The event count of `row` for `label` (collision records, deadlocked agents, or their sum for
     /// `Compliant`); `None` if the column is missing.
-    pub fn count(&self, label: Label, row: usize) -> Option<f64> {
+    pub fn count(&self, label: Outcome, row: usize) -> Option<f64> {
         let c = self.collisions.as_ref().map(|c| c.values[row]);
         let d = self.deadlocks.as_ref().map(|c| c.values[row]);
         match label {
-            Label::Safe => c,
-            Label::Efficient => d,
-            Label::Compliant => Some(c? + d?),
+            Outcome::Safe => c,
+            Outcome::Efficient => d,
+            Outcome::Compliant => Some(c? + d?),
         }
     }
 
     /// ±1 labels of `rows` (+1 = good outcome). `Compliant` always uses the correct mapping (the
     /// paper's compliant experiment mapped its labels correctly, spec §4.3).
-    pub fn labels(&self, label: Label, mapping: LabelMapping, rows: &[usize]) -> Result<Vec<i8>> {
+    pub fn labels(&self, label: Outcome, mapping: LabelMapping, rows: &[usize]) -> Result<Vec<i8>> {
         if !self.has_counts_for(label) {
             return Err(self.missing_count(label));
         }
-        let mapping = if label == Label::Compliant {
+        let mapping = if label == Outcome::Compliant {
             LabelMapping::Correct
         } else {
             mapping
@@ -262,16 +262,16 @@ impl Dataset {
             .collect())
     }
 
-    pub(crate) fn missing_count(&self, label: Label) -> Error {
+    pub(crate) fn missing_count(&self, label: Outcome) -> Error {
         let (c, d) = match self.format {
             DatasetFormat::Toposafe => (TOPOSAFE_COLLISIONS, TOPOSAFE_DEADLOCKS),
             DatasetFormat::Paper => (PAPER_COLLISIONS, PAPER_DEADLOCKS),
         };
         let column = match label {
-            Label::Safe => c,
-            Label::Efficient => d,
-            Label::Compliant if self.collisions.is_none() => c,
-            Label::Compliant => d,
+            Outcome::Safe => c,
+            Outcome::Efficient => d,
+            Outcome::Compliant if self.collisions.is_none() => c,
+            Outcome::Compliant => d,
         };
         Error::MissingColumn {
             path: self.path.clone(),

@@ -3,7 +3,7 @@
 use crate::dataset::Dataset;
 use crate::error::{Error, Result};
 use crate::feature::{Feature, FeatureSet};
-use crate::label::{Label, LabelMapping};
+use crate::label::{Outcome, LabelMapping};
 use crate::split::{Part, Split};
 
 /// The rows of one part as model inputs.
@@ -44,7 +44,7 @@ pub struct SplitData {
     /// Their column names as in the dataset file (paper names for the paper's CSVs).
     pub feature_names: Vec<String>,
     /// What +1 means.
-    pub label: Label,
+    pub label: Outcome,
     pub train: PartData,
     pub test: PartData,
     pub calib: PartData,
@@ -59,7 +59,7 @@ impl SplitData {
         dataset: &Dataset,
         split: &Split,
         set: FeatureSet,
-        label: Label,
+        label: Outcome,
         mapping: LabelMapping,
     ) -> Result<SplitData> {
         let feature_names = dataset.feature_names(set)?;
@@ -87,7 +87,7 @@ impl SplitData {
                 }
             }
             let y = if use_output {
-                let mapping = if label == Label::Compliant {
+                let mapping = if label == Outcome::Compliant {
                     LabelMapping::Correct
                 } else {
                     mapping
@@ -121,7 +121,7 @@ impl SplitData {
     pub fn from_paper_dir(
         dir: &std::path::Path,
         set: FeatureSet,
-        label: Label,
+        label: Outcome,
         mapping: LabelMapping,
     ) -> Result<SplitData> {
         let dataset = Dataset::load(&dir.join("dataset.csv"))?;

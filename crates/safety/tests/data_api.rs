@@ -1,7 +1,7 @@
 //! Loading the paper's datasets and splits. Expected class sizes are the published numbers of
 //! specs/paper-pipeline.md §4.1 and §4.3 (counted from the paper's notebooks).
 
-use safety::{Dataset, FeatureSet, Label, LabelMapping, Part, Split, SplitData};
+use safety::{Dataset, FeatureSet, Outcome, LabelMapping, Part, Split, SplitData};
 use std::path::PathBuf;
 
 fn exp(name: &str) -> PathBuf {
@@ -18,19 +18,19 @@ fn paper_splits_give_the_notebooks_class_sizes() {
     let cases = [
         (
             "ExpTopologicalCollision",
-            Label::Safe,
+            Outcome::Safe,
             FeatureSet::Topological,
             [(2340, 1660), (604, 396), (2885, 2115)],
         ),
         (
             "ExpTopologicalDeadlock",
-            Label::Efficient,
+            Outcome::Efficient,
             FeatureSet::Topological,
             [(1684, 2316), (438, 562), (2127, 2873)],
         ),
         (
             "ExpBehaviorCollision",
-            Label::Safe,
+            Outcome::Safe,
             FeatureSet::Behavior,
             [(2152, 1848), (546, 454), (2754, 2246)],
         ),
@@ -48,15 +48,15 @@ fn correct_labels_count_every_event() {
     // spec §4.1: 4443 collision runs of 10 000; deadlock dataset: 5757 deadlock runs, 3310 compliant.
     let ds = Dataset::load(&exp("ExpTopologicalCollision").join("dataset.csv")).unwrap();
     let all: Vec<usize> = (0..ds.len()).collect();
-    let y = ds.labels(Label::Safe, LabelMapping::Correct, &all).unwrap();
+    let y = ds.labels(Outcome::Safe, LabelMapping::Correct, &all).unwrap();
     assert_eq!(y.iter().filter(|&&v| v < 0).count(), 4443);
     let ds = Dataset::load(&exp("ExpTopologicalDeadlock").join("dataset.csv")).unwrap();
     let y = ds
-        .labels(Label::Efficient, LabelMapping::Correct, &all)
+        .labels(Outcome::Efficient, LabelMapping::Correct, &all)
         .unwrap();
     assert_eq!(y.iter().filter(|&&v| v < 0).count(), 5757);
     let y = ds
-        .labels(Label::Compliant, LabelMapping::Paper, &all)
+        .labels(Outcome::Compliant, LabelMapping::Paper, &all)
         .unwrap();
     assert_eq!(y.iter().filter(|&&v| v > 0).count(), 3310);
 }
@@ -120,7 +120,7 @@ fn compliant_split_of_the_victosdur77_experiment_matches_by_parameters() {
         &ds,
         &split,
         FeatureSet::Topological,
-        Label::Compliant,
+        Outcome::Compliant,
         LabelMapping::Paper,
     )
     .unwrap();
@@ -129,7 +129,7 @@ fn compliant_split_of_the_victosdur77_experiment_matches_by_parameters() {
     let again = SplitData::from_paper_dir(
         &dir,
         FeatureSet::Topological,
-        Label::Compliant,
+        Outcome::Compliant,
         LabelMapping::Paper,
     )
     .unwrap();

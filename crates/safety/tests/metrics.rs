@@ -2,6 +2,8 @@
 //! notebooks' `EvaluateModel`, rounded to 4 decimals there).
 
 use safety::Confusion;
+use safety::metrics::{bad_given_region, joint_bad_in_region, rates};
+use vocab::ZeroDivision;
 
 #[test]
 fn rates_match_the_papers_table() {
@@ -28,11 +30,11 @@ fn rates_match_the_papers_table() {
     ];
     for ((tp, fp, tn, fn_), want) in rows {
         let c = Confusion { tp, fp, tn, fn_ };
-        for ((name, got), w) in c.rates().iter().zip(want) {
+        for ((name, got), w) in rates(&c).iter().zip(want) {
             assert!((got - w).abs() <= 5e-5, "{name}: {got} vs {w}");
         }
-        assert_eq!(c.joint_bad_in_region(), fp as f64 / 1000.0);
-        assert_eq!(c.bad_given_region(), fp as f64 / (tp + fp) as f64);
+        assert_eq!(joint_bad_in_region(&c), fp as f64 / 1000.0);
+        assert_eq!(bad_given_region(&c), fp as f64 / (tp + fp) as f64);
     }
 }
 
@@ -44,6 +46,7 @@ fn counts_from_predictions_and_empty_denominators() {
     assert_eq!((c.tp, c.fp, c.tn, c.fn_), (2, 1, 1, 1));
     // Nothing predicted +1: PPV = 0/0.
     let c = Confusion::from_predictions(&y, &[false; 5]);
-    assert!(c.ppv().is_nan());
-    assert_eq!(c.npv(), 2.0 / 5.0);
+    assert!(rates(&c)[2].1.is_nan(), "PPV 0/0 is NaN in metrics.csv");
+    assert_eq!(c.precision(ZeroDivision::Zero), 0.0);
+    assert_eq!(rates(&c)[3].1, 2.0 / 5.0);
 }

@@ -3,24 +3,24 @@
 //! and the rho_eps stored in the exported svm_params.json (from the paper's pickles).
 
 use safety::{
-    Dataset, FeatureSet, Label, LabelMapping, Method, RegionConfig, Split, SplitData,
+    Dataset, FeatureSet, Outcome, LabelMapping, Method, RegionConfig, Split, SplitData,
     calibrate_and_evaluate, load_paper_model,
 };
 
 struct Case {
     exp: &'static str,
-    label: Label,
+    label: Outcome,
     set: FeatureSet,
     ps: f64,
     cp: f64,
     /// (TP, FP, TN, FN) for classic, PS, CP.
-    counts: [(usize, usize, usize, usize); 3],
+    counts: [(u64, u64, u64, u64); 3],
 }
 
 const CASES: [Case; 3] = [
     Case {
         exp: "ExpTopologicalCollision",
-        label: Label::Safe,
+        label: Outcome::Safe,
         set: FeatureSet::Topological,
         ps: 0.42340711216246857,
         cp: 0.21313178659477316,
@@ -28,7 +28,7 @@ const CASES: [Case; 3] = [
     },
     Case {
         exp: "ExpTopologicalDeadlock",
-        label: Label::Efficient,
+        label: Outcome::Efficient,
         set: FeatureSet::Topological,
         ps: -0.1190080326303154,
         cp: 0.16890016282061415,
@@ -36,7 +36,7 @@ const CASES: [Case; 3] = [
     },
     Case {
         exp: "ExpBehaviorCollision",
-        label: Label::Safe,
+        label: Outcome::Safe,
         set: FeatureSet::Behavior,
         ps: 0.47854911531010635,
         cp: 0.440985514276655,
@@ -150,19 +150,19 @@ fn paper_model_reproduces_stored_test_predictions() {
     let cases = [
         (
             "ExpTopologicalCollision",
-            Label::Safe,
+            Outcome::Safe,
             FeatureSet::Topological,
             false,
         ),
         (
             "ExpTopologicalDeadlock",
-            Label::Efficient,
+            Outcome::Efficient,
             FeatureSet::Topological,
             true,
         ),
         (
             "ExpBehaviorCollision",
-            Label::Safe,
+            Outcome::Safe,
             FeatureSet::Behavior,
             true,
         ),

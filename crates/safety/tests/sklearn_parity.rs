@@ -3,7 +3,7 @@
 //! so decision values agree to about that tolerance.
 
 use safety::{
-    Dataset, FeatureSet, KernelModel, Label, LabelMapping, ScoreModel, SolverOptions, Split,
+    Dataset, FeatureSet, KernelModel, Outcome, LabelMapping, ScoreModel, SolverOptions, Split,
     SplitData, SvmParams, fit_svm,
 };
 use std::fmt::Write as _;
@@ -110,7 +110,7 @@ fn paper_split(exp: &str, set: FeatureSet) -> SplitData {
     let dir = testkit::reference(&format!("paper-data/repo_csv/{exp}"));
     let ds = Dataset::load(&dir.join("dataset.csv")).unwrap();
     let split = Split::from_dir(&dir, &ds).unwrap();
-    SplitData::new(&ds, &split, set, Label::Safe, LabelMapping::Correct).unwrap()
+    SplitData::new(&ds, &split, set, Outcome::Safe, LabelMapping::Correct).unwrap()
 }
 
 #[test]
@@ -183,7 +183,7 @@ fn extended_topological_matches_sklearn() {
     let ds = Dataset::load(&dir.join("runs.csv")).unwrap();
     let split = Split::random(ds.len(), 3, None).unwrap();
     let set = FeatureSet::TopologicalExtended;
-    let data = SplitData::new(&ds, &split, set, Label::Safe, LabelMapping::Correct).unwrap();
+    let data = SplitData::new(&ds, &split, set, Outcome::Safe, LabelMapping::Correct).unwrap();
     assert_eq!(data.feature_names.len(), 12);
     let params = SvmParams::Plain {
         c: 2.0,
@@ -207,7 +207,7 @@ fn full_paper_fit_matches_sklearn_and_the_papers_solution() {
         &ds,
         &split,
         FeatureSet::Topological,
-        Label::Safe,
+        Outcome::Safe,
         LabelMapping::Paper,
     )
     .unwrap();

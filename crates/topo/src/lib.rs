@@ -16,7 +16,7 @@ mod barcode;
 mod distance;
 mod entropy;
 mod mst;
-pub mod numpy;
+pub use vocab::numpy;
 mod rips;
 mod stats;
 

@@ -18,6 +18,9 @@ pub use condition::{Condition, Op};
 pub use data::{FlatRows, Rows};
 pub use error::RuleError;
 pub use format::python_float_repr;
-pub use metrics::{Confusion, RuleMetrics};
+pub use metrics::{
+    Confusion, RuleMetrics, Z as RULE_ZERO_DIVISION, confusion_from_flags, confusion_from_pm1,
+    rule_metrics,
+};
 pub use rule::{Interval, Rule};
 pub use rule_set::RuleSet;

@@ -1,6 +1,6 @@
 //! Quartile discretisation of the training data (lime's `QuartileDiscretizer`, used by anchor-exp).
 
-use super::quantile::percentile_sorted;
+use vocab::numpy::percentile_sorted;
 
 /// Per-feature cuts: the sorted unique 25th, 50th and 75th percentiles of the training column
 /// (numpy linear interpolation), normally 3 per feature, fewer when percentiles coincide.

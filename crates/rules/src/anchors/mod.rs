@@ -17,7 +17,6 @@ mod discretizer;
 mod error;
 mod explainer;
 mod predicates;
-mod quantile;
 mod rng;
 mod sampler;
 

@@ -1,6 +1,7 @@
 //! The paper's local-rule procedure after explaining the border points: keep the +1 anchors,
 //! de-duplicate them, OR them, and measure the union.
 
+use crate::algebra::RULE_ZERO_DIVISION as Z;
 use super::discretizer::two_decimals;
 use super::error::AnchorError;
 use super::explainer::Explanation;
@@ -112,10 +113,10 @@ impl UnionMetrics {
     pub fn from_confusion(c: Confusion) -> Self {
         UnionMetrics {
             confusion: c,
-            coverage: c.coverage(),
-            precision: c.precision(),
-            error_fpr: c.error_fpr(),
-            error_fdr: c.error_fdr(),
+            coverage: c.tpr(Z),
+            precision: c.precision(Z),
+            error_fpr: c.fpr(Z),
+            error_fdr: c.fdr(Z),
         }
     }
 }
@@ -141,7 +142,7 @@ pub fn evaluate(
     }
     let fired = set.evaluate(&rows)?;
     let actual: Vec<bool> = labels.iter().map(|&l| l == 1).collect();
-    Ok(UnionMetrics::from_confusion(Confusion::from_flags(
+    Ok(UnionMetrics::from_confusion(crate::algebra::confusion_from_flags(
         &fired, &actual,
     )?))
 }

@@ -5,6 +5,7 @@
 
 use super::error::SkopeError;
 use super::search::{SearchParams, SearchResult, search};
+use crate::algebra::RULE_ZERO_DIVISION as Z;
 use crate::algebra::{Confusion, Rows};
 use serde::Serialize;
 
@@ -52,12 +53,12 @@ impl TableMetrics {
     pub fn from_confusion(n_rules: usize, c: &Confusion) -> Self {
         TableMetrics {
             n_rules,
-            acc: c.accuracy(),
-            f1: c.f1(),
-            tpr: c.tpr(),
-            fpr: c.fpr(),
-            fnr: c.fnr(),
-            tnr: c.tnr(),
+            acc: c.accuracy(Z),
+            f1: c.f1(Z),
+            tpr: c.tpr(Z),
+            fpr: c.fpr(Z),
+            fnr: c.fnr(Z),
+            tnr: c.tnr(Z),
         }
     }
 
@@ -111,7 +112,7 @@ pub fn run_experiment<R: Rows + Sync + ?Sized>(
             .map_err(|e| SkopeError::Param(format!("test data: {e}")))?;
         let truth: Vec<bool> = test_y.iter().map(|&l| l == target.label()).collect();
         let test =
-            Confusion::from_flags(&pred, &truth).map_err(|_| SkopeError::LengthMismatch {
+            crate::algebra::confusion_from_flags(&pred, &truth).map_err(|_| SkopeError::LengthMismatch {
                 rows: pred.len(),
                 labels: truth.len(),
             })?;

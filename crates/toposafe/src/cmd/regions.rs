@@ -6,7 +6,7 @@ use crate::exit::{bad_input, bad_input_msg};
 use crate::output::write_atomic;
 use anyhow::Result;
 use safety::{
-    Confusion, Dataset, FeatureSet, KernelModel, Label, LabelMapping, Method, Part, RegionConfig,
+    Confusion, Dataset, FeatureSet, KernelModel, Outcome, LabelMapping, Method, Part, RegionConfig,
     RegionsResult, SolverOptions, Split, SplitData, SplitOrigin, SvmParams,
 };
 use serde_json::json;
@@ -90,12 +90,12 @@ pub enum FeaturesArg {
     Behavior,
 }
 
-impl From<LabelArg> for Label {
-    fn from(arg: LabelArg) -> Label {
+impl From<LabelArg> for Outcome {
+    fn from(arg: LabelArg) -> Outcome {
         match arg {
-            LabelArg::Safe => Label::Safe,
-            LabelArg::Efficient => Label::Efficient,
-            LabelArg::Compliant => Label::Compliant,
+            LabelArg::Safe => Outcome::Safe,
+            LabelArg::Efficient => Outcome::Efficient,
+            LabelArg::Compliant => Outcome::Compliant,
         }
     }
 }
@@ -128,7 +128,7 @@ pub(crate) fn load_split_data(
     split_dir: Option<&Path>,
     seed: Option<u64>,
     stratify: bool,
-    label: Label,
+    label: Outcome,
     set: FeatureSet,
     mapping: LabelMapping,
 ) -> Result<(Split, SplitData)> {
@@ -155,7 +155,7 @@ pub enum CompatArg {
 }
 
 pub fn run(args: Args) -> Result<()> {
-    let label = Label::from(args.label);
+    let label = Outcome::from(args.label);
     let set = FeatureSet::from(args.features);
     let paper = args.compat == Some(CompatArg::Paper);
     let mapping = if paper {
@@ -264,11 +264,11 @@ fn rates_json(c: &Confusion) -> serde_json::Value {
     for (k, v) in [("TP", c.tp), ("FP", c.fp), ("TN", c.tn), ("FN", c.fn_)] {
         m.insert(k.into(), json!(v));
     }
-    for (k, v) in c.rates() {
+    for (k, v) in safety::metrics::rates(c) {
         m.insert(k.into(), json!(v));
     }
-    m.insert("joint_bad_in_region".into(), json!(c.joint_bad_in_region()));
-    m.insert("bad_given_region".into(), json!(c.bad_given_region()));
+    m.insert("joint_bad_in_region".into(), json!(safety::metrics::joint_bad_in_region(c)));
+    m.insert("bad_given_region".into(), json!(safety::metrics::bad_given_region(c)));
     serde_json::Value::Object(m)
 }
 
@@ -335,7 +335,7 @@ fn metrics_csv(result: &RegionsResult) -> String {
     for m in Method::ALL {
         let c = result.evaluation(m).confusion;
         write!(s, "{},{},{},{},{}", m.name(), c.tp, c.fp, c.tn, c.fn_).unwrap();
-        for (_, v) in c.rates() {
+        for (_, v) in safety::metrics::rates(&c) {
             write!(s, ",{v}").unwrap();
         }
         s.push('\n');
@@ -366,7 +366,7 @@ fn metrics_md(result: &RegionsResult, data: &SplitData) -> String {
             c.fn_
         )
         .unwrap();
-        for (_, v) in c.rates() {
+        for (_, v) in safety::metrics::rates(&c) {
             write!(s, " | {v:.4}").unwrap();
         }
         s.push_str(" |\n");

@@ -16,7 +16,7 @@ use anyhow::{Context, Result};
 use indicatif::{MultiProgress, ProgressBar, ProgressStyle};
 use navsim::{ExperimentConfig, Semantics};
 use rayon::prelude::*;
-use report::plots::{self, Boundary, Outcome, PairPlot, Rect, RegionPlane, Series};
+use report::plots::{self, Boundary, Outcome as PlotOutcome, PairPlot, Rect, RegionPlane, Series};
 use report::reproduction::{self, FigureSlot};
 use report::results::{
     self as res, Counts, Experiment, Features, Results, SkopeModel, SkopeResult, Stage, Target,
@@ -24,7 +24,7 @@ use report::results::{
 use report::{Figure, Provenance, StageTiming};
 use rules::skope::{OobMode, SearchParams, SkopeParams, run_experiment};
 use safety::{
-    Dataset, Feature, FeatureSet, KernelModel, Label, LabelMapping, RegionConfig, ScoreModel,
+    Dataset, Feature, FeatureSet, KernelModel, Outcome, LabelMapping, RegionConfig, ScoreModel,
     SolverOptions, Split, SplitData, SvmParams,
 };
 use serde_json::json;
@@ -124,12 +124,8 @@ const SPECS: [Spec; 4] = [
 ];
 
 impl Spec {
-    fn label(&self) -> Label {
-        match self.target {
-            Target::Safe => Label::Safe,
-            Target::Efficient => Label::Efficient,
-            Target::Compliant => Label::Compliant,
-        }
+    fn label(&self) -> Outcome {
+        self.target
     }
     fn set(&self) -> FeatureSet {
         match self.features {
@@ -731,7 +727,7 @@ fn skope_experiment(p: &Prepared, compat: bool, pb: &ProgressBar) -> Result<Skop
         &params,
     )?;
     pb.inc(2);
-    let bad = p.spec.target.bad();
+    let bad = p.spec.target.bad_outcome();
     let model = |m: &rules::skope::ModelReport, name: String| -> SkopeModel {
         let best = &m.search.configs[m.search.best];
         SkopeModel {
@@ -1108,7 +1104,7 @@ fn pair_plot_of(p: &Prepared, title: &str) -> std::result::Result<Figure, String
                 .ok_or_else(|| format!("dataset has no {name}"))?,
         ));
     }
-    let bad = p.spec.target.bad();
+    let bad = p.spec.target.bad_outcome();
     let id = format!("pairplot_{}", p.spec.target.name());
     plots::pair_plot(
         &id,
@@ -1140,7 +1136,7 @@ fn example_runs(
     std::result::Result<Figure, String>,
     std::result::Result<Figure, String>,
 ) {
-    let find = |sim: SimSet, label: Label, good: bool| -> Option<u32> {
+    let find = |sim: SimSet, label: Outcome, good: bool| -> Option<u32> {
         let p = prepared.iter().find(|p| {
             p.spec.sim == sim
                 || (sim == SimSet::Collision && p.spec.folder == "ExpTopologicalCollision")
@@ -1154,21 +1150,21 @@ fn example_runs(
     let picks = [
         (
             SimSet::Collision,
-            Label::Safe,
+            Outcome::Safe,
             true,
             "collision-free",
             ExperimentConfig::paper_collision(),
         ),
         (
             SimSet::Collision,
-            Label::Safe,
+            Outcome::Safe,
             false,
             "collision",
             ExperimentConfig::paper_collision(),
         ),
         (
             SimSet::Deadlock,
-            Label::Efficient,
+            Outcome::Efficient,
             false,
             "deadlock",
             ExperimentConfig::paper_deadlock(),
@@ -1404,7 +1400,7 @@ fn rates_figure(ds: &Dataset, which: SimSet, title: &str) -> std::result::Result
         col(Feature::Tau)?,
     );
     let rows: Vec<usize> = (0..ds.len()).collect();
-    let flags = |label: Label| -> std::result::Result<Vec<bool>, String> {
+    let flags = |label: Outcome| -> std::result::Result<Vec<bool>, String> {
         Ok(ds
             .labels(label, LabelMapping::Correct, &rows)
             .map_err(|e| e.to_string())?
@@ -1412,18 +1408,18 @@ fn rates_figure(ds: &Dataset, which: SimSet, title: &str) -> std::result::Result
             .map(|&v| v < 0)
             .collect())
     };
-    let collided = flags(Label::Safe)?;
-    let deadlocked = if ds.has_counts_for(Label::Efficient) {
-        Some(flags(Label::Efficient)?)
+    let collided = flags(Outcome::Safe)?;
+    let deadlocked = if ds.has_counts_for(Outcome::Efficient) {
+        Some(flags(Outcome::Efficient)?)
     } else {
         None
     };
-    let mut outcomes = vec![Outcome {
+    let mut outcomes = vec![PlotOutcome {
         name: "collision (≥ 1 contact step)",
         happened: &collided,
     }];
     if let Some(d) = &deadlocked {
-        outcomes.push(Outcome {
+        outcomes.push(PlotOutcome {
             name: "deadlock (≥ 1 agent stuck)",
             happened: d,
         });

@@ -16,7 +16,7 @@ use rules::anchors::union::{
 use rules::anchors::{AnchorConfig, AnchorExplainer, Classifier, Explanation};
 use rules::{Condition, Op, Rule, RuleSet};
 use safety::{
-    FeatureSet, KernelModel, Label, LabelMapping, Part, RegionConfig, SolverOptions, SplitData,
+    FeatureSet, KernelModel, Outcome, LabelMapping, Part, RegionConfig, SolverOptions, SplitData,
     SvmParams,
 };
 use serde_json::json;
@@ -311,7 +311,7 @@ impl TaylorRbf {
 }
 
 pub fn run(args: Args) -> Result<()> {
-    let label = Label::from(args.label);
+    let label = Outcome::from(args.label);
     let set = FeatureSet::from(args.features);
     let paper = matches!(args.compat, Some(CompatArg::Paper));
     let mapping = if paper {
@@ -447,7 +447,7 @@ pub fn run(args: Args) -> Result<()> {
         let c_truth = evaluate(&set, &test, nf, &data.test.y).map_err(bad_input)?;
         let in_region: Vec<bool> = region_labels.iter().map(|&l| l == 1).collect();
         let svm = UnionMetrics::from_confusion(
-            rules::Confusion::from_flags(
+            rules::confusion_from_flags(
                 &in_region,
                 &data.test.y.iter().map(|&y| y == 1).collect::<Vec<_>>(),
             )

@@ -8,8 +8,8 @@ use crate::exit::{bad_input, bad_input_msg};
 use crate::output::write_atomic;
 use anyhow::Result;
 use rules::skope::{OobMode, SearchParams, SkopeParams, TableMetrics, Target, run_experiment};
-use rules::{Confusion, Rule};
-use safety::{FeatureSet, Label, LabelMapping, Part, SplitData};
+use rules::{Rule, confusion_from_pm1};
+use safety::{FeatureSet, Outcome, LabelMapping, Part, SplitData};
 use serde_json::json;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -67,7 +67,7 @@ struct ModelOut {
 }
 
 pub fn run(args: Args) -> Result<()> {
-    let label = Label::from(args.label);
+    let label = Outcome::from(args.label);
     let set = FeatureSet::from(args.features);
     let paper = args.compat.is_some();
     if args.n_iter == 0 {
@@ -187,7 +187,7 @@ pub fn run(args: Args) -> Result<()> {
     Ok(())
 }
 
-fn class_name(label: Label, target: Target) -> String {
+fn class_name(label: Outcome, target: Target) -> String {
     match target {
         Target::BadOutcome => label.bad_outcome().to_string(),
         Target::GoodOutcome => label.name().to_string(),
@@ -227,7 +227,7 @@ fn given_rules(
     }
     let set = rules::RuleSet::new(rules);
     let pred = set.evaluate(&data.test.x).map_err(bad_input)?;
-    let test = Confusion::from_pm1(&pred, &data.test.y, target.label()).map_err(bad_input)?;
+    let test = confusion_from_pm1(&pred, &data.test.y, target.label()).map_err(bad_input)?;
     let metrics = TableMetrics::from_confusion(set.len(), &test);
     Ok(ModelOut {
         target,

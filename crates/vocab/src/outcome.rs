@@ -1,8 +1,15 @@
-//! Binary outcomes of a run. Convention everywhere: +1 = the good outcome, -1 = the bad one.
+//! Binary outcomes of a run. Convention everywhere: +1 = the good outcome (the positive class:
+//! a point predicted positive is inside the safety region), -1 = the bad one.
 
 /// Which outcome is being predicted. +1 is the good outcome of each.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Label {
+///
+/// ```
+/// use vocab::Outcome;
+/// assert_eq!(Outcome::from_name("efficient"), Some(Outcome::Efficient));
+/// assert_eq!(Outcome::Safe.bad_outcome(), "collision");
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Outcome {
     /// +1 = no collision in the run.
     Safe,
     /// +1 = no deadlocked agent at the end of the run.
@@ -11,27 +18,41 @@ pub enum Label {
     Compliant,
 }
 
-impl Label {
+impl Outcome {
+    /// The three outcomes, in the paper's order.
+    pub const ALL: [Outcome; 3] = [Outcome::Safe, Outcome::Efficient, Outcome::Compliant];
+
     /// The CLI name (`safe`, `efficient`, `compliant`).
     pub fn name(self) -> &'static str {
         match self {
-            Label::Safe => "safe",
-            Label::Efficient => "efficient",
-            Label::Compliant => "compliant",
+            Outcome::Safe => "safe",
+            Outcome::Efficient => "efficient",
+            Outcome::Compliant => "compliant",
         }
+    }
+
+    /// The outcome whose CLI name is `name` (exact, lower case).
+    pub fn from_name(name: &str) -> Option<Outcome> {
+        Outcome::ALL.into_iter().find(|o| o.name() == name)
     }
 
     /// What the -1 class means, for messages ("collision", ...).
     pub fn bad_outcome(self) -> &'static str {
         match self {
-            Label::Safe => "collision",
-            Label::Efficient => "deadlock",
-            Label::Compliant => "collision or deadlock",
+            Outcome::Safe => "collision",
+            Outcome::Efficient => "deadlock",
+            Outcome::Compliant => "collision or deadlock",
         }
     }
 }
 
 /// How event counts become labels.
+///
+/// ```
+/// use vocab::LabelMapping;
+/// assert_eq!(LabelMapping::Correct.label_from_count(1.0), -1);
+/// assert_eq!(LabelMapping::Paper.label_from_count(1.0), 1); // the paper's bug
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum LabelMapping {
     /// Correct: count > 0 -> -1, count == 0 -> +1.

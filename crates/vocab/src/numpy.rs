@@ -1,5 +1,7 @@
-//! numpy 2.2's floating-point conventions, reproduced bit for bit (so the paper's statistics,
-//! computed with numpy, come out identical to the last bit).
+//! numpy's floating-point conventions, reproduced bit for bit (so the paper's statistics, computed
+//! with numpy, come out identical to the last bit): pairwise summation, mean, `np.round`, linear
+//! percentiles and quantiles, median. The one copy every crate uses (the topology statistics, the
+//! CP quantile under `--compat paper`, lime's quartile discretiser in Anchors).
 
 /// numpy's reduction buffer size: `np.sum` of a contiguous float64 array adds the pairwise sums
 /// of consecutive 8192-element chunks, left to right.
@@ -87,13 +89,15 @@ fn lerp(a: f64, b: f64, t: f64) -> f64 {
     }
 }
 
-/// `np.percentile(a, percent)` with the default `linear` method, for `sorted` ascending and
-/// non-empty: `q = percent / 100`, virtual index `(n-1)*q`, then numpy's `_lerp` between its two
-/// neighbours. `percent` in [0, 100].
-pub fn percentile_sorted(sorted: &[f64], percent: f64) -> f64 {
+/// `np.quantile(a, q)` with the default `linear` method, for `sorted` ascending and non-empty:
+/// virtual index `(n-1)*q`, then numpy's `_lerp` between its two neighbours. `q` in [0, 1].
+///
+/// ```
+/// assert_eq!(vocab::numpy::quantile_sorted(&[1.0, 2.0, 3.0, 4.0], 0.25), 1.75);
+/// ```
+pub fn quantile_sorted(sorted: &[f64], q: f64) -> f64 {
     let n = sorted.len();
     let last = n - 1;
-    let q = percent / 100.0;
     let virtual_index = last as f64 * q;
     if virtual_index >= last as f64 {
         return sorted[last];
@@ -101,6 +105,16 @@ pub fn percentile_sorted(sorted: &[f64], percent: f64) -> f64 {
     let below = virtual_index.floor();
     let prev = below as usize;
     lerp(sorted[prev], sorted[prev + 1], virtual_index - below)
+}
+
+/// `np.percentile(a, percent)` with the default `linear` method: numpy divides `percent` by 100
+/// and takes [`quantile_sorted`]. `percent` in [0, 100].
+///
+/// ```
+/// assert_eq!(vocab::numpy::percentile_sorted(&[1.0, 2.0, 3.0, 4.0], 75.0), 3.25);
+/// ```
+pub fn percentile_sorted(sorted: &[f64], percent: f64) -> f64 {
+    quantile_sorted(sorted, percent / 100.0)
 }
 
 /// `np.median` of `sorted` ascending, non-empty: the middle value, or `(a + b) / 2` of the two
@@ -141,6 +155,10 @@ mod tests {
         assert_eq!(percentile_sorted(&s, 0.0), 1.0);
         assert_eq!(median_sorted(&s), 2.5);
         assert_eq!(median_sorted(&[3.0]), 3.0);
+        assert_eq!(percentile_sorted(&s, 50.0), 2.5);
+        assert_eq!(percentile_sorted(&[7.0], 50.0), 7.0);
+        // numpy.quantile([1, 2, 3, 4], 0.9) = 3.7 (h = 2.7: 4 - (4 - 3) * 0.3 from the upper side).
+        assert_eq!(quantile_sorted(&s, 0.9), 4.0 - 1.0 * (1.0 - (3.0f64 * 0.9 - 2.0)));
     }
 
     // Hand-checked: with 9 elements the 8-accumulator path adds element 8 last, after combining

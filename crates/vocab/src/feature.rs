@@ -2,22 +2,43 @@
 
 /// One input column. Each has toposafe's runs-table name and, where the paper's CSVs have it, the
 /// paper's name. Units: `SafetyMargin` in m, `Eta` and `Tau` in s, entropies in nats.
+///
+/// ```
+/// use vocab::Feature;
+/// assert_eq!(Feature::from_column("stdsEntropy"), Some(Feature::StdEntropy));
+/// assert_eq!(Feature::StdEntropy.toposafe_name(), "std_entropy");
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
 pub enum Feature {
+    /// HL's safety margin σ (m).
     SafetyMargin,
+    /// HL's η (s): the time to reach the desired speed.
     Eta,
+    /// HL's τ (s): the relaxation time of the speed controller.
     Tau,
+    /// Mean of the per-step persistent entropy series (nats).
     MeanEntropy,
+    /// Median of the series (nats).
     MedianEntropy,
+    /// Population standard deviation of the series (nats).
     StdEntropy,
+    /// Interquartile range p75 − p25 of the series (nats).
     IqrEntropy,
+    /// max − min of the series (nats).
     RangeEntropy,
+    /// 10th percentile (nats).
     P10Entropy,
+    /// 25th percentile (nats).
     P25Entropy,
+    /// 75th percentile (nats).
     P75Entropy,
+    /// 90th percentile (nats).
     P90Entropy,
+    /// Excess kurtosis (Fisher, biased; scipy's default).
     KurtosisEntropy,
+    /// Skewness (biased; scipy's default).
     SkewnessEntropy,
+    /// Lag-1 autocorrelation (statsmodels' `acf`).
     Acf1Entropy,
 }
 
@@ -85,7 +106,12 @@ impl Feature {
 }
 
 /// Which columns a model uses.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+///
+/// ```
+/// use vocab::{Feature, FeatureSet};
+/// assert_eq!(FeatureSet::Behavior.features(), &[Feature::SafetyMargin, Feature::Eta, Feature::Tau]);
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum FeatureSet {
     /// The paper's 4 entropy statistics: mean, median, population std, IQR.
     Topological,
@@ -113,5 +139,18 @@ impl FeatureSet {
             FeatureSet::TopologicalExtended => "topological-extended",
             FeatureSet::Behavior => "behavior",
         }
+    }
+}
+
+impl FeatureSet {
+    /// The set whose CLI name is `name`.
+    pub fn from_name(name: &str) -> Option<FeatureSet> {
+        [
+            FeatureSet::Topological,
+            FeatureSet::TopologicalExtended,
+            FeatureSet::Behavior,
+        ]
+        .into_iter()
+        .find(|s| s.name() == name)
     }
 }

@@ -1,0 +1,74 @@
+//! The runs table: one row per simulated run, the format `simulate` writes (`runs.csv`,
+//! `runs.parquet`) and every analysis reads. The one definition of its columns.
+
+/// Columns of the runs table, in order: run identity and parameters, the run's outcome counts,
+/// then every entropy statistic ([`crate::Feature::ALL`] from index 3 on).
+///
+/// - `seed`: navground's run seed (run index + `run_index`).
+/// - `safety_margin` (m), `eta` (s), `tau` (s): the sampled HL parameters.
+/// - `steps`: simulated steps.
+/// - `collisions`: collision records (one per overlapping pair per step).
+/// - `deadlocks`: agents stuck at the end since before T_max − 5 s (the paper's count).
+/// - `*_entropy`: statistics of the per-step H0 persistent entropy series (nats).
+pub const RUNS_COLUMNS: [&str; 19] = [
+    "seed",
+    "safety_margin",
+    "eta",
+    "tau",
+    "steps",
+    "collisions",
+    "deadlocks",
+    "mean_entropy",
+    "median_entropy",
+    "std_entropy",
+    "iqr_entropy",
+    "range_entropy",
+    "p10_entropy",
+    "p25_entropy",
+    "p75_entropy",
+    "p90_entropy",
+    "kurtosis_entropy",
+    "skewness_entropy",
+    "acf1_entropy",
+];
+
+/// The header line of `runs.csv` (no newline).
+pub const RUNS_HEADER: &str = "seed,safety_margin,eta,tau,steps,collisions,deadlocks,\
+mean_entropy,median_entropy,std_entropy,iqr_entropy,range_entropy,p10_entropy,p25_entropy,\
+p75_entropy,p90_entropy,kurtosis_entropy,skewness_entropy,acf1_entropy";
+
+/// Integer columns (Int64 in Parquet); every other column is a float64.
+pub const INTEGER_COLUMNS: [&str; 4] = ["seed", "steps", "collisions", "deadlocks"];
+
+/// Column of the collision count.
+pub const COLLISIONS: &str = "collisions";
+/// Column of the deadlock count.
+pub const DEADLOCKS: &str = "deadlocks";
+
+/// True when `name` is an integer column of the runs table.
+///
+/// ```
+/// assert!(vocab::schema::is_integer_column("seed"));
+/// assert!(!vocab::schema::is_integer_column("mean_entropy"));
+/// ```
+pub fn is_integer_column(name: &str) -> bool {
+    INTEGER_COLUMNS.contains(&name)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::feature::Feature;
+
+    #[test]
+    fn header_is_the_column_list_and_features_follow_their_names() {
+        assert_eq!(RUNS_HEADER, RUNS_COLUMNS.join(","));
+        let features: Vec<&str> = [1, 2, 3]
+            .into_iter()
+            .chain(7..19)
+            .map(|i| RUNS_COLUMNS[i])
+            .collect();
+        let names: Vec<&str> = Feature::ALL.iter().map(|f| f.toposafe_name()).collect();
+        assert_eq!(features, names);
+    }
+}
