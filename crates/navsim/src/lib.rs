@@ -4,19 +4,17 @@
 //!
 //! Units: metres, seconds, radians; all state is f32 as in navground (`ng_float_t = float`).
 
-pub mod config;
-pub mod f32math;
-pub mod hl;
-pub mod kinematics;
-pub mod positions;
-pub mod rng;
-pub mod run;
-pub mod scenario;
+pub mod core;
 pub mod semantics;
-pub mod world;
+pub mod sim;
+pub mod yaml;
 
-pub use config::{ConfigError, ConfigWarning, ExperimentConfig, parse};
-pub use run::{RunOutcome, run, run_with};
-pub use scenario::{SampledParams, init_world};
+pub use crate::yaml as config;
+pub use sim::recording::positions;
+
 pub use semantics::Semantics;
-pub use world::{CollisionRecord, World};
+pub use sim::experiment::{CollisionRecord, RunOutcome, run, run_with};
+pub use sim::sampling::SampledParams;
+pub use sim::scenarios::init_world;
+pub use sim::world::World;
+pub use yaml::{ConfigError, ConfigWarning, ExperimentConfig, parse};

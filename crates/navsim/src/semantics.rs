@@ -5,7 +5,7 @@
 //! pose integration, controller arrival and "still" test, command frame while braking,
 //! stuck-test timing and `speed_tolerance` handling.
 
-use crate::f32math::{PI_F, TWO_PI_F};
+use crate::core::f32math::{PI_F, TWO_PI_F};
 use std::fmt;
 use std::str::FromStr;
 
@@ -40,13 +40,13 @@ impl Semantics {
     /// Controller "still" test. 0.2.2: agent twist speed only. 0.7.0: speed and angular speed of
     /// both the agent twist and the previous command.
     pub fn is_still(self, tol: &StillTolerance, twist: [f32; 3], prev_cmd: [f32; 3]) -> bool {
-        let v = crate::f32math::norm2(twist[0], twist[1]);
+        let v = crate::core::f32math::norm2(twist[0], twist[1]);
         match self {
             Semantics::V022 => v < tol.speed,
             Semantics::V070 => {
                 v < tol.speed
                     && twist[2].abs() < tol.angular
-                    && crate::f32math::norm2(prev_cmd[0], prev_cmd[1]) < tol.speed
+                    && crate::core::f32math::norm2(prev_cmd[0], prev_cmd[1]) < tol.speed
                     && prev_cmd[2].abs() < tol.angular
             }
         }

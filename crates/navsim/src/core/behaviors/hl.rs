@@ -1,9 +1,12 @@
 //! The HL ("human-like", Guzzi et al. 2013) behaviour: direction search over dynamic free
 //! distances, static free distance speed limit, in navground's f32 operation order.
 
-use crate::f32math::{cpp_min, norm2};
+use crate::core::collision_computation::{
+    Lanes, Neighbour, Neighbours, dynamic_free_distance, static_free_distance,
+};
+use crate::core::f32math::{cpp_clamp, cpp_min, norm2, rotate};
+use crate::core::kinematics::TwoWheels;
 use crate::semantics::Semantics;
-use wide::f32x4;
 
 /// Per-agent HL constants (derived once per run).
 #[derive(Debug, Clone)]
@@ -42,82 +45,6 @@ pub struct Angle {
     pub cos: f32,
     pub sin: f32,
     pub lower_bound: f64,
-}
-
-/// Number of neighbours processed together by the dynamic free distance.
-pub const LANES: usize = 4;
-
-/// [`LANES`] neighbours in structure-of-arrays form; unused lanes hold a neighbour that never
-/// constrains (`δ = 0`, so `B = 0`, and `C = 1 > 0`).
-#[derive(Debug, Clone, Copy)]
-pub struct Lanes {
-    pub dx: f32x4,
-    pub dy: f32x4,
-    pub vx: f32x4,
-    pub vy: f32x4,
-    pub c: f32x4,
-    /// `|δ|`
-    pub nd: f32x4,
-}
-
-/// The perceived neighbours of one agent: a list (static free distance) and lanes (dynamic).
-#[derive(Debug, Clone, Default)]
-pub struct Neighbours {
-    pub list: Vec<Neighbour>,
-    pub lanes: Vec<Lanes>,
-}
-
-impl Neighbours {
-    pub fn clear(&mut self) {
-        self.list.clear();
-        self.lanes.clear();
-    }
-
-    /// Adds a neighbour to the list; call [`Neighbours::pack`] when the list is complete.
-    pub fn push(&mut self, n: Neighbour) {
-        self.list.push(n);
-    }
-
-    /// Rebuilds the lanes from the list.
-    pub fn pack(&mut self) {
-        self.lanes.clear();
-        for chunk in self.list.chunks(LANES) {
-            let mut a = [[0.0f32; LANES]; 6];
-            a[4] = [1.0; LANES];
-            for (k, n) in chunk.iter().enumerate() {
-                a[0][k] = n.dx;
-                a[1][k] = n.dy;
-                a[2][k] = n.vx;
-                a[3][k] = n.vy;
-                a[4][k] = n.c;
-                a[5][k] = norm2(n.dx, n.dy);
-            }
-            let [dx, dy, vx, vy, c, nd] = a.map(f32x4::from);
-            self.lanes.push(Lanes {
-                dx,
-                dy,
-                vx,
-                vy,
-                c,
-                nd,
-            });
-        }
-    }
-}
-
-const ZERO: f32x4 = f32x4::ZERO;
-
-/// A perceived neighbour relative to the agent (HL cache).
-#[derive(Debug, Clone, Copy)]
-pub struct Neighbour {
-    /// `p_j - p` (m)
-    pub dx: f32,
-    pub dy: f32,
-    /// absolute velocity of the neighbour (m/s)
-    pub vx: f32,
-    pub vy: f32,
-    /// `|δ|² - m²` with `m = r + σ + r_j`
-    pub c: f32,
 }
 
 impl Hl {
@@ -204,85 +131,10 @@ impl Hl {
         }
     }
 
-    /// Dynamic free distance along direction `(ex, ey)` at the target speed: the minimum over
-    /// neighbours of the distance travelled until first contact with the inflated disc, starting
-    /// from the horizon; 0 if one neighbour blocks (already overlapping and not moving away).
-    /// Element-wise f32 operations per lane (IEEE exact, as navground's scalar loop); the minimum
-    /// does not depend on the order.
+    /// [`dynamic_free_distance`] with this agent's target speed, horizon and barrier angle.
     #[inline]
     fn dynamic_free_distance(&self, ex: f32, ey: f32, ns: &[Lanes]) -> f32 {
-        let s = self.speed;
-        let vx = s * ex;
-        let vy = s * ey;
-        let (vx, vy, sv) = (f32x4::splat(vx), f32x4::splat(vy), f32x4::splat(s));
-        let cos_b = f32x4::splat(self.cos_barrier);
-        let inf = f32x4::splat(f32::INFINITY);
-        let mut acc = inf;
-        for l in ns {
-            let dvx = vx - l.vx;
-            let dvy = vy - l.vy;
-            let b = l.dx * dvx + l.dy * dvy;
-            let a = dvx * dvx + dvy * dvy;
-            let thr = a.sqrt() * l.nd * cos_b;
-            let d = b * b - a * l.c;
-            let dist = sv * (b - d.sqrt()) / a;
-            // outside the inflated disc: a contact ahead, else none (+inf)
-            let ahead = b.simd_gt(ZERO) & d.simd_ge(ZERO) & dist.simd_ge(ZERO);
-            let outside = ahead.bitselect(dist, inf);
-            // inside: blocked (0) unless moving away enough
-            let inside = b.simd_lt(thr).bitselect(inf, ZERO);
-            let v = l.c.simd_lt(ZERO).bitselect(inside, outside);
-            acc = v.simd_lt(acc).bitselect(v, acc);
-        }
-        let acc = acc.to_array();
-        let mut free = self.horizon;
-        for v in acc {
-            if v < free {
-                free = v;
-            }
-        }
-        free
-    }
-
-    /// Static free distance along absolute direction `a` (unit `(ex, ey)`).
-    #[inline]
-    fn static_free_distance(
-        &self,
-        sem: Semantics,
-        a: f32,
-        ex: f32,
-        ey: f32,
-        ns: &[Neighbour],
-    ) -> f32 {
-        let mut sd = self.horizon;
-        for n in ns {
-            if n.c < 0.0 {
-                let gamma = n.dy.atan2(n.dx);
-                if sem.normalize(a - gamma).abs() < self.barrier_angle {
-                    return 0.0;
-                }
-                continue;
-            }
-            let b = n.dx * ex + n.dy * ey;
-            if b < 0.0 {
-                continue;
-            }
-            let d = b * b - n.c;
-            if d < 0.0 {
-                continue;
-            }
-            let ds = b - d.sqrt();
-            if ds < 0.0 {
-                continue;
-            }
-            if ds < sd {
-                sd = ds;
-            }
-            if sd == 0.0 {
-                break;
-            }
-        }
-        sd
+        dynamic_free_distance(ns, self.speed, self.horizon, self.cos_barrier, ex, ey)
     }
 
     /// Desired absolute velocity towards `target` from pose `(p, theta)` (navground's
@@ -341,35 +193,71 @@ impl Hl {
         let Some((a, ex, ey)) = best else {
             return [0.0, 0.0];
         };
-        let sd = self.static_free_distance(sem, a, ex, ey, &ns.list);
+        let sd = static_free_distance(&ns.list, sem, self.horizon, self.barrier_angle, a, ex, ey);
         let v = cpp_min(self.speed, sd / self.eta);
         [v * ex, v * ey]
+    }
+
+    /// HL's `Behavior::compute_cmd` ... placeholder
+    #[allow(clippy::too_many_arguments)]
+    pub fn compute_cmd(
+        &self,
+        sem: Semantics,
+        kin: &TwoWheels,
+        control_period: f32,
+        dt: f32,
+        pos: [f32; 2],
+        theta: f32,
+        target: Option<[f32; 2]>,
+        ns: &Neighbours,
+        act: [f32; 3],
+        act_abs: bool,
+    ) -> ([f32; 3], bool) {
+        let (cv, cw, c_abs) = match target {
+            Some(t) => {
+                let dv = self.desired_velocity(sem, pos, theta, t, ns);
+                let dangle = if norm2(dv[0], dv[1]) == 0.0 {
+                    0.0
+                } else {
+                    dv[1].atan2(dv[0]) - theta
+                };
+                let om = cpp_clamp(
+                    sem.normalize(dangle) / self.rotation_tau,
+                    -self.angular_speed,
+                    self.angular_speed,
+                );
+                let (vx, _) = rotate(dv[0], dv[1], -theta);
+                let (v, w) = kin.feasible(vx, om);
+                (v, w, false)
+            }
+            None => (0.0, 0.0, sem.satisfied_cmd_is_absolute()),
+        };
+        if self.tau > 0.0 {
+            let (l1, r1) = kin.wheels(cv, cw);
+            let a0 = if act_abs {
+                rotate(act[0], act[1], -theta).0
+            } else {
+                act[0]
+            };
+            let (l0, r0) = kin.wheels(a0, act[2]);
+            let k = (-(control_period.max(dt) / self.tau)).exp();
+            let l = k * (l0 - l1) + l1;
+            let r = k * (r0 - r1) + r1;
+            let v = (l + r) / 2.0;
+            let w = (r - l) / kin.wheel_axis;
+            if c_abs {
+                let (vx, vy) = rotate(v, 0.0, theta);
+                return ([vx, vy, w], true);
+            }
+            return ([v, 0.0, w], false);
+        }
+        ([cv, 0.0, cw], c_abs)
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn pack_keeps_values() {
-        let mut ns = Neighbours::default();
-        for k in 0..11 {
-            ns.push(Neighbour {
-                dx: k as f32,
-                dy: 2.0 * k as f32,
-                vx: 0.5,
-                vy: -0.5,
-                c: k as f32 - 3.0,
-            });
-        }
-        ns.pack();
-        assert_eq!(ns.lanes.len(), 3);
-        let dx = ns.lanes[2].dx.to_array();
-        assert_eq!(dx, [8.0, 9.0, 10.0, 0.0]);
-        assert_eq!(ns.lanes[2].c.to_array()[3], 1.0);
-        assert_eq!(ns.lanes[0].c.to_array()[0], -3.0);
-    }
 
     /// navground.md §6.2 read as a scalar loop.
     fn scalar_dynamic(hl: &Hl, ex: f32, ey: f32, ns: &[Neighbour]) -> f32 {
@@ -417,7 +305,7 @@ mod tests {
             0.0,
             0.5,
         );
-        let mut rng = crate::rng::WorldRng::new(7);
+        let mut rng = crate::sim::rng::WorldRng::new(7);
         for trial in 0..2000 {
             let mut ns = Neighbours::default();
             let count = 1 + trial % 19;

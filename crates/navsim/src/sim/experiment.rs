@@ -1,10 +1,19 @@
 //! One experimental run: init, `steps` world updates with recording, early termination, and the
 //! paper's outcome counts.
 
-use crate::config::ExperimentConfig;
-use crate::scenario::{SampledParams, init_world};
 use crate::semantics::Semantics;
-use crate::world::{CollisionRecord, World};
+use crate::sim::sampling::SampledParams;
+use crate::sim::scenarios::init_world;
+use crate::sim::world::World;
+use crate::yaml::ExperimentConfig;
+
+/// One collision record: navground's 1-based step counter after the update, and the pair `i < j`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub struct CollisionRecord {
+    pub step: u32,
+    pub i: u16,
+    pub j: u16,
+}
 
 /// What a run produced.
 #[derive(Debug, Clone, PartialEq)]

@@ -1,97 +1,13 @@
 //! The Cross scenario: parameter sampling in navground's draw order, uniform placement in
 //! `[-p, p]²`, `space_agents_apart`, looping waypoint tasks and initial orientations.
 
-use crate::config::{ExperimentConfig, GroupConfig, Param};
-use crate::f32math::norm2;
-use crate::hl::Hl;
-use crate::kinematics::TwoWheels;
-use crate::rng::WorldRng;
-use crate::semantics::{Semantics, StillTolerance};
-use crate::world::{Action, AgentParams, AgentState, World};
-
-/// The parameters a run drew for its first agent (the paper samples them `once`).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct SampledParams {
-    pub safety_margin: f32,
-    pub eta: f32,
-    pub tau: f32,
-}
-
-/// Samples `Param`s; `once` values are drawn on first use and reused.
-struct Sampler<'a> {
-    rng: &'a mut WorldRng,
-    once: std::collections::HashMap<(usize, &'static str), f32>,
-}
-
-impl Sampler<'_> {
-    fn get(&mut self, group: usize, name: &'static str, p: Param) -> f32 {
-        match p {
-            Param::Const(x) => x,
-            Param::Uniform { from, to, once } => {
-                if once && let Some(v) = self.once.get(&(group, name)) {
-                    return *v;
-                }
-                let v = self.rng.uniform_f32(from, to);
-                if once {
-                    self.once.insert((group, name), v);
-                }
-                v
-            }
-        }
-    }
-}
-
-fn make_params(s: &mut Sampler, gi: usize, g: &GroupConfig, sem: Semantics) -> AgentParams {
-    let kin = TwoWheels::new(&g.kinematics);
-    let b = &g.behavior;
-    // HL-specific properties in alphabetical order, then the generic behaviour fields in
-    // navground's fixed order (optimal_speed, optimal_angular_speed, horizon, ..., rotation_tau,
-    // safety_margin).
-    let aperture = s.get(gi, "aperture", b.aperture);
-    let barrier_angle = s.get(gi, "barrier_angle", b.barrier_angle);
-    let epsilon = s.get(gi, "epsilon", b.epsilon);
-    let eta = s.get(gi, "eta", b.eta);
-    let resolution = s.get(gi, "resolution", b.resolution);
-    let tau = s.get(gi, "tau", b.tau);
-    let optimal_speed = b
-        .optimal_speed
-        .map(|p| s.get(gi, "optimal_speed", p))
-        .unwrap_or(kin.max_speed);
-    let optimal_angular = b
-        .optimal_angular_speed
-        .map(|p| s.get(gi, "optimal_angular_speed", p))
-        .unwrap_or(kin.max_angular);
-    let horizon = s.get(gi, "horizon", b.horizon).max(0.0);
-    let rotation_tau = s.get(gi, "rotation_tau", b.rotation_tau);
-    let safety_margin = s.get(gi, "safety_margin", b.safety_margin);
-    let speed = optimal_speed.clamp(-kin.max_speed, kin.max_speed);
-    let angular = optimal_angular.clamp(-kin.max_angular, kin.max_angular);
-    AgentParams {
-        radius: g.radius,
-        control_period: g.control_period,
-        still: StillTolerance {
-            speed: sem.speed_tolerance(g.speed_tolerance),
-            angular: g.angular_speed_tolerance,
-        },
-        kinematics: kin,
-        hl: Hl::new(
-            speed,
-            angular,
-            horizon,
-            safety_margin,
-            tau,
-            eta,
-            aperture,
-            resolution,
-            barrier_angle,
-            epsilon,
-            rotation_tau,
-        ),
-        range: g.range,
-        waypoints: [[0.0; 2]; 2],
-        tolerance: 0.0,
-    }
-}
+use crate::core::f32math::norm2;
+use crate::semantics::Semantics;
+use crate::sim::agents::{Action, AgentState};
+use crate::sim::rng::WorldRng;
+use crate::sim::sampling::{SampledParams, Sampler, make_params};
+use crate::sim::world::World;
+use crate::yaml::ExperimentConfig;
 
 /// Agent order of navground's single-leaf STR-tree: ascending y, stable.
 fn tree_order(pos: &[[f32; 2]]) -> Vec<usize> {
@@ -149,10 +65,7 @@ pub fn init_world(cfg: &ExperimentConfig, seed: u32, sem: Semantics) -> (World, 
     let mut rng = WorldRng::new(seed);
     let mut params = Vec::new();
     {
-        let mut s = Sampler {
-            rng: &mut rng,
-            once: Default::default(),
-        };
+        let mut s = Sampler::new(&mut rng);
         for (gi, g) in sc.groups.iter().enumerate() {
             for _ in 0..g.number {
                 params.push(make_params(&mut s, gi, g, sem));

@@ -1,7 +1,7 @@
 //! Two-wheeled differential drive ("2WDiff") with navground's feasibility rule.
 
-use crate::config::KinematicsConfig;
-use crate::f32math::{cpp_clamp, cpp_min};
+use crate::core::f32math::{cpp_clamp, cpp_min};
+use crate::yaml::KinematicsConfig;
 
 /// Derived 2WDiff limits (m, m/s, rad/s).
 #[derive(Debug, Clone, Copy)]

@@ -1,68 +1,11 @@
-//! The simulated world: agents (disc, pose, twist, last command), Waypoints tasks, the controller,
-//! HL behaviour, 2WDiff actuation, collision resolution and deadlock bookkeeping, updated in
-//! navground's order. Where navground 0.2.2 and 0.7.0 differ, [`Semantics`] decides.
+//! The simulated world: agents, their sensing, the update in navground's order (control of every
+//! agent, then actuation), collision resolution and early termination. Where navground 0.2.2 and
+//! 0.7.0 differ, [`Semantics`] decides.
 
-use crate::f32math::{cpp_clamp, norm2, rotate};
-use crate::hl::{Hl, Neighbours};
-use crate::kinematics::TwoWheels;
-use crate::semantics::{Semantics, StillTolerance};
-
-/// Controller move-action state.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Action {
-    None,
-    Running,
-    Success,
-}
-
-/// Constant per-agent parameters.
-#[derive(Debug, Clone)]
-pub struct AgentParams {
-    /// m
-    pub radius: f32,
-    /// s
-    pub control_period: f32,
-    pub still: StillTolerance,
-    pub kinematics: TwoWheels,
-    pub hl: Hl,
-    /// Bounded state estimation range (m).
-    pub range: f32,
-    /// The two looping waypoints (m) and their tolerance (m).
-    pub waypoints: [[f32; 2]; 2],
-    pub tolerance: f32,
-}
-
-/// Per-agent state.
-#[derive(Debug, Clone)]
-pub struct AgentState {
-    /// m (world frame)
-    pub pos: [f32; 2],
-    /// rad, never normalised
-    pub theta: f32,
-    /// absolute velocity (m/s)
-    pub vel: [f32; 2],
-    /// rad/s
-    pub w: f32,
-    /// last command (vx, vy, ω); body frame `(v, 0, ω)` unless `cmd_abs`
-    pub cmd: [f32; 3],
-    /// the last command is in the absolute frame (0.2.2 only, while braking at a waypoint)
-    pub cmd_abs: bool,
-    pub wp_index: i32,
-    pub action: Action,
-    /// behaviour target position; `None` = Stop
-    pub target: Option<[f32; 2]>,
-    /// world time (s) since which the agent is stuck, -1 if not stuck
-    pub stuck_since: f32,
-    pub deadline: f32,
-}
-
-/// One collision record: navground's 1-based step counter after the update, and the pair `i < j`.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
-pub struct CollisionRecord {
-    pub step: u32,
-    pub i: u16,
-    pub j: u16,
-}
+use crate::core::collision_computation::Neighbours;
+use crate::core::f32math::{norm2, rotate};
+use crate::semantics::Semantics;
+use crate::sim::agents::{Action, AgentParams, AgentState};
 
 /// The world of one run.
 #[derive(Debug, Clone)]
@@ -89,8 +32,6 @@ struct Scratch {
     corr: Vec<[f32; 2]>,
 }
 
-const STUCK_EPS: f32 = 1e-6;
-
 impl World {
     /// A world with the given agents (already placed).
     pub fn new(
@@ -108,76 +49,6 @@ impl World {
             step: 0,
             step_collisions: Vec::new(),
             scratch: Scratch::default(),
-        }
-    }
-
-    fn satisfied(&self, i: usize) -> bool {
-        let a = &self.agents[i];
-        match a.target {
-            None => true,
-            Some(t) => norm2(t[0] - a.pos[0], t[1] - a.pos[1]) < self.params[i].tolerance,
-        }
-    }
-
-    fn time_to_target_is_zero(&self, i: usize) -> bool {
-        if self.satisfied(i) {
-            return true;
-        }
-        let a = &self.agents[i];
-        let t = a.target.expect("unsatisfied implies a target");
-        norm2(t[0] - a.pos[0], t[1] - a.pos[1]) - self.params[i].tolerance <= 0.0
-    }
-
-    /// `Behavior::is_stuck`: an unsatisfied target, and twist and actuated twist ~ 0.
-    fn is_stuck(&self, i: usize, twist: [f32; 3], act: [f32; 3]) -> bool {
-        if self.agents[i].target.is_none() || self.satisfied(i) || self.params[i].hl.speed == 0.0 {
-            return false;
-        }
-        norm2(twist[0], twist[1]) < STUCK_EPS
-            && twist[2].abs() < STUCK_EPS
-            && norm2(act[0], act[1]) < STUCK_EPS
-            && act[2].abs() < STUCK_EPS
-    }
-
-    fn stuck_bookkeeping(&mut self, i: usize, time: f32, twist: [f32; 3], act: [f32; 3]) {
-        if self.is_stuck(i, twist, act) && time > 0.0 {
-            if self.agents[i].stuck_since < 0.0 {
-                self.agents[i].stuck_since = time;
-            }
-        } else {
-            self.agents[i].stuck_since = -1.0;
-        }
-    }
-
-    fn tick(&mut self, i: usize, twist: [f32; 3]) {
-        if self.agents[i].action == Action::Running
-            && self.time_to_target_is_zero(i)
-            && self
-                .semantics
-                .is_still(&self.params[i].still, twist, self.agents[i].cmd)
-        {
-            self.agents[i].action = Action::Success;
-            if self.semantics.stop_target_on_arrival() {
-                self.agents[i].target = None;
-            }
-        }
-    }
-
-    fn task_update(&mut self, i: usize, twist: [f32; 3]) {
-        let a = &self.agents[i];
-        if a.action == Action::Running {
-            return;
-        }
-        if self.semantics == Semantics::V070 || a.action == Action::None {
-            let a = &mut self.agents[i];
-            a.wp_index = if a.wp_index < 0 {
-                0
-            } else {
-                (a.wp_index + 1) % 2
-            };
-            a.target = Some(self.params[i].waypoints[a.wp_index as usize]);
-            a.action = Action::Running;
-            self.tick(i, twist);
         }
     }
 
@@ -201,55 +72,6 @@ impl World {
         self.scratch.neighbours.pack();
     }
 
-    /// Behavior::compute_cmd for HL; returns (command, absolute frame?).
-    fn compute_cmd(&self, i: usize, act: [f32; 3], act_abs: bool) -> ([f32; 3], bool) {
-        let sem = self.semantics;
-        let pa = &self.params[i];
-        let a = &self.agents[i];
-        let hl = &pa.hl;
-        let kin = &pa.kinematics;
-        let th = a.theta;
-        let (cv, cw, c_abs) = match a.target {
-            Some(t) if !self.satisfied(i) => {
-                let dv = hl.desired_velocity(sem, a.pos, th, t, &self.scratch.neighbours);
-                let dangle = if norm2(dv[0], dv[1]) == 0.0 {
-                    0.0
-                } else {
-                    dv[1].atan2(dv[0]) - th
-                };
-                let om = cpp_clamp(
-                    sem.normalize(dangle) / hl.rotation_tau,
-                    -hl.angular_speed,
-                    hl.angular_speed,
-                );
-                let (vx, _) = rotate(dv[0], dv[1], -th);
-                let (v, w) = kin.feasible(vx, om);
-                (v, w, false)
-            }
-            _ => (0.0, 0.0, sem.satisfied_cmd_is_absolute()),
-        };
-        if hl.tau > 0.0 {
-            let (l1, r1) = kin.wheels(cv, cw);
-            let a0 = if act_abs {
-                rotate(act[0], act[1], -th).0
-            } else {
-                act[0]
-            };
-            let (l0, r0) = kin.wheels(a0, act[2]);
-            let k = (-(pa.control_period.max(self.dt) / hl.tau)).exp();
-            let l = k * (l0 - l1) + l1;
-            let r = k * (r0 - r1) + r1;
-            let v = (l + r) / 2.0;
-            let w = (r - l) / kin.wheel_axis;
-            if c_abs {
-                let (vx, vy) = rotate(v, 0.0, th);
-                return ([vx, vy, w], true);
-            }
-            return ([v, 0.0, w], false);
-        }
-        ([cv, 0.0, cw], c_abs)
-    }
-
     /// One `World::update(dt)`: control of every agent on the state at the start of the step,
     /// actuation, collision resolution and recording, time and step increment.
     pub fn update(&mut self) {
@@ -271,13 +93,13 @@ impl World {
                 continue;
             }
             if sem.stuck_test_before_control() {
-                self.stuck_bookkeeping(i, time, twists[i], cmds[i].0);
+                self.agents[i].stuck_bookkeeping(&self.params[i], time, twists[i], cmds[i].0);
             }
             self.sense(i);
-            self.task_update(i, twists[i]);
+            self.agents[i].task_update(&self.params[i], sem, twists[i]);
             self.agents[i].deadline += self.params[i].control_period;
             if self.agents[i].action == Action::Running {
-                self.tick(i, twists[i]);
+                self.agents[i].tick(&self.params[i], sem, twists[i]);
             }
             if self.agents[i].action == Action::Success {
                 self.agents[i].action = Action::None;
@@ -286,12 +108,19 @@ impl World {
                 if sem.idle_controller_skips_behavior() && self.agents[i].action == Action::None {
                     ([0.0, 0.0, 0.0], true)
                 } else {
-                    self.compute_cmd(i, cmds[i].0, cmds[i].1)
+                    self.agents[i].compute_cmd(
+                        &self.params[i],
+                        sem,
+                        dt,
+                        &self.scratch.neighbours,
+                        cmds[i].0,
+                        cmds[i].1,
+                    )
                 };
             self.agents[i].cmd = c;
             self.agents[i].cmd_abs = c_abs;
             if !sem.stuck_test_before_control() {
-                self.stuck_bookkeeping(i, time, twists[i], c);
+                self.agents[i].stuck_bookkeeping(&self.params[i], time, twists[i], c);
             }
         }
         for i in 0..n {

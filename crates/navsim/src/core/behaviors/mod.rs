@@ -1,0 +1,5 @@
+//! Navigation behaviours: from a target and the perceived neighbours to a command.
+
+pub mod hl;
+
+pub use hl::Hl;

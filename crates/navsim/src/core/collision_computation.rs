@@ -1,0 +1,196 @@
+//! navground's collision computation for HL: the perceived neighbours of one agent and the free
+//! distances along a direction before touching one of them.
+
+use crate::core::f32math::norm2;
+use crate::semantics::Semantics;
+use wide::f32x4;
+
+/// Number of neighbours processed together by the dynamic free distance.
+pub const LANES: usize = 4;
+
+/// [`LANES`] neighbours in structure-of-arrays form; unused lanes hold a neighbour that never
+/// constrains (`δ = 0`, so `B = 0`, and `C = 1 > 0`).
+#[derive(Debug, Clone, Copy)]
+pub struct Lanes {
+    pub dx: f32x4,
+    pub dy: f32x4,
+    pub vx: f32x4,
+    pub vy: f32x4,
+    pub c: f32x4,
+    /// `|δ|`
+    pub nd: f32x4,
+}
+
+/// The perceived neighbours of one agent: a list (static free distance) and lanes (dynamic).
+#[derive(Debug, Clone, Default)]
+pub struct Neighbours {
+    pub list: Vec<Neighbour>,
+    pub lanes: Vec<Lanes>,
+}
+
+impl Neighbours {
+    pub fn clear(&mut self) {
+        self.list.clear();
+        self.lanes.clear();
+    }
+
+    /// Adds a neighbour to the list; call [`Neighbours::pack`] when the list is complete.
+    pub fn push(&mut self, n: Neighbour) {
+        self.list.push(n);
+    }
+
+    /// Rebuilds the lanes from the list.
+    pub fn pack(&mut self) {
+        self.lanes.clear();
+        for chunk in self.list.chunks(LANES) {
+            let mut a = [[0.0f32; LANES]; 6];
+            a[4] = [1.0; LANES];
+            for (k, n) in chunk.iter().enumerate() {
+                a[0][k] = n.dx;
+                a[1][k] = n.dy;
+                a[2][k] = n.vx;
+                a[3][k] = n.vy;
+                a[4][k] = n.c;
+                a[5][k] = norm2(n.dx, n.dy);
+            }
+            let [dx, dy, vx, vy, c, nd] = a.map(f32x4::from);
+            self.lanes.push(Lanes {
+                dx,
+                dy,
+                vx,
+                vy,
+                c,
+                nd,
+            });
+        }
+    }
+}
+
+const ZERO: f32x4 = f32x4::ZERO;
+
+/// A perceived neighbour relative to the agent (HL cache).
+#[derive(Debug, Clone, Copy)]
+pub struct Neighbour {
+    /// `p_j - p` (m)
+    pub dx: f32,
+    pub dy: f32,
+    /// absolute velocity of the neighbour (m/s)
+    pub vx: f32,
+    pub vy: f32,
+    /// `|δ|² - m²` with `m = r + σ + r_j`
+    pub c: f32,
+}
+
+/// Dynamic free distance along direction `(ex, ey)` at the target speed: the minimum over
+/// neighbours of the distance travelled until first contact with the inflated disc, starting
+/// from the horizon; 0 if one neighbour blocks (already overlapping and not moving away).
+/// Element-wise f32 operations per lane (IEEE exact, as navground's scalar loop); the minimum
+/// does not depend on the order.
+#[inline]
+pub fn dynamic_free_distance(
+    ns: &[Lanes],
+    speed: f32,
+    horizon: f32,
+    cos_barrier: f32,
+    ex: f32,
+    ey: f32,
+) -> f32 {
+    let s = speed;
+    let vx = s * ex;
+    let vy = s * ey;
+    let (vx, vy, sv) = (f32x4::splat(vx), f32x4::splat(vy), f32x4::splat(s));
+    let cos_b = f32x4::splat(cos_barrier);
+    let inf = f32x4::splat(f32::INFINITY);
+    let mut acc = inf;
+    for l in ns {
+        let dvx = vx - l.vx;
+        let dvy = vy - l.vy;
+        let b = l.dx * dvx + l.dy * dvy;
+        let a = dvx * dvx + dvy * dvy;
+        let thr = a.sqrt() * l.nd * cos_b;
+        let d = b * b - a * l.c;
+        let dist = sv * (b - d.sqrt()) / a;
+        // outside the inflated disc: a contact ahead, else none (+inf)
+        let ahead = b.simd_gt(ZERO) & d.simd_ge(ZERO) & dist.simd_ge(ZERO);
+        let outside = ahead.bitselect(dist, inf);
+        // inside: blocked (0) unless moving away enough
+        let inside = b.simd_lt(thr).bitselect(inf, ZERO);
+        let v = l.c.simd_lt(ZERO).bitselect(inside, outside);
+        acc = v.simd_lt(acc).bitselect(v, acc);
+    }
+    let acc = acc.to_array();
+    let mut free = horizon;
+    for v in acc {
+        if v < free {
+            free = v;
+        }
+    }
+    free
+}
+
+/// Static free distance along absolute direction `a` (unit `(ex, ey)`).
+#[inline]
+pub fn static_free_distance(
+    ns: &[Neighbour],
+    sem: Semantics,
+    horizon: f32,
+    barrier_angle: f32,
+    a: f32,
+    ex: f32,
+    ey: f32,
+) -> f32 {
+    let mut sd = horizon;
+    for n in ns {
+        if n.c < 0.0 {
+            let gamma = n.dy.atan2(n.dx);
+            if sem.normalize(a - gamma).abs() < barrier_angle {
+                return 0.0;
+            }
+            continue;
+        }
+        let b = n.dx * ex + n.dy * ey;
+        if b < 0.0 {
+            continue;
+        }
+        let d = b * b - n.c;
+        if d < 0.0 {
+            continue;
+        }
+        let ds = b - d.sqrt();
+        if ds < 0.0 {
+            continue;
+        }
+        if ds < sd {
+            sd = ds;
+        }
+        if sd == 0.0 {
+            break;
+        }
+    }
+    sd
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn pack_keeps_values() {
+        let mut ns = Neighbours::default();
+        for k in 0..11 {
+            ns.push(Neighbour {
+                dx: k as f32,
+                dy: 2.0 * k as f32,
+                vx: 0.5,
+                vy: -0.5,
+                c: k as f32 - 3.0,
+            });
+        }
+        ns.pack();
+        assert_eq!(ns.lanes.len(), 3);
+        let dx = ns.lanes[2].dx.to_array();
+        assert_eq!(dx, [8.0, 9.0, 10.0, 0.0]);
+        assert_eq!(ns.lanes[2].c.to_array()[3], 1.0);
+        assert_eq!(ns.lanes[0].c.to_array()[0], -3.0);
+    }
+}

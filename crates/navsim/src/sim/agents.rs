@@ -1,0 +1,156 @@
+//! Agents: constant parameters, state, and the per-agent steps of a world update (task,
+//! controller move action, behaviour command, stuck test).
+
+use crate::core::behaviors::Hl;
+use crate::core::collision_computation::Neighbours;
+use crate::core::f32math::norm2;
+use crate::core::kinematics::TwoWheels;
+use crate::semantics::{Semantics, StillTolerance};
+
+/// Controller move-action state.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Action {
+    None,
+    Running,
+    Success,
+}
+
+/// Constant per-agent parameters.
+#[derive(Debug, Clone)]
+pub struct AgentParams {
+    /// m
+    pub radius: f32,
+    /// s
+    pub control_period: f32,
+    pub still: StillTolerance,
+    pub kinematics: TwoWheels,
+    pub hl: Hl,
+    /// Bounded state estimation range (m).
+    pub range: f32,
+    /// The two looping waypoints (m) and their tolerance (m).
+    pub waypoints: [[f32; 2]; 2],
+    pub tolerance: f32,
+}
+
+/// Per-agent state.
+#[derive(Debug, Clone)]
+pub struct AgentState {
+    /// m (world frame)
+    pub pos: [f32; 2],
+    /// rad, never normalised
+    pub theta: f32,
+    /// absolute velocity (m/s)
+    pub vel: [f32; 2],
+    /// rad/s
+    pub w: f32,
+    /// last command (vx, vy, ω); body frame `(v, 0, ω)` unless `cmd_abs`
+    pub cmd: [f32; 3],
+    /// the last command is in the absolute frame (0.2.2 only, while braking at a waypoint)
+    pub cmd_abs: bool,
+    pub wp_index: i32,
+    pub action: Action,
+    /// behaviour target position; `None` = Stop
+    pub target: Option<[f32; 2]>,
+    /// world time (s) since which the agent is stuck, -1 if not stuck
+    pub stuck_since: f32,
+    pub deadline: f32,
+}
+
+const STUCK_EPS: f32 = 1e-6;
+
+impl AgentState {
+    fn satisfied(&self, p: &AgentParams) -> bool {
+        match self.target {
+            None => true,
+            Some(t) => norm2(t[0] - self.pos[0], t[1] - self.pos[1]) < p.tolerance,
+        }
+    }
+
+    fn time_to_target_is_zero(&self, p: &AgentParams) -> bool {
+        if self.satisfied(p) {
+            return true;
+        }
+        let t = self.target.expect("unsatisfied implies a target");
+        norm2(t[0] - self.pos[0], t[1] - self.pos[1]) - p.tolerance <= 0.0
+    }
+
+    /// `Behavior::is_stuck`: an unsatisfied target, and twist and actuated twist ~ 0.
+    fn is_stuck(&self, p: &AgentParams, twist: [f32; 3], act: [f32; 3]) -> bool {
+        if self.target.is_none() || self.satisfied(p) || p.hl.speed == 0.0 {
+            return false;
+        }
+        norm2(twist[0], twist[1]) < STUCK_EPS
+            && twist[2].abs() < STUCK_EPS
+            && norm2(act[0], act[1]) < STUCK_EPS
+            && act[2].abs() < STUCK_EPS
+    }
+
+    pub(crate) fn stuck_bookkeeping(
+        &mut self,
+        p: &AgentParams,
+        time: f32,
+        twist: [f32; 3],
+        act: [f32; 3],
+    ) {
+        if self.is_stuck(p, twist, act) && time > 0.0 {
+            if self.stuck_since < 0.0 {
+                self.stuck_since = time;
+            }
+        } else {
+            self.stuck_since = -1.0;
+        }
+    }
+
+    pub(crate) fn tick(&mut self, p: &AgentParams, sem: Semantics, twist: [f32; 3]) {
+        if self.action == Action::Running
+            && self.time_to_target_is_zero(p)
+            && sem.is_still(&p.still, twist, self.cmd)
+        {
+            self.action = Action::Success;
+            if sem.stop_target_on_arrival() {
+                self.target = None;
+            }
+        }
+    }
+
+    pub(crate) fn task_update(&mut self, p: &AgentParams, sem: Semantics, twist: [f32; 3]) {
+        if self.action == Action::Running {
+            return;
+        }
+        if sem == Semantics::V070 || self.action == Action::None {
+            self.wp_index = if self.wp_index < 0 {
+                0
+            } else {
+                (self.wp_index + 1) % 2
+            };
+            self.target = Some(p.waypoints[self.wp_index as usize]);
+            self.action = Action::Running;
+            self.tick(p, sem, twist);
+        }
+    }
+
+    /// Behavior::compute_cmd for HL; returns (command, absolute frame?).
+    pub(crate) fn compute_cmd(
+        &self,
+        p: &AgentParams,
+        sem: Semantics,
+        dt: f32,
+        ns: &Neighbours,
+        act: [f32; 3],
+        act_abs: bool,
+    ) -> ([f32; 3], bool) {
+        let target = self.target.filter(|_| !self.satisfied(p));
+        p.hl.compute_cmd(
+            sem,
+            &p.kinematics,
+            p.control_period,
+            dt,
+            self.pos,
+            self.theta,
+            target,
+            ns,
+            act,
+            act_abs,
+        )
+    }
+}

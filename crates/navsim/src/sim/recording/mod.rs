@@ -1,0 +1,3 @@
+//! What a run records beyond its outcome.
+
+pub mod positions;

@@ -1,0 +1,27 @@
+//! What parsing a configuration reports: errors (the run cannot proceed) and warnings.
+
+/// A configuration error: the YAML could not be read, or a key has a wrong value.
+#[derive(Debug, thiserror::Error, PartialEq)]
+pub enum ConfigError {
+    /// Malformed YAML (the message carries line and column).
+    #[error("malformed YAML: {0}")]
+    Yaml(String),
+    /// A key path (e.g. `scenario.groups[0].number`) and what was wrong with it.
+    #[error("key `{path}`: {message}")]
+    Key { path: String, message: String },
+}
+
+/// A key navground knows that toposafe does not use.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ConfigWarning {
+    pub path: String,
+    pub message: String,
+}
+
+/// A [`ConfigError::Key`] at `path`.
+pub(super) fn err(path: &str, message: impl Into<String>) -> ConfigError {
+    ConfigError::Key {
+        path: path.to_string(),
+        message: message.into(),
+    }
+}

@@ -1,0 +1,21 @@
+//! The paper's two experiments, embedded in the binary.
+
+use super::parser::parse;
+use super::schema::ExperimentConfig;
+
+/// The paper's collision experiment (`ExpTopologicalCollision/configTopological.yaml`, σ_max 0.1).
+pub const COLLISION_YAML: &str = include_str!("../../configs/collision.yaml");
+/// The paper's deadlock experiment (`ExpTopologicalDeadlock/configTopological.yaml`, σ_max 0.5).
+pub const DEADLOCK_YAML: &str = include_str!("../../configs/deadlock.yaml");
+
+impl ExperimentConfig {
+    /// The embedded paper collision config (σ_max 0.1).
+    pub fn paper_collision() -> Self {
+        parse(COLLISION_YAML).expect("embedded config parses").0
+    }
+
+    /// The embedded paper deadlock config (σ_max 0.5).
+    pub fn paper_deadlock() -> Self {
+        parse(DEADLOCK_YAML).expect("embedded config parses").0
+    }
+}
