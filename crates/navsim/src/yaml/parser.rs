@@ -28,20 +28,6 @@ struct Parser {
     warnings: Vec<ConfigWarning>,
 }
 
-fn levenshtein(a: &str, b: &str) -> usize {
-    let b: Vec<char> = b.chars().collect();
-    let mut prev: Vec<usize> = (0..=b.len()).collect();
-    for (i, ca) in a.chars().enumerate() {
-        let mut cur = vec![i + 1];
-        for (j, cb) in b.iter().enumerate() {
-            let sub = prev[j] + usize::from(ca != *cb);
-            cur.push(sub.min(prev[j + 1] + 1).min(cur[j] + 1));
-        }
-        prev = cur;
-    }
-    prev[b.len()]
-}
-
 impl Parser {
     /// Checks the keys of a mapping: `used` are read by toposafe, `ignored` are navground keys
     /// toposafe does not use (warning), anything else is an error with the closest valid key.
@@ -73,7 +59,7 @@ impl Parser {
             let closest = used
                 .iter()
                 .chain(ignored)
-                .min_by_key(|c| levenshtein(key, c))
+                .min_by_key(|c| strsim::levenshtein(key, c))
                 .copied()
                 .unwrap_or("");
             return Err(err(&kp, format!("unknown key (did you mean `{closest}`?)")));
@@ -458,5 +444,36 @@ impl Parser {
                 ),
             )),
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::yaml::COLLISION_YAML;
+
+    fn key_error(yaml: &str) -> ConfigError {
+        parse(yaml).expect_err("the config has an unknown key")
+    }
+
+    #[test]
+    fn unknown_key_names_the_closest_valid_key() {
+        let e = key_error(&COLLISION_YAML.replace("horizon: 5.0", "horizom: 5.0"));
+        assert_eq!(
+            e.to_string(),
+            "key `scenario.groups[0].behavior.horizom`: unknown key (did you mean `horizon`?)"
+        );
+        let e = key_error(&COLLISION_YAML.replace("time_step: 0.1", "timestep: 0.1"));
+        assert_eq!(
+            e.to_string(),
+            "key `timestep`: unknown key (did you mean `time_step`?)"
+        );
+    }
+
+    /// Among equally close keys the first of the used keys, then of the ignored ones, wins.
+    #[test]
+    fn ties_go_to_the_first_listed_key() {
+        let e = key_error(&COLLISION_YAML.replace("steps: 2000", "steps: 2000\nx: 1"));
+        assert_eq!(e.to_string(), "key `x`: unknown key (did you mean `runs`?)");
     }
 }
