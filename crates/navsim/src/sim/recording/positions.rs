@@ -65,30 +65,78 @@ pub fn write_compact<W: Write>(w: &mut W, p: &Positions) -> io::Result<()> {
     Ok(())
 }
 
-/// Reads the compact binary format; `InvalidData` on a wrong magic or a truncated file.
-pub fn read_compact<R: Read>(r: &mut R) -> io::Result<Positions> {
-    let mut head = [0u8; 16];
+/// Why [`read_compact`] rejected its input.
+#[derive(Debug, thiserror::Error)]
+pub enum ReadError {
+    /// Fewer than the 16 header bytes (magic, agents, steps).
+    #[error("truncated header")]
+    TruncatedHeader,
+    /// The first 8 bytes are not [`MAGIC`].
+    #[error("not a navsim positions file (bad magic)")]
+    BadMagic,
+    /// `agents * steps * 8` does not fit in `usize`.
+    #[error("size overflow")]
+    SizeOverflow,
+    /// Fewer data bytes than the header declares.
+    #[error("truncated positions data")]
+    TruncatedData,
+    /// More bytes than the header declares; `offset` is the byte offset (from the start of the
+    /// file) of the first byte after the declared data.
+    #[error("unexpected bytes after the declared positions data, at byte {offset}")]
+    TrailingBytes {
+        /// Byte offset of the first extra byte: `16 + agents * steps * 8`.
+        offset: u64,
+    },
+    /// The reader failed.
+    #[error(transparent)]
+    Io(#[from] io::Error),
+}
+
+impl From<ReadError> for io::Error {
+    /// [`ReadError::Io`] unwrapped, every other variant as [`io::ErrorKind::InvalidData`].
+    fn from(e: ReadError) -> Self {
+        match e {
+            ReadError::Io(e) => e,
+            e => io::Error::new(io::ErrorKind::InvalidData, e),
+        }
+    }
+}
+
+/// Length of the compact header: magic, agents (u32), steps (u32).
+const HEADER_LEN: usize = MAGIC.len() + 8;
+
+/// Reads the compact binary format. Rejects a wrong magic, a truncated file, and any byte after
+/// the declared data ([`ReadError::TrailingBytes`]); the reader is read to its end.
+pub fn read_compact<R: Read>(r: &mut R) -> Result<Positions, ReadError> {
+    let mut head = [0u8; HEADER_LEN];
     r.read_exact(&mut head)
-        .map_err(|_| io::Error::new(io::ErrorKind::InvalidData, "truncated header"))?;
+        .map_err(|_| ReadError::TruncatedHeader)?;
     if &head[..8] != MAGIC {
-        return Err(io::Error::new(
-            io::ErrorKind::InvalidData,
-            "not a navsim positions file (bad magic)",
-        ));
+        return Err(ReadError::BadMagic);
     }
     let agents = u32::from_le_bytes(head[8..12].try_into().expect("4 bytes")) as usize;
     let steps = u32::from_le_bytes(head[12..16].try_into().expect("4 bytes")) as usize;
     let len = agents
         .checked_mul(steps)
         .and_then(|n| n.checked_mul(8))
-        .ok_or_else(|| io::Error::new(io::ErrorKind::InvalidData, "size overflow"))?;
+        .ok_or(ReadError::SizeOverflow)?;
     let mut buf = Vec::new();
-    r.take(len as u64).read_to_end(&mut buf)?;
+    r.by_ref().take(len as u64).read_to_end(&mut buf)?;
     if buf.len() != len {
-        return Err(io::Error::new(
-            io::ErrorKind::InvalidData,
-            "truncated positions data",
-        ));
+        return Err(ReadError::TruncatedData);
+    }
+    let mut extra = [0u8; 1];
+    loop {
+        match r.read(&mut extra) {
+            Ok(0) => break,
+            Ok(_) => {
+                return Err(ReadError::TrailingBytes {
+                    offset: HEADER_LEN as u64 + len as u64,
+                });
+            }
+            Err(e) if e.kind() == io::ErrorKind::Interrupted => continue,
+            Err(e) => return Err(e.into()),
+        }
     }
     let xy = buf
         .chunks_exact(8)
@@ -100,4 +148,75 @@ pub fn read_compact<R: Read>(r: &mut R) -> io::Result<Positions> {
         })
         .collect();
     Ok(Positions { agents, xy })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn two_steps() -> Positions {
+        let mut p = Positions::new(2);
+        p.push_step([[0.5, -1.25], [f32::MIN_POSITIVE, 3.0]]);
+        p.push_step([[-0.0, 1e-7], [2.5, f32::MAX]]);
+        p
+    }
+
+    fn compact(p: &Positions) -> Vec<u8> {
+        let mut b = Vec::new();
+        write_compact(&mut b, p).unwrap();
+        b
+    }
+
+    #[test]
+    fn compact_round_trips_bit_for_bit() {
+        let p = two_steps();
+        let b = compact(&p);
+        assert_eq!(b.len(), HEADER_LEN + 2 * 2 * 8);
+        let q = read_compact(&mut b.as_slice()).unwrap();
+        assert_eq!((q.agents, q.steps()), (2, 2));
+        let bits =
+            |p: &Positions| -> Vec<[u32; 2]> { p.xy.iter().map(|v| v.map(f32::to_bits)).collect() };
+        assert_eq!(bits(&q), bits(&p));
+    }
+
+    #[test]
+    fn extra_bytes_after_the_data_are_rejected_with_their_offset() {
+        let mut b = compact(&two_steps());
+        b.extend_from_slice(&[0, 0, 0]);
+        let e = read_compact(&mut b.as_slice()).unwrap_err();
+        assert!(
+            matches!(e, ReadError::TrailingBytes { offset: 48 }),
+            "{e:?}"
+        );
+        assert!(e.to_string().contains("at byte 48"), "{e}");
+        let io: io::Error = e.into();
+        assert_eq!(io.kind(), io::ErrorKind::InvalidData);
+    }
+
+    #[test]
+    fn a_header_only_file_of_zero_steps_reads() {
+        let b = compact(&Positions::new(20));
+        let p = read_compact(&mut b.as_slice()).unwrap();
+        assert_eq!((p.agents, p.steps()), (20, 0));
+        let mut b = b;
+        b.push(7);
+        let e = read_compact(&mut b.as_slice()).unwrap_err();
+        assert!(
+            matches!(e, ReadError::TrailingBytes { offset: 16 }),
+            "{e:?}"
+        );
+    }
+
+    #[test]
+    fn truncated_or_foreign_input_is_rejected() {
+        let b = compact(&two_steps());
+        for (input, want) in [
+            (&b[..10], "truncated header"),
+            (&b[..b.len() - 1], "truncated positions data"),
+            (&b"NAVPOS2\0\0\0\0\0\0\0\0\0"[..], "bad magic"),
+        ] {
+            let e = read_compact(&mut &input[..]).unwrap_err();
+            assert!(e.to_string().contains(want), "{e} (want {want})");
+        }
+    }
 }
