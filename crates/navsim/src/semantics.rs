@@ -37,8 +37,9 @@ impl Semantics {
         }
     }
 
-    /// Controller "still" test. 0.2.2: agent twist speed only. 0.7.0: speed and angular speed of
-    /// both the agent twist and the previous command.
+    /// Controller "still" test on the twist `(vx, vy, ω)` and the previous command (m/s, rad/s).
+    /// 0.2.2: twist speed only. 0.7.0: speed and angular speed of both the twist and the previous
+    /// command.
     pub fn is_still(self, tol: &StillTolerance, twist: [f32; 3], prev_cmd: [f32; 3]) -> bool {
         let v = crate::core::f32math::norm2(twist[0], twist[1]);
         match self {
@@ -76,8 +77,10 @@ impl Semantics {
         self == Semantics::V022
     }
 
-    /// Pose integration of an agent with absolute velocity `(vx, vy)` and angular speed `w`.
-    /// 0.2.2: explicit Euler. 0.7.0: exact arc (Euler when `w == 0`). θ is never normalised.
+    /// Pose integration over `dt` (s) of an agent at `pos` (m) with orientation `theta` (rad),
+    /// velocity `(vx, vy)` (m/s, world frame) and angular speed `w` (rad/s); returns the new
+    /// position and orientation. 0.2.2: explicit Euler. 0.7.0: exact arc (Euler when `w == 0`).
+    /// θ is never normalised.
     #[inline]
     pub fn integrate(
         self,
@@ -104,8 +107,9 @@ impl Semantics {
         }
     }
 
-    /// `normalize_angle`: f32 `fmod(a, 2π)` folded into [-π, π]. 0.2.2 compares the remainder
-    /// with the double π, 0.7.0 with the f32 π (differs only for a remainder of exactly ±π_f).
+    /// `normalize_angle` of `a` (rad): f32 `fmod(a, 2π)` folded into [-π, π]. 0.2.2 compares the
+    /// remainder with the double π, 0.7.0 with the f32 π (differs only for a remainder of exactly
+    /// ±π_f).
     #[inline]
     pub fn normalize(self, a: f32) -> f32 {
         // fmod(a, 2π) is exact; it is `a` itself when |a| < 2π
@@ -130,9 +134,9 @@ impl Semantics {
 /// Controller tolerances for the "still" test.
 #[derive(Clone, Copy, Debug)]
 pub struct StillTolerance {
-    /// m/s
+    /// Speed under which the agent is still (m/s).
     pub speed: f32,
-    /// rad/s (0.7.0 only)
+    /// Angular speed under which the agent is still (rad/s; 0.7.0 only).
     pub angular: f32,
 }
 

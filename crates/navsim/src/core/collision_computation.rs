@@ -1,5 +1,8 @@
 //! navground's collision computation for HL: the perceived neighbours of one agent and the free
 //! distances along a direction before touching one of them.
+//!
+//! Neighbours are relative to the agent (`δ = p_j - p`, m, world frame) with absolute velocities
+//! (m/s); directions are unit vectors `(ex, ey)` in the world frame.
 
 use crate::core::f32math::norm2;
 use crate::semantics::Semantics;
@@ -12,23 +15,31 @@ pub const LANES: usize = 4;
 /// constrains (`δ = 0`, so `B = 0`, and `C = 1 > 0`).
 #[derive(Debug, Clone, Copy)]
 pub struct Lanes {
+    /// [`Neighbour::dx`] per lane.
     pub dx: f32x4,
+    /// [`Neighbour::dy`] per lane.
     pub dy: f32x4,
+    /// [`Neighbour::vx`] per lane.
     pub vx: f32x4,
+    /// [`Neighbour::vy`] per lane.
     pub vy: f32x4,
+    /// [`Neighbour::c`] per lane.
     pub c: f32x4,
-    /// `|δ|`
+    /// `|δ|` per lane (m).
     pub nd: f32x4,
 }
 
 /// The perceived neighbours of one agent: a list (static free distance) and lanes (dynamic).
 #[derive(Debug, Clone, Default)]
 pub struct Neighbours {
+    /// In sensing order.
     pub list: Vec<Neighbour>,
+    /// `list` in chunks of [`LANES`], as of the last [`Neighbours::pack`].
     pub lanes: Vec<Lanes>,
 }
 
 impl Neighbours {
+    /// Empties the list and the lanes.
     pub fn clear(&mut self) {
         self.list.clear();
         self.lanes.clear();
@@ -71,19 +82,22 @@ const ZERO: f32x4 = f32x4::ZERO;
 /// A perceived neighbour relative to the agent (HL cache).
 #[derive(Debug, Clone, Copy)]
 pub struct Neighbour {
-    /// `p_j - p` (m)
+    /// x of `δ = p_j - p` (m), pushed out to `m + ε` when closer than `ε` beyond contact.
     pub dx: f32,
+    /// y of `δ` (m).
     pub dy: f32,
-    /// absolute velocity of the neighbour (m/s)
+    /// Absolute velocity of the neighbour, x (m/s).
     pub vx: f32,
+    /// Absolute velocity of the neighbour, y (m/s).
     pub vy: f32,
-    /// `|δ|² - m²` with `m = r + σ + r_j`
+    /// `|δ|² - m²` (m²) with `m = r + σ + r_j`: negative when the inflated discs overlap.
     pub c: f32,
 }
 
-/// Dynamic free distance along direction `(ex, ey)` at the target speed: the minimum over
-/// neighbours of the distance travelled until first contact with the inflated disc, starting
-/// from the horizon; 0 if one neighbour blocks (already overlapping and not moving away).
+/// Dynamic free distance (m) along direction `(ex, ey)` at the target `speed` (m/s): the
+/// minimum over neighbours of the distance travelled until first contact with the inflated disc,
+/// starting from `horizon` (m); 0 if one neighbour blocks (already overlapping, and the relative
+/// velocity within the barrier angle of `δ`, given by its cosine `cos_barrier`).
 /// Element-wise f32 operations per lane (IEEE exact, as navground's scalar loop); the minimum
 /// does not depend on the order.
 #[inline]
@@ -128,7 +142,9 @@ pub fn dynamic_free_distance(
     free
 }
 
-/// Static free distance along absolute direction `a` (unit `(ex, ey)`).
+/// Static free distance (m) along absolute direction `a` (rad, world frame; unit vector
+/// `(ex, ey)`), treating the neighbours as still: the distance to the first contact, at most
+/// `horizon` (m), or 0 if an overlapping neighbour lies within `barrier_angle` (rad) of `a`.
 #[inline]
 pub fn static_free_distance(
     ns: &[Neighbour],

@@ -15,20 +15,23 @@ pub fn norm2(x: f32, y: f32) -> f32 {
     (x * x + y * y).sqrt()
 }
 
-/// Eigen `Rotation2D(a) * (x, y)`: `(c x - s y, s x + c y)`.
+/// Eigen `Rotation2D(a) * (x, y)`: `(x, y)` rotated counter-clockwise by `a` (rad),
+/// `(c x - s y, s x + c y)` with `c = cos a`, `s = sin a`.
 #[inline]
 pub fn rotate(x: f32, y: f32, a: f32) -> (f32, f32) {
     let (c, s) = (a.cos(), a.sin());
     (c * x - s * y, s * x + c * y)
 }
 
-/// `std::min(a, b)`: `b` only if `b < a`.
+/// `std::min(a, b)`: `b` only if `b < a` (so `a` when either is NaN or they compare equal,
+/// unlike [`f32::min`]).
 #[inline]
 pub fn cpp_min(a: f32, b: f32) -> f32 {
     if b < a { b } else { a }
 }
 
-/// `std::clamp(v, lo, hi)`.
+/// `std::clamp(v, lo, hi)`: `lo` if `v < lo`, else `hi` if `hi < v`, else `v` (NaN passes
+/// through, unlike [`f32::clamp`] it does not panic when `lo > hi`).
 #[inline]
 pub fn cpp_clamp(v: f32, lo: f32, hi: f32) -> f32 {
     if v < lo {

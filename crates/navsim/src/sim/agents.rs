@@ -7,58 +7,70 @@ use crate::core::f32math::norm2;
 use crate::core::kinematics::TwoWheels;
 use crate::semantics::{Semantics, StillTolerance};
 
-/// Controller move-action state.
+/// State of the controller's move action (towards the current waypoint).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Action {
+    /// No action: the task assigns the next waypoint.
     None,
+    /// Moving towards the target.
     Running,
+    /// The target was reached and the agent is still; cleared to `None` in the same update.
     Success,
 }
 
 /// Constant per-agent parameters.
 #[derive(Debug, Clone)]
 pub struct AgentParams {
-    /// m
+    /// Disc radius (m).
     pub radius: f32,
-    /// s
+    /// Time between control updates (s; 0 = every world step).
     pub control_period: f32,
+    /// Tolerances of the controller's "still" test (arrival).
     pub still: StillTolerance,
+    /// 2WDiff limits.
     pub kinematics: TwoWheels,
+    /// The HL behaviour.
     pub hl: Hl,
-    /// Bounded state estimation range (m).
+    /// Bounded state estimation range (m): neighbours whose disc starts within it are sensed.
     pub range: f32,
-    /// The two looping waypoints (m) and their tolerance (m).
+    /// The two looping waypoints (m, world frame).
     pub waypoints: [[f32; 2]; 2],
+    /// Distance to a waypoint under which it is reached (m).
     pub tolerance: f32,
 }
 
 /// Per-agent state.
 #[derive(Debug, Clone)]
 pub struct AgentState {
-    /// m (world frame)
+    /// Position (m, world frame).
     pub pos: [f32; 2],
-    /// rad, never normalised
+    /// Orientation (rad, counter-clockwise from the world x axis, never normalised).
     pub theta: f32,
-    /// absolute velocity (m/s)
+    /// Velocity (m/s, world frame).
     pub vel: [f32; 2],
-    /// rad/s
+    /// Angular speed (rad/s, counter-clockwise positive).
     pub w: f32,
-    /// last command (vx, vy, ω); body frame `(v, 0, ω)` unless `cmd_abs`
+    /// Last command `(vx, vy, ω)` (m/s, rad/s): body frame `(v, 0, ω)` unless `cmd_abs`.
     pub cmd: [f32; 3],
-    /// the last command is in the absolute frame (0.2.2 only, while braking at a waypoint)
+    /// The last command is in the world frame (0.2.2 only, while braking at a waypoint).
     pub cmd_abs: bool,
+    /// Index of the current waypoint in [`AgentParams::waypoints`] (-1 before the first).
     pub wp_index: i32,
+    /// The controller's move action.
     pub action: Action,
-    /// behaviour target position; `None` = Stop
+    /// Behaviour target position (m, world frame); `None` = Stop.
     pub target: Option<[f32; 2]>,
-    /// world time (s) since which the agent is stuck, -1 if not stuck
+    /// World time (s) since which the agent is stuck, -1 if not stuck.
     pub stuck_since: f32,
+    /// Time left until the next control update (s); the agent is controlled when it drops to
+    /// 0 or below.
     pub deadline: f32,
 }
 
 const STUCK_EPS: f32 = 1e-6;
 
 impl AgentState {
+    /// The target is reached (or there is none).
     fn satisfied(&self, p: &AgentParams) -> bool {
         match self.target {
             None => true,
@@ -66,6 +78,7 @@ impl AgentState {
         }
     }
 
+    /// `Behavior::estimate_time_until_target_satisfied() == 0`.
     fn time_to_target_is_zero(&self, p: &AgentParams) -> bool {
         if self.satisfied(p) {
             return true;
@@ -85,6 +98,8 @@ impl AgentState {
             && act[2].abs() < STUCK_EPS
     }
 
+    /// Updates [`AgentState::stuck_since`] at world time `time` (s) from the twist and the
+    /// actuated command `act`.
     pub(crate) fn stuck_bookkeeping(
         &mut self,
         p: &AgentParams,
@@ -101,6 +116,7 @@ impl AgentState {
         }
     }
 
+    /// The move action's update: success once the target is reached and the agent is still.
     pub(crate) fn tick(&mut self, p: &AgentParams, sem: Semantics, twist: [f32; 3]) {
         if self.action == Action::Running
             && self.time_to_target_is_zero(p)
@@ -113,6 +129,8 @@ impl AgentState {
         }
     }
 
+    /// The looping Waypoints task: without a running action, start moving to the next
+    /// waypoint.
     pub(crate) fn task_update(&mut self, p: &AgentParams, sem: Semantics, twist: [f32; 3]) {
         if self.action == Action::Running {
             return;
@@ -129,7 +147,9 @@ impl AgentState {
         }
     }
 
-    /// Behavior::compute_cmd for HL; returns (command, absolute frame?).
+    /// The behaviour's command and whether it is in the world frame, given the world time step
+    /// `dt` (s) and the previous actuated command `act` (world frame if `act_abs`); see
+    /// [`Hl::compute_cmd`].
     pub(crate) fn compute_cmd(
         &self,
         p: &AgentParams,

@@ -10,30 +10,47 @@ use crate::yaml::ExperimentConfig;
 /// One collision record: navground's 1-based step counter after the update, and the pair `i < j`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
 pub struct CollisionRecord {
+    /// Number of world updates done when the pair overlapped (1 = the first update).
     pub step: u32,
+    /// The lower agent index.
     pub i: u16,
+    /// The higher agent index.
     pub j: u16,
 }
 
 /// What a run produced.
 #[derive(Debug, Clone, PartialEq)]
 pub struct RunOutcome {
-    /// = run index
+    /// The run index, which seeds the world.
     pub seed: u32,
+    /// The parameters the first agent drew.
     pub params: SampledParams,
-    /// recorded steps (world updates done; < max steps after early termination)
+    /// Recorded steps (world updates done; < max steps after early termination).
     pub steps: u32,
-    /// one record per overlapping pair per step (navground's `run.collisions`)
+    /// One record per overlapping pair per step (navground's `run.collisions`).
     pub collisions: Vec<CollisionRecord>,
-    /// final stuck-since time per agent (s; -1 = not stuck), navground's `run.deadlocks`
+    /// Final stuck-since time per agent (s; -1 = not stuck), navground's `run.deadlocks`.
     pub stuck_since: Vec<f32>,
-    /// the paper's deadlock count: agents with `0 < stuck_since < T_max - 5 s`,
-    /// `T_max = max steps * time_step` (even after early termination)
+    /// The paper's deadlock count: agents with `0 < stuck_since < T_max - 5 s`,
+    /// `T_max = max steps * time_step` (even after early termination).
     pub deadlocks: u32,
 }
 
 /// Runs seed `seed` with at most `cfg.steps` updates. `observe(recorded_step, &world)` is called
 /// after every update (recorded step 0 = the state after the first update, as navground records).
+/// The run stops early when `cfg.terminate_when_all_idle_or_stuck` and [`World::all_stuck`].
+///
+/// ```
+/// use navsim::{ExperimentConfig, Semantics, positions::Positions, run_with};
+///
+/// let mut cfg = ExperimentConfig::paper_deadlock();
+/// cfg.steps = 30;
+/// let mut positions = Positions::new(cfg.agents());
+/// let outcome = run_with(&cfg, 1, Semantics::V070, |_, w| {
+///     positions.push_step(w.agents.iter().map(|a| a.pos));
+/// });
+/// assert_eq!(positions.steps(), outcome.steps as usize);
+/// ```
 pub fn run_with<F: FnMut(u32, &World)>(
     cfg: &ExperimentConfig,
     seed: u32,
@@ -75,6 +92,15 @@ pub fn run_with<F: FnMut(u32, &World)>(
 }
 
 /// [`run_with`] without an observer.
+///
+/// ```
+/// let mut cfg = navsim::ExperimentConfig::paper_collision();
+/// cfg.steps = 50;
+/// let outcome = navsim::run(&cfg, 2, navsim::Semantics::V022);
+/// assert_eq!(outcome, navsim::run(&cfg, 2, navsim::Semantics::V022));
+/// assert_eq!(outcome.stuck_since.len(), 20);
+/// assert!(outcome.collisions.iter().all(|c| c.i < c.j && c.step >= 1));
+/// ```
 pub fn run(cfg: &ExperimentConfig, seed: u32, sem: Semantics) -> RunOutcome {
     run_with(cfg, seed, sem, |_, _| {})
 }

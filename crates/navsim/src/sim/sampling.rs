@@ -11,8 +11,11 @@ use crate::yaml::{GroupConfig, Param};
 /// The parameters a run drew for its first agent (the paper samples them `once`).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SampledParams {
+    /// HL safety margin σ (m).
     pub safety_margin: f32,
+    /// HL time to collision η (s).
     pub eta: f32,
+    /// HL relaxation time τ (s).
     pub tau: f32,
 }
 
@@ -31,6 +34,7 @@ impl<'a> Sampler<'a> {
         }
     }
 
+    /// The value of parameter `name` of group `group`: one draw per call, or per run if `once`.
     fn get(&mut self, group: usize, name: &'static str, p: Param) -> f32 {
         match p {
             Param::Const(x) => x,
@@ -48,6 +52,8 @@ impl<'a> Sampler<'a> {
     }
 }
 
+/// navground's agent sampler: the parameters of one agent of group `gi`, drawn in navground's
+/// order.
 pub(crate) fn make_params(
     s: &mut Sampler,
     gi: usize,

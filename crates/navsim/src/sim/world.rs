@@ -7,22 +7,35 @@ use crate::core::f32math::{norm2, rotate};
 use crate::semantics::Semantics;
 use crate::sim::agents::{Action, AgentParams, AgentState};
 
-/// The world of one run.
+/// The world of one run: agents `0..n` (navground's uid order) with their parameters and state.
+///
+/// ```
+/// let cfg = navsim::ExperimentConfig::paper_collision();
+/// let (mut world, _) = navsim::init_world(&cfg, 2, navsim::Semantics::V022);
+/// world.update();
+/// assert_eq!((world.step, world.agents.len()), (1, 20));
+/// assert!((world.time - 0.1).abs() < 1e-6);
+/// ```
 #[derive(Debug, Clone)]
 pub struct World {
+    /// Which navground version the update reproduces.
     pub semantics: Semantics,
+    /// Time step of one update (s).
     pub dt: f32,
+    /// Constant parameters, indexed like `agents`.
     pub params: Vec<AgentParams>,
+    /// Agent states.
     pub agents: Vec<AgentState>,
-    /// f32 accumulation of `dt`
+    /// World time (s), the f32 accumulation of `dt`.
     pub time: f32,
-    /// number of updates done
+    /// Number of updates done.
     pub step: u32,
-    /// overlapping pairs of the last update, in detection order
+    /// Overlapping pairs `(i, j)`, `i < j`, of the last update, in detection order.
     pub step_collisions: Vec<(u16, u16)>,
     scratch: Scratch,
 }
 
+/// Buffers reused by every update.
 #[derive(Debug, Clone, Default)]
 struct Scratch {
     neighbours: Neighbours,
@@ -33,7 +46,8 @@ struct Scratch {
 }
 
 impl World {
-    /// A world with the given agents (already placed).
+    /// A world at time 0 with the given agents (already placed; `params[k]` belongs to
+    /// `agents[k]`) and time step `dt` (s).
     pub fn new(
         semantics: Semantics,
         dt: f32,
@@ -52,6 +66,7 @@ impl World {
         }
     }
 
+    /// Bounded state estimation of agent `i`: fills the neighbour cache.
     fn sense(&mut self, i: usize) {
         let p = self.agents[i].pos;
         let r = self.params[i].radius;
@@ -205,8 +220,8 @@ impl World {
         }
     }
 
-    /// navground's early termination: every agent stuck since more than 1 s (time after the
-    /// increment). Agents with looping waypoints are never idle.
+    /// navground's early termination: every agent stuck since more than 1 s (at the time after
+    /// the last update's increment). Agents with looping waypoints are never idle.
     pub fn all_stuck(&self) -> bool {
         let lim = self.time - 1.0;
         self.agents

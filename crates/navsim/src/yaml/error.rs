@@ -8,13 +8,20 @@ pub enum ConfigError {
     Yaml(String),
     /// A key path (e.g. `scenario.groups[0].number`) and what was wrong with it.
     #[error("key `{path}`: {message}")]
-    Key { path: String, message: String },
+    Key {
+        /// Dotted key path with list indices; `<root>` for the document itself.
+        path: String,
+        /// What is wrong, e.g. `unknown key (did you mean `horizon`?)`.
+        message: String,
+    },
 }
 
 /// A key navground knows that toposafe does not use.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ConfigWarning {
+    /// Dotted key path, as in [`ConfigError::Key`].
     pub path: String,
+    /// Why the key has no effect.
     pub message: String,
 }
 

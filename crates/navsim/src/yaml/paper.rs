@@ -9,7 +9,12 @@ pub const COLLISION_YAML: &str = include_str!("../../configs/collision.yaml");
 pub const DEADLOCK_YAML: &str = include_str!("../../configs/deadlock.yaml");
 
 impl ExperimentConfig {
-    /// The embedded paper collision config (σ_max 0.1).
+    /// The embedded paper collision config (σ_max 0.1): 20 agents, 2000 steps of 0.1 s.
+    ///
+    /// ```
+    /// let cfg = navsim::ExperimentConfig::paper_collision();
+    /// assert_eq!((cfg.agents(), cfg.steps, cfg.time_step), (20, 2000, 0.1));
+    /// ```
     pub fn paper_collision() -> Self {
         parse(COLLISION_YAML).expect("embedded config parses").0
     }

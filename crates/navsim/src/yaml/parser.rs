@@ -13,7 +13,23 @@ use super::schema::{
 use crate::semantics::Semantics;
 use serde_json::{Map, Value};
 
-/// Parses an experiment; returns the config and the warnings for keys it ignores.
+/// Parses an experiment; returns the config and the warnings for keys it ignores. Missing keys
+/// take navground's defaults; `scenario` (a `Cross` with at least one agent), and each group's
+/// `kinematics`, `behavior` and `state_estimation` are required.
+///
+/// ```
+/// let yaml = navsim::config::COLLISION_YAML.replace("steps: 2000", "steps: 100\nrecord_twist: true");
+/// let (cfg, warnings) = navsim::parse(&yaml)?;
+/// assert_eq!((cfg.steps, cfg.agents()), (100, 20));
+/// assert_eq!(warnings[0].path, "record_twist");
+///
+/// let typo = navsim::config::COLLISION_YAML.replace("horizon:", "horizom:");
+/// assert_eq!(
+///     navsim::parse(&typo).unwrap_err().to_string(),
+///     "key `scenario.groups[0].behavior.horizom`: unknown key (did you mean `horizon`?)"
+/// );
+/// # Ok::<(), navsim::ConfigError>(())
+/// ```
 pub fn parse(yaml: &str) -> Result<(ExperimentConfig, Vec<ConfigWarning>), ConfigError> {
     let root: Value = serde_saphyr::from_str(yaml)
         .map_err(|e| ConfigError::Yaml(e.to_string().replace('\n', " ")))?;

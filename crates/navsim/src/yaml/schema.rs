@@ -1,16 +1,21 @@
 //! The experiment schema: the typed form of navground's YAML for the Cross / HL / 2WDiff
-//! experiment, with navground's defaults.
+//! experiment, with navground's defaults. Units are metres, seconds and radians; a field's
+//! YAML key is its name.
 
 use crate::semantics::Semantics;
 
 /// A parameter: a constant, or navground's `{sampler: uniform, from, to, once}`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Param {
+    /// A plain number.
     Const(f32),
     /// `once: true` draws one value per run shared by every agent; otherwise each agent draws.
     Uniform {
+        /// Lower bound (inclusive).
         from: f32,
+        /// Upper bound, `>= from`.
         to: f32,
+        /// One draw per run and group instead of one per agent.
         once: bool,
     },
 }
@@ -22,7 +27,7 @@ pub struct HlConfig {
     pub optimal_speed: Option<Param>,
     /// rad/s; `None` = the kinematics' max angular speed.
     pub optimal_angular_speed: Option<Param>,
-    /// m
+    /// m (negative values become 0).
     pub horizon: Param,
     /// m
     pub safety_margin: Param,
@@ -30,7 +35,7 @@ pub struct HlConfig {
     pub tau: Param,
     /// s (time to collision kept)
     pub eta: Param,
-    /// rad
+    /// rad (half-width of the searched directions around the heading)
     pub aperture: Param,
     /// number of directions in [-aperture, aperture]
     pub resolution: Param,
@@ -38,7 +43,7 @@ pub struct HlConfig {
     pub barrier_angle: Param,
     /// m
     pub epsilon: Param,
-    /// s
+    /// s (time to turn towards the desired direction)
     pub rotation_tau: Param,
 }
 
@@ -61,13 +66,19 @@ impl Default for HlConfig {
     }
 }
 
-/// 2WDiff kinematics (m, m/s, rad/s).
+/// 2WDiff kinematics (see [`TwoWheels`](crate::core::kinematics::TwoWheels) for the derived
+/// limits).
 #[derive(Debug, Clone, PartialEq)]
 pub struct KinematicsConfig {
+    /// Distance between the wheels (m, positive).
     pub wheel_axis: f32,
+    /// Max speed (m/s).
     pub max_speed: f32,
+    /// Max forward speed (m/s).
     pub max_forward_speed: f32,
+    /// Max backward speed (m/s, non-negative; 0 = cannot reverse).
     pub max_backward_speed: f32,
+    /// Max angular speed (rad/s).
     pub max_angular_speed: f32,
 }
 
@@ -86,6 +97,7 @@ impl Default for KinematicsConfig {
 /// One agent group.
 #[derive(Debug, Clone, PartialEq)]
 pub struct GroupConfig {
+    /// Number of agents in the group.
     pub number: usize,
     /// m
     pub radius: f32,
@@ -95,9 +107,11 @@ pub struct GroupConfig {
     pub speed_tolerance: Option<f32>,
     /// rad/s (0.7.0 only)
     pub angular_speed_tolerance: f32,
+    /// `kinematics` (type `2WDiff`).
     pub kinematics: KinematicsConfig,
+    /// `behavior` (type `HL`).
     pub behavior: HlConfig,
-    /// Bounded state estimation range, m.
+    /// `state_estimation` (type `Bounded`): `range` or its alias `range_of_view`, m.
     pub range: f32,
 }
 
@@ -119,15 +133,17 @@ impl Default for GroupConfig {
 /// The Cross scenario.
 #[derive(Debug, Clone, PartialEq)]
 pub struct CrossConfig {
-    /// m
+    /// m (the waypoints are the midpoints of a square of this side, centred at the origin)
     pub side: f32,
     /// m (waypoint tolerance)
     pub tolerance: f32,
-    /// m
+    /// m (clearance kept between agents by the initial spacing)
     pub agent_margin: f32,
-    /// m
+    /// m (initial positions stay this far inside the square)
     pub target_margin: f32,
+    /// The initial spacing adds each agent's safety margin to `agent_margin`.
     pub add_safety_to_agent_margin: bool,
+    /// Agent groups; agents are numbered group after group.
     pub groups: Vec<GroupConfig>,
 }
 
@@ -147,18 +163,27 @@ impl Default for CrossConfig {
 /// A whole experiment.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ExperimentConfig {
+    /// Max world updates per run.
     pub steps: u32,
     /// s
     pub time_step: f32,
+    /// Number of runs.
     pub runs: u32,
+    /// Index (seed) of the first run; run `k` uses `run_index + k`.
     pub run_index: u32,
+    /// navground's `record_pose` (read, not acted on by navsim).
     pub record_pose: bool,
+    /// navground's `record_collisions` (read, not acted on by navsim).
     pub record_collisions: bool,
+    /// navground's `record_deadlocks` (read, not acted on by navsim).
     pub record_deadlocks: bool,
+    /// navground's `save_directory` (read, not acted on by navsim).
     pub save_directory: Option<String>,
+    /// Stop a run once every agent is stuck (see [`World::all_stuck`](crate::World::all_stuck)).
     pub terminate_when_all_idle_or_stuck: bool,
     /// toposafe extension key `semantics: navground-0.2 | navground-0.7`.
     pub semantics: Option<Semantics>,
+    /// `scenario` (type `Cross`).
     pub scenario: CrossConfig,
 }
 

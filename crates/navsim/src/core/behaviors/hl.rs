@@ -11,28 +11,30 @@ use crate::semantics::Semantics;
 /// Per-agent HL constants (derived once per run).
 #[derive(Debug, Clone)]
 pub struct Hl {
-    /// target speed (m/s), `clamp(optimal_speed, ±V)`
+    /// Target speed (m/s), `clamp(optimal_speed, ±V)` with `V` the kinematics' max speed.
     pub speed: f32,
-    /// target angular speed (rad/s)
+    /// Max angular speed of a command (rad/s), `clamp(optimal_angular_speed, ±W)`.
     pub angular_speed: f32,
-    /// m
+    /// Distance up to which obstacles are considered (m).
     pub horizon: f32,
-    /// m
+    /// Safety margin σ added to both radii (m, `max(0, configured)`).
     pub safety_margin: f32,
-    /// s
+    /// Relaxation time of the wheel speeds towards the new command (s; 0 disables relaxation).
     pub tau: f32,
-    /// s
+    /// Time to collision kept: the speed is limited to `static free distance / eta` (s).
     pub eta: f32,
-    /// rad
+    /// Half-width of the searched directions around the agent's heading (rad).
     pub aperture: f32,
-    /// rad
+    /// An overlapping neighbour closer than this angle to a direction blocks it (rad).
     pub barrier_angle: f32,
+    /// `cos(barrier_angle)`.
     pub cos_barrier: f32,
-    /// m
+    /// A neighbour closer than `epsilon` beyond contact is pushed out to that distance (m).
     pub epsilon: f32,
-    /// s
+    /// Time to turn towards the desired direction: `ω = angle error / rotation_tau` (s).
     pub rotation_tau: f32,
-    /// Search angles `ang_j` (f32 accumulation of `da`, `ang_j < 1.6`) and `cos`, `sin` of them.
+    /// Search angles `ang_j` (f32 accumulation of `da = 2 aperture / resolution`, `ang_j < 1.6`),
+    /// their `cos`, `sin` and lower bounds, in search order.
     pub angs: Vec<Angle>,
 }
 
@@ -41,14 +43,20 @@ pub struct Hl {
 /// result).
 #[derive(Debug, Clone, Copy)]
 pub struct Angle {
+    /// Offset from the direction to the target (rad, non-negative; searched as `±ang`).
     pub ang: f32,
+    /// `cos(ang)`.
     pub cos: f32,
+    /// `sin(ang)`.
     pub sin: f32,
+    /// Lower bound of the distance to the virtual target (m) at this and every larger angle.
     pub lower_bound: f64,
 }
 
 impl Hl {
-    /// Builds the angle table for `aperture` and `resolution` (clamped to [1, 361]).
+    /// HL with the given parameters (units as the fields), building the angle table for
+    /// `aperture` and `resolution` (the number of directions in `[-aperture, aperture]`,
+    /// truncated to an integer and clamped to [1, 361]).
     #[allow(clippy::too_many_arguments)]
     pub fn new(
         speed: f32,
@@ -107,8 +115,8 @@ impl Hl {
         }
     }
 
-    /// Neighbour cache entry for own position `p`, own radius `r`, neighbour at `pj` with radius
-    /// `rj` and velocity `vj`.
+    /// Neighbour cache entry for own position `p` (m, world frame), own radius `r` (m), neighbour
+    /// at `pj` with radius `rj` and absolute velocity `vj` (m/s).
     #[inline]
     pub fn neighbour(&self, p: [f32; 2], r: f32, pj: [f32; 2], rj: f32, vj: [f32; 2]) -> Neighbour {
         let mut dx = pj[0] - p[0];
@@ -137,9 +145,10 @@ impl Hl {
         dynamic_free_distance(ns, self.speed, self.horizon, self.cos_barrier, ex, ey)
     }
 
-    /// Desired absolute velocity towards `target` from pose `(p, theta)` (navground's
-    /// `desired_velocity_towards_point`). Candidates are visited in navground's order (offset 0,
-    /// then +da, -da, +2da, ...); ties keep the earlier one.
+    /// Desired absolute velocity (m/s, world frame) towards `target` from pose `(p, theta)`
+    /// (m, rad) among the neighbours `ns` (navground's `desired_velocity_towards_point`).
+    /// Candidates are visited in navground's order (offset 0, then +da, -da, +2da, ...); ties
+    /// keep the earlier one. Zero when no direction lies within the aperture.
     pub fn desired_velocity(
         &self,
         sem: Semantics,
@@ -198,7 +207,15 @@ impl Hl {
         [v * ex, v * ey]
     }
 
-    /// HL's `Behavior::compute_cmd` ... placeholder
+    /// HL's `Behavior::compute_cmd` for an agent at `(pos, theta)` (m, rad, world frame) with
+    /// kinematics `kin`: the desired velocity towards `target` turned into a feasible body twist
+    /// `(v, ω)`, or a stop when `target` is `None` (no target, or already satisfied), then
+    /// relaxed (time constant [`Hl::tau`], over `max(control_period, dt)` s) from the previous
+    /// actuated command `act`, which is `(vx, vy, ω)` in the world frame if `act_abs`, else
+    /// `(v, 0, ω)` in the body frame.
+    ///
+    /// Returns the command in the same convention and whether it is in the world frame (only
+    /// for a stop under [`Semantics::satisfied_cmd_is_absolute`]).
     #[allow(clippy::too_many_arguments)]
     pub fn compute_cmd(
         &self,

@@ -3,19 +3,24 @@
 use crate::core::f32math::{cpp_clamp, cpp_min};
 use crate::yaml::KinematicsConfig;
 
-/// Derived 2WDiff limits (m, m/s, rad/s).
+/// Derived 2WDiff limits. Twists are in the body frame: forward speed `v` (m/s, positive
+/// forwards) and angular speed `ω` (rad/s, positive counter-clockwise).
 #[derive(Debug, Clone, Copy)]
 pub struct TwoWheels {
+    /// Distance between the wheels (m).
     pub wheel_axis: f32,
-    /// effective max speed `min(max(max_backward, max_forward), max_speed)`
+    /// Effective max speed `V = min(max(max_backward, max_forward), max_speed)` (m/s).
     pub max_speed: f32,
+    /// Max forward speed (m/s).
     pub max_forward: f32,
+    /// Max backward speed (m/s, non-negative; 0 = cannot reverse).
     pub max_backward: f32,
-    /// effective max angular speed `min(2 V / axis, max_angular_speed)`
+    /// Effective max angular speed `W = min(2 V / wheel_axis, max_angular_speed)` (rad/s).
     pub max_angular: f32,
 }
 
 impl TwoWheels {
+    /// The limits of a `2WDiff` kinematics config.
     pub fn new(c: &KinematicsConfig) -> Self {
         let v = c
             .max_backward_speed
@@ -31,8 +36,9 @@ impl TwoWheels {
         }
     }
 
-    /// `feasible(v, ω)` in the body frame: clamp ω to ±W, then the forward speed to
-    /// `[-min(max_backward, V - |ω| w/2), min(max_forward, V - |ω| w/2)]`.
+    /// navground's `feasible(v, ω)`: clamps ω to `±W`, then `v` to
+    /// `[-min(max_backward, V - |ω| w/2), min(max_forward, V - |ω| w/2)]` with `w` the wheel
+    /// axis; returns the feasible `(v, ω)`.
     #[inline]
     pub fn feasible(&self, v: f32, w: f32) -> (f32, f32) {
         let w = cpp_clamp(w, -self.max_angular, self.max_angular);
@@ -45,7 +51,7 @@ impl TwoWheels {
         (v, w)
     }
 
-    /// Wheel speeds `(v - ω w/2, v + ω w/2)`.
+    /// Left and right wheel speeds (m/s) of the body twist `(v, ω)`: `(v - ω w/2, v + ω w/2)`.
     #[inline]
     pub fn wheels(&self, v: f32, w: f32) -> (f32, f32) {
         let r = w * self.wheel_axis / 2.0;

@@ -15,34 +15,47 @@ use std::io::{self, Read, Write};
 /// Magic header of the compact format.
 pub const MAGIC: &[u8; 8] = b"NAVPOS1\0";
 
-/// Positions of one run: `steps` rows of `agents` (x, y) pairs, metres.
+/// Positions of one run: `steps` rows of `agents` (x, y) pairs (m, world frame).
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct Positions {
+    /// Agents per step.
     pub agents: usize,
-    /// row-major: step, agent
+    /// Row-major: step, then agent.
     pub xy: Vec<[f32; 2]>,
 }
 
 impl Positions {
+    /// No steps yet, `agents` per step.
     pub fn new(agents: usize) -> Self {
         Self {
             agents,
             xy: Vec::new(),
         }
     }
+    /// Number of complete steps (0 when `agents` is 0).
     pub fn steps(&self) -> usize {
         self.xy.len().checked_div(self.agents).unwrap_or(0)
     }
-    /// Positions of one step.
+    /// Positions of step `k`, agents in order; panics if `k >= steps()`.
     pub fn step(&self, k: usize) -> &[[f32; 2]] {
         &self.xy[k * self.agents..(k + 1) * self.agents]
     }
+    /// Appends one step; `xy` should hold `agents` pairs.
     pub fn push_step(&mut self, xy: impl IntoIterator<Item = [f32; 2]>) {
         self.xy.extend(xy);
     }
 }
 
 /// Writes `step,agent,x,y` with f32 values in shortest round-trip form.
+///
+/// ```
+/// let mut p = navsim::positions::Positions::new(2);
+/// p.push_step([[0.5, -1.0], [0.1, 2.0]]);
+/// let mut out = Vec::new();
+/// navsim::positions::write_csv(&mut out, &p)?;
+/// assert_eq!(String::from_utf8(out).unwrap(), "step,agent,x,y\n0,0,0.5,-1\n0,1,0.1,2\n");
+/// # Ok::<(), std::io::Error>(())
+/// ```
 pub fn write_csv<W: Write>(w: &mut W, p: &Positions) -> io::Result<()> {
     writeln!(w, "step,agent,x,y")?;
     for k in 0..p.steps() {
@@ -53,7 +66,19 @@ pub fn write_csv<W: Write>(w: &mut W, p: &Positions) -> io::Result<()> {
     Ok(())
 }
 
-/// Writes the compact binary format.
+/// Writes the compact binary format (see the module documentation).
+///
+/// ```
+/// use navsim::positions::{MAGIC, Positions, read_compact, write_compact};
+///
+/// let mut p = Positions::new(2);
+/// p.push_step([[0.5, -1.0], [0.1, 2.0]]);
+/// let mut bytes = Vec::new();
+/// write_compact(&mut bytes, &p)?;
+/// assert_eq!((&bytes[..8], bytes.len()), (&MAGIC[..], 16 + 2 * 8));
+/// assert_eq!(read_compact(&mut bytes.as_slice())?, p);
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 pub fn write_compact<W: Write>(w: &mut W, p: &Positions) -> io::Result<()> {
     w.write_all(MAGIC)?;
     w.write_all(&(p.agents as u32).to_le_bytes())?;
@@ -107,6 +132,22 @@ const HEADER_LEN: usize = MAGIC.len() + 8;
 
 /// Reads the compact binary format. Rejects a wrong magic, a truncated file, and any byte after
 /// the declared data ([`ReadError::TrailingBytes`]); the reader is read to its end.
+///
+/// ```
+/// use navsim::positions::{Positions, ReadError, read_compact, write_compact};
+///
+/// let mut p = Positions::new(1);
+/// p.push_step([[1.0, 2.0]]);
+/// let mut bytes = Vec::new();
+/// write_compact(&mut bytes, &p)?;
+/// assert_eq!(read_compact(&mut bytes.as_slice())?.step(0), &[[1.0, 2.0]]);
+/// bytes.push(0);
+/// assert!(matches!(
+///     read_compact(&mut bytes.as_slice()),
+///     Err(ReadError::TrailingBytes { offset: 24 })
+/// ));
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 pub fn read_compact<R: Read>(r: &mut R) -> Result<Positions, ReadError> {
     let mut head = [0u8; HEADER_LEN];
     r.read_exact(&mut head)

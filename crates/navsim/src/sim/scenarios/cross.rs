@@ -1,5 +1,6 @@
-//! The Cross scenario: parameter sampling in navground's draw order, uniform placement in
-//! `[-p, p]²`, `space_agents_apart`, looping waypoint tasks and initial orientations.
+//! The Cross scenario: agents sampled group by group, placed uniformly in `[-p, p]²`
+//! (`p = side/2 - target_margin`), spaced apart, with looping waypoint tasks between opposite
+//! sides of a square of side `side` and initial orientations towards their first waypoint.
 
 use crate::core::f32math::norm2;
 use crate::semantics::Semantics;
@@ -59,7 +60,26 @@ fn space_apart(pos: &mut [[f32; 2]], radius: &[f32], margin: &[f32]) {
     }
 }
 
-/// Builds run `seed`'s initial world (navground `CrossScenario::init_world`).
+/// Builds run `seed`'s initial world (navground `CrossScenario::init_world`; the seed is the
+/// run index) and returns it with the parameters its first agent drew.
+///
+/// All draws come from one `std::mt19937(seed)` in navground's order: every agent's parameters,
+/// then every agent's `(x, y)`. Agent `k` loops between the `k % 4`-th of `(s, 0)`, `(-s, 0)`,
+/// `(0, s)`, `(0, -s)` (m, world frame, `s = side/2`) and its opposite, and starts facing the
+/// first one (θ in rad, counter-clockwise from x).
+///
+/// ```
+/// use navsim::{ExperimentConfig, Semantics, init_world};
+///
+/// let cfg = ExperimentConfig::paper_collision();
+/// let (world, params) = init_world(&cfg, 0, Semantics::V022);
+/// assert_eq!(world.agents.len(), cfg.agents());
+/// assert_eq!((world.step, world.time), (0, 0.0));
+/// assert!((0.0..=0.1).contains(&params.safety_margin));
+/// // the same seed gives the same world, bit for bit
+/// let (again, _) = init_world(&cfg, 0, Semantics::V022);
+/// assert_eq!(world.agents[3].pos, again.agents[3].pos);
+/// ```
 pub fn init_world(cfg: &ExperimentConfig, seed: u32, sem: Semantics) -> (World, SampledParams) {
     let sc = &cfg.scenario;
     let mut rng = WorldRng::new(seed);
