@@ -1,97 +1,14 @@
-//! The Cross scenario: parameter sampling in navground's draw order, uniform placement in
-//! `[-p, p]²`, `space_agents_apart`, looping waypoint tasks and initial orientations.
+//! The Cross scenario: agents sampled group by group, placed uniformly in `[-p, p]²`
+//! (`p = side/2 - target_margin`), spaced apart, with looping waypoint tasks between opposite
+//! sides of a square of side `side` and initial orientations towards their first waypoint.
 
-use crate::config::{ExperimentConfig, GroupConfig, Param};
-use crate::f32math::norm2;
-use crate::hl::Hl;
-use crate::kinematics::TwoWheels;
-use crate::rng::WorldRng;
-use crate::semantics::{Semantics, StillTolerance};
-use crate::world::{Action, AgentParams, AgentState, World};
-
-/// The parameters a run drew for its first agent (the paper samples them `once`).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct SampledParams {
-    pub safety_margin: f32,
-    pub eta: f32,
-    pub tau: f32,
-}
-
-/// Samples `Param`s; `once` values are drawn on first use and reused.
-struct Sampler<'a> {
-    rng: &'a mut WorldRng,
-    once: std::collections::HashMap<(usize, &'static str), f32>,
-}
-
-impl Sampler<'_> {
-    fn get(&mut self, group: usize, name: &'static str, p: Param) -> f32 {
-        match p {
-            Param::Const(x) => x,
-            Param::Uniform { from, to, once } => {
-                if once && let Some(v) = self.once.get(&(group, name)) {
-                    return *v;
-                }
-                let v = self.rng.uniform_f32(from, to);
-                if once {
-                    self.once.insert((group, name), v);
-                }
-                v
-            }
-        }
-    }
-}
-
-fn make_params(s: &mut Sampler, gi: usize, g: &GroupConfig, sem: Semantics) -> AgentParams {
-    let kin = TwoWheels::new(&g.kinematics);
-    let b = &g.behavior;
-    // HL-specific properties in alphabetical order, then the generic behaviour fields in
-    // navground's fixed order (optimal_speed, optimal_angular_speed, horizon, ..., rotation_tau,
-    // safety_margin).
-    let aperture = s.get(gi, "aperture", b.aperture);
-    let barrier_angle = s.get(gi, "barrier_angle", b.barrier_angle);
-    let epsilon = s.get(gi, "epsilon", b.epsilon);
-    let eta = s.get(gi, "eta", b.eta);
-    let resolution = s.get(gi, "resolution", b.resolution);
-    let tau = s.get(gi, "tau", b.tau);
-    let optimal_speed = b
-        .optimal_speed
-        .map(|p| s.get(gi, "optimal_speed", p))
-        .unwrap_or(kin.max_speed);
-    let optimal_angular = b
-        .optimal_angular_speed
-        .map(|p| s.get(gi, "optimal_angular_speed", p))
-        .unwrap_or(kin.max_angular);
-    let horizon = s.get(gi, "horizon", b.horizon).max(0.0);
-    let rotation_tau = s.get(gi, "rotation_tau", b.rotation_tau);
-    let safety_margin = s.get(gi, "safety_margin", b.safety_margin);
-    let speed = optimal_speed.clamp(-kin.max_speed, kin.max_speed);
-    let angular = optimal_angular.clamp(-kin.max_angular, kin.max_angular);
-    AgentParams {
-        radius: g.radius,
-        control_period: g.control_period,
-        still: StillTolerance {
-            speed: sem.speed_tolerance(g.speed_tolerance),
-            angular: g.angular_speed_tolerance,
-        },
-        kinematics: kin,
-        hl: Hl::new(
-            speed,
-            angular,
-            horizon,
-            safety_margin,
-            tau,
-            eta,
-            aperture,
-            resolution,
-            barrier_angle,
-            epsilon,
-            rotation_tau,
-        ),
-        range: g.range,
-        waypoints: [[0.0; 2]; 2],
-        tolerance: 0.0,
-    }
-}
+use crate::core::f32math::norm2;
+use crate::semantics::Semantics;
+use crate::sim::agents::{Action, AgentState};
+use crate::sim::rng::WorldRng;
+use crate::sim::sampling::{SampledParams, Sampler, make_params};
+use crate::sim::world::World;
+use crate::yaml::ExperimentConfig;
 
 /// Agent order of navground's single-leaf STR-tree: ascending y, stable.
 fn tree_order(pos: &[[f32; 2]]) -> Vec<usize> {
@@ -143,16 +60,32 @@ fn space_apart(pos: &mut [[f32; 2]], radius: &[f32], margin: &[f32]) {
     }
 }
 
-/// Builds run `seed`'s initial world (navground `CrossScenario::init_world`).
+/// Builds run `seed`'s initial world (navground `CrossScenario::init_world`; the seed is the
+/// run index) and returns it with the parameters its first agent drew.
+///
+/// All draws come from one `std::mt19937(seed)` in navground's order: every agent's parameters,
+/// then every agent's `(x, y)`. Agent `k` loops between the `k % 4`-th of `(s, 0)`, `(-s, 0)`,
+/// `(0, s)`, `(0, -s)` (m, world frame, `s = side/2`) and its opposite, and starts facing the
+/// first one (θ in rad, counter-clockwise from x).
+///
+/// ```
+/// use navsim::{ExperimentConfig, Semantics, init_world};
+///
+/// let cfg = ExperimentConfig::paper_collision();
+/// let (world, params) = init_world(&cfg, 0, Semantics::V022);
+/// assert_eq!(world.agents.len(), cfg.agents());
+/// assert_eq!((world.step, world.time), (0, 0.0));
+/// assert!((0.0..=0.1).contains(&params.safety_margin));
+/// // the same seed gives the same world, bit for bit
+/// let (again, _) = init_world(&cfg, 0, Semantics::V022);
+/// assert_eq!(world.agents[3].pos, again.agents[3].pos);
+/// ```
 pub fn init_world(cfg: &ExperimentConfig, seed: u32, sem: Semantics) -> (World, SampledParams) {
     let sc = &cfg.scenario;
     let mut rng = WorldRng::new(seed);
     let mut params = Vec::new();
     {
-        let mut s = Sampler {
-            rng: &mut rng,
-            once: Default::default(),
-        };
+        let mut s = Sampler::new(&mut rng);
         for (gi, g) in sc.groups.iter().enumerate() {
             for _ in 0..g.number {
                 params.push(make_params(&mut s, gi, g, sem));

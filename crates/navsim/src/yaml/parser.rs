@@ -1,210 +1,35 @@
-//! Experiment configuration in navground's own YAML schema (the subset the Cross / HL / 2WDiff
-//! experiment uses). Keys navground knows but toposafe ignores produce [`ConfigWarning`]s; keys
-//! navground does not know are errors naming the key path and the closest valid key.
+//! The YAML walker: checks every mapping's keys against navground's schema (unknown keys are
+//! errors with the closest valid key, known but unused keys are warnings) and builds the
+//! [`ExperimentConfig`].
 
+use super::error::{ConfigError, ConfigWarning, err};
+use super::scalars::{
+    boolean, describe, join, nonneg_f32, number, path_or_root, pos_f32, required_number, type_is,
+    uint,
+};
+use super::schema::{
+    CrossConfig, ExperimentConfig, GroupConfig, HlConfig, KinematicsConfig, Param,
+};
 use crate::semantics::Semantics;
 use serde_json::{Map, Value};
 
-/// The paper's collision experiment (`ExpTopologicalCollision/configTopological.yaml`, σ_max 0.1).
-pub const COLLISION_YAML: &str = include_str!("../configs/collision.yaml");
-/// The paper's deadlock experiment (`ExpTopologicalDeadlock/configTopological.yaml`, σ_max 0.5).
-pub const DEADLOCK_YAML: &str = include_str!("../configs/deadlock.yaml");
-
-/// A configuration error: the YAML could not be read, or a key has a wrong value.
-#[derive(Debug, thiserror::Error, PartialEq)]
-pub enum ConfigError {
-    /// Malformed YAML (the message carries line and column).
-    #[error("malformed YAML: {0}")]
-    Yaml(String),
-    /// A key path (e.g. `scenario.groups[0].number`) and what was wrong with it.
-    #[error("key `{path}`: {message}")]
-    Key { path: String, message: String },
-}
-
-/// A key navground knows that toposafe does not use.
-#[derive(Debug, Clone, PartialEq)]
-pub struct ConfigWarning {
-    pub path: String,
-    pub message: String,
-}
-
-/// A parameter: a constant, or navground's `{sampler: uniform, from, to, once}`.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum Param {
-    Const(f32),
-    /// `once: true` draws one value per run shared by every agent; otherwise each agent draws.
-    Uniform {
-        from: f32,
-        to: f32,
-        once: bool,
-    },
-}
-
-/// HL behaviour parameters (navground defaults in [`HlConfig::default`]).
-#[derive(Debug, Clone, PartialEq)]
-pub struct HlConfig {
-    /// m/s; `None` = the kinematics' max speed.
-    pub optimal_speed: Option<Param>,
-    /// rad/s; `None` = the kinematics' max angular speed.
-    pub optimal_angular_speed: Option<Param>,
-    /// m
-    pub horizon: Param,
-    /// m
-    pub safety_margin: Param,
-    /// s (relaxation time; 0 disables relaxation)
-    pub tau: Param,
-    /// s (time to collision kept)
-    pub eta: Param,
-    /// rad
-    pub aperture: Param,
-    /// number of directions in [-aperture, aperture]
-    pub resolution: Param,
-    /// rad
-    pub barrier_angle: Param,
-    /// m
-    pub epsilon: Param,
-    /// s
-    pub rotation_tau: Param,
-}
-
-impl Default for HlConfig {
-    fn default() -> Self {
-        use crate::f32math::{HALF_PI_F, PI_F};
-        Self {
-            optimal_speed: None,
-            optimal_angular_speed: None,
-            horizon: Param::Const(5.0),
-            safety_margin: Param::Const(0.0),
-            tau: Param::Const(0.125),
-            eta: Param::Const(0.5),
-            aperture: Param::Const(PI_F),
-            resolution: Param::Const(101.0),
-            barrier_angle: Param::Const(HALF_PI_F),
-            epsilon: Param::Const(0.0),
-            rotation_tau: Param::Const(0.5),
-        }
-    }
-}
-
-/// 2WDiff kinematics (m, m/s, rad/s).
-#[derive(Debug, Clone, PartialEq)]
-pub struct KinematicsConfig {
-    pub wheel_axis: f32,
-    pub max_speed: f32,
-    pub max_forward_speed: f32,
-    pub max_backward_speed: f32,
-    pub max_angular_speed: f32,
-}
-
-impl Default for KinematicsConfig {
-    fn default() -> Self {
-        Self {
-            wheel_axis: 1.0,
-            max_speed: f32::INFINITY,
-            max_forward_speed: f32::INFINITY,
-            max_backward_speed: 0.0,
-            max_angular_speed: f32::INFINITY,
-        }
-    }
-}
-
-/// One agent group.
-#[derive(Debug, Clone, PartialEq)]
-pub struct GroupConfig {
-    pub number: usize,
-    /// m
-    pub radius: f32,
-    /// s (0 = every step)
-    pub control_period: f32,
-    /// m/s; `None` = controller default 0.01 (0.2.2 ignores the key, see [`Semantics`])
-    pub speed_tolerance: Option<f32>,
-    /// rad/s (0.7.0 only)
-    pub angular_speed_tolerance: f32,
-    pub kinematics: KinematicsConfig,
-    pub behavior: HlConfig,
-    /// Bounded state estimation range, m.
-    pub range: f32,
-}
-
-impl Default for GroupConfig {
-    fn default() -> Self {
-        Self {
-            number: 0,
-            radius: 0.0,
-            control_period: 0.0,
-            speed_tolerance: None,
-            angular_speed_tolerance: 0.01,
-            kinematics: KinematicsConfig::default(),
-            behavior: HlConfig::default(),
-            range: 1.0,
-        }
-    }
-}
-
-/// The Cross scenario.
-#[derive(Debug, Clone, PartialEq)]
-pub struct CrossConfig {
-    /// m
-    pub side: f32,
-    /// m (waypoint tolerance)
-    pub tolerance: f32,
-    /// m
-    pub agent_margin: f32,
-    /// m
-    pub target_margin: f32,
-    pub add_safety_to_agent_margin: bool,
-    pub groups: Vec<GroupConfig>,
-}
-
-impl Default for CrossConfig {
-    fn default() -> Self {
-        Self {
-            side: 2.0,
-            tolerance: 0.25,
-            agent_margin: 0.1,
-            target_margin: 0.5,
-            add_safety_to_agent_margin: true,
-            groups: Vec::new(),
-        }
-    }
-}
-
-/// A whole experiment.
-#[derive(Debug, Clone, PartialEq)]
-pub struct ExperimentConfig {
-    pub steps: u32,
-    /// s
-    pub time_step: f32,
-    pub runs: u32,
-    pub run_index: u32,
-    pub record_pose: bool,
-    pub record_collisions: bool,
-    pub record_deadlocks: bool,
-    pub save_directory: Option<String>,
-    pub terminate_when_all_idle_or_stuck: bool,
-    /// toposafe extension key `semantics: navground-0.2 | navground-0.7`.
-    pub semantics: Option<Semantics>,
-    pub scenario: CrossConfig,
-}
-
-impl ExperimentConfig {
-    /// Total number of agents.
-    pub fn agents(&self) -> usize {
-        self.scenario.groups.iter().map(|g| g.number).sum()
-    }
-
-    /// The embedded paper collision config (σ_max 0.1).
-    pub fn paper_collision() -> Self {
-        parse(COLLISION_YAML).expect("embedded config parses").0
-    }
-
-    /// The embedded paper deadlock config (σ_max 0.5).
-    pub fn paper_deadlock() -> Self {
-        parse(DEADLOCK_YAML).expect("embedded config parses").0
-    }
-}
-
-/// Parses an experiment; returns the config and the warnings for keys it ignores.
+/// Parses an experiment; returns the config and the warnings for keys it ignores. Missing keys
+/// take navground's defaults; `scenario` (a `Cross` with at least one agent), and each group's
+/// `kinematics`, `behavior` and `state_estimation` are required.
+///
+/// ```
+/// let yaml = navsim::config::COLLISION_YAML.replace("steps: 2000", "steps: 100\nrecord_twist: true");
+/// let (cfg, warnings) = navsim::parse(&yaml)?;
+/// assert_eq!((cfg.steps, cfg.agents()), (100, 20));
+/// assert_eq!(warnings[0].path, "record_twist");
+///
+/// let typo = navsim::config::COLLISION_YAML.replace("horizon:", "horizom:");
+/// assert_eq!(
+///     navsim::parse(&typo).unwrap_err().to_string(),
+///     "key `scenario.groups[0].behavior.horizom`: unknown key (did you mean `horizon`?)"
+/// );
+/// # Ok::<(), navsim::ConfigError>(())
+/// ```
 pub fn parse(yaml: &str) -> Result<(ExperimentConfig, Vec<ConfigWarning>), ConfigError> {
     let root: Value = serde_saphyr::from_str(yaml)
         .map_err(|e| ConfigError::Yaml(e.to_string().replace('\n', " ")))?;
@@ -217,46 +42,6 @@ pub fn parse(yaml: &str) -> Result<(ExperimentConfig, Vec<ConfigWarning>), Confi
 
 struct Parser {
     warnings: Vec<ConfigWarning>,
-}
-
-fn err(path: &str, message: impl Into<String>) -> ConfigError {
-    ConfigError::Key {
-        path: path.to_string(),
-        message: message.into(),
-    }
-}
-
-fn join(path: &str, key: &str) -> String {
-    if path.is_empty() {
-        key.to_string()
-    } else {
-        format!("{path}.{key}")
-    }
-}
-
-fn describe(v: &Value) -> String {
-    match v {
-        Value::Null => "null".into(),
-        Value::Bool(b) => format!("boolean {b}"),
-        Value::Number(n) => format!("number {n}"),
-        Value::String(s) => format!("string {s:?}"),
-        Value::Array(_) => "a list".into(),
-        Value::Object(_) => "a mapping".into(),
-    }
-}
-
-fn levenshtein(a: &str, b: &str) -> usize {
-    let b: Vec<char> = b.chars().collect();
-    let mut prev: Vec<usize> = (0..=b.len()).collect();
-    for (i, ca) in a.chars().enumerate() {
-        let mut cur = vec![i + 1];
-        for (j, cb) in b.iter().enumerate() {
-            let sub = prev[j] + usize::from(ca != *cb);
-            cur.push(sub.min(prev[j + 1] + 1).min(cur[j] + 1));
-        }
-        prev = cur;
-    }
-    prev[b.len()]
 }
 
 impl Parser {
@@ -290,7 +75,7 @@ impl Parser {
             let closest = used
                 .iter()
                 .chain(ignored)
-                .min_by_key(|c| levenshtein(key, c))
+                .min_by_key(|c| strsim::levenshtein(key, c))
                 .copied()
                 .unwrap_or("");
             return Err(err(&kp, format!("unknown key (did you mean `{closest}`?)")));
@@ -678,101 +463,33 @@ impl Parser {
     }
 }
 
-fn path_or_root(path: &str) -> &str {
-    if path.is_empty() { "<root>" } else { path }
-}
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::yaml::COLLISION_YAML;
 
-fn type_is(
-    m: &Map<String, Value>,
-    path: &str,
-    expected: &str,
-    what: &str,
-) -> Result<(), ConfigError> {
-    let kp = join(path, "type");
-    match m.get("type") {
-        Some(Value::String(t)) if t == expected => Ok(()),
-        Some(Value::String(t)) => Err(err(
-            &kp,
-            format!("unknown {what} type `{t}` (toposafe supports `{expected}`)"),
-        )),
-        Some(v) => Err(err(
-            &kp,
-            format!("expected a {what} type string, got {}", describe(v)),
-        )),
-        None => Err(err(&kp, format!("missing (expected `{expected}`)"))),
+    fn key_error(yaml: &str) -> ConfigError {
+        parse(yaml).expect_err("the config has an unknown key")
     }
-}
 
-fn number(v: &Value, path: &str) -> Result<f32, ConfigError> {
-    match v.as_f64() {
-        Some(x) if x.is_finite() => Ok(x as f32),
-        _ => Err(err(path, format!("expected a number, got {}", describe(v)))),
+    #[test]
+    fn unknown_key_names_the_closest_valid_key() {
+        let e = key_error(&COLLISION_YAML.replace("horizon: 5.0", "horizom: 5.0"));
+        assert_eq!(
+            e.to_string(),
+            "key `scenario.groups[0].behavior.horizom`: unknown key (did you mean `horizon`?)"
+        );
+        let e = key_error(&COLLISION_YAML.replace("time_step: 0.1", "timestep: 0.1"));
+        assert_eq!(
+            e.to_string(),
+            "key `timestep`: unknown key (did you mean `time_step`?)"
+        );
     }
-}
 
-fn required_number(m: &Map<String, Value>, path: &str, key: &str) -> Result<f32, ConfigError> {
-    let kp = join(path, key);
-    m.get(key)
-        .ok_or_else(|| err(&kp, "missing (expected a number)"))
-        .and_then(|v| number(v, &kp))
-}
-
-fn nonneg_f32(
-    m: &Map<String, Value>,
-    path: &str,
-    key: &str,
-    dflt: f32,
-) -> Result<f32, ConfigError> {
-    let kp = join(path, key);
-    match m.get(key) {
-        None => Ok(dflt),
-        Some(v) => {
-            let x = number(v, &kp)?;
-            if x < 0.0 {
-                return Err(err(&kp, format!("expected a non-negative number, got {x}")));
-            }
-            Ok(x)
-        }
-    }
-}
-
-fn pos_f32(m: &Map<String, Value>, path: &str, key: &str, dflt: f32) -> Result<f32, ConfigError> {
-    let x = nonneg_f32(m, path, key, dflt)?;
-    if x <= 0.0 {
-        return Err(err(
-            &join(path, key),
-            format!("expected a positive number, got {x}"),
-        ));
-    }
-    Ok(x)
-}
-
-fn uint(m: &Map<String, Value>, path: &str, key: &str, dflt: u32) -> Result<u32, ConfigError> {
-    let kp = join(path, key);
-    match m.get(key) {
-        None => Ok(dflt),
-        Some(v) => match v.as_i64() {
-            Some(x) if x < 0 => Err(err(
-                &kp,
-                format!("expected a non-negative integer, got {x}"),
-            )),
-            Some(x) if x > u32::MAX as i64 => Err(err(&kp, format!("integer {x} is too large"))),
-            Some(x) => Ok(x as u32),
-            None => Err(err(
-                &kp,
-                format!("expected a non-negative integer, got {}", describe(v)),
-            )),
-        },
-    }
-}
-
-fn boolean(m: &Map<String, Value>, path: &str, key: &str, dflt: bool) -> Result<bool, ConfigError> {
-    match m.get(key) {
-        None => Ok(dflt),
-        Some(Value::Bool(b)) => Ok(*b),
-        Some(v) => Err(err(
-            &join(path, key),
-            format!("expected true or false, got {}", describe(v)),
-        )),
+    /// Among equally close keys the first of the used keys, then of the ignored ones, wins.
+    #[test]
+    fn ties_go_to_the_first_listed_key() {
+        let e = key_error(&COLLISION_YAML.replace("steps: 2000", "steps: 2000\nx: 1"));
+        assert_eq!(e.to_string(), "key `x`: unknown key (did you mean `runs`?)");
     }
 }

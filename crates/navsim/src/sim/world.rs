@@ -1,0 +1,231 @@
+//! The simulated world: agents, their sensing, the update in navground's order (control of every
+//! agent, then actuation), collision resolution and early termination. Where navground 0.2.2 and
+//! 0.7.0 differ, [`Semantics`] decides.
+
+use crate::core::collision_computation::Neighbours;
+use crate::core::f32math::{norm2, rotate};
+use crate::semantics::Semantics;
+use crate::sim::agents::{Action, AgentParams, AgentState};
+
+/// The world of one run: agents `0..n` (navground's uid order) with their parameters and state.
+///
+/// ```
+/// let cfg = navsim::ExperimentConfig::paper_collision();
+/// let (mut world, _) = navsim::init_world(&cfg, 2, navsim::Semantics::V022);
+/// world.update();
+/// assert_eq!((world.step, world.agents.len()), (1, 20));
+/// assert!((world.time - 0.1).abs() < 1e-6);
+/// ```
+#[derive(Debug, Clone)]
+pub struct World {
+    /// Which navground version the update reproduces.
+    pub semantics: Semantics,
+    /// Time step of one update (s).
+    pub dt: f32,
+    /// Constant parameters, indexed like `agents`.
+    pub params: Vec<AgentParams>,
+    /// Agent states.
+    pub agents: Vec<AgentState>,
+    /// World time (s), the f32 accumulation of `dt`.
+    pub time: f32,
+    /// Number of updates done.
+    pub step: u32,
+    /// Overlapping pairs `(i, j)`, `i < j`, of the last update, in detection order.
+    pub step_collisions: Vec<(u16, u16)>,
+    scratch: Scratch,
+}
+
+/// Buffers reused by every update.
+#[derive(Debug, Clone, Default)]
+struct Scratch {
+    neighbours: Neighbours,
+    twists: Vec<[f32; 3]>,
+    cmds: Vec<([f32; 3], bool)>,
+    order: Vec<usize>,
+    corr: Vec<[f32; 2]>,
+}
+
+impl World {
+    /// A world at time 0 with the given agents (already placed; `params[k]` belongs to
+    /// `agents[k]`) and time step `dt` (s).
+    pub fn new(
+        semantics: Semantics,
+        dt: f32,
+        params: Vec<AgentParams>,
+        agents: Vec<AgentState>,
+    ) -> Self {
+        Self {
+            semantics,
+            dt,
+            params,
+            agents,
+            time: 0.0,
+            step: 0,
+            step_collisions: Vec::new(),
+            scratch: Scratch::default(),
+        }
+    }
+
+    /// Bounded state estimation of agent `i`: fills the neighbour cache.
+    fn sense(&mut self, i: usize) {
+        let p = self.agents[i].pos;
+        let r = self.params[i].radius;
+        let range = self.params[i].range;
+        let hl = &self.params[i].hl;
+        self.scratch.neighbours.clear();
+        for (j, b) in self.agents.iter().enumerate() {
+            if j == i {
+                continue;
+            }
+            let rj = self.params[j].radius;
+            if norm2(b.pos[0] - p[0], b.pos[1] - p[1]) < range + rj {
+                self.scratch
+                    .neighbours
+                    .push(hl.neighbour(p, r, b.pos, rj, b.vel));
+            }
+        }
+        self.scratch.neighbours.pack();
+    }
+
+    /// One `World::update(dt)`: control of every agent on the state at the start of the step,
+    /// actuation, collision resolution and recording, time and step increment.
+    pub fn update(&mut self) {
+        let sem = self.semantics;
+        let n = self.agents.len();
+        let time = self.time;
+        let dt = self.dt;
+        let mut twists = std::mem::take(&mut self.scratch.twists);
+        let mut cmds = std::mem::take(&mut self.scratch.cmds);
+        twists.clear();
+        cmds.clear();
+        twists.extend(self.agents.iter().map(|a| [a.vel[0], a.vel[1], a.w]));
+        cmds.extend(self.agents.iter().map(|a| (a.cmd, a.cmd_abs)));
+        // Sensing reads only positions and velocities, which change in the actuation loop below,
+        // so control of agent i can follow its own sensing directly.
+        for i in 0..n {
+            self.agents[i].deadline -= dt;
+            if self.agents[i].deadline > 0.0 {
+                continue;
+            }
+            if sem.stuck_test_before_control() {
+                self.agents[i].stuck_bookkeeping(&self.params[i], time, twists[i], cmds[i].0);
+            }
+            self.sense(i);
+            self.agents[i].task_update(&self.params[i], sem, twists[i]);
+            self.agents[i].deadline += self.params[i].control_period;
+            if self.agents[i].action == Action::Running {
+                self.agents[i].tick(&self.params[i], sem, twists[i]);
+            }
+            if self.agents[i].action == Action::Success {
+                self.agents[i].action = Action::None;
+            }
+            let (c, c_abs) =
+                if sem.idle_controller_skips_behavior() && self.agents[i].action == Action::None {
+                    ([0.0, 0.0, 0.0], true)
+                } else {
+                    self.agents[i].compute_cmd(
+                        &self.params[i],
+                        sem,
+                        dt,
+                        &self.scratch.neighbours,
+                        cmds[i].0,
+                        cmds[i].1,
+                    )
+                };
+            self.agents[i].cmd = c;
+            self.agents[i].cmd_abs = c_abs;
+            if !sem.stuck_test_before_control() {
+                self.agents[i].stuck_bookkeeping(&self.params[i], time, twists[i], c);
+            }
+        }
+        for i in 0..n {
+            let a = &mut self.agents[i];
+            let kin = &self.params[i].kinematics;
+            let th = a.theta;
+            let vr = if a.cmd_abs {
+                rotate(a.cmd[0], a.cmd[1], -th).0
+            } else {
+                a.cmd[0]
+            };
+            let (v, w) = kin.feasible(vr, a.cmd[2]);
+            let (vx, vy) = rotate(v, 0.0, th);
+            a.vel = [vx, vy];
+            a.w = w;
+            let (p, t) = sem.integrate(a.pos, th, vx, vy, w, dt);
+            a.pos = p;
+            a.theta = t;
+        }
+        self.resolve_collisions();
+        self.time += dt;
+        self.step += 1;
+        self.scratch.twists = twists;
+        self.scratch.cmds = cmds;
+    }
+
+    /// Pairs (i < j) visited as navground's single-leaf STR-tree returns them: for each agent in
+    /// uid order, partners in ascending y (stable). Pushes overlapping discs apart
+    /// (`-pen/2 + 1e-3` each, accumulated, applied at the end) and removes approaching velocity
+    /// components immediately.
+    fn resolve_collisions(&mut self) {
+        let n = self.agents.len();
+        let order = &mut self.scratch.order;
+        order.clear();
+        order.extend(0..n);
+        let agents = &self.agents;
+        order.sort_by(|&a, &b| {
+            agents[a].pos[1]
+                .partial_cmp(&agents[b].pos[1])
+                .unwrap_or(std::cmp::Ordering::Equal)
+        });
+        let corr = &mut self.scratch.corr;
+        corr.clear();
+        corr.resize(n, [0.0, 0.0]);
+        self.step_collisions.clear();
+        for i in 0..n {
+            for &j in order.iter() {
+                if j <= i {
+                    continue;
+                }
+                let (pi, pj) = (self.agents[i].pos, self.agents[j].pos);
+                let dx = pi[0] - pj[0];
+                let dy = pi[1] - pj[1];
+                let nn = norm2(dx, dy);
+                let pen = nn - self.params[i].radius - self.params[j].radius;
+                if pen > 0.0 {
+                    continue;
+                }
+                let ux = dx / nn;
+                let uy = dy / nn;
+                let k = (-(pen as f64) * 0.5 + 1e-3) as f32;
+                corr[i][0] += k * ux;
+                corr[i][1] += k * uy;
+                corr[j][0] -= k * ux;
+                corr[j][1] -= k * uy;
+                let vi = self.agents[i].vel;
+                let d = vi[0] * -ux + vi[1] * -uy;
+                if d > 0.0 {
+                    self.agents[i].vel = [vi[0] + d * ux, vi[1] + d * uy];
+                }
+                let vj = self.agents[j].vel;
+                let d = vj[0] * ux + vj[1] * uy;
+                if d > 0.0 {
+                    self.agents[j].vel = [vj[0] - d * ux, vj[1] - d * uy];
+                }
+                self.step_collisions.push((i as u16, j as u16));
+            }
+        }
+        for (a, c) in self.agents.iter_mut().zip(corr.iter()) {
+            a.pos[0] += c[0];
+            a.pos[1] += c[1];
+        }
+    }
+
+    /// navground's early termination: every agent stuck since more than 1 s (at the time after
+    /// the last update's increment). Agents with looping waypoints are never idle.
+    pub fn all_stuck(&self) -> bool {
+        let lim = self.time - 1.0;
+        self.agents
+            .iter()
+            .all(|a| a.stuck_since >= 0.0 && a.stuck_since < lim)
+    }
+}
