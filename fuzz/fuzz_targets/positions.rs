@@ -6,5 +6,5 @@ fuzz_target!(|data: &[u8]| {
     let _ = navsim::positions::read_compact(&mut &data[..]);
     let path = std::env::temp_dir().join(format!("toposafe-fuzz-positions-{}.csv", std::process::id()));
     std::fs::write(&path, data).expect("write temp input");
-    let _ = toposafe::cmd::features::load_positions(&path);
+    let _ = pipeline::features::load_positions(&path);
 });

@@ -2,7 +2,7 @@
 
 use crate::error::{Error, Result};
 use crate::feature::{Feature, FeatureSet};
-use crate::label::{Outcome, LabelMapping};
+use crate::label::{LabelMapping, Outcome};
 use crate::table::RawTable;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};

@@ -3,7 +3,7 @@
 use crate::dataset::Dataset;
 use crate::error::{Error, Result};
 use crate::feature::{Feature, FeatureSet};
-use crate::label::{Outcome, LabelMapping};
+use crate::label::{LabelMapping, Outcome};
 use crate::split::{Part, Split};
 
 /// The rows of one part as model inputs.

@@ -1,7 +1,7 @@
 //! Error reporting and exit codes.
 //!
 //! Commands return `anyhow::Error`. An error is *bad input* (exit 2) when it is, or wraps, a
-//! [`BadInput`]; anything else is an internal error (exit 1). Either way one line goes to stderr:
+//! [`BadInput`] or a [`pipeline::Error::BadInput`]; anything else is an internal error (exit 1). Either way one line goes to stderr:
 //! `error: <message>` with the causes joined by `: `.
 
 use std::fmt;
@@ -42,7 +42,11 @@ fn one_line(err: &anyhow::Error) -> String {
 
 /// Prints the error as one line and returns the exit code.
 pub fn report(err: &anyhow::Error) -> i32 {
-    let bad = err.chain().any(|c| c.downcast_ref::<BadInput>().is_some());
+    let bad = err.chain().any(|c| {
+        c.downcast_ref::<BadInput>().is_some()
+            || c.downcast_ref::<pipeline::Error>()
+                .is_some_and(pipeline::Error::is_bad_input)
+    });
     eprintln!("error: {}", one_line(err));
     if bad { 2 } else { 1 }
 }

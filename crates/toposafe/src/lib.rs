@@ -4,7 +4,4 @@
 
 pub mod cmd;
 pub mod exit;
-pub mod output;
-pub mod published;
-pub mod runs_parquet;
-pub mod sweep;
+pub use pipeline::{output, published, runs_parquet, sweep};

@@ -158,7 +158,10 @@ mod tests {
         assert_eq!(percentile_sorted(&s, 50.0), 2.5);
         assert_eq!(percentile_sorted(&[7.0], 50.0), 7.0);
         // numpy.quantile([1, 2, 3, 4], 0.9) = 3.7 (h = 2.7: 4 - (4 - 3) * 0.3 from the upper side).
-        assert_eq!(quantile_sorted(&s, 0.9), 4.0 - 1.0 * (1.0 - (3.0f64 * 0.9 - 2.0)));
+        assert_eq!(
+            quantile_sorted(&s, 0.9),
+            4.0 - 1.0 * (1.0 - (3.0f64 * 0.9 - 2.0))
+        );
     }
 
     // Hand-checked: with 9 elements the 8-accumulator path adds element 8 last, after combining

@@ -1,10 +1,10 @@
 //! The paper's local-rule procedure after explaining the border points: keep the +1 anchors,
 //! de-duplicate them, OR them, and measure the union.
 
-use crate::algebra::RULE_ZERO_DIVISION as Z;
 use super::discretizer::two_decimals;
 use super::error::AnchorError;
 use super::explainer::Explanation;
+use crate::algebra::RULE_ZERO_DIVISION as Z;
 use crate::algebra::{Condition, Confusion, FlatRows, Rows, Rule, RuleSet};
 use serde::Serialize;
 
@@ -142,9 +142,9 @@ pub fn evaluate(
     }
     let fired = set.evaluate(&rows)?;
     let actual: Vec<bool> = labels.iter().map(|&l| l == 1).collect();
-    Ok(UnionMetrics::from_confusion(crate::algebra::confusion_from_flags(
-        &fired, &actual,
-    )?))
+    Ok(UnionMetrics::from_confusion(
+        crate::algebra::confusion_from_flags(&fired, &actual)?,
+    ))
 }
 
 /// The paper's compliant (safe and efficient) rule: the conjunction of the lower bounds (`>`) of

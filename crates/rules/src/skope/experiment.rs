@@ -111,11 +111,12 @@ pub fn run_experiment<R: Rows + Sync + ?Sized>(
             .predict(test_x)
             .map_err(|e| SkopeError::Param(format!("test data: {e}")))?;
         let truth: Vec<bool> = test_y.iter().map(|&l| l == target.label()).collect();
-        let test =
-            crate::algebra::confusion_from_flags(&pred, &truth).map_err(|_| SkopeError::LengthMismatch {
+        let test = crate::algebra::confusion_from_flags(&pred, &truth).map_err(|_| {
+            SkopeError::LengthMismatch {
                 rows: pred.len(),
                 labels: truth.len(),
-            })?;
+            }
+        })?;
         let metrics = TableMetrics::from_confusion(s.model.rules.len(), &test);
         Ok(ModelReport {
             target,

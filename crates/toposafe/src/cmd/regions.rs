@@ -6,7 +6,7 @@ use crate::exit::{bad_input, bad_input_msg};
 use crate::output::write_atomic;
 use anyhow::Result;
 use safety::{
-    Confusion, Dataset, FeatureSet, KernelModel, Outcome, LabelMapping, Method, Part, RegionConfig,
+    Confusion, Dataset, FeatureSet, KernelModel, LabelMapping, Method, Outcome, Part, RegionConfig,
     RegionsResult, SolverOptions, Split, SplitData, SplitOrigin, SvmParams,
 };
 use serde_json::json;
@@ -267,8 +267,14 @@ fn rates_json(c: &Confusion) -> serde_json::Value {
     for (k, v) in safety::metrics::rates(c) {
         m.insert(k.into(), json!(v));
     }
-    m.insert("joint_bad_in_region".into(), json!(safety::metrics::joint_bad_in_region(c)));
-    m.insert("bad_given_region".into(), json!(safety::metrics::bad_given_region(c)));
+    m.insert(
+        "joint_bad_in_region".into(),
+        json!(safety::metrics::joint_bad_in_region(c)),
+    );
+    m.insert(
+        "bad_given_region".into(),
+        json!(safety::metrics::bad_given_region(c)),
+    );
     serde_json::Value::Object(m)
 }
 

@@ -24,7 +24,7 @@ use report::results::{
 use report::{Figure, Provenance, StageTiming};
 use rules::skope::{OobMode, SearchParams, SkopeParams, run_experiment};
 use safety::{
-    Dataset, Feature, FeatureSet, KernelModel, Outcome, LabelMapping, RegionConfig, ScoreModel,
+    Dataset, Feature, FeatureSet, KernelModel, LabelMapping, Outcome, RegionConfig, ScoreModel,
     SolverOptions, Split, SplitData, SvmParams,
 };
 use serde_json::json;
@@ -613,13 +613,13 @@ fn simulate_all(st: &mut Stages, compat: bool, runs: u32, staging: &Path) -> Res
                 let rows: Vec<String> = (0..runs)
                     .into_par_iter()
                     .map(|seed| {
-                        let (row, _) = super::simulate::simulate_one(&cfg, seed, sem, false);
+                        let (row, _) = pipeline::runs::simulate_one(&cfg, seed, sem, false);
                         pb.inc(1);
                         row.csv_line()
                     })
                     .collect();
                 let mut text = String::with_capacity(rows.len() * 200 + 400);
-                text.push_str(super::simulate::RUNS_HEADER);
+                text.push_str(pipeline::runs::RUNS_HEADER);
                 text.push('\n');
                 for r in rows {
                     text.push_str(&r);

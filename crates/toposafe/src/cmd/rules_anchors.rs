@@ -16,7 +16,7 @@ use rules::anchors::union::{
 use rules::anchors::{AnchorConfig, AnchorExplainer, Classifier, Explanation};
 use rules::{Condition, Op, Rule, RuleSet};
 use safety::{
-    FeatureSet, KernelModel, Outcome, LabelMapping, Part, RegionConfig, SolverOptions, SplitData,
+    FeatureSet, KernelModel, LabelMapping, Outcome, Part, RegionConfig, SolverOptions, SplitData,
     SvmParams,
 };
 use serde_json::json;

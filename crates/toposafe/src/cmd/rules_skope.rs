@@ -9,7 +9,7 @@ use crate::output::write_atomic;
 use anyhow::Result;
 use rules::skope::{OobMode, SearchParams, SkopeParams, TableMetrics, Target, run_experiment};
 use rules::{Rule, confusion_from_pm1};
-use safety::{FeatureSet, Outcome, LabelMapping, Part, SplitData};
+use safety::{FeatureSet, LabelMapping, Outcome, Part, SplitData};
 use serde_json::json;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};

@@ -9,10 +9,8 @@
 
 use crate::exit::bad_input_msg;
 use anyhow::{Context, Result};
-use navsim::positions::{self, Positions};
-use navsim::{ExperimentConfig, Semantics};
-use rayon::prelude::*;
-use std::fmt::Write as _;
+use navsim::Semantics;
+use pipeline::runs::{self, ConfigSource, Experiment, Overrides, SweepRequest};
 use std::path::{Path, PathBuf};
 
 /// Arguments of `toposafe simulate`.
@@ -55,8 +53,8 @@ pub struct Args {
     pub quiet: bool,
     /// Run only shard I of K (1-based) of the sweep's seeds, in a resumable run directory
     /// (manifest.json + chunks; rerun the same command to resume), merged by `toposafe merge`.
-    #[arg(long, value_parser = crate::sweep::ShardSpec::parse)]
-    pub shard: Option<crate::sweep::ShardSpec>,
+    #[arg(long, value_parser = pipeline::sweep::ShardSpec::parse)]
+    pub shard: Option<pipeline::sweep::ShardSpec>,
 }
 
 /// The paper's embedded experiments.
@@ -73,154 +71,24 @@ pub enum PositionsFormat {
     Bin,
 }
 
-/// Header of `runs.csv`.
-pub const RUNS_HEADER: &str = "seed,safety_margin,eta,tau,steps,collisions,deadlocks,\
-mean_entropy,median_entropy,std_entropy,iqr_entropy,range_entropy,p10_entropy,p25_entropy,\
-p75_entropy,p90_entropy,kurtosis_entropy,skewness_entropy,acf1_entropy";
-
-/// One row of the runs table.
-#[derive(Debug, Clone)]
-pub struct RunRow {
-    pub outcome: navsim::RunOutcome,
-    pub stats: topo::SeriesStats,
-}
-
-impl RunRow {
-    /// The CSV line (no newline). f32 parameters are written as their exact f64 value in shortest
-    /// round-trip form (as the paper's dataset.csv), f64 statistics in shortest round-trip form.
-    pub fn csv_line(&self) -> String {
-        let o = &self.outcome;
-        let s = &self.stats;
-        let mut l = String::with_capacity(256);
-        let _ = write!(
-            l,
-            "{},{},{},{},{},{},{}",
-            o.seed,
-            o.params.safety_margin as f64,
-            o.params.eta as f64,
-            o.params.tau as f64,
-            o.steps,
-            o.collisions.len(),
-            o.deadlocks
-        );
-        for v in [
-            s.mean, s.median, s.std, s.iqr, s.range, s.p10, s.p25, s.p75, s.p90, s.kurtosis,
-            s.skewness, s.acf1,
-        ] {
-            let _ = write!(l, ",{v}");
-        }
-        l
-    }
-}
-
-/// Simulates one run and its entropy statistics; with `keep_positions` also returns its positions.
-/// Entropy per step: H0 Vietoris-Rips persistent entropy of the agents' (x, y), each f32
-/// coordinate converted exactly to f64, with the paper's options (capped infinite bar, rounded
-/// to 4 decimals).
-pub fn simulate_one(
-    cfg: &ExperimentConfig,
-    seed: u32,
-    sem: Semantics,
-    keep_positions: bool,
-) -> (RunRow, Option<Positions>) {
-    let n = cfg.agents();
-    let opts = topo::EntropyOptions::paper();
-    let mut ws = topo::EntropyWorkspace::new();
-    let mut points = vec![[0.0f64; 2]; n];
-    let mut series = Vec::with_capacity(cfg.steps as usize);
-    let mut pos = keep_positions.then(|| Positions::new(n));
-    let outcome = navsim::run_with(cfg, seed, sem, |_, w| {
-        for (p, a) in points.iter_mut().zip(&w.agents) {
-            *p = [a.pos[0] as f64, a.pos[1] as f64];
-        }
-        series.push(ws.persistent_entropy(&points, &opts));
-        if let Some(pos) = pos.as_mut() {
-            pos.push_step(w.agents.iter().map(|a| a.pos));
-        }
-    });
-    let stats = topo::series_stats(&series);
-    (RunRow { outcome, stats }, pos)
-}
-
-fn load_config(args: &Args) -> Result<(ExperimentConfig, String)> {
-    let (text, name) = match (&args.config, args.preset) {
-        (Some(path), _) => {
-            let text = std::fs::read_to_string(path).map_err(|e| {
-                bad_input_msg(format!("{}: cannot read config: {e}", path.display()))
-            })?;
-            (text, path.display().to_string())
-        }
-        (None, Some(Preset::Deadlock)) => (
-            navsim::config::DEADLOCK_YAML.to_string(),
-            "<preset deadlock>".into(),
-        ),
-        (None, _) => (
-            navsim::config::COLLISION_YAML.to_string(),
-            "<preset collision>".into(),
-        ),
+fn load_config(args: &Args) -> Result<Experiment> {
+    let source = match (&args.config, args.preset) {
+        (Some(path), _) => ConfigSource::File(path.clone()),
+        (None, Some(Preset::Deadlock)) => ConfigSource::Preset(runs::Preset::Deadlock),
+        (None, _) => ConfigSource::Preset(runs::Preset::Collision),
     };
-    let (mut cfg, warnings) =
-        navsim::parse(&text).map_err(|e| bad_input_msg(format!("{name}: {e}")))?;
-    for w in warnings {
-        eprintln!("warning: {name}: key `{}`: {}", w.path, w.message);
+    let e = runs::load_experiment(
+        &source,
+        Overrides {
+            runs: args.runs,
+            run_index: args.run_index,
+            steps: args.steps,
+        },
+    )?;
+    for (path, message) in &e.warnings {
+        eprintln!("warning: {}: key `{path}`: {message}", e.name);
     }
-    if let Some(r) = args.runs {
-        cfg.runs = r;
-    }
-    if let Some(r) = args.run_index {
-        cfg.run_index = r;
-    }
-    if let Some(s) = args.steps {
-        cfg.steps = s;
-    }
-    if (cfg.run_index as u64) + (cfg.runs as u64) > (u32::MAX as u64) + 1 {
-        return Err(bad_input_msg(format!(
-            "run_index {} + runs {} exceeds the 32-bit seed range",
-            cfg.run_index, cfg.runs
-        )));
-    }
-    Ok((cfg, text))
-}
-
-fn write_positions(dir: &Path, seed: u32, fmt: PositionsFormat, p: &Positions) -> Result<()> {
-    let (ext, csv) = match fmt {
-        PositionsFormat::Csv => ("csv", true),
-        PositionsFormat::Bin => ("bin", false),
-    };
-    let path = dir.join("positions").join(format!("run_{seed}.{ext}"));
-    crate::output::write_atomic_with(&path, |w| {
-        if csv {
-            positions::write_csv(w, p)?;
-        } else {
-            positions::write_compact(w, p)?;
-        }
-        Ok(())
-    })
-}
-
-/// Runs `seeds` on the pool; rows come back in the order of `seeds`.
-fn run_seeds(
-    pool: &rayon::ThreadPool,
-    cfg: &ExperimentConfig,
-    sem: Semantics,
-    seeds: &[u32],
-    positions_dir: &Path,
-    fmt: Option<PositionsFormat>,
-    bar: &indicatif::ProgressBar,
-) -> Result<Vec<RunRow>> {
-    pool.install(|| {
-        seeds
-            .par_iter()
-            .map(|&seed| -> Result<RunRow> {
-                let (row, pos) = simulate_one(cfg, seed, sem, fmt.is_some());
-                if let (Some(fmt), Some(pos)) = (fmt, pos) {
-                    write_positions(positions_dir, seed, fmt, &pos)?;
-                }
-                bar.inc(1);
-                Ok(row)
-            })
-            .collect()
-    })
+    Ok(e)
 }
 
 fn progress_bar(quiet: bool, len: u64) -> indicatif::ProgressBar {
@@ -245,86 +113,77 @@ fn thread_pool(threads: usize) -> Result<rayon::ThreadPool> {
         .context("building the thread pool")
 }
 
-/// Runs shard `shard` of the sweep (the whole sweep for 1/1) in a resumable run directory (see
-/// `crate::sweep`); finished blocks of rows are stored as chunks, so a rerun of the same command
-/// continues where it stopped.
 fn run_resumable(
     args: &Args,
-    cfg: &ExperimentConfig,
-    yaml: &str,
+    experiment: &Experiment,
     sem: Semantics,
-    shard: crate::sweep::ShardSpec,
+    shard: pipeline::sweep::ShardSpec,
 ) -> Result<()> {
-    use crate::sweep;
-    let effective = format!("semantics: {sem}\nsteps: {}\n---\n{yaml}", cfg.steps);
-    let manifest = sweep::Manifest::new(
-        sweep::sha256_hex(effective.as_bytes()),
-        cfg.run_index as u64,
-        cfg.runs as u64,
-        shard,
-    );
-    let mut done = sweep::open_run_dir(&args.out, &manifest, args.force)?;
-    if !done.is_empty() {
-        eprintln!(
-            "simulate: resuming {}: {} of {} runs already done",
-            args.out.display(),
-            done.len(),
-            manifest.seed_end - manifest.seed_start
-        );
-    }
-    let mut used = format!(
-        "# toposafe simulate: semantics {sem}, runs {}, run_index {}, steps {}\n",
-        cfg.runs, cfg.run_index, cfg.steps
-    );
-    used.push_str(yaml);
-    crate::output::write_atomic(&args.out.join("config.yaml"), used.as_bytes())?;
-    let todo: Vec<u32> = manifest
-        .seeds()
-        .filter(|s| !done.contains_key(s))
-        .map(|s| s as u32)
-        .collect();
     let pool = thread_pool(args.threads)?;
-    let bar = progress_bar(args.quiet, todo.len() as u64);
-    const BLOCK: usize = 64;
-    for block in todo.chunks(BLOCK) {
-        let rows = run_seeds(
-            &pool,
-            cfg,
-            sem,
-            block,
-            &args.out,
-            args.record_positions,
-            &bar,
-        )?;
-        let lines: Vec<(u64, String)> = rows
-            .iter()
-            .map(|r| (r.outcome.seed as u64, r.csv_line()))
-            .collect();
-        sweep::write_chunk(&args.out, &lines)?;
-        done.extend(lines);
-    }
-    bar.finish_and_clear();
-    sweep::finish_run_dir(&args.out, &manifest, RUNS_HEADER, &done)?;
+    let bar = Bar(progress_bar(args.quiet, 0));
+    let req = SweepRequest {
+        experiment,
+        semantics: sem,
+        shard,
+        out: &args.out,
+        force: args.force,
+        positions: args.record_positions.map(|f| match f {
+            PositionsFormat::Csv => runs::PositionsFormat::Csv,
+            PositionsFormat::Bin => runs::PositionsFormat::Bin,
+        }),
+    };
+    let out = &args.out;
+    let summary = pool.install(|| runs::run_sweep(&req, &ResumeNote { bar: &bar, out }))?;
+    let m = &summary.manifest;
     eprintln!(
         "simulate: shard {}/{} seeds {}..{} ({sem}) -> {}",
         shard.index,
         shard.count,
-        manifest.seed_start,
-        manifest.seed_end,
+        m.seed_start,
+        m.seed_end,
         args.out.display()
     );
     Ok(())
 }
 
+/// The CLI's progress: one indicatif bar, and the "resuming" line when runs were already done.
+struct Bar(indicatif::ProgressBar);
+
+struct ResumeNote<'a> {
+    bar: &'a Bar,
+    out: &'a Path,
+}
+
+impl pipeline::Progress for ResumeNote<'_> {
+    fn start(&self, _: &str, total: u64) {
+        self.bar.0.set_length(total);
+    }
+    fn inc(&self, n: u64) {
+        self.bar.0.inc(n);
+    }
+    fn finish(&self, _: &str) {
+        self.bar.0.finish_and_clear();
+    }
+    fn resumed(&self, done: u64, of: u64) {
+        eprintln!(
+            "simulate: resuming {}: {done} of {of} runs already done",
+            self.out.display()
+        );
+    }
+}
+
 pub fn run(args: Args) -> Result<()> {
-    let (cfg, yaml) = load_config(&args)?;
-    let sem = args.semantics.or(cfg.semantics).unwrap_or_default();
+    let experiment = load_config(&args)?;
+    let sem = args
+        .semantics
+        .or(experiment.config.semantics)
+        .unwrap_or_default();
     if args.out.is_file() {
         return Err(bad_input_msg(format!(
             "--out {}: is a file, expected a directory",
             args.out.display()
         )));
     }
-    let shard = args.shard.unwrap_or(crate::sweep::ShardSpec::WHOLE);
-    run_resumable(&args, &cfg, &yaml, sem, shard)
+    let shard = args.shard.unwrap_or(pipeline::sweep::ShardSpec::WHOLE);
+    run_resumable(&args, &experiment, sem, shard)
 }

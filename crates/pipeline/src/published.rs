@@ -9,8 +9,7 @@
 //! The embedded archive is made by `build.rs`; it is unpacked into a temporary folder (removed when
 //! the [`Published`] value is dropped) so that the same validated file readers serve both sources.
 
-use crate::exit::bad_input_msg;
-use anyhow::{Context, Result};
+use crate::error::{Context, Error, Result};
 use std::path::{Path, PathBuf};
 
 /// The experiment folders `reproduce` analyses.
@@ -87,7 +86,7 @@ impl Published {
 
 fn resolve_dir(dir: &Path) -> Result<Published> {
     if !dir.is_dir() {
-        return Err(bad_input_msg(format!(
+        return Err(Error::BadInput(format!(
             "--from-published {}: not a folder (expected the paper-data layout repo_csv/<experiment>/ or a checkout of the paper's repository)",
             dir.display()
         )));
@@ -118,7 +117,7 @@ fn resolve_dir(dir: &Path) -> Result<Published> {
                     .map(|f| best.join(f))
                     .find(|p| !p.is_file())
                     .expect("some required file is missing");
-                return Err(bad_input_msg(format!(
+                return Err(Error::BadInput(format!(
                     "--from-published {}: missing {} (expected repo_csv/<experiment>/ or <experiment>/[simulationVictor/] holding {})",
                     dir.display(),
                     missing.display(),
@@ -186,7 +185,9 @@ pub fn entries() -> Result<Vec<(String, Vec<u8>)>> {
             .ok()
             .and_then(|s| s.parse().ok())
             .context("embedded published data: bad length")?;
-        anyhow::ensure!(after.len() >= len, "embedded published data: truncated");
+        if after.len() < len {
+            return Err(Error::internal("embedded published data: truncated"));
+        }
         out.push((
             String::from_utf8(name.to_vec()).context("embedded published data: bad name")?,
             after[..len].to_vec(),

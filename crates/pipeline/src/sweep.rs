@@ -10,15 +10,14 @@
 //! (header + rows sorted by seed) and `runs.parquet` are written atomically, the manifest is marked
 //! complete with the row count and the SHA-256 of `runs.csv`, and the chunks are removed.
 
-use anyhow::{Context, Result, bail};
+use crate::bail;
+use crate::error::{Context, Error, Result};
 use serde::{Deserialize, Serialize};
 use sha2::{Digest, Sha256};
 use std::collections::BTreeMap;
 use std::fs;
 use std::ops::Range;
 use std::path::{Path, PathBuf};
-
-use crate::exit::bad_input_msg;
 
 /// Name of the manifest file inside an output directory.
 pub const MANIFEST: &str = "manifest.json";
@@ -112,10 +111,10 @@ impl Manifest {
         let text =
             fs::read_to_string(&path).with_context(|| format!("reading {}", path.display()))?;
         let manifest: Manifest = serde_json::from_str(&text).map_err(|e| {
-            bad_input_msg(format!("{}: not a toposafe manifest: {e}", path.display()))
+            Error::BadInput(format!("{}: not a toposafe manifest: {e}", path.display()))
         })?;
         if manifest.format != FORMAT {
-            return Err(bad_input_msg(format!(
+            return Err(Error::BadInput(format!(
                 "{}: format '{}', expected '{FORMAT}'",
                 path.display(),
                 manifest.format
@@ -179,13 +178,13 @@ pub fn open_run_dir(dir: &Path, wanted: &Manifest, force: bool) -> Result<BTreeM
     match Manifest::load(dir)? {
         Some(found) => {
             if let Some(diff) = found.difference(wanted) {
-                return Err(bad_input_msg(format!(
+                return Err(Error::BadInput(format!(
                     "{} holds a different run ({diff}); choose another --out or pass --force",
                     dir.display()
                 )));
             }
             if found.complete {
-                return Err(bad_input_msg(format!(
+                return Err(Error::BadInput(format!(
                     "{} already holds this complete run; pass --force to redo it",
                     dir.display()
                 )));
@@ -194,7 +193,7 @@ pub fn open_run_dir(dir: &Path, wanted: &Manifest, force: bool) -> Result<BTreeM
         }
         None => {
             if dir.exists() && fs::read_dir(dir)?.next().is_some() {
-                return Err(bad_input_msg(format!(
+                return Err(Error::BadInput(format!(
                     "{} exists and is not a toposafe run directory; choose another --out or pass --force",
                     dir.display()
                 )));
@@ -228,10 +227,10 @@ fn read_chunks(dir: &Path, seeds: &Range<u64>) -> Result<BTreeMap<u64, String>> 
                 .next()
                 .and_then(|s| s.parse().ok())
                 .ok_or_else(|| {
-                    bad_input_msg(format!("{} line {}: no seed", path.display(), n + 1))
+                    Error::BadInput(format!("{} line {}: no seed", path.display(), n + 1))
                 })?;
             if !seeds.contains(&seed) {
-                return Err(bad_input_msg(format!(
+                return Err(Error::BadInput(format!(
                     "{} line {}: seed {seed} outside this run's seeds {}..{}",
                     path.display(),
                     n + 1,
@@ -301,18 +300,18 @@ fn runs_csv_text<'a>(header: &str, lines: impl Iterator<Item = &'a str>) -> Stri
 /// sweep's seeds with no gap and no overlap.
 pub fn merge_dirs(inputs: &[PathBuf], out: &Path, force: bool) -> Result<Manifest> {
     if inputs.is_empty() {
-        return Err(bad_input_msg("merge: no input directories given"));
+        return Err(Error::BadInput("merge: no input directories given".into()));
     }
     let mut shards = Vec::new();
     for dir in inputs {
         let manifest = Manifest::load(dir)?.ok_or_else(|| {
-            bad_input_msg(format!(
+            Error::BadInput(format!(
                 "{}: no {MANIFEST} (not a toposafe simulate output)",
                 dir.display()
             ))
         })?;
         if !manifest.complete {
-            return Err(bad_input_msg(format!(
+            return Err(Error::BadInput(format!(
                 "{}: shard {}/{} is incomplete (rerun it to resume)",
                 dir.display(),
                 manifest.shard.index,
@@ -322,7 +321,7 @@ pub fn merge_dirs(inputs: &[PathBuf], out: &Path, force: bool) -> Result<Manifes
         let csv_path = dir.join("runs.csv");
         let csv = fs::read(&csv_path).with_context(|| format!("reading {}", csv_path.display()))?;
         if manifest.runs_csv_sha256.as_deref() != Some(sha256_hex(&csv).as_str()) {
-            return Err(bad_input_msg(format!(
+            return Err(Error::BadInput(format!(
                 "{}: checksum does not match its manifest (file changed or damaged)",
                 csv_path.display()
             )));
@@ -335,7 +334,7 @@ pub fn merge_dirs(inputs: &[PathBuf], out: &Path, force: bool) -> Result<Manifes
             || m.sweep_run_index != first.sweep_run_index
             || m.sweep_runs != first.sweep_runs
         {
-            return Err(bad_input_msg(format!(
+            return Err(Error::BadInput(format!(
                 "{}: belongs to another sweep than {} (config or seeds differ)",
                 dir.display(),
                 shards[0].0.display()
@@ -346,13 +345,13 @@ pub fn merge_dirs(inputs: &[PathBuf], out: &Path, force: bool) -> Result<Manifes
     let mut next = first.sweep_run_index;
     for (dir, m, _) in &shards {
         if m.seed_start > next {
-            return Err(bad_input_msg(format!(
+            return Err(Error::BadInput(format!(
                 "merge: seeds {next}..{} are missing (no shard holds them)",
                 m.seed_start
             )));
         }
         if m.seed_start < next {
-            return Err(bad_input_msg(format!(
+            return Err(Error::BadInput(format!(
                 "{}: seeds {}..{} overlap another shard",
                 dir.display(),
                 m.seed_start,
@@ -363,7 +362,7 @@ pub fn merge_dirs(inputs: &[PathBuf], out: &Path, force: bool) -> Result<Manifes
     }
     let end = first.sweep_run_index + first.sweep_runs;
     if next != end {
-        return Err(bad_input_msg(format!(
+        return Err(Error::BadInput(format!(
             "merge: seeds {next}..{end} are missing (no shard holds them)"
         )));
     }
@@ -371,13 +370,13 @@ pub fn merge_dirs(inputs: &[PathBuf], out: &Path, force: bool) -> Result<Manifes
     let mut lines: Vec<String> = Vec::new();
     for (dir, _, csv) in &shards {
         let text = std::str::from_utf8(csv)
-            .map_err(|_| bad_input_msg(format!("{}/runs.csv: not UTF-8", dir.display())))?;
+            .map_err(|_| Error::BadInput(format!("{}/runs.csv: not UTF-8", dir.display())))?;
         let mut it = text.lines();
         let h = it.next().unwrap_or_default().to_owned();
         match &header {
             None => header = Some(h),
             Some(h0) if *h0 != h => {
-                return Err(bad_input_msg(format!(
+                return Err(Error::BadInput(format!(
                     "{}/runs.csv: columns differ from the other shards",
                     dir.display()
                 )));
@@ -388,7 +387,7 @@ pub fn merge_dirs(inputs: &[PathBuf], out: &Path, force: bool) -> Result<Manifes
     }
     if out.exists() {
         if !force && fs::read_dir(out)?.next().is_some() {
-            return Err(bad_input_msg(format!(
+            return Err(Error::BadInput(format!(
                 "{} exists and is not empty; choose another --out or pass --force",
                 out.display()
             )));

@@ -1,7 +1,7 @@
 //! Crash-safe output: every file is written to a temporary name in the same directory and renamed
 //! into place when complete, so a reader never sees a half-written file.
 
-use anyhow::{Context, Result};
+use crate::error::{Context, Result};
 use std::fs;
 use std::io::Write;
 use std::path::{Path, PathBuf};

@@ -6,7 +6,8 @@
 //! CSV text, whose floats are written in shortest round-trip form, so the Parquet file holds exactly
 //! the same numbers as `runs.csv`.
 
-use anyhow::{Context, Result, bail};
+use crate::bail;
+use crate::error::{Context, Result};
 use arrow_array::{ArrayRef, Float64Array, Int64Array, RecordBatch};
 use arrow_schema::{DataType, Field, Schema};
 use parquet::arrow::ArrowWriter;

@@ -1,0 +1,167 @@
+//! Topological features of a recorded run: its positions file (CSV `step,agent,x,y` or navsim's
+//! compact binary) -> the per-step persistent entropy series -> the run's statistics.
+
+use crate::error::{Error, Result};
+use crate::inputs::{parse_finite, parse_index, read_csv};
+use serde::Serialize;
+use std::collections::BTreeMap;
+use std::path::Path;
+use topo::{EntropyOptions, SeriesStats};
+
+/// Loads a positions file as one point per agent (in agent order) per step (steps 0, 1, ...):
+/// CSV `step,agent,x,y`, or navsim's compact binary (recognised by its magic header
+/// `NAVPOS1\0`, see `navsim::positions`). Errors are bad input naming the file and line (CSV) or
+/// byte offset (binary).
+pub fn load_positions(path: &Path) -> Result<Vec<Vec<[f64; 2]>>> {
+    let mut head = [0u8; 8];
+    let is_compact = std::fs::File::open(path)
+        .and_then(|mut f| std::io::Read::read_exact(&mut f, &mut head))
+        .is_ok()
+        && &head == navsim::positions::MAGIC;
+    if is_compact {
+        load_positions_compact(path)
+    } else {
+        load_positions_csv(path)
+    }
+}
+
+fn load_positions_compact(path: &Path) -> Result<Vec<Vec<[f64; 2]>>> {
+    let file = path.display();
+    let bytes =
+        std::fs::read(path).map_err(|e| Error::BadInput(format!("{file}: cannot read: {e}")))?;
+    let positions = navsim::positions::read_compact(&mut bytes.as_slice())
+        .map_err(|e| Error::BadInput(format!("{file}: compact positions file: {e}")))?;
+    if positions.agents == 0 || positions.steps() == 0 {
+        return Err(Error::BadInput(format!(
+            "{file}: compact positions file holds no positions"
+        )));
+    }
+    let header = navsim::positions::MAGIC.len() + 8;
+    for (i, xy) in positions.xy.iter().enumerate() {
+        if !(xy[0].is_finite() && xy[1].is_finite()) {
+            let (step, agent) = (i / positions.agents, i % positions.agents);
+            return Err(Error::BadInput(format!(
+                "{file}: byte {}: step {step}, agent {agent}: coordinate is not a finite number",
+                header + i * 8
+            )));
+        }
+    }
+    Ok((0..positions.steps())
+        .map(|k| {
+            positions
+                .step(k)
+                .iter()
+                .map(|p| [f64::from(p[0]), f64::from(p[1])])
+                .collect()
+        })
+        .collect())
+}
+
+fn load_positions_csv(path: &Path) -> Result<Vec<Vec<[f64; 2]>>> {
+    let file = path.display();
+    let rows = read_csv(path, &["step", "agent", "x", "y"])?;
+    // step -> (agent, point, line)
+    let mut by_step: BTreeMap<u64, Vec<(u64, [f64; 2], u64)>> = BTreeMap::new();
+    for row in &rows {
+        let step = parse_index(path, row, 0, "step")?;
+        let agent = parse_index(path, row, 1, "agent")?;
+        let p = [
+            parse_finite(path, row, 2, "x")?,
+            parse_finite(path, row, 3, "y")?,
+        ];
+        by_step.entry(step).or_default().push((agent, p, row.line));
+    }
+    let n_agents = by_step.values().map(Vec::len).max().unwrap_or(0) as u64;
+    let mut steps = Vec::with_capacity(by_step.len());
+    for (k, (step, mut agents)) in by_step.into_iter().enumerate() {
+        let expected = k as u64;
+        if step != expected {
+            return Err(Error::BadInput(format!(
+                "{file}: step {expected} is missing (steps must run 0, 1, 2, ...; next found is {step})"
+            )));
+        }
+        agents.sort_by_key(|a| (a.0, a.2));
+        for w in agents.windows(2) {
+            if w[0].0 == w[1].0 {
+                return Err(Error::BadInput(format!(
+                    "{file}: line {}: duplicate row for step {step}, agent {} (first at line {})",
+                    w[1].2, w[0].0, w[0].2
+                )));
+            }
+        }
+        if let Some(missing) = (0..n_agents)
+            .zip(&agents)
+            .find(|(i, a)| *i != a.0)
+            .map(|(i, _)| i)
+        {
+            return Err(Error::BadInput(format!(
+                "{file}: step {step} has no row for agent {missing} (every step needs agents 0..{})",
+                n_agents - 1
+            )));
+        }
+        if (agents.len() as u64) < n_agents {
+            return Err(Error::BadInput(format!(
+                "{file}: step {step} has no row for agent {} (every step needs agents 0..{})",
+                agents.len(),
+                n_agents - 1
+            )));
+        }
+        steps.push(agents.into_iter().map(|a| a.1).collect());
+    }
+    Ok(steps)
+}
+
+/// `summary.json`: the statistics of the per-step entropy series (keys in this order; NaN, e.g.
+/// the kurtosis of a constant series, is written as null).
+#[derive(Serialize)]
+#[allow(missing_docs)]
+pub struct Summary {
+    pub steps: usize,
+    pub mean_entropy: f64,
+    pub median_entropy: f64,
+    pub std_entropy: f64,
+    pub iqr_entropy: f64,
+    pub range_entropy: f64,
+    pub p10_entropy: f64,
+    pub p25_entropy: f64,
+    pub p75_entropy: f64,
+    pub p90_entropy: f64,
+    pub kurtosis_entropy: f64,
+    pub skewness_entropy: f64,
+    pub acf1_entropy: f64,
+}
+
+impl From<SeriesStats> for Summary {
+    fn from(s: SeriesStats) -> Self {
+        Summary {
+            steps: s.steps,
+            mean_entropy: s.mean,
+            median_entropy: s.median,
+            std_entropy: s.std,
+            iqr_entropy: s.iqr,
+            range_entropy: s.range,
+            p10_entropy: s.p10,
+            p25_entropy: s.p25,
+            p75_entropy: s.p75,
+            p90_entropy: s.p90,
+            kurtosis_entropy: s.kurtosis,
+            skewness_entropy: s.skewness,
+            acf1_entropy: s.acf1,
+        }
+    }
+}
+
+/// The per-step persistent entropy (nats) of each step's point cloud.
+///
+/// ```
+/// let steps = vec![vec![[0.0, 0.0], [1.0, 0.0], [3.0, 0.0]]; 2];
+/// let s = pipeline::features::entropy_series(&steps, &topo::EntropyOptions::paper());
+/// assert_eq!(s.len(), 2);
+/// ```
+pub fn entropy_series(steps: &[Vec<[f64; 2]>], opts: &EntropyOptions) -> Vec<f64> {
+    let mut ws = topo::EntropyWorkspace::new();
+    steps
+        .iter()
+        .map(|pts| ws.persistent_entropy(pts, opts))
+        .collect()
+}

@@ -1,0 +1,18 @@
+//! toposafe's pipeline: every stage of the method as a library, shared by the `toposafe` CLI, its
+//! `reproduce` command and the Python package. Runs (one simulated run -> one runs-table row),
+//! sweeps (shards, resume, merge), the published data, crash-safe output, and the progress-and-
+//! cancel hook. Functions return typed [`Error`]s and never print or exit.
+#![warn(missing_docs)]
+
+pub mod error;
+pub mod features;
+pub mod inputs;
+pub mod output;
+pub mod progress;
+pub mod published;
+pub mod runs;
+pub mod runs_parquet;
+pub mod sweep;
+
+pub use error::{Error, Result};
+pub use progress::{Progress, Silent};

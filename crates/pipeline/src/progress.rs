@@ -1,0 +1,52 @@
+//! The progress-and-cancel hook. Long work (simulation sweeps, the stages of `reproduce`) reports
+//! through it and polls it for cancellation; front ends implement it: the CLI with bars on a
+//! terminal and plain lines in a log, the Python package with tqdm and Ctrl-C. The library never
+//! prints.
+
+/// Receives progress and answers whether to stop. Implementations must be cheap and thread-safe:
+/// `inc` is called from worker threads.
+///
+/// ```
+/// use pipeline::progress::{Progress, Silent};
+/// let p = Silent;
+/// p.start("simulate collision", 10);
+/// p.inc(10);
+/// p.finish("ok");
+/// assert!(!p.cancelled());
+/// ```
+pub trait Progress: Sync {
+    /// A unit of work with `total` steps starts (a stage, a sweep).
+    fn start(&self, name: &str, total: u64);
+    /// `n` more steps are done.
+    fn inc(&self, n: u64);
+    /// The current unit ended with `status` (`ok`, or why it did not run).
+    fn finish(&self, status: &str);
+    /// A resumable unit found `done` of its `of` steps already done (a resumed sweep).
+    fn resumed(&self, done: u64, of: u64) {
+        let _ = (done, of);
+    }
+    /// True when the user asked to stop; work checks it between steps and returns
+    /// [`crate::Error::Cancelled`].
+    fn cancelled(&self) -> bool {
+        false
+    }
+}
+
+/// A hook that shows nothing and never cancels.
+#[derive(Debug, Default, Clone, Copy)]
+pub struct Silent;
+
+impl Progress for Silent {
+    fn start(&self, _: &str, _: u64) {}
+    fn inc(&self, _: u64) {}
+    fn finish(&self, _: &str) {}
+}
+
+/// Errors with [`crate::Error::Cancelled`] when `p` asks to stop.
+pub fn check(p: &dyn Progress) -> crate::Result<()> {
+    if p.cancelled() {
+        Err(crate::Error::Cancelled)
+    } else {
+        Ok(())
+    }
+}

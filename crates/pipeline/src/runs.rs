@@ -1,0 +1,299 @@
+//! Simulated runs: one navground experiment run -> one row of the runs table (the schema is
+//! [`vocab::schema`]), the experiment config from a file or a preset, per-run positions files, and
+//! whole sweeps in a resumable run directory (see [`crate::sweep`]).
+
+use crate::error::{Error, Result};
+use crate::progress::{self, Progress};
+use crate::sweep::{self, ShardSpec};
+use navsim::positions::{self, Positions};
+use navsim::{ExperimentConfig, Semantics};
+use rayon::prelude::*;
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+pub use vocab::schema::RUNS_HEADER;
+
+/// One run's row: its outcome (seed, sampled parameters, steps, collision records, deadlocks) and
+/// the statistics of its per-step entropy series.
+#[derive(Debug, Clone)]
+pub struct RunRow {
+    /// What the simulation produced.
+    pub outcome: navsim::RunOutcome,
+    /// Statistics of the per-step persistent entropy (nats).
+    pub stats: topo::SeriesStats,
+}
+
+impl RunRow {
+    /// The CSV line (no newline), in [`vocab::schema::RUNS_COLUMNS`] order. f32 parameters are
+    /// written as their exact f64 value in shortest round-trip form (as the paper's dataset.csv),
+    /// f64 statistics in shortest round-trip form.
+    pub fn csv_line(&self) -> String {
+        let o = &self.outcome;
+        let s = &self.stats;
+        let mut l = String::with_capacity(256);
+        let _ = write!(
+            l,
+            "{},{},{},{},{},{},{}",
+            o.seed,
+            o.params.safety_margin as f64,
+            o.params.eta as f64,
+            o.params.tau as f64,
+            o.steps,
+            o.collisions.len(),
+            o.deadlocks
+        );
+        for v in [
+            s.mean, s.median, s.std, s.iqr, s.range, s.p10, s.p25, s.p75, s.p90, s.kurtosis,
+            s.skewness, s.acf1,
+        ] {
+            let _ = write!(l, ",{v}");
+        }
+        l
+    }
+}
+
+/// Simulates one run and its entropy statistics; with `keep_positions` also returns its positions.
+/// Entropy per step: H0 Vietoris-Rips persistent entropy of the agents' (x, y), each f32
+/// coordinate converted exactly to f64, with the paper's options (capped infinite bar, rounded
+/// to 4 decimals).
+///
+/// ```
+/// let mut cfg = navsim::ExperimentConfig::paper_collision();
+/// cfg.steps = 20;
+/// let (row, _) = pipeline::runs::simulate_one(&cfg, 0, navsim::Semantics::default(), false);
+/// assert_eq!(row.outcome.seed, 0);
+/// assert!(row.csv_line().starts_with("0,"));
+/// ```
+pub fn simulate_one(
+    cfg: &ExperimentConfig,
+    seed: u32,
+    sem: Semantics,
+    keep_positions: bool,
+) -> (RunRow, Option<Positions>) {
+    let n = cfg.agents();
+    let opts = topo::EntropyOptions::paper();
+    let mut ws = topo::EntropyWorkspace::new();
+    let mut points = vec![[0.0f64; 2]; n];
+    let mut series = Vec::with_capacity(cfg.steps as usize);
+    let mut pos = keep_positions.then(|| Positions::new(n));
+    let outcome = navsim::run_with(cfg, seed, sem, |_, w| {
+        for (p, a) in points.iter_mut().zip(&w.agents) {
+            *p = [a.pos[0] as f64, a.pos[1] as f64];
+        }
+        series.push(ws.persistent_entropy(&points, &opts));
+        if let Some(pos) = pos.as_mut() {
+            pos.push_step(w.agents.iter().map(|a| a.pos));
+        }
+    });
+    let stats = topo::series_stats(&series);
+    (RunRow { outcome, stats }, pos)
+}
+
+/// The paper's embedded experiments.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Preset {
+    /// σ_max 0.1, 2000 steps (the collision experiment).
+    Collision,
+    /// σ_max 0.5, 2000 steps (the deadlock experiment).
+    Deadlock,
+}
+
+/// Where an experiment config comes from.
+#[derive(Clone, Debug)]
+pub enum ConfigSource {
+    /// A YAML file in navground's schema.
+    File(PathBuf),
+    /// One of the paper's embedded configs.
+    Preset(Preset),
+}
+
+/// Overrides of the config's sweep keys (the CLI's `--runs`, `--run-index`, `--steps`).
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Overrides {
+    /// Number of runs.
+    pub runs: Option<u32>,
+    /// First run index = first seed.
+    pub run_index: Option<u32>,
+    /// Maximal steps per run.
+    pub steps: Option<u32>,
+}
+
+/// A loaded experiment: the parsed config (overrides applied), its YAML text, and the warnings
+/// for keys navground knows but toposafe ignores (`key path`, message).
+#[derive(Clone, Debug)]
+pub struct Experiment {
+    /// The parsed config.
+    pub config: ExperimentConfig,
+    /// The YAML text it was parsed from.
+    pub yaml: String,
+    /// Ignored keys: (key path, message).
+    pub warnings: Vec<(String, String)>,
+    /// Name for messages: the file path or `<preset collision>`.
+    pub name: String,
+}
+
+/// Loads and validates an experiment config.
+///
+/// ```
+/// use pipeline::runs::{ConfigSource, Overrides, Preset, load_experiment};
+/// let e = load_experiment(&ConfigSource::Preset(Preset::Deadlock), Overrides { runs: Some(3), ..Default::default() }).unwrap();
+/// assert_eq!(e.config.runs, 3);
+/// ```
+pub fn load_experiment(source: &ConfigSource, over: Overrides) -> Result<Experiment> {
+    let (text, name) = match source {
+        ConfigSource::File(path) => {
+            let text = std::fs::read_to_string(path).map_err(|e| {
+                Error::BadInput(format!("{}: cannot read config: {e}", path.display()))
+            })?;
+            (text, path.display().to_string())
+        }
+        ConfigSource::Preset(Preset::Deadlock) => (
+            navsim::config::DEADLOCK_YAML.to_string(),
+            "<preset deadlock>".into(),
+        ),
+        ConfigSource::Preset(Preset::Collision) => (
+            navsim::config::COLLISION_YAML.to_string(),
+            "<preset collision>".into(),
+        ),
+    };
+    let (mut cfg, warnings) =
+        navsim::parse(&text).map_err(|e| Error::BadInput(format!("{name}: {e}")))?;
+    if let Some(r) = over.runs {
+        cfg.runs = r;
+    }
+    if let Some(r) = over.run_index {
+        cfg.run_index = r;
+    }
+    if let Some(s) = over.steps {
+        cfg.steps = s;
+    }
+    if (cfg.run_index as u64) + (cfg.runs as u64) > (u32::MAX as u64) + 1 {
+        return Err(Error::BadInput(format!(
+            "run_index {} + runs {} exceeds the 32-bit seed range",
+            cfg.run_index, cfg.runs
+        )));
+    }
+    Ok(Experiment {
+        config: cfg,
+        yaml: text,
+        warnings: warnings
+            .into_iter()
+            .map(|w| (w.path.to_string(), w.message.to_string()))
+            .collect(),
+        name,
+    })
+}
+
+/// Per-run positions file format.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum PositionsFormat {
+    /// `step,agent,x,y` CSV.
+    Csv,
+    /// The compact binary (`NAVPOS1\0` magic, see docs/simulator.md).
+    Bin,
+}
+
+/// Writes `p` to `dir/positions/run_<seed>.csv|bin`, atomically.
+pub fn write_positions(dir: &Path, seed: u32, fmt: PositionsFormat, p: &Positions) -> Result<()> {
+    let (ext, csv) = match fmt {
+        PositionsFormat::Csv => ("csv", true),
+        PositionsFormat::Bin => ("bin", false),
+    };
+    let path = dir.join("positions").join(format!("run_{seed}.{ext}"));
+    crate::output::write_atomic_with(&path, |w| {
+        if csv {
+            positions::write_csv(w, p)?;
+        } else {
+            positions::write_compact(w, p)?;
+        }
+        Ok(())
+    })
+}
+
+/// A sweep to run into a resumable run directory.
+#[derive(Clone, Debug)]
+pub struct SweepRequest<'a> {
+    /// The experiment (its `runs`, `run_index`, `steps` define the sweep).
+    pub experiment: &'a Experiment,
+    /// Simulator semantics.
+    pub semantics: Semantics,
+    /// This directory's shard of the sweep (1/1 for all of it).
+    pub shard: ShardSpec,
+    /// The run directory.
+    pub out: &'a Path,
+    /// Replace an existing directory of another run.
+    pub force: bool,
+    /// Also write per-run positions.
+    pub positions: Option<PositionsFormat>,
+}
+
+/// What [`run_sweep`] did.
+#[derive(Clone, Debug)]
+pub struct SweepSummary {
+    /// The directory's manifest (as requested; `manifest.json` on disk is now complete).
+    pub manifest: sweep::Manifest,
+    /// Runs found already done (resumed) when it started.
+    pub resumed: usize,
+}
+
+/// Finished runs are stored in chunks of this many runs; a resumed sweep redoes at most one.
+pub const CHUNK_RUNS: usize = 64;
+
+/// Runs a sweep (or one shard of it) in a resumable run directory on the current rayon pool:
+/// `manifest.json` from the start, finished blocks of [`CHUNK_RUNS`] runs in `chunks/`, then
+/// `runs.csv` and `runs.parquet` written atomically. Rerunning an interrupted request continues
+/// where it stopped. Results do not depend on the thread count.
+pub fn run_sweep(req: &SweepRequest, progress: &dyn Progress) -> Result<SweepSummary> {
+    let cfg = &req.experiment.config;
+    let sem = req.semantics;
+    let effective = format!(
+        "semantics: {sem}\nsteps: {}\n---\n{}",
+        cfg.steps, req.experiment.yaml
+    );
+    let manifest = sweep::Manifest::new(
+        sweep::sha256_hex(effective.as_bytes()),
+        cfg.run_index as u64,
+        cfg.runs as u64,
+        req.shard,
+    );
+    let mut done = sweep::open_run_dir(req.out, &manifest, req.force)?;
+    let resumed = done.len();
+    if resumed > 0 {
+        progress.resumed(resumed as u64, manifest.seed_end - manifest.seed_start);
+    }
+    let mut used = format!(
+        "# toposafe simulate: semantics {sem}, runs {}, run_index {}, steps {}\n",
+        cfg.runs, cfg.run_index, cfg.steps
+    );
+    used.push_str(&req.experiment.yaml);
+    crate::output::write_atomic(&req.out.join("config.yaml"), used.as_bytes())?;
+    let todo: Vec<u32> = manifest
+        .seeds()
+        .filter(|s| !done.contains_key(s))
+        .map(|s| s as u32)
+        .collect();
+    progress.start("simulate", todo.len() as u64);
+    for block in todo.chunks(CHUNK_RUNS) {
+        progress::check(progress)?;
+        let rows: Vec<RunRow> = block
+            .par_iter()
+            .map(|&seed| -> Result<RunRow> {
+                let (row, pos) = simulate_one(cfg, seed, sem, req.positions.is_some());
+                if let (Some(fmt), Some(pos)) = (req.positions, pos) {
+                    write_positions(req.out, seed, fmt, &pos)?;
+                }
+                progress.inc(1);
+                Ok(row)
+            })
+            .collect::<Result<_>>()?;
+        let lines: Vec<(u64, String)> = rows
+            .iter()
+            .map(|r| (r.outcome.seed as u64, r.csv_line()))
+            .collect();
+        sweep::write_chunk(req.out, &lines)?;
+        done.extend(lines);
+    }
+    progress.finish("ok");
+    sweep::finish_run_dir(req.out, &manifest, RUNS_HEADER, &done)?;
+    Ok(SweepSummary { manifest, resumed })
+}
