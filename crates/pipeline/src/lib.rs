@@ -4,14 +4,19 @@
 //! cancel hook. Functions return typed [`Error`]s and never print or exit.
 #![warn(missing_docs)]
 
+pub mod anchors;
+pub mod data;
 pub mod error;
 pub mod features;
 pub mod inputs;
 pub mod output;
 pub mod progress;
 pub mod published;
+pub mod region_classifier;
+pub mod regions;
 pub mod runs;
 pub mod runs_parquet;
+pub mod skope;
 pub mod sweep;
 
 pub use error::{Error, Result};

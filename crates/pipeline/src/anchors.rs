@@ -1,0 +1,364 @@
+//! The Anchors stage: explain the border points of a safety region with Anchors, de-duplicate
+//! their anchors, and evaluate the union on the test part (against the region's labels and the
+//! ground truth). Positive class everywhere: +1 = the good outcome of the label.
+//! With the compliant label and two earlier anchors files it also builds the paper's compliant
+//! rule (lower bounds of the safe anchors, upper bounds of the efficient ones) and evaluates it
+//! next to the compliant region. Formats: docs/rules-anchors.md.
+
+use crate::error::{Error, Result};
+use crate::region_classifier::RegionClassifier;
+use crate::regions::{ModelSource, model_for, region_config};
+use rules::anchors::border::border_points;
+use rules::anchors::union::{
+    DistinctAnchor, Thresholds, UnionMetrics, compliant_rule, distinct_anchors, evaluate, union_of,
+};
+use rules::anchors::{AnchorConfig, AnchorExplainer, Explanation};
+use rules::{Condition, Op, Rule, RuleSet};
+use safety::{FeatureSet, Method, Outcome, SolverOptions, SplitData, SvmParams};
+use serde_json::json;
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+use vocab::Compat;
+
+/// What `toposafe rules anchors` computes (its flags, parsed).
+#[derive(Clone, Debug)]
+pub struct AnchorsRequest {
+    /// Runs table.
+    pub dataset: PathBuf,
+    /// Folder with the paper's split files, else a seeded split.
+    pub split_dir: Option<PathBuf>,
+    /// Seed of the random split (default 0) and of the anchors.
+    pub seed: Option<u64>,
+    /// Seed of the anchor sampling (default: `seed`, else 0).
+    pub anchor_seed: Option<u64>,
+    /// Outcome (+1 = good).
+    pub label: Outcome,
+    /// Model inputs.
+    pub features: FeatureSet,
+    /// Which region to explain: [`Method::Ps`] or [`Method::Cp`].
+    pub region: Method,
+    /// Target rate of bad outcomes inside the region.
+    pub epsilon: f64,
+    /// Confidence parameter of probabilistic scaling.
+    pub delta: f64,
+    /// Border band: explain test points inside the region with 0 < score − ρ_ε < border.
+    pub border: f64,
+    /// Anchor precision threshold (default 0.95; 0.5 under the paper).
+    pub threshold: Option<f64>,
+    /// Beam width (default 4; 1 under the paper).
+    pub beam_size: Option<usize>,
+    /// Correct method or the paper's.
+    pub compat: Compat,
+    /// The paper's exported SVM instead of a refit.
+    pub model_from: Option<PathBuf>,
+    /// With the compliant label: anchors.json of a safe run.
+    pub safe_anchors: Option<PathBuf>,
+    /// With the compliant label: anchors.json of an efficient run.
+    pub efficient_anchors: Option<PathBuf>,
+}
+
+/// Runs the Anchors stage of `req` and renders `anchors.json` and `union_metrics.csv`.
+pub fn run(req: &AnchorsRequest) -> Result<Vec<(&'static str, Vec<u8>)>> {
+    let args = req;
+    let label = req.label;
+    let set = req.features;
+    let paper = req.compat.is_paper();
+    let mapping = req.compat.svm_labels(label);
+    crate::data::check_open_unit("epsilon", args.epsilon)?;
+    crate::data::check_open_unit("delta", args.delta)?;
+    if !(args.border > 0.0 && args.border.is_finite()) {
+        return Err(Error::BadInput(format!(
+            "--border {}: expected a positive number (score units)",
+            args.border
+        )));
+    }
+    if args.safe_anchors.is_some() && args.label != Outcome::Compliant {
+        return Err(Error::BadInput(
+            "--safe-anchors/--efficient-anchors combine rules for --label compliant only".into(),
+        ));
+    }
+    let mut config = if paper {
+        AnchorConfig::paper()
+    } else {
+        AnchorConfig::default()
+    };
+    if let Some(t) = args.threshold {
+        config.threshold = t;
+    }
+    if let Some(b) = args.beam_size {
+        config.beam_size = b;
+    }
+    config
+        .validate()
+        .map_err(|e| Error::BadInput(format!("--threshold/--beam-size: {e}")))?;
+    let anchor_seed = args.anchor_seed.or(args.seed).unwrap_or(0);
+
+    let (_, data) = crate::data::load_split_data(
+        &args.dataset,
+        args.split_dir.as_deref(),
+        args.seed,
+        false,
+        label,
+        set,
+        mapping,
+    )?;
+    if data.train.is_empty() || data.test.is_empty() || data.calib.is_empty() {
+        return Err(Error::BadInput(format!(
+            "{}: the split has an empty part (train {}, test {}, calibration {} rows)",
+            args.dataset.display(),
+            data.train.len(),
+            data.test.len(),
+            data.calib.len()
+        )));
+    }
+    let combine = match (&args.safe_anchors, &args.efficient_anchors) {
+        (Some(s), Some(e)) => Some((
+            read_anchor_rules(s, &data.feature_names)?,
+            read_anchor_rules(e, &data.feature_names)?,
+        )),
+        _ => None,
+    };
+    let source = match &args.model_from {
+        Some(path) => ModelSource::File(path.clone()),
+        None => ModelSource::Fit {
+            params: SvmParams::PAPER,
+            options: SolverOptions::default(),
+        },
+    };
+    let model = model_for(&source, &data)?;
+    let region_config = region_config(req.compat, args.epsilon, args.delta);
+    let regions =
+        safety::calibrate_and_evaluate(&model, &data, &region_config).map_err(Error::bad_input)?;
+    let rho = match args.region {
+        Method::Ps => regions.ps.rho_eps,
+        Method::Cp => regions.cp.rho_eps,
+        Method::Classic => {
+            return Err(Error::BadInput(
+                "anchors explain a PS or CP region, not the classic one".into(),
+            ));
+        }
+    };
+    let classifier = RegionClassifier::new(&model, rho, paper, &data.train.x);
+    let margins: Vec<f64> = regions.test_scores.iter().map(|s| s - rho).collect();
+    let region_labels: Vec<i8> = regions
+        .test_scores
+        .iter()
+        .map(|&s| classifier.label_of_score(s))
+        .collect();
+    let border = border_points(&margins, &region_labels, args.border).map_err(Error::bad_input)?;
+
+    let nf = data.feature_names.len();
+    let train: Vec<f64> = data.train.x.iter().flatten().copied().collect();
+    let test: Vec<f64> = data.test.x.iter().flatten().copied().collect();
+    let explainer =
+        AnchorExplainer::new(data.feature_names.clone(), &train).map_err(Error::bad_input)?;
+    let points: Vec<f64> = border
+        .iter()
+        .flat_map(|&i| data.test.x[i].clone())
+        .collect();
+    let explanations = explainer
+        .explain_many(&points, &classifier, &config, anchor_seed)
+        .map_err(Error::bad_input)?;
+    let explained: Vec<(usize, Explanation)> = border.iter().copied().zip(explanations).collect();
+    let thresholds = if paper {
+        Thresholds::TwoDecimals
+    } else {
+        Thresholds::Exact
+    };
+    let anchors = distinct_anchors(&explained, thresholds);
+    if anchors.is_empty() {
+        return Err(Error::BadInput(format!(
+            "none of the {} border points got a non-empty anchor for the +1 class; there is no union to evaluate",
+            explained.len()
+        )));
+    }
+    let union = union_of(&anchors);
+    let on_region = evaluate(&union, &test, nf, &region_labels).map_err(Error::bad_input)?;
+    let on_truth = evaluate(&union, &test, nf, &data.test.y).map_err(Error::bad_input)?;
+    let mut rows = vec![("region", on_region), ("ground_truth", on_truth)];
+    let mut combined_json = serde_json::Value::Null;
+    if let Some((safe, efficient)) = &combine {
+        let rule = compliant_rule(safe, efficient);
+        let set = RuleSet::new(vec![rule.clone()]);
+        let c_region = evaluate(&set, &test, nf, &region_labels).map_err(Error::bad_input)?;
+        let c_truth = evaluate(&set, &test, nf, &data.test.y).map_err(Error::bad_input)?;
+        let in_region: Vec<bool> = region_labels.iter().map(|&l| l == 1).collect();
+        let svm = UnionMetrics::from_confusion(
+            rules::confusion_from_flags(
+                &in_region,
+                &data.test.y.iter().map(|&y| y == 1).collect::<Vec<_>>(),
+            )
+            .map_err(Error::bad_input)?,
+        );
+        rows.push(("compliant_rule:region", c_region));
+        rows.push(("compliant_rule:ground_truth", c_truth));
+        rows.push(("region_itself:ground_truth", svm));
+        combined_json = json!({
+            "rule": rule.display_interval(if paper { Some(2) } else { None }),
+            "conditions": conditions_json(&rule),
+            "safe_anchors": args.safe_anchors.as_ref().map(|p| p.display().to_string()),
+            "efficient_anchors": args.efficient_anchors.as_ref().map(|p| p.display().to_string()),
+        });
+    }
+
+    let doc = anchors_json(
+        &args,
+        &data,
+        &explained,
+        &anchors,
+        &union,
+        &margins,
+        rho,
+        &config,
+        anchor_seed,
+        paper,
+        combined_json,
+    );
+    let csv = union_csv(&rows);
+    Ok(vec![
+        ("anchors.json", serde_json::to_vec_pretty(&doc)?),
+        ("union_metrics.csv", csv.into_bytes()),
+    ])
+}
+
+fn conditions_json(rule: &Rule) -> serde_json::Value {
+    rule.conditions()
+        .iter()
+        .map(|c| json!({"feature": c.name, "op": c.op.symbol(), "threshold": c.threshold}))
+        .collect()
+}
+
+/// The anchors (`anchors[].conditions`) of an earlier run's anchors.json, mapped onto `names`.
+fn read_anchor_rules(path: &Path, names: &[String]) -> Result<Vec<Rule>> {
+    let at = |msg: String| Error::BadInput(format!("{}: {msg}", path.display()));
+    let text = std::fs::read_to_string(path).map_err(|e| at(e.to_string()))?;
+    let doc: serde_json::Value =
+        serde_json::from_str(&text).map_err(|e| at(format!("not JSON: {e}")))?;
+    let anchors = doc["anchors"]
+        .as_array()
+        .ok_or_else(|| at("key `anchors`: expected a list of anchors".into()))?;
+    if anchors.is_empty() {
+        return Err(at(
+            "key `anchors` is empty: there are no rules to combine".into()
+        ));
+    }
+    let mut out = Vec::new();
+    for (i, a) in anchors.iter().enumerate() {
+        let conds = a["conditions"]
+            .as_array()
+            .ok_or_else(|| at(format!("key `anchors[{i}].conditions`: expected a list")))?;
+        let mut cs = Vec::new();
+        for (k, c) in conds.iter().enumerate() {
+            let key = format!("anchors[{i}].conditions[{k}]");
+            let name = c["feature"]
+                .as_str()
+                .ok_or_else(|| at(format!("key `{key}.feature`: expected a feature name")))?;
+            let feature = names.iter().position(|n| n == name).ok_or_else(|| {
+                at(format!(
+                    "key `{key}.feature`: unknown feature `{name}` (this data has {})",
+                    names.join(", ")
+                ))
+            })?;
+            let op = match c["op"].as_str() {
+                Some("<=") => Op::Le,
+                Some(">") => Op::Gt,
+                _ => return Err(at(format!("key `{key}.op`: expected \"<=\" or \">\""))),
+            };
+            let threshold = c["threshold"]
+                .as_f64()
+                .filter(|t| t.is_finite())
+                .ok_or_else(|| at(format!("key `{key}.threshold`: expected a finite number")))?;
+            cs.push(Condition::new(feature, name, op, threshold));
+        }
+        out.push(Rule::new(cs));
+    }
+    Ok(out)
+}
+
+#[allow(clippy::too_many_arguments)]
+fn anchors_json(
+    args: &AnchorsRequest,
+    data: &SplitData,
+    explained: &[(usize, Explanation)],
+    anchors: &[DistinctAnchor],
+    union: &RuleSet,
+    margins: &[f64],
+    rho: f64,
+    config: &AnchorConfig,
+    seed: u64,
+    paper: bool,
+    compliant: serde_json::Value,
+) -> serde_json::Value {
+    let decimals = if paper { Some(2) } else { None };
+    let points: Vec<serde_json::Value> = explained
+        .iter()
+        .map(|(i, e)| {
+            json!({
+                "test_row": i,
+                "run": data.test.run_ids[*i],
+                "margin": margins[*i],
+                "label": e.label,
+                "anchor": e.display(),
+                "conditions": conditions_json(&e.rule),
+                "precision": e.precision,
+                "coverage": e.coverage,
+                "valid": e.valid,
+                "n_samples": e.n_samples,
+            })
+        })
+        .collect();
+    let distinct: Vec<serde_json::Value> = anchors
+        .iter()
+        .map(|a| {
+            json!({
+                "rule": a.rule.display_with(decimals),
+                "display": a.display,
+                "conditions": conditions_json(&a.rule),
+                "count": a.count,
+                "valid": a.valid,
+                "precision": a.precision,
+                "coverage": a.coverage,
+                "test_rows": a.points,
+            })
+        })
+        .collect();
+    let union_text = union
+        .rules
+        .iter()
+        .map(|r| format!("({})", r.display_with(decimals)))
+        .collect::<Vec<_>>()
+        .join(" or ");
+    json!({
+        "dataset": args.dataset.display().to_string(),
+        "label": data.label.name(),
+        "positive_class": format!("+1 = {} (no {})", data.label.name(), data.label.bad_outcome()),
+        "features": data.feature_names,
+        "compat": if paper { "paper" } else { "none" },
+        "region": {"method": args.region.name(), "rho_eps": rho, "epsilon": args.epsilon},
+        "border": args.border,
+        "anchor_config": config,
+        "anchor_seed": seed,
+        "union_thresholds": if paper { "two_decimals" } else { "exact" },
+        "explained": explained.len(),
+        "points": points,
+        "anchors": distinct,
+        "union": union_text,
+        "compliant_rule": compliant,
+    })
+}
+
+const HEADER: &str = "labels,TP,FP,TN,FN,coverage,precision,error_fpr,error_fdr";
+
+fn union_csv(rows: &[(&str, UnionMetrics)]) -> String {
+    let mut s = format!("{HEADER}\n");
+    for (name, m) in rows {
+        let c = m.confusion;
+        writeln!(
+            s,
+            "{name},{},{},{},{},{},{},{},{}",
+            c.tp, c.fp, c.tn, c.fn_, m.coverage, m.precision, m.error_fpr, m.error_fdr
+        )
+        .unwrap();
+    }
+    s
+}

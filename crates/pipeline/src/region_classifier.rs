@@ -1,0 +1,276 @@
+//! The fast, exact classifier of a safety region that Anchors queries millions of times.
+
+use rules::anchors::Classifier;
+use safety::KernelModel;
+
+/// The region's classifier: sign(rho_bar(x) - rho_eps), with exactly the labels of
+/// `safety::KernelModel::score` (same operations in the same order, [`direct_score`]). A tie is 0
+/// in paper mode (numpy's sign), -1 otherwise (the region is open).
+///
+/// Speed: when it is provably safe, the label comes from [`TaylorRbf`], a polynomial form of the
+/// same kernel sum whose error bound is far below `GUARD`; only when that score lies within
+/// `GUARD` of rho_eps is the direct sum computed. Labels are therefore those of the direct sum.
+pub struct RegionClassifier {
+    sv: Vec<f64>,
+    coef: Vec<f64>,
+    gamma: f64,
+    b: f64,
+    scale: f64,
+    rho: f64,
+    tie: i8,
+    fast: Option<TaylorRbf>,
+}
+
+/// Distance from rho_eps below which the exact direct sum decides the label (score units); the
+/// polynomial's proven error bound is at most `GUARD / 1000`.
+const GUARD: f64 = 1e-8;
+
+impl RegionClassifier {
+    /// The classifier of region {x : rho_bar(x) > rho} of `model`; `box_rows` (normally the
+    /// training rows) bound where the fast form is used; `paper` makes a tie 0 instead of -1.
+    pub fn new(model: &KernelModel, rho: f64, paper: bool, box_rows: &[Vec<f64>]) -> Self {
+        let sv: Vec<f64> = model.support.iter().flatten().copied().collect();
+        let fast = TaylorRbf::build(model, box_rows, GUARD / 1000.0);
+        RegionClassifier {
+            sv,
+            coef: model.coef.clone(),
+            gamma: model.gamma,
+            b: model.b,
+            scale: model.scale,
+            rho,
+            tie: if paper { 0 } else { -1 },
+            fast,
+        }
+    }
+
+    /// The label of a score: +1 inside the region (score > rho), -1 outside, a tie 0 in paper mode.
+    pub fn label_of_score(&self, s: f64) -> i8 {
+        if s > self.rho {
+            1
+        } else if s < self.rho {
+            -1
+        } else {
+            self.tie
+        }
+    }
+
+    fn direct_score(&self, x: &[f64]) -> f64 {
+        let n = x.len();
+        let mut sum = 0.0;
+        for (sv, &c) in self.sv.chunks_exact(n).zip(&self.coef) {
+            let d2: f64 = sv.iter().zip(x).map(|(a, b)| (a - b) * (a - b)).sum();
+            sum += c * (-self.gamma * d2).exp();
+        }
+        self.b + self.scale * sum
+    }
+
+    fn label(&self, x: &[f64], scratch: &mut Vec<f64>) -> i8 {
+        if let Some(fast) = &self.fast
+            && let Some(s) = fast.score(x, scratch)
+            && (s - self.rho).abs() > GUARD
+        {
+            return if s > self.rho { 1 } else { -1 };
+        }
+        self.label_of_score(self.direct_score(x))
+    }
+}
+
+impl Classifier for RegionClassifier {
+    fn predict(&self, rows: &[f64], n_features: usize, out: &mut Vec<i8>) {
+        out.clear();
+        let mut scratch = Vec::new();
+        out.extend(
+            rows.chunks_exact(n_features)
+                .map(|x| self.label(x, &mut scratch)),
+        );
+    }
+}
+
+/// The RBF expansion b + scale Σ_i c_i exp(-γ|x - s_i|²) rewritten around a centre μ (x' = x - μ,
+/// s' = s - μ) as b + scale exp(-γ|x'|²) Σ_α C_α x'^α, the Taylor series of exp(2γ x'·s') truncated
+/// at degree K (C_α = (2γ)^|α| / α! Σ_i c_i exp(-γ|s'|²) s'^α). Valid only for x inside the box it
+/// was built for (the training rows' bounding box: every perturbation sample's values come from
+/// training rows); there the truncation error is at most `tol` (checked when building).
+struct TaylorRbf {
+    centre: Vec<f64>,
+    lo: Vec<f64>,
+    hi: Vec<f64>,
+    gamma: f64,
+    b: f64,
+    scale: f64,
+    /// Monomials in generation order: (parent monomial, variable multiplied in).
+    parents: Vec<(u32, u8)>,
+    coef: Vec<f64>,
+}
+
+impl TaylorRbf {
+    fn build(model: &KernelModel, box_rows: &[Vec<f64>], tol: f64) -> Option<TaylorRbf> {
+        let d = model.feature_names.len();
+        if d == 0 || box_rows.is_empty() || model.support.is_empty() {
+            return None;
+        }
+        let mut lo = vec![f64::INFINITY; d];
+        let mut hi = vec![f64::NEG_INFINITY; d];
+        for r in box_rows {
+            for j in 0..d {
+                lo[j] = lo[j].min(r[j]);
+                hi[j] = hi[j].max(r[j]);
+            }
+        }
+        let centre: Vec<f64> = (0..d).map(|j| 0.5 * (lo[j] + hi[j])).collect();
+        let half: Vec<f64> = (0..d).map(|j| 0.5 * (hi[j] - lo[j])).collect();
+        let shifted: Vec<Vec<f64>> = model
+            .support
+            .iter()
+            .map(|s| s.iter().zip(&centre).map(|(a, m)| a - m).collect())
+            .collect();
+        let smax: Vec<f64> = (0..d)
+            .map(|j| shifted.iter().map(|s| s[j].abs()).fold(0.0, f64::max))
+            .collect();
+        let bound = 2.0 * model.gamma * (0..d).map(|j| half[j] * smax[j]).sum::<f64>();
+        let weights: Vec<f64> = shifted
+            .iter()
+            .zip(&model.coef)
+            .map(|(s, c)| c * (-model.gamma * s.iter().map(|v| v * v).sum::<f64>()).exp())
+            .collect();
+        let total: f64 = model.scale.abs() * weights.iter().map(|w| w.abs()).sum::<f64>();
+        // Remainder of the exponential series after degree k: ≤ B^(k+1)/(k+1)! e^B.
+        let mut k = 0usize;
+        let mut term = bound;
+        loop {
+            if total * term * bound.exp() <= tol {
+                break;
+            }
+            k += 1;
+            term *= bound / (k + 1) as f64;
+            if k > 16 {
+                return None;
+            }
+        }
+        // Monomials of degree ≤ k with variables in non-decreasing order.
+        let mut parents: Vec<(u32, u8)> = vec![(0, 0)];
+        let mut last: Vec<(u8, u32)> = vec![(0, 0)];
+        let mut fact: Vec<f64> = vec![1.0];
+        let mut degree_start = 0usize;
+        for deg in 1..=k {
+            let prev_end = parents.len();
+            for m in degree_start..prev_end {
+                let (lv, le) = last[m];
+                let from = if deg == 1 { 0 } else { lv as usize };
+                for j in from..d {
+                    let e = if deg > 1 && j == lv as usize {
+                        le + 1
+                    } else {
+                        1
+                    };
+                    parents.push((m as u32, j as u8));
+                    last.push((j as u8, e));
+                    fact.push(fact[m] * e as f64);
+                }
+            }
+            degree_start = prev_end;
+            if parents.len() > 20_000 {
+                return None;
+            }
+        }
+        let n = parents.len();
+        let mut acc = vec![0.0; n];
+        let mut val = vec![0.0; n];
+        for (s, w) in shifted.iter().zip(&weights) {
+            val[0] = 1.0;
+            acc[0] += w;
+            for m in 1..n {
+                let (p, j) = parents[m];
+                val[m] = val[p as usize] * s[j as usize];
+                acc[m] += w * val[m];
+            }
+        }
+        let two_gamma = 2.0 * model.gamma;
+        let mut pow = vec![1.0; n];
+        for m in 1..n {
+            pow[m] = pow[parents[m].0 as usize] * two_gamma;
+        }
+        let coef = (0..n).map(|m| acc[m] * pow[m] / fact[m]).collect();
+        Some(TaylorRbf {
+            centre,
+            lo,
+            hi,
+            gamma: model.gamma,
+            b: model.b,
+            scale: model.scale,
+            parents,
+            coef,
+        })
+    }
+
+    /// The score, or None when `x` lies outside the box the bound was proven for.
+    fn score(&self, x: &[f64], val: &mut Vec<f64>) -> Option<f64> {
+        if x.iter()
+            .enumerate()
+            .any(|(j, &v)| !(v >= self.lo[j] && v <= self.hi[j]))
+        {
+            return None;
+        }
+        val.clear();
+        val.push(1.0);
+        let mut sum = self.coef[0];
+        let mut norm = 0.0;
+        let xs: Vec<f64> = x.iter().zip(&self.centre).map(|(a, m)| a - m).collect();
+        for v in &xs {
+            norm += v * v;
+        }
+        for m in 1..self.parents.len() {
+            let (p, j) = self.parents[m];
+            let v = val[p as usize] * xs[j as usize];
+            val.push(v);
+            sum += self.coef[m] * v;
+        }
+        Some(self.b + self.scale * (-self.gamma * norm).exp() * sum)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    // The polynomial form against the direct kernel sum on the paper's collision model (its
+    // exported dual solution) at the 1000 test rows and at 2000 rows mixing training values per
+    // feature (what perturbation samples look like): the difference stays below the guard's
+    // proven bound and every label equals the direct sum's.
+    #[test]
+    fn taylor_form_matches_the_direct_sum() {
+        let params =
+            testkit::reference("paper-data/svm_models/ExpTopologicalCollision_svm_params.json");
+        let model = safety::load_paper_model(&params).unwrap();
+        let train = model.support.clone();
+        let c = RegionClassifier::new(&model, 0.4234, true, &train);
+        let fast = c.fast.as_ref().expect("the bound holds on this model");
+        let mut scratch = Vec::new();
+        let mut rows: Vec<Vec<f64>> = Vec::new();
+        let test = std::fs::read_to_string(testkit::reference(
+            "paper-data/repo_csv/ExpTopologicalCollision/test.csv",
+        ))
+        .unwrap();
+        for line in test.lines().skip(1) {
+            let v: Vec<f64> = line.split(',').map(|s| s.parse().unwrap()).collect();
+            rows.push(v[3..7].to_vec());
+        }
+        for i in 0..2000usize {
+            rows.push(
+                (0..4)
+                    .map(|j| train[(i * 7 + j * 1013) % train.len()][j])
+                    .collect(),
+            );
+        }
+        let mut checked = 0;
+        for x in &rows {
+            let direct = c.direct_score(x);
+            if let Some(s) = fast.score(x, &mut scratch) {
+                assert!((s - direct).abs() < GUARD / 100.0, "{s} vs {direct}");
+                checked += 1;
+            }
+            assert_eq!(c.label(x, &mut scratch), c.label_of_score(direct));
+        }
+        assert!(checked >= 2000, "fast path used for {checked} rows");
+    }
+}

@@ -1,0 +1,239 @@
+//! The SkopeRules stage: global rules, two models per label (the bad outcome and the good outcome
+//! as target class), each tuned with the paper's randomised search on the training part and
+//! evaluated on the test part; or given rule files evaluated on the test part. Labels: +1 = the
+//! good outcome (count == 0), always with the correct mapping (the paper's SkopeRules used correct
+//! labels too).
+
+use crate::error::{Error, Result};
+use rules::skope::{OobMode, SearchParams, SkopeParams, TableMetrics, Target, run_experiment};
+use rules::{Rule, confusion_from_pm1};
+use safety::{FeatureSet, LabelMapping, Outcome, Part, SplitData};
+use serde_json::json;
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+use vocab::Compat;
+
+/// What `toposafe rules skope` computes (its flags, parsed).
+#[derive(Clone, Debug)]
+pub struct SkopeRequest {
+    /// Runs table.
+    pub dataset: PathBuf,
+    /// Folder with the paper's split files, else a seeded split.
+    pub split_dir: Option<PathBuf>,
+    /// Seed of the random split (default 0).
+    pub seed: Option<u64>,
+    /// Stratify the random split.
+    pub stratify: bool,
+    /// Outcome (+1 = good).
+    pub label: Outcome,
+    /// Rule inputs.
+    pub features: FeatureSet,
+    /// Correct method or the paper's (its mirrored "OOB" rows).
+    pub compat: Compat,
+    /// SkopeRules random_state (numpy MT19937 seed of the bagging); the paper's is 12.
+    pub random_state: u32,
+    /// random_state of the hyper-parameter sampler; the paper's is 25.
+    pub search_seed: u32,
+    /// Sampled configurations of the search (paper: 10).
+    pub n_iter: usize,
+    /// Given rules for the bad outcome (with `rules_good`) instead of fitting.
+    pub rules_bad: Option<PathBuf>,
+    /// Given rules for the good outcome.
+    pub rules_good: Option<PathBuf>,
+}
+
+/// SkopeRules' out-of-bag mode of `compat`: the PyPI 1.0.1 build's mirrored rows under the paper,
+/// else the true out-of-bag rows.
+pub fn oob_mode(compat: Compat) -> OobMode {
+    if compat.is_paper() {
+        OobMode::PaperMirror
+    } else {
+        OobMode::OutOfBag
+    }
+}
+
+struct ModelOut {
+    target: Target,
+    json: serde_json::Value,
+    metrics: TableMetrics,
+}
+
+/// Runs the SkopeRules stage of `req` and renders `skope_rules.json` and `skope_metrics.csv`.
+pub fn run(req: &SkopeRequest) -> Result<Vec<(&'static str, Vec<u8>)>> {
+    let label = req.label;
+    let set = req.features;
+    let paper = req.compat.is_paper();
+    if req.n_iter == 0 {
+        return Err(Error::BadInput("--n-iter must be at least 1".into()));
+    }
+    let (_, data) = crate::data::load_split_data(
+        &req.dataset,
+        req.split_dir.as_deref(),
+        req.seed,
+        req.stratify,
+        label,
+        set,
+        LabelMapping::Correct,
+    )?;
+    if data.test.is_empty() {
+        return Err(Error::BadInput(format!(
+            "{}: the test part is empty",
+            req.dataset.display()
+        )));
+    }
+    let names = &data.feature_names;
+
+    let models: Vec<ModelOut> = match (&req.rules_bad, &req.rules_good) {
+        (Some(bad), Some(good)) => vec![
+            given_rules(bad, Target::BadOutcome, names, &data)?,
+            given_rules(good, Target::GoodOutcome, names, &data)?,
+        ],
+        _ => {
+            data.require_both_classes(Part::Train)
+                .map_err(Error::bad_input)?;
+            let params = SearchParams {
+                base: SkopeParams {
+                    seed: req.random_state,
+                    oob: oob_mode(req.compat),
+                    ..SkopeParams::default()
+                },
+                n_iter: req.n_iter,
+                search_seed: req.search_seed,
+                ..SearchParams::default()
+            };
+            let report = run_experiment(
+                &data.train.x,
+                &data.train.y,
+                &data.test.x,
+                &data.test.y,
+                names,
+                &params,
+            )
+            .map_err(Error::bad_input)?;
+            [&report.bad_outcome, &report.good_outcome]
+                .into_iter()
+                .map(|m| {
+                    let s = &m.search;
+                    let best = s.configs[s.best];
+                    ModelOut {
+                        target: m.target,
+                        metrics: m.metrics,
+                        json: json!({
+                            "model": m.target.name(),
+                            "target_label": m.target.label(),
+                            "target_class": class_name(label, m.target),
+                            "best_params": best,
+                            "search": s.configs.iter().zip(&s.cv_mean_f1).map(|(c, f)| json!({
+                                "params": c,
+                                "cv_mean_f1": if f.is_nan() { serde_json::Value::Null } else { json!(f) },
+                            })).collect::<Vec<_>>(),
+                            "rules": s.model.rules.iter().map(|r| json!({
+                                "rule": r.rule.to_string(),
+                                "interval": r.rule.display_interval(None),
+                                "conditions": r.rule.conditions(),
+                                "precision": r.precision,
+                                "recall": r.recall,
+                                "support": r.support,
+                            })).collect::<Vec<_>>(),
+                            "test_confusion": m.test,
+                        }),
+                    }
+                })
+                .collect()
+        }
+    };
+    let average = TableMetrics::average(&models[0].metrics, &models[1].metrics);
+    let doc = json!({
+        "label": label.name(),
+        "features": names,
+        "compat": if paper { "paper" } else { "none" },
+        "oob": if paper { "paper_mirror" } else { "out_of_bag" },
+        "random_state": req.random_state,
+        "search_seed": req.search_seed,
+        "split": match &req.split_dir {
+            Some(d) => json!({"origin": "files", "dir": d.display().to_string()}),
+            None => json!({"origin": "random", "seed": req.seed.unwrap_or(0), "stratified": req.stratify}),
+        },
+        "n_train": data.train.len(),
+        "n_test": data.test.len(),
+        "models": models.iter().map(|m| &m.json).collect::<Vec<_>>(),
+        "average": average,
+    });
+    let mut csv = String::from("model,n_rules,ACC,F1,TPR,FPR,FNR,TNR\n");
+    for (name, m) in models
+        .iter()
+        .map(|m| (m.target.name(), &m.metrics))
+        .chain(std::iter::once(("average", &average)))
+    {
+        let _ = writeln!(
+            csv,
+            "{name},{},{},{},{},{},{},{}",
+            m.n_rules, m.acc, m.f1, m.tpr, m.fpr, m.fnr, m.tnr
+        );
+    }
+    let json_bytes = serde_json::to_vec_pretty(&doc)?;
+    Ok(vec![
+        ("skope_rules.json", json_bytes),
+        ("skope_metrics.csv", csv.into_bytes()),
+    ])
+}
+
+fn class_name(label: Outcome, target: Target) -> String {
+    match target {
+        Target::BadOutcome => label.bad_outcome().to_string(),
+        Target::GoodOutcome => label.name().to_string(),
+    }
+}
+
+/// Reads a rule file (one rule per line; blank lines and `#` comments skipped) and evaluates its OR
+/// on the test part with `target` as positive class.
+fn given_rules(
+    path: &Path,
+    target: Target,
+    names: &[String],
+    data: &SplitData,
+) -> Result<ModelOut> {
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| Error::BadInput(format!("{}: cannot read: {e}", path.display())))?;
+    let mut rules = Vec::new();
+    for (i, line) in text.lines().enumerate() {
+        let l = line.trim();
+        if l.is_empty() || l.starts_with('#') {
+            continue;
+        }
+        let body = match l.strip_prefix("RULE ") {
+            Some(rest) => rest.split_once(": ").map(|(_, b)| b).unwrap_or(rest),
+            None => l,
+        };
+        let body = body.split(", COVERING").next().unwrap_or(body);
+        let rule = Rule::parse(body, names)
+            .map_err(|e| Error::BadInput(format!("{}:{}: {e}", path.display(), i + 1)))?;
+        rules.push(rule);
+    }
+    if rules.is_empty() {
+        return Err(Error::BadInput(format!(
+            "{}: no rules in the file",
+            path.display()
+        )));
+    }
+    let set = rules::RuleSet::new(rules);
+    let pred = set.evaluate(&data.test.x).map_err(Error::bad_input)?;
+    let test = confusion_from_pm1(&pred, &data.test.y, target.label()).map_err(Error::bad_input)?;
+    let metrics = TableMetrics::from_confusion(set.len(), &test);
+    Ok(ModelOut {
+        target,
+        metrics,
+        json: json!({
+            "model": target.name(),
+            "target_label": target.label(),
+            "target_class": class_name(data.label, target),
+            "rules_from": path.display().to_string(),
+            "rules": set.rules.iter().map(|r| json!({
+                "rule": r.to_string(),
+                "interval": r.display_interval(None),
+                "conditions": r.conditions(),
+            })).collect::<Vec<_>>(),
+            "test_confusion": test,
+        }),
+    })
+}
