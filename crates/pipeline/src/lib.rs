@@ -14,6 +14,8 @@ pub mod progress;
 pub mod published;
 pub mod region_classifier;
 pub mod regions;
+pub mod reproduce;
+pub mod results;
 pub mod runs;
 pub mod runs_parquet;
 pub mod skope;

@@ -26,5 +26,6 @@ pub use error::Error;
 pub use figure::Figure;
 pub use provenance::{Provenance, StageTiming};
 pub use table::{Cell, Table};
+pub mod reproduce_figures;
 pub mod reproduction;
-pub mod results;
+pub use pipeline::results;

@@ -2,15 +2,7 @@
 
 use serde::Serialize;
 
-/// Wall time and status of one pipeline stage.
-#[derive(Debug, Clone, Serialize, PartialEq)]
-pub struct StageTiming {
-    pub stage: String,
-    /// Wall time in seconds (0 for a stage that did not run).
-    pub seconds: f64,
-    /// "ok", or "not run: <reason>", or "failed: <reason>".
-    pub status: String,
-}
+pub use pipeline::results::StageTiming;
 
 /// The provenance block of a report (also written as `provenance.json`).
 #[derive(Debug, Clone, Serialize)]

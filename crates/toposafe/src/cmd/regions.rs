@@ -105,7 +105,7 @@ impl From<FeaturesArg> for FeatureSet {
     }
 }
 
-#[derive(Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+#[derive(Clone, Copy, PartialEq, Eq, Debug, clap::ValueEnum)]
 pub enum CompatArg {
     Paper,
 }

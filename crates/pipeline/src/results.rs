@@ -1,5 +1,5 @@
 //! Plain result types of one reproduction (filled by `toposafe reproduce`, read by
-//! [`crate::reproduction::build`]). Every stage result is a [`Stage`]: done, or not run with a reason.
+//! `report::reproduction::build`). Every stage result is a [`Stage`]: done, or not run with a reason.
 //! Confusion counts are on the test part; positive = +1 = the good outcome unless a type says
 //! otherwise (SkopeRules: positive = the model's target class).
 
@@ -49,12 +49,12 @@ impl Features {
 }
 
 /// TP, FP, TN, FN: the shared confusion counts. The report's rates treat 0/0 as NaN, shown as
-/// "—" (see [`Cell::num`](crate::Cell::num)).
+/// "—" (see `report::Cell::num`).
 pub use vocab::Confusion as Counts;
 
 const Z: vocab::ZeroDivision = vocab::ZeroDivision::Nan;
 
-/// ACC, F1, TPR, FPR, FNR, TNR in % (the order of [`crate::paper::RATE_NAMES`]).
+/// ACC, F1, TPR, FPR, FNR, TNR in % (the order of `report::paper::RATE_NAMES`).
 pub fn rates_pct(c: &Counts) -> [f64; 6] {
     [
         c.accuracy(Z),
@@ -240,4 +240,15 @@ mod tests {
         assert!((s.mean_rates_pct().unwrap()[0] - 84.6).abs() < 1e-9);
         assert_eq!(s.n_rules(), 2);
     }
+}
+
+/// Wall time and status of one pipeline stage.
+#[derive(Debug, Clone, serde::Serialize, PartialEq)]
+pub struct StageTiming {
+    /// The stage's name.
+    pub stage: String,
+    /// Wall time in seconds (0 for a stage that did not run).
+    pub seconds: f64,
+    /// "ok", or "not run: <reason>", or "failed: <reason>".
+    pub status: String,
 }

@@ -1,0 +1,153 @@
+//! The reproduction's Anchors stage: border anchors of the PS and CP regions, their unions, and the
+//! paper's compliant rule.
+
+use super::{Fitted, Prepared};
+use crate::error::Result;
+use crate::results::{self as res, Counts, Features, Stage, Target};
+
+/// Flattens rows into one row-major buffer.
+/// Anchors of one region: the report's summary plus the distinct rules (for the compliant rule and
+/// the region figure).
+pub struct AnchorsOut {
+    /// The report's summary.
+    pub result: res::AnchorsResult,
+    /// The distinct anchors.
+    pub rules: Vec<rules::Rule>,
+}
+
+pub fn flat(rows: &[Vec<f64>]) -> Vec<f64> {
+    rows.iter().flatten().copied().collect()
+}
+
+fn counts_of(c: &rules::Confusion) -> Counts {
+    *c
+}
+
+/// Border points (inside the region, margin < 0.05 in score units), their anchors (the paper's
+/// anchor-exp settings under --compat paper, else the intended beam search with threshold 0.95),
+/// the distinct +1 anchors and their union, evaluated on test against the region's labels and the
+/// ground truth; for the PS and CP regions.
+pub fn anchors_experiment(p: &Prepared, f: &Fitted, compat: bool) -> Result<Vec<AnchorsOut>> {
+    use rules::anchors::border::border_points;
+    use rules::anchors::union::{Thresholds, distinct_anchors, evaluate, union_of};
+    use rules::anchors::{AnchorConfig, AnchorExplainer};
+    let names = p.data.feature_names.clone();
+    let nf = names.len();
+    let explainer = AnchorExplainer::new(names, &flat(&p.data.train.x))?;
+    let config = if compat {
+        AnchorConfig::paper()
+    } else {
+        AnchorConfig::default()
+    };
+    let thresholds = if compat {
+        Thresholds::TwoDecimals
+    } else {
+        Thresholds::Exact
+    };
+    let test_flat = flat(&p.data.test.x);
+    let mut out = Vec::new();
+    for e in &f.regions.evaluations {
+        let method = match e.region.method {
+            safety::Method::Classic => continue,
+            safety::Method::Ps => "PS",
+            safety::Method::Cp => "CP",
+        };
+        let rho = e.region.rho;
+        let margins: Vec<f64> = f.regions.test_scores.iter().map(|s| s - rho).collect();
+        // The same classifier as `rules anchors` (exact, with the fast path; a tie is 0 under
+        // the paper, -1 otherwise: the region is open).
+        let clf =
+            crate::region_classifier::RegionClassifier::new(&f.model, rho, compat, &p.data.train.x);
+        let labels: Vec<i8> = f
+            .regions
+            .test_scores
+            .iter()
+            .map(|&s| clf.label_of_score(s))
+            .collect();
+        let border = border_points(&margins, &labels, 0.05)?;
+        let points: Vec<f64> = border
+            .iter()
+            .flat_map(|&i| p.data.test.x[i].iter().copied())
+            .collect();
+        let exps = explainer.explain_many(&points, &clf, &config, 0)?;
+        let explained: Vec<_> = border.iter().copied().zip(exps).collect();
+        let distinct = distinct_anchors(&explained, thresholds);
+        let union = union_of(&distinct);
+        let decimals = if compat { Some(2) } else { Some(5) };
+        let vs_method = evaluate(&union, &test_flat, nf, &labels)?;
+        let vs_truth = evaluate(&union, &test_flat, nf, &p.data.test.y)?;
+        let rules: Vec<rules::Rule> = distinct.iter().map(|d| d.rule.clone()).collect();
+        out.push(AnchorsOut {
+            result: res::AnchorsResult {
+                method: method.to_string(),
+                border_points: border.len(),
+                anchors: distinct
+                    .iter()
+                    .map(|d| (d.rule.display_with(decimals), d.count))
+                    .collect(),
+                union: if rules.is_empty() {
+                    "(no anchor: the union never fires)".to_string()
+                } else {
+                    rules
+                        .iter()
+                        .map(|r| format!("({})", r.display_with(decimals)))
+                        .collect::<Vec<_>>()
+                        .join(" OR ")
+                },
+                vs_method: counts_of(&vs_method.confusion),
+                vs_truth: counts_of(&vs_truth.confusion),
+            },
+            rules,
+        });
+    }
+    Ok(out)
+}
+
+/// The paper's compliant rule per method: the lower bounds of the safe (collision) anchors and the
+/// upper bounds of the efficient (deadlock) anchors, ANDed; evaluated on the compliant test part.
+pub fn compliant_rules(
+    prepared: &[Prepared],
+    anchors: &[std::result::Result<Vec<AnchorsOut>, String>],
+) -> Stage<Vec<res::CompliantRule>> {
+    let find = |t: Target| {
+        prepared
+            .iter()
+            .position(|p| p.spec.target == t && p.spec.features == Features::Topological)
+    };
+    let (Some(is), Some(ie), Some(ic)) = (
+        find(Target::Safe),
+        find(Target::Efficient),
+        find(Target::Compliant),
+    ) else {
+        return Stage::NotRun(
+            "needs the safe, efficient and compliant topological experiments".into(),
+        );
+    };
+    let (safe, eff) = match (&anchors[is], &anchors[ie]) {
+        (Ok(a), Ok(b)) => (a, b),
+        (Err(e), _) | (_, Err(e)) => return Stage::NotRun(format!("anchors missing: {e}")),
+    };
+    let comp = &prepared[ic].data.test;
+    let nf = prepared[ic].data.feature_names.len();
+    let test_flat = flat(&comp.x);
+    let mut out = Vec::new();
+    for method in ["PS", "CP"] {
+        let (Some(a), Some(b)) = (
+            safe.iter().find(|a| a.result.method == method),
+            eff.iter().find(|a| a.result.method == method),
+        ) else {
+            continue;
+        };
+        let rule = rules::anchors::union::compliant_rule(&a.rules, &b.rules);
+        let set = rules::RuleSet::new(vec![rule.clone()]);
+        match rules::anchors::union::evaluate(&set, &test_flat, nf, &comp.y) {
+            Ok(m) => out.push(res::CompliantRule {
+                method: method.to_string(),
+                rule: rule.display_interval(Some(2)),
+                vs_truth: counts_of(&m.confusion),
+            }),
+            Err(e) => return Stage::NotRun(format!("evaluating the compliant rule: {e}")),
+        }
+    }
+    Stage::Done(out)
+}

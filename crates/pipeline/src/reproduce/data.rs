@@ -1,0 +1,217 @@
+//! The reproduction's data: the paper's published datasets and splits, or runs simulated here
+//! with a seeded split.
+
+use super::specs::{SPECS, SimSet, Spec};
+use super::{Prepared, Stages};
+use crate::error::{Context, Error, Result};
+use crate::progress::Progress;
+use crate::published::Published;
+use crate::runs::{ConfigSource, Overrides, Preset, SweepRequest, load_experiment, run_sweep};
+use crate::sweep::ShardSpec;
+use navsim::Semantics;
+use safety::{Dataset, LabelMapping, Split, SplitData};
+use std::path::Path;
+use vocab::Compat;
+
+/// Loads the published datasets and splits of every experiment; with `subset`, keeps only the
+/// rows of runs 0..runs-1.
+pub fn load_published(
+    data: &Published,
+    compat: bool,
+    runs: u32,
+    subset: bool,
+    pb: &dyn Progress,
+) -> Result<Vec<Prepared>> {
+    let mut cache: Vec<(&str, std::sync::Arc<Dataset>, Split)> = Vec::new();
+    let mut out = Vec::new();
+    for spec in SPECS {
+        let folder = data.folder(spec.folder).to_path_buf();
+        if !cache.iter().any(|(f, _, _)| *f == spec.folder) {
+            let ds = Dataset::load(&folder.join("dataset.csv")).map_err(Error::bad_input)?;
+            let split = Split::from_dir(&folder, &ds).map_err(Error::bad_input)?;
+            cache.push((spec.folder, std::sync::Arc::new(ds), split));
+        }
+        let (_, ds, split) = cache
+            .iter()
+            .find(|(f, _, _)| *f == spec.folder)
+            .expect("just inserted");
+        let mut data = SplitData::new(
+            ds,
+            split,
+            spec.set(),
+            spec.label(),
+            svm_mapping(spec, compat),
+        )
+        .map_err(Error::bad_input)?;
+        if subset {
+            for part in [&mut data.train, &mut data.test, &mut data.calib] {
+                keep_runs_below(part, u64::from(runs));
+            }
+        }
+        out.push(Prepared {
+            spec,
+            dataset: ds.clone(),
+            data,
+            source: format!(
+                "published {} with its split{}",
+                spec.folder,
+                if subset {
+                    format!(", runs 0..{} only", runs - 1)
+                } else {
+                    String::new()
+                }
+            ),
+        });
+        pb.inc(1);
+    }
+    Ok(out)
+}
+
+/// Label mapping of the SVM / PS / CP stage: the paper's count-1 bug under --compat paper
+/// (spec §4.3), except for the compliant label, which the paper mapped correctly.
+pub fn svm_mapping(spec: Spec, compat: bool) -> LabelMapping {
+    let profile = if compat {
+        Compat::Paper
+    } else {
+        Compat::Correct
+    };
+    profile.svm_labels(spec.target)
+}
+
+fn keep_runs_below(part: &mut safety::PartData, n: u64) {
+    let keep: Vec<bool> = part.run_ids.iter().map(|&r| r < n).collect();
+    let mut k = keep.iter();
+    part.rows.retain(|_| *k.next().unwrap_or(&false));
+    let mut k = keep.iter();
+    part.run_ids.retain(|_| *k.next().unwrap_or(&false));
+    let mut k = keep.iter();
+    part.x.retain(|_| *k.next().unwrap_or(&false));
+    let mut k = keep.iter();
+    part.y.retain(|_| *k.next().unwrap_or(&false));
+}
+
+/// Simulated runs tables, loaded back as datasets.
+pub struct SimSets {
+    /// σ_max 0.1 runs.
+    pub collision: std::sync::Arc<Dataset>,
+    /// σ_max 0.5 runs.
+    pub deadlock: std::sync::Arc<Dataset>,
+    /// The behaviour baseline's runs.
+    pub baseline: std::sync::Arc<Dataset>,
+    /// Their steps.
+    pub baseline_steps: u32,
+}
+
+/// Simulates the paper's experiments (seeds 0..runs-1) into `staging/data/<name>/`, each a
+/// resumable run directory (manifest, chunks, `runs.csv`, `runs.parquet`): an interrupted
+/// reproduction continues its simulations where they stopped.
+pub fn simulate_all(st: &mut Stages, compat: bool, runs: u32, staging: &Path) -> Result<SimSets> {
+    let sem = Semantics::default();
+    let sim = |name: &str,
+               preset: Preset,
+               steps: Option<u32>,
+               st: &mut Stages|
+     -> Result<std::sync::Arc<Dataset>> {
+        let dir = staging.join("data").join(name);
+        let experiment = load_experiment(
+            &ConfigSource::Preset(preset),
+            Overrides {
+                runs: Some(runs),
+                run_index: Some(0),
+                steps,
+            },
+        )?;
+        st.run(&format!("simulate {name}"), u64::from(runs), |pb| {
+            let req = SweepRequest {
+                experiment: &experiment,
+                semantics: sem,
+                shard: ShardSpec::WHOLE,
+                out: &dir,
+                force: true,
+                positions: None,
+            };
+            run_sweep(&req, &Forward(pb))?;
+            Ok(std::sync::Arc::new(
+                Dataset::load(&dir.join("runs.csv")).context("reading back the runs table")?,
+            ))
+        })
+    };
+    let collision = sim("collision", Preset::Collision, None, st)?;
+    let deadlock = sim("deadlock", Preset::Deadlock, None, st)?;
+    let (baseline, baseline_steps) = if compat {
+        (
+            sim("baseline-3000-steps", Preset::Collision, Some(3000), st)?,
+            3000,
+        )
+    } else {
+        (collision.clone(), 2000)
+    };
+    Ok(SimSets {
+        collision,
+        deadlock,
+        baseline,
+        baseline_steps,
+    })
+}
+
+/// Forwards only the step counts of a nested unit of work to the stage's progress.
+struct Forward<'a>(&'a dyn Progress);
+
+impl Progress for Forward<'_> {
+    fn start(&self, _: &str, _: u64) {}
+    fn inc(&self, n: u64) {
+        self.0.inc(n);
+    }
+    fn finish(&self, _: &str) {}
+    fn cancelled(&self) -> bool {
+        self.0.cancelled()
+    }
+}
+
+pub fn prepare_simulated(
+    sets: &SimSets,
+    compat: bool,
+    seed: u64,
+    pb: &dyn Progress,
+) -> Result<Vec<Prepared>> {
+    let mut out = Vec::new();
+    for spec in SPECS {
+        let (ds, name) = match spec.sim {
+            SimSet::Collision => (
+                &sets.collision,
+                "collision config (σ ≤ 0.1 m, 2000 steps)".to_string(),
+            ),
+            SimSet::Deadlock => (
+                &sets.deadlock,
+                "deadlock config (σ ≤ 0.5 m, 2000 steps)".to_string(),
+            ),
+            SimSet::Baseline => (
+                &sets.baseline,
+                if sets.baseline_steps == 3000 {
+                    "collision config with 3000 steps (--compat paper: the data the paper's baseline used)".to_string()
+                } else {
+                    "the same runs as the topological collision experiment (a fair comparison)"
+                        .to_string()
+                },
+            ),
+        };
+        // One split per dataset (same seed): the baseline shares the topological experiment's
+        // train/test/calibration runs when it shares its data.
+        let split = Split::random(ds.len(), seed, None)?;
+        let data = SplitData::new(
+            ds,
+            &split,
+            spec.set(),
+            spec.label(),
+            svm_mapping(spec, compat),
+        )?;
+        out.push(Prepared {
+            spec,
+            dataset: ds.clone(),
+            data,
+            source: format!("simulated, {name}"),
+        });
+        pb.inc(1);
+    }
+    Ok(out)
+}

@@ -1,0 +1,231 @@
+//! The paper end to end as one library call: the published datasets or simulation, features,
+//! SkopeRules, SVM / PS / CP safety regions, Anchors and the compliant rule, for the paper's four
+//! experiments ([`specs::SPECS`]). Front ends (the CLI's `reproduce`, the Python package) add the
+//! output folder, the figures and the report (crate `report`).
+//!
+//! Convention: +1 = the good outcome (safe / efficient / compliant).
+
+pub mod anchors;
+pub mod data;
+pub mod gaps;
+pub mod regions;
+pub mod skope;
+pub mod specs;
+
+use crate::error::Result;
+use crate::progress::Progress;
+use crate::published::Published;
+use crate::results::{CompliantRule, Experiment, Results, SkopeResult, Stage, StageTiming};
+use anchors::AnchorsOut;
+use navsim::Semantics;
+use rayon::prelude::*;
+use safety::{Dataset, KernelModel, SplitData};
+use specs::{SPECS, Spec};
+use std::path::Path;
+use std::time::Instant;
+
+/// The data of one experiment, ready for the models.
+pub struct Prepared {
+    /// Which experiment.
+    pub spec: Spec,
+    /// Its runs table.
+    pub dataset: std::sync::Arc<Dataset>,
+    /// Its split, features and labels.
+    pub data: SplitData,
+    /// Where the data come from, for the report.
+    pub source: String,
+}
+
+/// A fitted region model and its calibration.
+pub struct Fitted {
+    /// The SVM.
+    pub model: KernelModel,
+    /// Its calibrated regions and test evaluation.
+    pub regions: safety::RegionsResult,
+}
+
+/// Runs stages one after the other, each reported to the progress hook, and records their wall
+/// times and status.
+pub struct Stages<'a> {
+    progress: &'a dyn Progress,
+    /// Wall time and status of every stage run so far.
+    pub timings: Vec<StageTiming>,
+}
+
+impl<'a> Stages<'a> {
+    /// Stages reporting to `progress`.
+    pub fn new(progress: &'a dyn Progress) -> Self {
+        Stages {
+            progress,
+            timings: Vec::new(),
+        }
+    }
+
+    /// Runs `f` as stage `name` of `len` steps, records its wall time and status.
+    pub fn run<T>(
+        &mut self,
+        name: &str,
+        len: u64,
+        f: impl FnOnce(&dyn Progress) -> Result<T>,
+    ) -> Result<T> {
+        crate::progress::check(self.progress)?;
+        self.progress.start(name, len);
+        let t0 = Instant::now();
+        let out = f(self.progress);
+        let status = match &out {
+            Ok(_) => "ok".to_string(),
+            Err(e) => format!("failed: {e}"),
+        };
+        self.progress.finish(&status);
+        self.timings.push(StageTiming {
+            stage: name.to_string(),
+            seconds: t0.elapsed().as_secs_f64(),
+            status,
+        });
+        out
+    }
+}
+
+/// What to reproduce.
+pub struct Request<'a> {
+    /// The paper's numbers (`--compat paper`) or the correct method.
+    pub compat: bool,
+    /// Runs per experiment (seeds 0..runs-1).
+    pub runs: u32,
+    /// With published data: keep only runs 0..runs-1 (a quick look).
+    pub subset: bool,
+    /// Analyse the published data instead of simulating.
+    pub published: Option<&'a Published>,
+    /// Seed of the 40/10/50 split of simulated data.
+    pub split_seed: u64,
+    /// Folder for intermediate data (the simulated runs tables, resumable).
+    pub staging: &'a Path,
+}
+
+/// Everything a reproduction computed: the report's results and the data behind the figures.
+pub struct Analysis {
+    /// The report's result tables.
+    pub results: Results,
+    /// The experiments' data.
+    pub prepared: Vec<Prepared>,
+    /// Their fitted regions (with the model's description), or why not.
+    pub fitted: Vec<std::result::Result<(Fitted, String), String>>,
+    /// Their anchors, or why not.
+    pub anchors: Vec<std::result::Result<Vec<AnchorsOut>, String>>,
+}
+
+/// Runs the reproduction's analysis stages (data, SkopeRules, regions, Anchors, compliant rule)
+/// on the current rayon pool; stage timings go to `st`.
+pub fn analyse(req: &Request, st: &mut Stages) -> Result<Analysis> {
+    let compat = req.compat;
+    let runs = req.runs;
+    // 1. Data: published CSVs, or simulation + features.
+    let (prepared, source) = match req.published {
+        Some(data) => {
+            let p = st.run("load published data", SPECS.len() as u64, |pb| {
+                data::load_published(data, compat, runs, req.subset, pb)
+            })?;
+            (
+                p,
+                format!(
+                    "the paper's published datasets and splits ({})",
+                    data.origin
+                ),
+            )
+        }
+        None => {
+            let sets = data::simulate_all(st, compat, runs, req.staging)?;
+            let p = st.run("datasets and splits", SPECS.len() as u64, |pb| {
+                data::prepare_simulated(&sets, compat, req.split_seed, pb)
+            })?;
+            (
+                p,
+                format!(
+                    "simulated here ({runs} runs per experiment, seeds 0..{}, {} semantics, split seed {})",
+                    runs - 1,
+                    Semantics::default().name(),
+                    req.split_seed
+                ),
+            )
+        }
+    };
+
+    // 2. SkopeRules (two models per experiment).
+    let skope: Vec<Stage<SkopeResult>> = st.run("SkopeRules", prepared.len() as u64 * 2, |pb| {
+        Ok(prepared
+            .par_iter()
+            .map(|p| match skope::skope_experiment(p, compat, pb) {
+                Ok(r) => Stage::Done(r),
+                Err(e) => Stage::NotRun(format!("failed: {e}")),
+            })
+            .collect())
+    })?;
+
+    // 3. SVM, PS and CP regions.
+    let published_models = req.published.map(|d| d.models().to_path_buf());
+    let fitted: Vec<std::result::Result<(Fitted, String), String>> =
+        st.run("SVM / PS / CP regions", prepared.len() as u64, |pb| {
+            Ok(prepared
+                .par_iter()
+                .map(|p| {
+                    let r = regions::fit_regions(p, compat, published_models.as_deref())
+                        .map_err(|e| format!("failed: {e}"));
+                    pb.inc(1);
+                    r
+                })
+                .collect())
+        })?;
+
+    // 4. Anchors of the border points of each PS / CP region, their unions, the compliant rule.
+    let anchors: Vec<std::result::Result<Vec<AnchorsOut>, String>> =
+        st.run("Anchors", prepared.len() as u64, |pb| {
+            Ok(prepared
+                .iter()
+                .zip(&fitted)
+                .map(|(p, fit)| {
+                    let r = match fit {
+                        Ok((f, _)) => anchors::anchors_experiment(p, f, compat)
+                            .map_err(|e| format!("failed: {e}")),
+                        Err(e) => Err(format!("no SVM: {e}")),
+                    };
+                    pb.inc(1);
+                    r
+                })
+                .collect())
+        })?;
+    let compliant_rules: Stage<Vec<CompliantRule>> = anchors::compliant_rules(&prepared, &anchors);
+
+    let experiments: Vec<Experiment> = prepared
+        .iter()
+        .zip(skope)
+        .zip(&fitted)
+        .zip(&anchors)
+        .map(|(((p, skope), fit), anch)| Experiment {
+            target: p.spec.target,
+            features: p.spec.features,
+            data: p.source.clone(),
+            skope,
+            regions: match fit {
+                Ok((f, model_desc)) => Stage::Done(regions::regions_result(&f.regions, model_desc)),
+                Err(e) => Stage::NotRun(e.clone()),
+            },
+            anchors: match anch {
+                Ok(list) => Stage::Done(list.iter().map(|a| a.result.clone()).collect()),
+                Err(e) => Stage::NotRun(e.clone()),
+            },
+        })
+        .collect();
+    let results = Results {
+        source,
+        compat_paper: compat,
+        experiments,
+        compliant_rules,
+        gaps: gaps::gap_notes(req.published.is_some(), compat),
+    };
+    Ok(Analysis {
+        results,
+        prepared,
+        fitted,
+        anchors,
+    })
+}

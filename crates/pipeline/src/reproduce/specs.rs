@@ -1,0 +1,74 @@
+//! The paper's experiments: which target, which inputs, where each one's data come from.
+
+use crate::results::{Features, Target};
+use safety::{FeatureSet, Outcome};
+
+pub const EPSILON: f64 = 0.1;
+/// Confidence of the (correct) binomial PS index outside `--compat paper`.
+pub const DELTA: f64 = 1e-6;
+
+/// One analysed experiment: which target, which inputs, and where its data come from.
+#[derive(Clone, Copy)]
+pub struct Spec {
+    pub target: Target,
+    pub features: Features,
+    /// Published folder holding its dataset and split.
+    pub folder: &'static str,
+    /// Prefix of the paper's exported SVM in svm_models/, if it has one.
+    pub svm: Option<&'static str>,
+    /// Which simulated dataset it uses.
+    pub sim: SimSet,
+}
+
+#[derive(Clone, Copy, PartialEq, Eq, Debug)]
+pub enum SimSet {
+    Collision,
+    Deadlock,
+    /// The behaviour baseline's own data (3000 steps under --compat paper).
+    Baseline,
+}
+
+pub const SPECS: [Spec; 4] = [
+    Spec {
+        target: Target::Safe,
+        features: Features::Topological,
+        folder: "ExpTopologicalCollision",
+        svm: Some("ExpTopologicalCollision"),
+        sim: SimSet::Collision,
+    },
+    Spec {
+        target: Target::Safe,
+        features: Features::Behaviour,
+        folder: "ExpBehaviorCollision",
+        svm: Some("ExpBehaviorCollision"),
+        sim: SimSet::Baseline,
+    },
+    Spec {
+        target: Target::Efficient,
+        features: Features::Topological,
+        folder: "ExpTopologicalDeadlock",
+        svm: Some("ExpTopologicalDeadlock"),
+        sim: SimSet::Deadlock,
+    },
+    Spec {
+        target: Target::Compliant,
+        features: Features::Topological,
+        folder: "ExpTopologicalDeadlock",
+        svm: None,
+        sim: SimSet::Deadlock,
+    },
+];
+
+impl Spec {
+    /// The outcome predicted (+1 = good).
+    pub fn label(&self) -> Outcome {
+        self.target
+    }
+    /// The model inputs.
+    pub fn set(&self) -> FeatureSet {
+        match self.features {
+            Features::Topological => FeatureSet::Topological,
+            Features::Behaviour => FeatureSet::Behavior,
+        }
+    }
+}
