@@ -29,6 +29,8 @@ pub struct AnchorsRequest {
     pub split_dir: Option<PathBuf>,
     /// Seed of the random split (default 0) and of the anchors.
     pub seed: Option<u64>,
+    /// Stratify the random split by class.
+    pub stratify: bool,
     /// Seed of the anchor sampling (default: `seed`, else 0).
     pub anchor_seed: Option<u64>,
     /// Outcome (+1 = good).
@@ -97,7 +99,7 @@ pub fn run(req: &AnchorsRequest) -> Result<Vec<(&'static str, Vec<u8>)>> {
         &args.dataset,
         args.split_dir.as_deref(),
         args.seed,
-        false,
+        args.stratify,
         label,
         set,
         mapping,

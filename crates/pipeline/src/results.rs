@@ -6,11 +6,14 @@
 /// A stage's output, or why it is missing.
 #[derive(Debug, Clone)]
 pub enum Stage<T> {
+    /// It ran and produced this.
     Done(T),
+    /// It did not run, for this reason.
     NotRun(String),
 }
 
 impl<T> Stage<T> {
+    /// The output, if it ran.
     pub fn as_done(&self) -> Option<&T> {
         match self {
             Stage::Done(t) => Some(t),
@@ -40,6 +43,7 @@ pub enum Features {
 }
 
 impl Features {
+    /// Readable name.
     pub fn name(self) -> &'static str {
         match self {
             Features::Topological => "topological",
@@ -98,10 +102,12 @@ pub struct SkopeModel {
 /// The two SkopeRules models of one experiment (bad class first, then good class).
 #[derive(Debug, Clone)]
 pub struct SkopeResult {
+    /// Bad-outcome model, then good-outcome model.
     pub models: Vec<SkopeModel>,
 }
 
 impl SkopeResult {
+    /// Rules of both models together.
     pub fn n_rules(&self) -> usize {
         self.models.iter().map(|m| m.rules.len()).sum()
     }
@@ -125,7 +131,9 @@ impl SkopeResult {
 pub struct RegionResult {
     /// "classic", "PS" or "CP".
     pub method: String,
+    /// Its threshold ρ (S = {x : ρ̄(x) > ρ}).
     pub rho: f64,
+    /// On the test part, positive = +1.
     pub counts: Counts,
 }
 
@@ -134,10 +142,12 @@ pub struct RegionResult {
 pub struct RegionsResult {
     /// Where the SVM came from ("the paper's exported SVM", "libsvm fit, C = 0.15, γ = 2").
     pub model: String,
+    /// classic, PS, CP.
     pub regions: Vec<RegionResult>,
 }
 
 impl RegionsResult {
+    /// The region named `name`.
     pub fn method(&self, name: &str) -> Option<&RegionResult> {
         self.regions
             .iter()
@@ -148,7 +158,9 @@ impl RegionsResult {
 /// Anchors of the border points of one region, their union and its metrics (positive = +1).
 #[derive(Debug, Clone)]
 pub struct AnchorsResult {
+    /// "PS" or "CP".
     pub method: String,
+    /// Test points explained (inside the region, within the border band).
     pub border_points: usize,
     /// Distinct anchors with output +1 (readable), with how many border points gave each.
     pub anchors: Vec<(String, usize)>,
@@ -163,11 +175,15 @@ pub struct AnchorsResult {
 /// Everything computed for one (target, features) pair.
 #[derive(Debug, Clone)]
 pub struct Experiment {
+    /// What +1 means.
     pub target: Target,
+    /// The inputs.
     pub features: Features,
     /// Where the data came from ("published ExpTopologicalCollision, its split", ...).
     pub data: String,
+    /// SkopeRules.
     pub skope: Stage<SkopeResult>,
+    /// SVM / PS / CP.
     pub regions: Stage<RegionsResult>,
     /// One per method (PS, CP).
     pub anchors: Stage<Vec<AnchorsResult>>,
@@ -176,7 +192,9 @@ pub struct Experiment {
 /// The compliant rule from the safe and efficient anchors, evaluated on the compliant test part.
 #[derive(Debug, Clone)]
 pub struct CompliantRule {
+    /// "PS" or "CP" anchors it combines.
     pub method: String,
+    /// The rule, readable.
     pub rule: String,
     /// Against the compliant ground truth (positive = compliant).
     pub vs_truth: Counts,
@@ -189,13 +207,16 @@ pub struct Results {
     pub source: String,
     /// `--compat paper`?
     pub compat_paper: bool,
+    /// One per (target, features) pair.
     pub experiments: Vec<Experiment>,
+    /// The compliant rules (PS, CP), or why not.
     pub compliant_rules: Stage<Vec<CompliantRule>>,
     /// Free-text explanations of known gaps (navground version, labels, split...).
     pub gaps: Vec<String>,
 }
 
 impl Results {
+    /// The experiment of (target, features).
     pub fn experiment(&self, target: Target, features: Features) -> Option<&Experiment> {
         self.experiments
             .iter()

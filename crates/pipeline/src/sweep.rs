@@ -27,7 +27,9 @@ const FORMAT: &str = "toposafe-runs/1";
 /// Shard I of K, 1-based.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub struct ShardSpec {
+    /// I, 1-based.
     pub index: u64,
+    /// K.
     pub count: u64,
 }
 
@@ -62,20 +64,27 @@ impl ShardSpec {
 /// What a directory of runs holds; compared field by field before resuming or merging.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Manifest {
+    /// `toposafe-runs/1`.
     pub format: String,
+    /// The version that wrote it.
     pub toposafe_version: String,
     /// SHA-256 of the effective experiment (config after command-line overrides), hex.
     pub config_sha256: String,
     /// First seed and number of runs of the whole sweep.
     pub sweep_run_index: u64,
+    /// Runs of the whole sweep.
     pub sweep_runs: u64,
+    /// This directory's shard.
     pub shard: ShardSpec,
     /// This directory's seeds, `[seed_start, seed_end)`.
     pub seed_start: u64,
+    /// End (exclusive) of this directory's seeds.
     pub seed_end: u64,
     /// Filled in when the directory is complete.
     pub complete: bool,
+    /// Rows of `runs.csv`, once complete.
     pub rows: Option<u64>,
+    /// SHA-256 of `runs.csv`, once complete.
     pub runs_csv_sha256: Option<String>,
 }
 
@@ -98,6 +107,7 @@ impl Manifest {
         }
     }
 
+    /// This directory's seeds.
     pub fn seeds(&self) -> Range<u64> {
         self.seed_start..self.seed_end
     }
@@ -123,6 +133,7 @@ impl Manifest {
         Ok(Some(manifest))
     }
 
+    /// Writes `dir/manifest.json` atomically.
     pub fn save(&self, dir: &Path) -> Result<()> {
         let text = serde_json::to_string_pretty(self)?;
         crate::output::write_atomic(&dir.join(MANIFEST), text.as_bytes())

@@ -15,6 +15,7 @@ pub struct AnchorsOut {
     pub rules: Vec<rules::Rule>,
 }
 
+/// Flattens rows into one row-major buffer.
 pub fn flat(rows: &[Vec<f64>]) -> Vec<f64> {
     rows.iter().flatten().copied().collect()
 }

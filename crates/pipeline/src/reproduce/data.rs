@@ -168,6 +168,7 @@ impl Progress for Forward<'_> {
     }
 }
 
+/// Splits each simulated dataset (seeded 40/10/50, one split per dataset) for its experiments.
 pub fn prepare_simulated(
     sets: &SimSets,
     compat: bool,

@@ -3,6 +3,7 @@
 use crate::results::{Features, Target};
 use safety::{FeatureSet, Outcome};
 
+/// ε of every region (the paper's).
 pub const EPSILON: f64 = 0.1;
 /// Confidence of the (correct) binomial PS index outside `--compat paper`.
 pub const DELTA: f64 = 1e-6;
@@ -10,7 +11,9 @@ pub const DELTA: f64 = 1e-6;
 /// One analysed experiment: which target, which inputs, and where its data come from.
 #[derive(Clone, Copy)]
 pub struct Spec {
+    /// What +1 means.
     pub target: Target,
+    /// The inputs.
     pub features: Features,
     /// Published folder holding its dataset and split.
     pub folder: &'static str,
@@ -20,14 +23,19 @@ pub struct Spec {
     pub sim: SimSet,
 }
 
+/// Which simulated runs table an experiment uses.
 #[derive(Clone, Copy, PartialEq, Eq, Debug)]
 pub enum SimSet {
+    /// σ_max 0.1.
     Collision,
+    /// σ_max 0.5.
     Deadlock,
     /// The behaviour baseline's own data (3000 steps under --compat paper).
     Baseline,
 }
 
+/// The paper's four experiments: safe on topology, safe on behaviour parameters, efficient and
+/// compliant on topology.
 pub const SPECS: [Spec; 4] = [
     Spec {
         target: Target::Safe,

@@ -5,25 +5,9 @@ use anyhow::Result;
 use pipeline::inputs::load_clouds;
 use std::io::Write;
 use std::path::PathBuf;
-use topo::{EntropyOptions, InfiniteBar};
+use topo::EntropyOptions;
 
-/// What to do with the infinite H0 bar (`--infinite-bar`).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
-pub enum InfiniteBarArg {
-    /// Cap it at the cloud's diameter (the paper's choice).
-    Cap,
-    /// Leave it out.
-    Drop,
-}
-
-impl From<InfiniteBarArg> for InfiniteBar {
-    fn from(a: InfiniteBarArg) -> Self {
-        match a {
-            InfiniteBarArg::Cap => InfiniteBar::Cap,
-            InfiniteBarArg::Drop => InfiniteBar::Drop,
-        }
-    }
-}
+use super::args::InfiniteBarArg;
 
 /// Arguments of `toposafe entropy`.
 #[derive(clap::Args)]

@@ -1,7 +1,7 @@
 //! `toposafe features`: per-step persistent entropy of a recorded positions file and the run's
 //! statistics (the paper's topological features), in the paper's mode by default.
 
-use super::entropy::InfiniteBarArg;
+use super::args::InfiniteBarArg;
 use anyhow::Result;
 use pipeline::features::{Summary, entropy_series, load_positions};
 use pipeline::output::write_atomic;

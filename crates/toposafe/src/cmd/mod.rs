@@ -1,5 +1,6 @@
 //! One module per subcommand; each has `Args` (clap) and `run(Args) -> anyhow::Result<()>`.
 
+pub mod args;
 pub mod entropy;
 pub mod features;
 pub mod merge;

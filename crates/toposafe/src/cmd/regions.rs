@@ -2,43 +2,26 @@
 //! conformal safety regions, and evaluate classic / PS / CP on the test part.
 //! Positive class everywhere: +1 = the good outcome of `--label`.
 
+use super::args::{CompatFlag, DataArgs};
 use anyhow::Result;
 use pipeline::output::write_atomic;
 use pipeline::regions::{ModelSource, RegionsRequest};
-use safety::{FeatureSet, Outcome, SolverOptions, SvmParams};
+use safety::{SolverOptions, SvmParams};
 use std::path::PathBuf;
 
 /// Arguments of `toposafe regions`.
 #[derive(clap::Args)]
 pub struct Args {
-    /// Runs table: toposafe's runs.csv or the paper's dataset.csv.
-    #[arg(long, value_name = "FILE")]
-    pub dataset: PathBuf,
-    /// Folder with the paper's split files train.csv, test.csv, calib.csv (and optionally
-    /// split_run_indices.csv).
-    #[arg(long, value_name = "DIR", conflicts_with_all = ["seed", "stratify"])]
-    pub split_dir: Option<PathBuf>,
-    /// Seed of the random 40/10/50 train/test/calibration split (default 0).
-    #[arg(long, value_name = "S")]
-    pub seed: Option<u64>,
-    /// Split each class separately in the 40/10/50 proportions.
-    #[arg(long)]
-    pub stratify: bool,
-    /// Outcome to predict; +1 = safe (no collision), efficient (no deadlock), compliant (neither).
-    #[arg(long, value_enum)]
-    pub label: LabelArg,
-    /// Model inputs.
-    #[arg(long, value_enum, default_value = "topological")]
-    pub features: FeaturesArg,
+    #[command(flatten)]
+    pub data: DataArgs,
     /// Target rate of bad outcomes inside the region, 0 < eps < 1.
     #[arg(long, default_value_t = 0.1)]
     pub epsilon: f64,
     /// Confidence parameter of probabilistic scaling (guarantee holds with probability 1 - delta).
     #[arg(long, default_value_t = 1e-6)]
     pub delta: f64,
-    /// Reproduce the paper's notebooks (label bug, PS index, numpy quantile); see docs/safety.md.
-    #[arg(long, value_enum)]
-    pub compat: Option<CompatArg>,
+    #[command(flatten)]
+    pub compat: CompatFlag,
     /// Evaluate the paper's fitted SVM: an <exp>_svm_params.json with <exp>_train_alpha.csv beside it.
     #[arg(long, value_name = "FILE", conflicts_with_all = ["sigma", "eta", "tau", "c", "gamma"])]
     pub model_from: Option<PathBuf>,
@@ -71,55 +54,6 @@ pub struct Args {
     pub out: PathBuf,
 }
 
-#[derive(Clone, Copy, clap::ValueEnum)]
-pub enum LabelArg {
-    Safe,
-    Efficient,
-    Compliant,
-}
-
-#[derive(Clone, Copy, clap::ValueEnum)]
-pub enum FeaturesArg {
-    Topological,
-    TopologicalExtended,
-    Behavior,
-}
-
-impl From<LabelArg> for Outcome {
-    fn from(arg: LabelArg) -> Outcome {
-        match arg {
-            LabelArg::Safe => Outcome::Safe,
-            LabelArg::Efficient => Outcome::Efficient,
-            LabelArg::Compliant => Outcome::Compliant,
-        }
-    }
-}
-
-impl From<FeaturesArg> for FeatureSet {
-    fn from(arg: FeaturesArg) -> FeatureSet {
-        match arg {
-            FeaturesArg::Topological => FeatureSet::Topological,
-            FeaturesArg::TopologicalExtended => FeatureSet::TopologicalExtended,
-            FeaturesArg::Behavior => FeatureSet::Behavior,
-        }
-    }
-}
-
-#[derive(Clone, Copy, PartialEq, Eq, Debug, clap::ValueEnum)]
-pub enum CompatArg {
-    Paper,
-}
-
-impl CompatArg {
-    /// The compat profile of an optional `--compat`.
-    pub fn profile(arg: Option<CompatArg>) -> vocab::Compat {
-        match arg {
-            Some(CompatArg::Paper) => vocab::Compat::Paper,
-            None => vocab::Compat::Correct,
-        }
-    }
-}
-
 pub fn run(args: Args) -> Result<()> {
     let model = match &args.model_from {
         Some(path) => ModelSource::File(path.clone()),
@@ -144,15 +78,15 @@ pub fn run(args: Args) -> Result<()> {
         },
     };
     let req = RegionsRequest {
-        dataset: args.dataset.clone(),
-        split_dir: args.split_dir.clone(),
-        seed: args.seed,
-        stratify: args.stratify,
-        label: args.label.into(),
-        features: args.features.into(),
+        dataset: args.data.dataset.clone(),
+        split_dir: args.data.split_dir.clone(),
+        seed: args.data.seed,
+        stratify: args.data.stratify,
+        label: args.data.label.into(),
+        features: args.data.features.into(),
         epsilon: args.epsilon,
         delta: args.delta,
-        compat: CompatArg::profile(args.compat),
+        compat: args.compat.profile(),
         model,
     };
     let out = pipeline::regions::run(&req)?;

@@ -42,10 +42,10 @@ pub struct Args {
     /// svm_models/) or a checkout of the paper's repository (<experiment>/[simulationVictor/]).
     #[arg(long, value_name = "DIR", num_args = 0..=1)]
     pub from_published: Option<Option<PathBuf>>,
-    /// Reproduce the paper's numbers: its label mapping, PS index, CP quantile, SkopeRules build,
-    /// its exported SVMs (with --from-published) and the 3000-step behaviour baseline.
-    #[arg(long, value_enum)]
-    pub compat: Option<super::regions::CompatArg>,
+    /// `--compat paper`: the paper's label mapping, PS index, CP quantile, SkopeRules build, its
+    /// exported SVMs (with --from-published) and the 3000-step behaviour baseline.
+    #[command(flatten)]
+    pub compat: super::args::CompatFlag,
     /// Replace an existing output folder.
     #[arg(long)]
     pub force: bool,
@@ -100,7 +100,7 @@ pub fn run(args: Args) -> Result<()> {
         .duration_since(std::time::UNIX_EPOCH)
         .map(|d| d.as_secs())
         .unwrap_or(0);
-    let compat = args.compat.is_some();
+    let compat = args.compat.profile().is_paper();
     let runs = args.runs.unwrap_or(10_000);
     if runs < 20 {
         return Err(bad_input_msg(format!(

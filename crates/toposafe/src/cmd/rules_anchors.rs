@@ -5,7 +5,7 @@
 //! compliant rule (lower bounds of the safe anchors, upper bounds of the efficient ones) and
 //! evaluates it next to the compliant region. Formats: docs/rules-anchors.md.
 
-use super::regions::{CompatArg, FeaturesArg, LabelArg};
+use super::args::{CompatFlag, DataArgs};
 use anyhow::Result;
 use pipeline::anchors::AnchorsRequest;
 use pipeline::output::write_atomic;
@@ -14,24 +14,11 @@ use std::path::PathBuf;
 /// Arguments of `toposafe rules anchors`.
 #[derive(clap::Args)]
 pub struct Args {
-    /// Runs table: toposafe's runs.csv or the paper's dataset.csv.
-    #[arg(long, value_name = "FILE")]
-    pub dataset: PathBuf,
-    /// Folder with the paper's split files train.csv, test.csv, calib.csv.
-    #[arg(long, value_name = "DIR", conflicts_with = "seed")]
-    pub split_dir: Option<PathBuf>,
-    /// Seed of the random 40/10/50 train/test/calibration split (default 0) and of the anchors.
-    #[arg(long, value_name = "S")]
-    pub seed: Option<u64>,
+    #[command(flatten)]
+    pub data: DataArgs,
     /// Seed of the anchor sampling (default: --seed, else 0).
     #[arg(long, value_name = "S")]
     pub anchor_seed: Option<u64>,
-    /// Outcome; +1 = safe (no collision), efficient (no deadlock), compliant (neither).
-    #[arg(long, value_enum)]
-    pub label: LabelArg,
-    /// Model inputs.
-    #[arg(long, value_enum, default_value = "topological")]
-    pub features: FeaturesArg,
     /// Which safety region to explain.
     #[arg(long, value_enum, default_value = "ps")]
     pub region: RegionArg,
@@ -50,9 +37,10 @@ pub struct Args {
     /// Beam width of the anchor search (default 4; 1 with --compat paper).
     #[arg(long)]
     pub beam_size: Option<usize>,
-    /// The paper's settings (labels, regions, threshold 0.5, greedy search, 2-decimal unions).
-    #[arg(long, value_enum)]
-    pub compat: Option<CompatArg>,
+    /// `--compat paper`: the paper's settings (labels, regions, threshold 0.5, greedy search,
+    /// 2-decimal unions).
+    #[command(flatten)]
+    pub compat: CompatFlag,
     /// Explain the paper's fitted SVM: an <exp>_svm_params.json with <exp>_train_alpha.csv beside it.
     #[arg(long, value_name = "FILE")]
     pub model_from: Option<PathBuf>,
@@ -75,12 +63,13 @@ pub enum RegionArg {
 
 pub fn run(args: Args) -> Result<()> {
     let req = AnchorsRequest {
-        dataset: args.dataset.clone(),
-        split_dir: args.split_dir.clone(),
-        seed: args.seed,
+        dataset: args.data.dataset.clone(),
+        split_dir: args.data.split_dir.clone(),
+        seed: args.data.seed,
+        stratify: args.data.stratify,
         anchor_seed: args.anchor_seed,
-        label: args.label.into(),
-        features: args.features.into(),
+        label: args.data.label.into(),
+        features: args.data.features.into(),
         region: match args.region {
             RegionArg::Ps => safety::Method::Ps,
             RegionArg::Cp => safety::Method::Cp,
@@ -90,7 +79,7 @@ pub fn run(args: Args) -> Result<()> {
         border: args.border,
         threshold: args.threshold,
         beam_size: args.beam_size,
-        compat: CompatArg::profile(args.compat),
+        compat: args.compat.profile(),
         model_from: args.model_from.clone(),
         safe_anchors: args.safe_anchors.clone(),
         efficient_anchors: args.efficient_anchors.clone(),

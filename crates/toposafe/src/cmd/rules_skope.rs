@@ -4,6 +4,7 @@
 //! evaluated on the test part. Labels: +1 = the good outcome of `--label` (count == 0), always
 //! with the correct mapping (SkopeRules in the paper used correct labels too).
 
+use super::args::{CompatFlag, DataArgs};
 use anyhow::Result;
 use pipeline::output::write_atomic;
 use pipeline::skope::SkopeRequest;
@@ -12,28 +13,12 @@ use std::path::PathBuf;
 /// Arguments of `toposafe rules skope`.
 #[derive(clap::Args)]
 pub struct Args {
-    /// Runs table: toposafe's runs.csv or the paper's dataset.csv.
-    #[arg(long, value_name = "FILE")]
-    pub dataset: PathBuf,
-    /// Folder with the paper's split files train.csv, test.csv, calib.csv.
-    #[arg(long, value_name = "DIR", conflicts_with_all = ["seed", "stratify"])]
-    pub split_dir: Option<PathBuf>,
-    /// Seed of the random 40/10/50 train/test/calibration split (default 0).
-    #[arg(long, value_name = "S")]
-    pub seed: Option<u64>,
-    /// Split each class separately in the 40/10/50 proportions.
-    #[arg(long)]
-    pub stratify: bool,
-    /// Outcome; +1 = safe (no collision), efficient (no deadlock), compliant (neither).
-    #[arg(long, value_enum)]
-    pub label: super::regions::LabelArg,
-    /// Rule inputs.
-    #[arg(long, value_enum, default_value = "topological")]
-    pub features: super::regions::FeaturesArg,
-    /// `paper`: score each tree's rules on the PyPI skope-rules 1.0.1 "OOB" rows (n-1-i for every
-    /// in-bag row i), as the paper's runs did. Default: true out-of-bag rows.
-    #[arg(long, value_enum)]
-    pub compat: Option<super::regions::CompatArg>,
+    #[command(flatten)]
+    pub data: DataArgs,
+    /// `--compat paper`: score each tree's rules on the PyPI skope-rules 1.0.1 "OOB" rows (n-1-i
+    /// for every in-bag row i), as the paper's runs did. Default: true out-of-bag rows.
+    #[command(flatten)]
+    pub compat: CompatFlag,
     /// SkopeRules random_state (numpy MT19937 seed of the bagging); the paper's is 12.
     #[arg(long, default_value_t = 12)]
     pub random_state: u32,
@@ -57,13 +42,13 @@ pub struct Args {
 
 pub fn run(args: Args) -> Result<()> {
     let req = SkopeRequest {
-        dataset: args.dataset.clone(),
-        split_dir: args.split_dir.clone(),
-        seed: args.seed,
-        stratify: args.stratify,
-        label: args.label.into(),
-        features: args.features.into(),
-        compat: super::regions::CompatArg::profile(args.compat),
+        dataset: args.data.dataset.clone(),
+        split_dir: args.data.split_dir.clone(),
+        seed: args.data.seed,
+        stratify: args.data.stratify,
+        label: args.data.label.into(),
+        features: args.data.features.into(),
+        compat: args.compat.profile(),
         random_state: args.random_state,
         search_seed: args.search_seed,
         n_iter: args.n_iter,
