@@ -3,7 +3,7 @@
 //! Used by scripts/bench_regions.sh. usage: bench_regions DATASET SPLIT_DIR REPEATS
 
 use safety::{
-    Dataset, FeatureSet, Outcome, LabelMapping, RegionConfig, ScoreModel, SolverOptions, Split,
+    Dataset, FeatureSet, LabelMapping, Outcome, RegionConfig, ScoreModel, SolverOptions, Split,
     SplitData, SvmParams, conformal, fit_svm, probabilistic_scaling,
 };
 use std::time::Instant;

@@ -15,4 +15,3 @@
 pub fn paper_ps_index(epsilon: f64, n_calib: usize) -> usize {
     (epsilon * n_calib as f64 * 0.5).ceil() as usize
 }
-

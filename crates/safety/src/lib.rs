@@ -5,33 +5,38 @@
 //! Convention everywhere: +1 = the good outcome (safe / efficient / compliant), -1 = the bad one;
 //! rho_bar(x) is the classifier score, larger = more confidently +1; a safety region is
 //! S(rho) = {x : rho_bar(x) > rho}.
+//!
+//! Layout: [`data`] reads the inputs, [`method`] fits, calibrates and evaluates; `method` uses
+//! `data`, never the reverse. The modules below the crate root keep their former paths
+//! (`safety::dataset`, `safety::scaling`, ...).
 
 pub mod compat;
-pub mod conformal;
-pub mod dataset;
+pub mod data;
 pub mod error;
-pub mod metrics;
-pub mod model;
-pub mod paper_model;
-pub mod region;
-pub mod scaling;
-pub mod split;
-pub mod split_data;
-pub mod svm;
-mod table;
+pub mod method;
 
-pub use conformal::{CpCalibration, QuantileRule, conformal};
+pub use data::{dataset, split, split_data};
+pub use method::{conformal, metrics, model, region, scaling, svm};
+
+/// The paper's exported SVMs: reading the files ([`crate::data::paper_model`]) and the kernel
+/// model built from them ([`crate::load_paper_model`]).
+pub mod paper_model {
+    pub use crate::data::paper_model::*;
+    pub use crate::method::model::load_paper_model;
+}
+
+pub use conformal::{CpCalibration, QuantileRule};
+// `conformal` (the function) comes with the module of the same name above.
 pub use dataset::{Dataset, DatasetFormat};
 pub use error::{Error, Result};
-pub use vocab::feature;
-pub use vocab::outcome as label;
-pub use vocab::{Feature, FeatureSet};
-pub use vocab::{LabelMapping, Outcome};
 pub use metrics::Confusion;
-pub use model::{KernelModel, ScoreModel};
-pub use paper_model::load_paper_model;
+pub use model::{KernelModel, ScoreModel, load_paper_model};
 pub use region::{Evaluation, Method, Region, RegionConfig, RegionsResult, calibrate_and_evaluate};
 pub use scaling::{PsCalibration, PsIndex, probabilistic_scaling};
 pub use split::{Part, Split, SplitOrigin};
 pub use split_data::{PartData, SplitData};
 pub use svm::{SolverOptions, SvmParams, fit_svm};
+pub use vocab::feature;
+pub use vocab::outcome as label;
+pub use vocab::{Feature, FeatureSet};
+pub use vocab::{LabelMapping, Outcome};

@@ -1,7 +1,7 @@
 //! Loading the paper's datasets and splits. Expected class sizes are the published numbers of
 //! specs/paper-pipeline.md §4.1 and §4.3 (counted from the paper's notebooks).
 
-use safety::{Dataset, FeatureSet, Outcome, LabelMapping, Part, Split, SplitData};
+use safety::{Dataset, FeatureSet, LabelMapping, Outcome, Part, Split, SplitData};
 use std::path::PathBuf;
 
 fn exp(name: &str) -> PathBuf {
@@ -48,7 +48,9 @@ fn correct_labels_count_every_event() {
     // spec §4.1: 4443 collision runs of 10 000; deadlock dataset: 5757 deadlock runs, 3310 compliant.
     let ds = Dataset::load(&exp("ExpTopologicalCollision").join("dataset.csv")).unwrap();
     let all: Vec<usize> = (0..ds.len()).collect();
-    let y = ds.labels(Outcome::Safe, LabelMapping::Correct, &all).unwrap();
+    let y = ds
+        .labels(Outcome::Safe, LabelMapping::Correct, &all)
+        .unwrap();
     assert_eq!(y.iter().filter(|&&v| v < 0).count(), 4443);
     let ds = Dataset::load(&exp("ExpTopologicalDeadlock").join("dataset.csv")).unwrap();
     let y = ds

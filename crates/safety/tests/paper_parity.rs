@@ -3,7 +3,7 @@
 //! and the rho_eps stored in the exported svm_params.json (from the paper's pickles).
 
 use safety::{
-    Dataset, FeatureSet, Outcome, LabelMapping, Method, RegionConfig, Split, SplitData,
+    Dataset, FeatureSet, LabelMapping, Method, Outcome, RegionConfig, Split, SplitData,
     calibrate_and_evaluate, load_paper_model,
 };
 

@@ -3,7 +3,7 @@
 //! so decision values agree to about that tolerance.
 
 use safety::{
-    Dataset, FeatureSet, KernelModel, Outcome, LabelMapping, ScoreModel, SolverOptions, Split,
+    Dataset, FeatureSet, KernelModel, LabelMapping, Outcome, ScoreModel, SolverOptions, Split,
     SplitData, SvmParams, fit_svm,
 };
 use std::fmt::Write as _;

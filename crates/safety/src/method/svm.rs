@@ -4,8 +4,8 @@
 //! (2 sigma^2)), i.e. gamma = 1 / (2 sigma^2); per-class box bounds C_+ = eta (1 - tau) for y = +1 and
 //! C_- = eta tau for y = -1. sigma 0.5, eta 0.3, tau 0.5 is sklearn's SVC(C=0.15, gamma=2).
 
+use super::model::KernelModel;
 use crate::error::{Error, Result};
-use crate::model::KernelModel;
 use libsvm_rs::{KernelType, SvmNode, SvmParameterBuilder, SvmProblem, SvmType};
 use serde::{Deserialize, Serialize};
 

@@ -48,7 +48,7 @@ pub fn conformal(
     epsilon: f64,
     rule: QuantileRule,
 ) -> Result<CpCalibration> {
-    crate::scaling::check_epsilon(epsilon)?;
+    super::scaling::check_epsilon(epsilon)?;
     let n = scores.len();
     let k = ((n + 1) as f64 * (1.0 - epsilon)).ceil() as usize;
     if n == 0 || k > n {

@@ -2,9 +2,8 @@
 //! plus `<exp>_train_alpha.csv` beside it (training features, the notebook's labels y, alpha).
 //! rho_bar(x) = b + eta sum_i alpha_i y_i exp(-|x_i - x|^2 / (2 sigma^2)).
 
+use super::table::RawTable;
 use crate::error::{Error, Result};
-use crate::model::KernelModel;
-use crate::table::RawTable;
 use std::path::{Path, PathBuf};
 
 const PARAMS_SUFFIX: &str = "_svm_params.json";
@@ -25,8 +24,29 @@ pub fn alpha_path(params_path: &Path) -> Result<PathBuf> {
     Ok(params_path.with_file_name(format!("{exp}{ALPHA_SUFFIX}")))
 }
 
-/// Loads the paper's exported model. The kernel uses the exported sigma (gamma = 1/(2 sigma^2)).
-pub fn load_paper_model(params_path: &Path) -> Result<KernelModel> {
+/// The paper's exported SVM as stored: the kernel width, eta, the offset and, per training row, its
+/// features, the notebook's label and its dual variable. [`crate::load_paper_model`] turns it into
+/// a [`crate::KernelModel`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct PaperSvm {
+    /// RBF width sigma, in feature units: K(x, x') = exp(-|x - x'|^2 / (2 sigma^2)).
+    pub sigma: f64,
+    /// eta, the multiplier of the kernel sum (the paper's "C").
+    pub eta: f64,
+    /// Offset b of rho_bar.
+    pub b: f64,
+    /// Model input names, in order (the paper's column names).
+    pub features: Vec<String>,
+    /// Training feature vectors x_i, in `features` order.
+    pub x: Vec<Vec<f64>>,
+    /// The notebook's labels y_i (+1 = good outcome, -1 = bad).
+    pub y: Vec<i8>,
+    /// Dual variables alpha_i of the OSQP solution.
+    pub alpha: Vec<f64>,
+}
+
+/// Reads `<exp>_svm_params.json` and the `<exp>_train_alpha.csv` beside it.
+pub fn read_paper_svm(params_path: &Path) -> Result<PaperSvm> {
     let model_err = |path: &Path, message: String| Error::Model {
         path: path.to_path_buf(),
         message,
@@ -70,8 +90,8 @@ pub fn load_paper_model(params_path: &Path) -> Result<KernelModel> {
     }
     let y = table.float_column(table.require_column("y", "training label")?)?;
     let alpha = table.float_column(table.require_column("alpha", "dual variable")?)?;
-    let mut support = Vec::with_capacity(y.len());
-    let mut coef = Vec::with_capacity(y.len());
+    let mut x = Vec::with_capacity(y.len());
+    let mut labels = Vec::with_capacity(y.len());
     for i in 0..y.len() {
         let line = table.lines[i];
         if !(y[i] == 1.0 || y[i] == -1.0) {
@@ -99,16 +119,16 @@ pub fn load_paper_model(params_path: &Path) -> Result<KernelModel> {
                 message: "not a finite number".into(),
             });
         }
-        support.push(row);
-        coef.push(alpha[i] * y[i]);
+        x.push(row);
+        labels.push(y[i] as i8);
     }
-    Ok(KernelModel {
-        source: "paper-osqp".into(),
-        feature_names: features,
-        gamma: 1.0 / (2.0 * sigma * sigma),
+    Ok(PaperSvm {
+        sigma,
+        eta,
         b,
-        scale: eta,
-        support,
-        coef,
+        features,
+        x,
+        y: labels,
+        alpha,
     })
 }

@@ -1,14 +1,14 @@
 //! Train / test / calibration splits: the paper's 40 % / 10 % / 50 %, drawn from a seed (optionally
 //! stratified by label) or read from the paper's split files.
 
-use crate::dataset::Dataset;
+use super::dataset::Dataset;
+use super::table::RawTable;
 use crate::error::{Error, Result};
-use crate::feature::{Feature, FeatureSet};
-use crate::table::RawTable;
 use rand::{Rng, SeedableRng};
 use rand_pcg::Pcg64Mcg;
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
+use vocab::{Feature, FeatureSet};
 
 /// Fraction of the runs used to train the SVM.
 pub const TRAIN_FRACTION: f64 = 0.4;

@@ -1,10 +1,9 @@
 //! A split turned into model inputs: feature matrices and ±1 labels per part.
 
-use crate::dataset::Dataset;
+use super::dataset::Dataset;
+use super::split::{Part, Split};
 use crate::error::{Error, Result};
-use crate::feature::{Feature, FeatureSet};
-use crate::label::{Outcome, LabelMapping};
-use crate::split::{Part, Split};
+use vocab::{Feature, FeatureSet, LabelMapping, Outcome};
 
 /// The rows of one part as model inputs.
 #[derive(Debug, Clone)]

@@ -1,7 +1,10 @@
 //! Score models: rho_bar(x), the adjustable classifier's score. Larger = more confidently the good
 //! outcome (+1); a region is S(rho) = {x : rho_bar(x) > rho}.
 
+use crate::data::paper_model::{PaperSvm, read_paper_svm};
+use crate::error::Result;
 use serde::{Deserialize, Serialize};
+use std::path::Path;
 
 /// Anything that scores a feature vector. +1 (good outcome) is on the positive side.
 pub trait ScoreModel {
@@ -49,4 +52,31 @@ impl ScoreModel for KernelModel {
         }
         self.b + self.scale * sum
     }
+}
+
+impl KernelModel {
+    /// The paper's exported SVM as a kernel expansion: gamma = 1/(2 sigma^2), scale = eta,
+    /// coef_i = alpha_i y_i.
+    pub fn from_paper(svm: PaperSvm) -> KernelModel {
+        let coef = svm
+            .alpha
+            .iter()
+            .zip(&svm.y)
+            .map(|(&a, &y)| a * f64::from(y))
+            .collect();
+        KernelModel {
+            source: "paper-osqp".into(),
+            feature_names: svm.features,
+            gamma: 1.0 / (2.0 * svm.sigma * svm.sigma),
+            b: svm.b,
+            scale: svm.eta,
+            support: svm.x,
+            coef,
+        }
+    }
+}
+
+/// Loads the paper's exported model. The kernel uses the exported sigma (gamma = 1/(2 sigma^2)).
+pub fn load_paper_model(params_path: &Path) -> Result<KernelModel> {
+    read_paper_svm(params_path).map(KernelModel::from_paper)
 }

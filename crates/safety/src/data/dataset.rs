@@ -1,11 +1,10 @@
 //! Runs tables: toposafe's own `runs.csv` and the paper's `dataset.csv`.
 
+use super::table::RawTable;
 use crate::error::{Error, Result};
-use crate::feature::{Feature, FeatureSet};
-use crate::label::{Outcome, LabelMapping};
-use crate::table::RawTable;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
+use vocab::{Feature, FeatureSet, LabelMapping, Outcome};
 
 /// The layout a runs table was read from.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

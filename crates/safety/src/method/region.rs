@@ -1,12 +1,12 @@
 //! Safety regions S(rho) = {x : rho_bar(x) > rho} and the classic / PS / CP pipeline that calibrates
 //! them on the calibration part and evaluates them on the test part.
 
-use crate::conformal::{CpCalibration, QuantileRule, conformal};
+use super::conformal::{CpCalibration, QuantileRule, conformal};
+use super::metrics::Confusion;
+use super::model::ScoreModel;
+use super::scaling::{PsCalibration, PsIndex, probabilistic_scaling};
+use crate::data::SplitData;
 use crate::error::Result;
-use crate::metrics::Confusion;
-use crate::model::ScoreModel;
-use crate::scaling::{PsCalibration, PsIndex, probabilistic_scaling};
-use crate::split_data::SplitData;
 use serde::Serialize;
 
 /// How a region's threshold was chosen.

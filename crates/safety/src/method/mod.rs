@@ -1,0 +1,17 @@
+//! The method: the adjustable classifier rho_bar ([`model`], fitted by [`svm`]), its calibration by
+//! probabilistic scaling ([`scaling`]) or conformal prediction ([`conformal`]), and the regions'
+//! evaluation ([`region`], [`metrics`]). Uses [`crate::data`] for its inputs, never the reverse.
+
+pub mod conformal;
+pub mod metrics;
+pub mod model;
+pub mod region;
+pub mod scaling;
+pub mod svm;
+
+pub use conformal::{CpCalibration, QuantileRule, conformal};
+pub use metrics::Confusion;
+pub use model::{KernelModel, ScoreModel, load_paper_model};
+pub use region::{Evaluation, Method, Region, RegionConfig, RegionsResult, calibrate_and_evaluate};
+pub use scaling::{PsCalibration, PsIndex, probabilistic_scaling};
+pub use svm::{SolverOptions, SvmParams, fit_svm};
