@@ -22,7 +22,7 @@ pub use method::{conformal, metrics, model, region, scaling, svm};
 /// model built from them ([`crate::load_paper_model`]).
 pub mod paper_model {
     pub use crate::data::paper_model::*;
-    pub use crate::method::model::load_paper_model;
+    pub use crate::method::model::{load_paper_model, load_paper_model_from_readers};
 }
 
 pub use conformal::{CpCalibration, QuantileRule};
@@ -30,10 +30,10 @@ pub use conformal::{CpCalibration, QuantileRule};
 pub use dataset::{Dataset, DatasetFormat};
 pub use error::{Error, Result};
 pub use metrics::Confusion;
-pub use model::{KernelModel, ScoreModel, load_paper_model};
+pub use model::{KernelModel, ScoreModel, load_paper_model, load_paper_model_from_readers};
 pub use region::{Evaluation, Method, Region, RegionConfig, RegionsResult, calibrate_and_evaluate};
 pub use scaling::{PsCalibration, PsIndex, probabilistic_scaling};
-pub use split::{Part, Split, SplitOrigin};
+pub use split::{Part, Split, SplitOrigin, SplitReaders};
 pub use split_data::{PartData, SplitData};
 pub use svm::{SolverOptions, SvmParams, fit_svm};
 pub use vocab::feature;

@@ -3,6 +3,7 @@
 use super::table::RawTable;
 use crate::error::{Error, Result};
 use std::collections::BTreeMap;
+use std::io::Read;
 use std::path::{Path, PathBuf};
 use vocab::{Feature, FeatureSet, LabelMapping, Outcome};
 
@@ -49,7 +50,17 @@ impl Dataset {
     /// paper's). Feature columns may be absent (they are checked when a feature set is requested);
     /// the behaviour parameters must be present.
     pub fn load(path: &Path) -> Result<Dataset> {
-        let table = RawTable::read(path)?;
+        Dataset::from_table(RawTable::read(path)?)
+    }
+
+    /// [`Dataset::load`] from any reader; `name` stands for the file in messages and in
+    /// [`Dataset::path`].
+    pub fn from_reader(name: impl AsRef<Path>, reader: impl Read) -> Result<Dataset> {
+        Dataset::from_table(RawTable::from_reader(name.as_ref(), reader)?)
+    }
+
+    fn from_table(table: RawTable) -> Result<Dataset> {
+        let path = table.path.as_path();
         let format = if table.column_index("seed").is_some() {
             DatasetFormat::Toposafe
         } else {

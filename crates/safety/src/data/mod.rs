@@ -9,6 +9,6 @@ pub mod split_data;
 mod table;
 
 pub use dataset::{Dataset, DatasetFormat};
-pub use paper_model::{PaperSvm, read_paper_svm};
-pub use split::{Part, Split, SplitOrigin};
+pub use paper_model::{PaperSvm, read_paper_svm, read_paper_svm_from_readers};
+pub use split::{Part, Split, SplitOrigin, SplitReaders};
 pub use split_data::{PartData, SplitData};

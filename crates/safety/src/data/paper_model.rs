@@ -4,6 +4,7 @@
 
 use super::table::RawTable;
 use crate::error::{Error, Result};
+use std::io::Read;
 use std::path::{Path, PathBuf};
 
 const PARAMS_SUFFIX: &str = "_svm_params.json";
@@ -47,15 +48,47 @@ pub struct PaperSvm {
 
 /// Reads `<exp>_svm_params.json` and the `<exp>_train_alpha.csv` beside it.
 pub fn read_paper_svm(params_path: &Path) -> Result<PaperSvm> {
-    let model_err = |path: &Path, message: String| Error::Model {
-        path: path.to_path_buf(),
-        message,
-    };
     let text = std::fs::read_to_string(params_path).map_err(|source| Error::Io {
         path: params_path.to_path_buf(),
         source,
     })?;
-    let json: serde_json::Value = serde_json::from_str(&text)
+    parse(params_path, &text, || {
+        RawTable::read(&alpha_path(params_path)?)
+    })
+}
+
+/// [`read_paper_svm`] from readers: `params` holds the JSON, `alpha` the alpha CSV; the names stand
+/// for the two files in messages.
+pub fn read_paper_svm_from_readers(
+    params_name: impl AsRef<Path>,
+    mut params: impl Read,
+    alpha_name: impl AsRef<Path>,
+    alpha: impl Read,
+) -> Result<PaperSvm> {
+    let params_path = params_name.as_ref();
+    let mut text = String::new();
+    params
+        .read_to_string(&mut text)
+        .map_err(|source| Error::Io {
+            path: params_path.to_path_buf(),
+            source,
+        })?;
+    parse(params_path, &text, || {
+        RawTable::from_reader(alpha_name.as_ref(), alpha)
+    })
+}
+
+/// Parses the params JSON `text`, then reads the alpha table with `read_alpha`.
+fn parse(
+    params_path: &Path,
+    text: &str,
+    read_alpha: impl FnOnce() -> Result<RawTable>,
+) -> Result<PaperSvm> {
+    let model_err = |path: &Path, message: String| Error::Model {
+        path: path.to_path_buf(),
+        message,
+    };
+    let json: serde_json::Value = serde_json::from_str(text)
         .map_err(|e| model_err(params_path, format!("invalid JSON: {e}")))?;
     let number = |key: &str| -> Result<f64> {
         json.get(key)
@@ -81,8 +114,8 @@ pub fn read_paper_svm(params_path: &Path) -> Result<PaperSvm> {
                 "key `features`: expected a list of names".into(),
             )
         })?;
-    let alpha_file = alpha_path(params_path)?;
-    let table = RawTable::read(&alpha_file)?;
+    let table = read_alpha()?;
+    let alpha_file = &table.path;
     let mut feature_cols = Vec::new();
     for f in &features {
         let j = table.require_column(f, "model feature listed in the params file")?;

@@ -7,6 +7,7 @@ use crate::error::{Error, Result};
 use rand::{Rng, SeedableRng};
 use rand_pcg::Pcg64Mcg;
 use std::collections::HashMap;
+use std::io::Read;
 use std::path::{Path, PathBuf};
 use vocab::{Feature, FeatureSet};
 
@@ -71,6 +72,23 @@ struct SplitFile {
     path: PathBuf,
     lines: Vec<u64>,
     rows: Vec<FileRow>,
+}
+
+/// The inputs of [`Split::from_readers`]: the contents of the three split files and of the optional
+/// `split_run_indices.csv`.
+#[derive(Debug)]
+pub struct SplitReaders<R> {
+    /// The folder the files stand for: messages name `<dir>/train.csv` etc., and the split's
+    /// origin is `SplitOrigin::Files { dir }`.
+    pub dir: PathBuf,
+    /// `train.csv`.
+    pub train: R,
+    /// `test.csv`.
+    pub test: R,
+    /// `calib.csv`.
+    pub calib: R,
+    /// `split_run_indices.csv`, if there is one (else rows are matched by parameter values).
+    pub run_indices: Option<R>,
 }
 
 /// A split of a dataset's rows into train, test and calibration parts (dataset row numbers).
@@ -156,14 +174,51 @@ impl Split {
     /// (SafetyMargin, Eta, Tau) values, which are unique per run. Every value a split row shares
     /// with the dataset must agree (relative tolerance 1e-9); a run may appear only once.
     pub fn from_dir(dir: &Path, dataset: &Dataset) -> Result<Split> {
-        let run_map = read_run_map(&dir.join(RUN_INDEX_FILE))?;
+        let map_path = dir.join(RUN_INDEX_FILE);
+        let run_map = if map_path.exists() {
+            Some(RawTable::read(&map_path)?)
+        } else {
+            None
+        };
+        Split::from_tables(dir, dataset, run_map, |_, path| RawTable::read(path))
+    }
+
+    /// [`Split::from_dir`] from readers: the same matching and checks, with `readers.dir` standing
+    /// for the folder in messages (`<dir>/train.csv:3: ...`) and in [`SplitOrigin::Files`].
+    pub fn from_readers<R: Read>(readers: SplitReaders<R>, dataset: &Dataset) -> Result<Split> {
+        let SplitReaders {
+            dir,
+            train,
+            test,
+            calib,
+            run_indices,
+        } = readers;
+        let run_map = run_indices
+            .map(|r| RawTable::from_reader(&dir.join(RUN_INDEX_FILE), r))
+            .transpose()?;
+        let mut parts = [Some(train), Some(test), Some(calib)];
+        Split::from_tables(&dir, dataset, run_map, |part, path| {
+            let reader = parts[part.index()].take().expect("each part is read once");
+            RawTable::from_reader(path, reader)
+        })
+    }
+
+    /// Matches the split files to `dataset`; `read_part(part, name)` reads the file of each part,
+    /// once, in [`Part::ALL`] order.
+    fn from_tables(
+        dir: &Path,
+        dataset: &Dataset,
+        run_map: Option<RawTable>,
+        mut read_part: impl FnMut(Part, &Path) -> Result<RawTable>,
+    ) -> Result<Split> {
+        let run_map = run_map.as_ref().map(parse_run_map).transpose()?;
         let matcher = ParamMatcher::new(dataset);
         let mut rows_by_part: [Vec<usize>; 3] = Default::default();
         let mut files: Vec<SplitFile> = Vec::new();
         let mut used: HashMap<usize, (PathBuf, u64)> = HashMap::new();
         for part in Part::ALL {
             let path = dir.join(part.file_name());
-            let table = RawTable::read(&path)?;
+            let table = read_part(part, &path)?;
             let mut cols: Vec<(Feature, usize, Vec<f64>)> = Vec::new();
             for (j, name) in table.header.iter().enumerate() {
                 if let Some(f) = Feature::from_column(name) {
@@ -317,11 +372,8 @@ fn below(rng: &mut Pcg64Mcg, n: u64) -> u64 {
     }
 }
 
-fn read_run_map(path: &Path) -> Result<Option<HashMap<(String, usize), u64>>> {
-    if !path.exists() {
-        return Ok(None);
-    }
-    let table = RawTable::read(path)?;
+fn parse_run_map(table: &RawTable) -> Result<HashMap<(String, usize), u64>> {
+    let path = table.path.as_path();
     let cols = [
         table.require_column("split", "split name")?,
         table.require_column("row_in_split_csv", "row of the split file")?,
@@ -339,7 +391,7 @@ fn read_run_map(path: &Path) -> Result<Option<HashMap<(String, usize), u64>>> {
         };
         map.insert((row[cols[0]].clone(), parse(1)? as usize), parse(2)?);
     }
-    Ok(Some(map))
+    Ok(map)
 }
 
 /// Finds the dataset row whose (safety margin, eta, tau) equal a split row's.

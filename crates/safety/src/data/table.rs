@@ -1,6 +1,7 @@
 //! A small CSV reader that keeps line numbers, so every bad cell can be reported as file:line.
 
 use crate::error::{Error, Result};
+use std::io::Read;
 use std::path::{Path, PathBuf};
 
 /// A CSV file read fully into memory: header plus rows of raw strings, with their 1-based lines.
@@ -12,15 +13,21 @@ pub(crate) struct RawTable {
 }
 
 impl RawTable {
+    /// Opens and reads the file at `path`.
     pub fn read(path: &Path) -> Result<RawTable> {
         let file = std::fs::File::open(path).map_err(|source| Error::Io {
             path: path.to_path_buf(),
             source,
         })?;
+        RawTable::from_reader(path, std::io::BufReader::new(file))
+    }
+
+    /// Reads CSV text from `reader`; `path` is the name that messages report.
+    pub fn from_reader(path: &Path, reader: impl Read) -> Result<RawTable> {
         let mut reader = csv::ReaderBuilder::new()
             .has_headers(true)
             .flexible(false)
-            .from_reader(std::io::BufReader::new(file));
+            .from_reader(reader);
         let csv_err = |e: csv::Error| Error::Csv {
             path: path.to_path_buf(),
             line: e.position().map(|p| p.line()).unwrap_or(1),

@@ -11,7 +11,7 @@ pub mod svm;
 
 pub use conformal::{CpCalibration, QuantileRule, conformal};
 pub use metrics::Confusion;
-pub use model::{KernelModel, ScoreModel, load_paper_model};
+pub use model::{KernelModel, ScoreModel, load_paper_model, load_paper_model_from_readers};
 pub use region::{Evaluation, Method, Region, RegionConfig, RegionsResult, calibrate_and_evaluate};
 pub use scaling::{PsCalibration, PsIndex, probabilistic_scaling};
 pub use svm::{SolverOptions, SvmParams, fit_svm};

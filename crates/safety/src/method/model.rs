@@ -1,9 +1,10 @@
 //! Score models: rho_bar(x), the adjustable classifier's score. Larger = more confidently the good
 //! outcome (+1); a region is S(rho) = {x : rho_bar(x) > rho}.
 
-use crate::data::paper_model::{PaperSvm, read_paper_svm};
+use crate::data::paper_model::{PaperSvm, read_paper_svm, read_paper_svm_from_readers};
 use crate::error::Result;
 use serde::{Deserialize, Serialize};
+use std::io::Read;
 use std::path::Path;
 
 /// Anything that scores a feature vector. +1 (good outcome) is on the positive side.
@@ -79,4 +80,15 @@ impl KernelModel {
 /// Loads the paper's exported model. The kernel uses the exported sigma (gamma = 1/(2 sigma^2)).
 pub fn load_paper_model(params_path: &Path) -> Result<KernelModel> {
     read_paper_svm(params_path).map(KernelModel::from_paper)
+}
+
+/// [`load_paper_model`] from readers (the JSON and the alpha CSV); the names stand for the two files
+/// in messages.
+pub fn load_paper_model_from_readers(
+    params_name: impl AsRef<Path>,
+    params: impl Read,
+    alpha_name: impl AsRef<Path>,
+    alpha: impl Read,
+) -> Result<KernelModel> {
+    read_paper_svm_from_readers(params_name, params, alpha_name, alpha).map(KernelModel::from_paper)
 }
