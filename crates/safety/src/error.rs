@@ -67,7 +67,49 @@ pub enum Error {
     /// A model file (JSON or alpha CSV) is malformed or does not fit the request.
     #[error("{}: {message}", path.display())]
     Model { path: PathBuf, message: String },
+    /// A file holds a different number of items than another file declares.
+    #[error(
+        "{}: {found} {what}, but {} declares {key} = {declared}",
+        path.display(),
+        declared_in.display()
+    )]
+    CountMismatch {
+        path: PathBuf,
+        what: String,
+        found: usize,
+        declared_in: PathBuf,
+        key: String,
+        declared: usize,
+    },
+    /// A finite feature value that the computation cannot handle without overflowing.
+    #[error("{part} row {row} (0-based), feature `{column}` = {value:e}: {expected}")]
+    FeatureRange {
+        part: String,
+        row: usize,
+        column: String,
+        value: f64,
+        expected: String,
+    },
+    /// A score rho_bar(x) is NaN or infinite, so no threshold can be calibrated or applied.
+    #[error("rho_bar of {part} row {row} (0-based{}) is {value}; regions need finite scores", run.map(|r| format!(", run {r}")).unwrap_or_default())]
+    NonFiniteScore {
+        part: String,
+        row: usize,
+        run: Option<u64>,
+        value: f64,
+    },
 }
 
 /// Shorthand result type.
 pub type Result<T> = std::result::Result<T, Error>;
+
+/// `v` for messages: plain decimal in the usual range, scientific notation for extreme magnitudes
+/// (Rust's `{}` writes 1e-200 with 200 digits).
+pub(crate) fn fmt_num(v: f64) -> String {
+    let a = v.abs();
+    if a == 0.0 || !a.is_finite() || (1e-5..1e16).contains(&a) {
+        v.to_string()
+    } else {
+        format!("{v:e}")
+    }
+}

@@ -16,7 +16,7 @@ pub mod error;
 pub mod method;
 
 pub use data::{dataset, split, split_data};
-pub use method::{conformal, metrics, model, region, scaling, svm};
+pub use method::{conformal, exchangeability, metrics, model, region, scaling, svm};
 
 /// The paper's exported SVMs: reading the files ([`crate::data::paper_model`]) and the kernel
 /// model built from them ([`crate::load_paper_model`]).
@@ -29,6 +29,10 @@ pub use conformal::{CpCalibration, QuantileRule};
 // `conformal` (the function) comes with the module of the same name above.
 pub use dataset::{Dataset, DatasetFormat};
 pub use error::{Error, Result};
+pub use exchangeability::{
+    ClassBalance, EXCHANGEABILITY_LEVEL, ExchangeabilityCheck, ExchangeabilityWarning,
+    check_exchangeability,
+};
 pub use metrics::Confusion;
 pub use model::{KernelModel, ScoreModel, load_paper_model, load_paper_model_from_readers};
 pub use region::{Evaluation, Method, Region, RegionConfig, RegionsResult, calibrate_and_evaluate};

@@ -3,7 +3,7 @@
 //! rho_bar(x) = b + eta sum_i alpha_i y_i exp(-|x_i - x|^2 / (2 sigma^2)).
 
 use super::table::RawTable;
-use crate::error::{Error, Result};
+use crate::error::{Error, Result, fmt_num};
 use std::io::Read;
 use std::path::{Path, PathBuf};
 
@@ -104,6 +104,47 @@ fn parse(
             format!("key `sigma`: {sigma} is not > 0"),
         ));
     }
+    let gamma = 1.0 / (2.0 * sigma * sigma);
+    if !(gamma > 0.0 && gamma.is_finite()) {
+        return Err(model_err(
+            params_path,
+            format!(
+                "key `sigma`: {} gives gamma = 1/(2 sigma^2) = {}; expected a sigma with a \
+                 finite gamma > 0 (about 5.3e-155 < sigma < 9.5e153)",
+                fmt_num(sigma),
+                fmt_num(gamma)
+            ),
+        ));
+    }
+    if let Some(declared) = json.get("gamma_equiv") {
+        let close = declared
+            .as_f64()
+            .is_some_and(|g| (g - gamma).abs() <= 1e-12 * gamma);
+        if !close {
+            return Err(model_err(
+                params_path,
+                format!("key `gamma_equiv`: {declared} but 1/(2 sigma^2) = {gamma}"),
+            ));
+        }
+    }
+    if let Some(kernel) = json
+        .get("kernel")
+        .filter(|k| k.as_str() != Some("gaussian"))
+    {
+        return Err(model_err(
+            params_path,
+            format!("key `kernel`: {kernel}; only the gaussian (RBF) kernel is supported"),
+        ));
+    }
+    if !(eta > 0.0 && eta.is_finite()) {
+        return Err(model_err(
+            params_path,
+            format!(
+                "key `eta`: {} is not > 0 (eta multiplies the kernel sum)",
+                fmt_num(eta)
+            ),
+        ));
+    }
     let features: Vec<String> = json
         .get("features")
         .and_then(|v| v.as_array())
@@ -114,8 +155,50 @@ fn parse(
                 "key `features`: expected a list of names".into(),
             )
         })?;
+    for (i, f) in features.iter().enumerate() {
+        if features[..i].contains(f) {
+            return Err(model_err(
+                params_path,
+                format!("key `features`: `{f}` is listed twice"),
+            ));
+        }
+    }
+    let n_train = json
+        .get("n_train")
+        .and_then(|v| v.as_u64())
+        .ok_or_else(|| {
+            model_err(
+                params_path,
+                "key `n_train`: expected the number of training rows (a non-negative integer)"
+                    .into(),
+            )
+        })?;
     let table = read_alpha()?;
     let alpha_file = &table.path;
+    if let Some(extra) = table
+        .header
+        .iter()
+        .find(|h| !features.contains(h) && *h != "y" && *h != "alpha")
+    {
+        return Err(model_err(
+            alpha_file,
+            format!(
+                "column `{extra}` is neither `y`, `alpha` nor one of the features {features:?} \
+                 that {} declares",
+                params_path.display()
+            ),
+        ));
+    }
+    if table.rows.len() as u64 != n_train {
+        return Err(Error::CountMismatch {
+            path: alpha_file.clone(),
+            what: "data rows".into(),
+            found: table.rows.len(),
+            declared_in: params_path.to_path_buf(),
+            key: "n_train".into(),
+            declared: usize::try_from(n_train).unwrap_or(usize::MAX),
+        });
+    }
     let mut feature_cols = Vec::new();
     for f in &features {
         let j = table.require_column(f, "model feature listed in the params file")?;
@@ -154,6 +237,16 @@ fn parse(
         }
         x.push(row);
         labels.push(y[i] as i8);
+    }
+    let bound = b.abs() + eta * alpha.iter().map(|a| a.abs()).sum::<f64>();
+    if !bound.is_finite() {
+        return Err(model_err(
+            alpha_file,
+            format!(
+                "column `alpha`: |b| + eta sum |alpha_i| = {bound}, so rho_bar can overflow; \
+                 expected a finite sum"
+            ),
+        ));
     }
     Ok(PaperSvm {
         sigma,

@@ -49,6 +49,7 @@ pub fn conformal(
     rule: QuantileRule,
 ) -> Result<CpCalibration> {
     super::scaling::check_epsilon(epsilon)?;
+    super::scaling::check_calibration_scores(scores, y)?;
     let n = scores.len();
     let k = ((n + 1) as f64 * (1.0 - epsilon)).ceil() as usize;
     if n == 0 || k > n {

@@ -3,6 +3,7 @@
 //! evaluation ([`region`], [`metrics`]). Uses [`crate::data`] for its inputs, never the reverse.
 
 pub mod conformal;
+pub mod exchangeability;
 pub mod metrics;
 pub mod model;
 pub mod region;
@@ -10,6 +11,10 @@ pub mod scaling;
 pub mod svm;
 
 pub use conformal::{CpCalibration, QuantileRule, conformal};
+pub use exchangeability::{
+    ClassBalance, EXCHANGEABILITY_LEVEL, ExchangeabilityCheck, ExchangeabilityWarning,
+    check_exchangeability,
+};
 pub use metrics::Confusion;
 pub use model::{KernelModel, ScoreModel, load_paper_model, load_paper_model_from_readers};
 pub use region::{Evaluation, Method, Region, RegionConfig, RegionsResult, calibrate_and_evaluate};

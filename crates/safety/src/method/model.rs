@@ -2,7 +2,7 @@
 //! outcome (+1); a region is S(rho) = {x : rho_bar(x) > rho}.
 
 use crate::data::paper_model::{PaperSvm, read_paper_svm, read_paper_svm_from_readers};
-use crate::error::Result;
+use crate::error::{Error, Result, fmt_num};
 use serde::{Deserialize, Serialize};
 use std::io::Read;
 use std::path::Path;
@@ -56,6 +56,66 @@ impl ScoreModel for KernelModel {
 }
 
 impl KernelModel {
+    /// Checks that rho_bar(x) is finite for every finite x: gamma finite and > 0 (so gamma |x - sv|^2
+    /// is never 0 * inf), b, scale, coefficients and support vectors finite, one coefficient per
+    /// support vector, one value per feature name in each support vector, and
+    /// |b| + |scale| sum_i |coef_i| finite (each kernel value lies in [0, 1], so that bounds |rho_bar|).
+    pub fn validate(&self) -> Result<()> {
+        let invalid = |name: String, value: String, expected: &str| {
+            Err(Error::Parameter {
+                name,
+                value,
+                expected: expected.to_string(),
+            })
+        };
+        if !(self.gamma.is_finite() && self.gamma > 0.0) {
+            return invalid(
+                "gamma".into(),
+                fmt_num(self.gamma),
+                "expected a finite number > 0",
+            );
+        }
+        for (name, v) in [("b", self.b), ("scale", self.scale)] {
+            if !v.is_finite() {
+                return invalid(name.into(), fmt_num(v), "expected a finite number");
+            }
+        }
+        if self.coef.len() != self.support.len() {
+            return invalid(
+                "coef".into(),
+                format!("{} coefficients", self.coef.len()),
+                &format!("expected one per support vector ({})", self.support.len()),
+            );
+        }
+        let d = self.feature_names.len();
+        for (i, (sv, c)) in self.support.iter().zip(&self.coef).enumerate() {
+            if sv.len() != d {
+                return invalid(
+                    format!("support vector {i}"),
+                    format!("{} values", sv.len()),
+                    &format!("expected one per feature name ({d})"),
+                );
+            }
+            if let Some(v) = sv.iter().chain([c]).find(|v| !v.is_finite()) {
+                return invalid(
+                    format!("support vector {i} or its coefficient"),
+                    fmt_num(*v),
+                    "expected finite numbers",
+                );
+            }
+        }
+        let bound =
+            self.b.abs() + self.scale.abs() * self.coef.iter().map(|c| c.abs()).sum::<f64>();
+        if !bound.is_finite() {
+            return invalid(
+                "coef".into(),
+                format!("|b| + |scale| sum |coef_i| = {}", fmt_num(bound)),
+                "expected a finite bound, else rho_bar can overflow",
+            );
+        }
+        Ok(())
+    }
+
     /// The paper's exported SVM as a kernel expansion: gamma = 1/(2 sigma^2), scale = eta,
     /// coef_i = alpha_i y_i.
     pub fn from_paper(svm: PaperSvm) -> KernelModel {

@@ -2,11 +2,12 @@
 //! them on the calibration part and evaluates them on the test part.
 
 use super::conformal::{CpCalibration, QuantileRule, conformal};
+use super::exchangeability::{EXCHANGEABILITY_LEVEL, ExchangeabilityCheck, check_exchangeability};
 use super::metrics::Confusion;
 use super::model::ScoreModel;
 use super::scaling::{PsCalibration, PsIndex, probabilistic_scaling};
-use crate::data::SplitData;
-use crate::error::Result;
+use crate::data::{Part, PartData, SplitData};
+use crate::error::{Error, Result};
 use serde::Serialize;
 
 /// How a region's threshold was chosen.
@@ -103,6 +104,9 @@ pub struct RegionsResult {
     pub test_scores: Vec<f64>,
     /// Classic, PS, CP, in that order.
     pub evaluations: Vec<Evaluation>,
+    /// Class rates of the training and calibration parts compared at [`EXCHANGEABILITY_LEVEL`],
+    /// with warnings when the PS / CP guarantees are in doubt (for the caller to report).
+    pub exchangeability: ExchangeabilityCheck,
 }
 
 impl RegionsResult {
@@ -118,7 +122,10 @@ pub fn calibrate_and_evaluate<M: ScoreModel + Sync>(
     data: &SplitData,
     config: &RegionConfig,
 ) -> Result<RegionsResult> {
+    let exchangeability =
+        check_exchangeability(&data.train.y, &data.calib.y, EXCHANGEABILITY_LEVEL)?;
     let calib_scores = model.scores(&data.calib.x);
+    require_finite(&calib_scores, &data.calib, Part::Calib)?;
     let ps = probabilistic_scaling(
         &calib_scores,
         &data.calib.y,
@@ -127,6 +134,7 @@ pub fn calibrate_and_evaluate<M: ScoreModel + Sync>(
     )?;
     let cp = conformal(&calib_scores, &data.calib.y, config.epsilon, config.cp_rule)?;
     let test_scores = model.scores(&data.test.x);
+    require_finite(&test_scores, &data.test, Part::Test)?;
     let evaluations = [
         (Method::Classic, 0.0),
         (Method::Ps, ps.rho_eps),
@@ -153,5 +161,18 @@ pub fn calibrate_and_evaluate<M: ScoreModel + Sync>(
         calib_scores,
         test_scores,
         evaluations,
+        exchangeability,
     })
+}
+
+fn require_finite(scores: &[f64], data: &PartData, part: Part) -> Result<()> {
+    match scores.iter().position(|s| !s.is_finite()) {
+        None => Ok(()),
+        Some(row) => Err(Error::NonFiniteScore {
+            part: part.name().into(),
+            row,
+            run: data.run_ids.get(row).copied(),
+            value: scores[row],
+        }),
+    }
 }

@@ -53,6 +53,34 @@ pub fn check_epsilon(epsilon: f64) -> Result<()> {
     }
 }
 
+/// Checks calibration inputs: one ±1 label per score, every score finite (a NaN or infinite score
+/// would make the threshold NaN or meaningless).
+pub(super) fn check_calibration_scores(scores: &[f64], y: &[i8]) -> Result<()> {
+    if scores.len() != y.len() {
+        return Err(Error::Parameter {
+            name: "calibration labels".into(),
+            value: format!("{} labels", y.len()),
+            expected: format!("expected one per score ({})", scores.len()),
+        });
+    }
+    if let Some(row) = y.iter().position(|&l| l != 1 && l != -1) {
+        return Err(Error::Parameter {
+            name: format!("label of calibration row {row}"),
+            value: y[row].to_string(),
+            expected: "expected +1 or -1".into(),
+        });
+    }
+    if let Some(row) = scores.iter().position(|s| !s.is_finite()) {
+        return Err(Error::NonFiniteScore {
+            part: "calibration".into(),
+            row,
+            run: None,
+            value: scores[row],
+        });
+    }
+    Ok(())
+}
+
 /// ln BinomialCDF(k; n, p), summed in log space (exact up to rounding for any n).
 pub fn ln_binomial_cdf(k: usize, n: usize, p: f64) -> f64 {
     let k = k.min(n);
@@ -114,6 +142,7 @@ pub fn probabilistic_scaling(
     index: PsIndex,
 ) -> Result<PsCalibration> {
     check_epsilon(epsilon)?;
+    check_calibration_scores(scores, y)?;
     let n = scores.len();
     let mut bad: Vec<f64> = scores
         .iter()

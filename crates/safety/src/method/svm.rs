@@ -5,7 +5,7 @@
 //! C_- = eta tau for y = -1. sigma 0.5, eta 0.3, tau 0.5 is sklearn's SVC(C=0.15, gamma=2).
 
 use super::model::KernelModel;
-use crate::error::{Error, Result};
+use crate::error::{Error, Result, fmt_num};
 use libsvm_rs::{KernelType, SvmNode, SvmParameterBuilder, SvmProblem, SvmType};
 use serde::{Deserialize, Serialize};
 
@@ -65,20 +65,45 @@ impl SvmParams {
             } else {
                 Err(Error::Parameter {
                     name: name.into(),
-                    value: v.to_string(),
+                    value: fmt_num(v),
                     expected: "expected a finite number > 0".into(),
                 })
             }
         };
+        let usable = |v: f64| v.is_finite() && v > 0.0;
         match *self {
             SvmParams::Adjustable { sigma, eta, tau } => {
                 positive("sigma", sigma)?;
+                let gamma = self.gamma();
+                if !usable(gamma) {
+                    return Err(Error::Parameter {
+                        name: "sigma".into(),
+                        value: fmt_num(sigma),
+                        expected: format!(
+                            "gamma = 1/(2 sigma^2) = {} is not a finite number > 0; expected \
+                             about {SIGMA_RANGE}",
+                            fmt_num(gamma)
+                        ),
+                    });
+                }
                 positive("eta", eta)?;
                 if !(tau > 0.0 && tau < 1.0) {
                     return Err(Error::Parameter {
                         name: "tau".into(),
-                        value: tau.to_string(),
+                        value: fmt_num(tau),
                         expected: "expected 0 < tau < 1".into(),
+                    });
+                }
+                if !(usable(self.c_pos()) && usable(self.c_neg())) {
+                    return Err(Error::Parameter {
+                        name: "eta".into(),
+                        value: fmt_num(eta),
+                        expected: format!(
+                            "the box bounds C_+ = eta (1 - tau) = {} and C_- = eta tau = {} must \
+                             be finite numbers > 0",
+                            fmt_num(self.c_pos()),
+                            fmt_num(self.c_neg())
+                        ),
                     });
                 }
             }
@@ -92,6 +117,18 @@ impl SvmParams {
                 positive("gamma", gamma)?;
                 positive("weight of class +1", weight_pos)?;
                 positive("weight of class -1", weight_neg)?;
+                if !(usable(self.c_pos()) && usable(self.c_neg())) {
+                    return Err(Error::Parameter {
+                        name: "C".into(),
+                        value: fmt_num(c),
+                        expected: format!(
+                            "the box bounds C_+ = C weight_pos = {} and C_- = C weight_neg = {} \
+                             must be finite numbers > 0",
+                            fmt_num(self.c_pos()),
+                            fmt_num(self.c_neg())
+                        ),
+                    });
+                }
             }
         }
         Ok(())
@@ -129,12 +166,14 @@ pub fn fit_svm(
     options: &SolverOptions,
 ) -> Result<KernelModel> {
     params.validate()?;
-    if !(options.tol.is_finite() && options.tol > 0.0) {
-        return Err(Error::Parameter {
-            name: "tol".into(),
-            value: options.tol.to_string(),
-            expected: "expected a finite number > 0".into(),
-        });
+    for (name, v) in [("tol", options.tol), ("cache_mb", options.cache_mb)] {
+        if !(v.is_finite() && v > 0.0) {
+            return Err(Error::Parameter {
+                name: name.into(),
+                value: fmt_num(v),
+                expected: "expected a finite number > 0".into(),
+            });
+        }
     }
     let n_pos = y.iter().filter(|&&v| v > 0).count();
     if x.is_empty() || x.len() != y.len() || n_pos == 0 || n_pos == y.len() {
@@ -144,6 +183,7 @@ pub fn fit_svm(
             expected: "expected rows of both classes".into(),
         });
     }
+    check_training_rows(x, feature_names)?;
     libsvm_rs::set_quiet(true);
     let problem = SvmProblem {
         labels: y.iter().map(|&v| f64::from(v)).collect(),
@@ -185,7 +225,7 @@ pub fn fit_svm(
             v
         })
         .collect();
-    Ok(KernelModel {
+    let model = KernelModel {
         source: "libsvm".into(),
         feature_names: feature_names.to_vec(),
         gamma: params.gamma(),
@@ -193,7 +233,48 @@ pub fn fit_svm(
         scale: 1.0,
         support,
         coef: model.sv_coef[0].iter().map(|c| sign * c).collect(),
-    })
+    };
+    model.validate()?;
+    Ok(model)
+}
+
+/// The approximate sigma range for which gamma = 1/(2 sigma^2) is a finite number > 0.
+const SIGMA_RANGE: &str = "5.3e-155 < sigma < 9.5e153";
+
+/// libsvm computes |x_i - x_j|^2 as |x_i|^2 + |x_j|^2 - 2 x_i.x_j: finite when every |x|^2 is at
+/// most a quarter of f64::MAX.
+const MAX_SQUARED_NORM: f64 = f64::MAX / 4.0;
+
+/// Every row has one value per feature, all finite, with a squared norm libsvm's kernel can use.
+fn check_training_rows(x: &[Vec<f64>], feature_names: &[String]) -> Result<()> {
+    let d = feature_names.len();
+    for (i, row) in x.iter().enumerate() {
+        if row.len() != d {
+            return Err(Error::Parameter {
+                name: format!("training row {i}"),
+                value: format!("{} values", row.len()),
+                expected: format!("expected one value per feature name ({d})"),
+            });
+        }
+        let norm2: f64 = row.iter().map(|v| v * v).sum();
+        if norm2.is_nan() || norm2 > MAX_SQUARED_NORM {
+            let j = (0..d)
+                .max_by(|&a, &b| row[a].abs().total_cmp(&row[b].abs()))
+                .expect("a row with a non-finite norm has values");
+            return Err(Error::FeatureRange {
+                part: "training".into(),
+                row: i,
+                column: feature_names[j].clone(),
+                value: row[j],
+                expected: format!(
+                    "the RBF kernel needs |x|^2 <= {MAX_SQUARED_NORM:.1e} for every training \
+                     row, i.e. |value| below about {:.1e} / sqrt({d}); rescale the features",
+                    MAX_SQUARED_NORM.sqrt()
+                ),
+            });
+        }
+    }
+    Ok(())
 }
 
 fn to_nodes(row: &[f64]) -> Vec<SvmNode> {
