@@ -9,6 +9,15 @@
 //! Layout: [`data`] reads the inputs, [`method`] fits, calibrates and evaluates; `method` uses
 //! `data`, never the reverse. The modules below the crate root keep their former paths
 //! (`safety::dataset`, `safety::scaling`, ...).
+//!
+//! The pipeline, each step with an example: [`Dataset::from_reader`] (or [`Dataset::load`]) ->
+//! [`Split::random`] (or [`Split::from_readers`] / [`Split::from_dir`] for the paper's files) ->
+//! [`SplitData::new`] -> [`fit_svm`] (or [`load_paper_model_from_readers`] /
+//! [`load_paper_model`] for the paper's SVM) -> [`calibrate_and_evaluate`], which runs
+//! [`probabilistic_scaling`], [`conformal()`] and [`check_exchangeability`]. Feature values are in
+//! the units of the runs table (safety margin in m, eta and tau in s, entropies in nats).
+
+#![warn(missing_docs)]
 
 pub mod compat;
 pub mod data;

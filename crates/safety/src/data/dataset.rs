@@ -55,6 +55,19 @@ impl Dataset {
 
     /// [`Dataset::load`] from any reader; `name` stands for the file in messages and in
     /// [`Dataset::path`].
+    ///
+    /// ```
+    /// use safety::{Dataset, DatasetFormat, Feature, LabelMapping, Outcome};
+    /// let runs = "seed,safety_margin,eta,tau,collisions\n0,0.1,0.5,0.5,2\n1,0.4,0.5,0.5,0\n";
+    /// let dataset = Dataset::from_reader("runs.csv", runs.as_bytes()).unwrap();
+    /// assert_eq!(dataset.format, DatasetFormat::Toposafe);
+    /// assert_eq!(dataset.column(Feature::SafetyMargin), Some(&[0.1, 0.4][..]));
+    /// // +1 = safe (no collision).
+    /// assert_eq!(dataset.labels(Outcome::Safe, LabelMapping::Correct, &[0, 1]).unwrap(), [-1, 1]);
+    /// let bad = "seed,safety_margin,eta,tau\n0,0.1,fast,0.5\n";
+    /// let err = Dataset::from_reader("runs.csv", bad.as_bytes()).unwrap_err();
+    /// assert_eq!(err.to_string(), "runs.csv:2: column `eta`: `fast` is not a number");
+    /// ```
     pub fn from_reader(name: impl AsRef<Path>, reader: impl Read) -> Result<Dataset> {
         Dataset::from_table(RawTable::from_reader(name.as_ref(), reader)?)
     }

@@ -46,7 +46,12 @@ pub struct PaperSvm {
     pub alpha: Vec<f64>,
 }
 
-/// Reads `<exp>_svm_params.json` and the `<exp>_train_alpha.csv` beside it.
+/// Reads `<exp>_svm_params.json` and the `<exp>_train_alpha.csv` beside it. Checks: `sigma`, `eta`,
+/// `b`, `features` and `n_train` present; sigma with a finite gamma = 1/(2 sigma^2) > 0 (and equal
+/// to `gamma_equiv` if given), eta > 0, `kernel` gaussian if given, features listed once; the alpha
+/// file holds exactly the declared features plus `y` and `alpha`, exactly `n_train` data rows
+/// ([`Error::CountMismatch`] otherwise), y = ±1, finite values, and a finite |b| + eta sum |alpha_i|
+/// (the bound of |rho_bar|).
 pub fn read_paper_svm(params_path: &Path) -> Result<PaperSvm> {
     let text = std::fs::read_to_string(params_path).map_err(|source| Error::Io {
         path: params_path.to_path_buf(),

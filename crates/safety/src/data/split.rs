@@ -22,8 +22,11 @@ pub const RUN_INDEX_FILE: &str = "split_run_indices.csv";
 /// One of the three parts of a split.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum Part {
+    /// Fits the SVM (40 % of the runs).
     Train,
+    /// Evaluates the regions (10 %).
     Test,
+    /// Calibrates the PS / CP thresholds (50 %).
     Calib,
 }
 
@@ -54,9 +57,17 @@ impl Part {
 #[derive(Debug, Clone, PartialEq)]
 pub enum SplitOrigin {
     /// A seeded permutation (PCG64-MCG seeded with `seed`), per class if `stratified`.
-    Random { seed: u64, stratified: bool },
+    Random {
+        /// The PCG64-MCG seed.
+        seed: u64,
+        /// Whether each class was permuted and split separately.
+        stratified: bool,
+    },
     /// Read from `train.csv`, `test.csv`, `calib.csv` in `dir`.
-    Files { dir: PathBuf },
+    Files {
+        /// The folder (for [`Split::from_readers`], the name given for it).
+        dir: PathBuf,
+    },
 }
 
 /// One row of a split file: the feature values it carries and its `output` count.
@@ -94,9 +105,13 @@ pub struct SplitReaders<R> {
 /// A split of a dataset's rows into train, test and calibration parts (dataset row numbers).
 #[derive(Debug, Clone)]
 pub struct Split {
+    /// Dataset rows of the training part.
     pub train: Vec<usize>,
+    /// Dataset rows of the test part.
     pub test: Vec<usize>,
+    /// Dataset rows of the calibration part.
     pub calib: Vec<usize>,
+    /// How the split was made.
     pub origin: SplitOrigin,
     files: Option<[SplitFile; 3]>,
 }
@@ -114,6 +129,14 @@ impl Split {
     /// The paper's proportions (40 / 10 / 50 %) from a seeded permutation of `n` rows. With
     /// `stratify` (one ±1 label per row) each class is split separately in those proportions. Each
     /// part is returned in increasing row order. Output depends only on `n`, `seed` and labels.
+    ///
+    /// ```
+    /// use safety::Split;
+    /// let split = Split::random(1000, 7, None).unwrap();
+    /// assert_eq!((split.train.len(), split.test.len(), split.calib.len()), (400, 100, 500));
+    /// assert_eq!(split.train, Split::random(1000, 7, None).unwrap().train);
+    /// assert!(Split::random(3, 7, None).is_err()); // no test row
+    /// ```
     pub fn random(n: usize, seed: u64, stratify: Option<&[i8]>) -> Result<Split> {
         let mut rng = Pcg64Mcg::seed_from_u64(seed);
         let groups: Vec<Vec<usize>> = match stratify {
@@ -185,6 +208,25 @@ impl Split {
 
     /// [`Split::from_dir`] from readers: the same matching and checks, with `readers.dir` standing
     /// for the folder in messages (`<dir>/train.csv:3: ...`) and in [`SplitOrigin::Files`].
+    ///
+    /// ```
+    /// use safety::{Dataset, Split, SplitReaders};
+    /// let runs = "seed,safety_margin,eta,tau,collisions\n\
+    ///             0,0.1,0.5,0.5,1\n1,0.2,0.5,0.5,0\n2,0.3,0.5,0.5,0\n3,0.4,0.5,0.5,0\n";
+    /// let dataset = Dataset::from_reader("runs.csv", runs.as_bytes()).unwrap();
+    /// let split = Split::from_readers(
+    ///     SplitReaders {
+    ///         dir: "mem".into(),
+    ///         train: "SafetyMargin,Eta,Tau\n0.1,0.5,0.5\n0.3,0.5,0.5\n".as_bytes(),
+    ///         test: "SafetyMargin,Eta,Tau\n0.4,0.5,0.5\n".as_bytes(),
+    ///         calib: "SafetyMargin,Eta,Tau\n0.2,0.5,0.5\n".as_bytes(),
+    ///         run_indices: None, // rows are matched by (SafetyMargin, Eta, Tau)
+    ///     },
+    ///     &dataset,
+    /// )
+    /// .unwrap();
+    /// assert_eq!((split.train, split.test, split.calib), (vec![0, 2], vec![3], vec![1]));
+    /// ```
     pub fn from_readers<R: Read>(readers: SplitReaders<R>, dataset: &Dataset) -> Result<Split> {
         let SplitReaders {
             dir,

@@ -44,8 +44,11 @@ pub struct SplitData {
     pub feature_names: Vec<String>,
     /// What +1 means.
     pub label: Outcome,
+    /// The part that fits the SVM.
     pub train: PartData,
+    /// The part that evaluates the regions.
     pub test: PartData,
+    /// The part that calibrates the PS / CP thresholds.
     pub calib: PartData,
 }
 
@@ -54,6 +57,23 @@ impl SplitData {
     /// column (the values the paper's models saw; they agree with the dataset, checked on reading),
     /// else from the dataset. Labels come from the dataset's count column for `label`, or from the
     /// split files' `output` when the dataset has no such column. Non-finite features are errors.
+    ///
+    /// ```
+    /// use safety::{Dataset, FeatureSet, LabelMapping, Outcome, Split, SplitData};
+    /// let mut runs = String::from("seed,safety_margin,eta,tau,collisions\n");
+    /// for i in 0..20 {
+    ///     runs += &format!("{i},{},0.5,0.5,{}\n", i as f64 / 20.0, u8::from(i < 6));
+    /// }
+    /// let dataset = Dataset::from_reader("runs.csv", runs.as_bytes()).unwrap();
+    /// let split = Split::random(dataset.len(), 1, None).unwrap();
+    /// let data =
+    ///     SplitData::new(&dataset, &split, FeatureSet::Behavior, Outcome::Safe, LabelMapping::Correct)
+    ///         .unwrap();
+    /// assert_eq!(data.feature_names, ["safety_margin", "eta", "tau"]);
+    /// assert_eq!((data.train.len(), data.test.len(), data.calib.len()), (8, 2, 10));
+    /// // +1 = safe = no collision: runs 6.. (safety margin >= 0.3 m).
+    /// assert!(data.calib.x.iter().zip(&data.calib.y).all(|(x, &y)| (y > 0) == (x[0] >= 0.3)));
+    /// ```
     pub fn new(
         dataset: &Dataset,
         split: &Split,

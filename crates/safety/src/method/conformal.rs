@@ -27,8 +27,11 @@ pub struct CpCalibration {
     pub k: usize,
     /// k / n, the quantile level the paper passes to numpy.
     pub level: f64,
+    /// Target rate eps of bad outcomes inside the region.
     pub epsilon: f64,
+    /// Number of calibration points (both classes).
     pub n_calib: usize,
+    /// Which quantile s_eps is.
     pub rule: QuantileRule,
 }
 
@@ -41,7 +44,18 @@ pub fn nonconformity_scores(scores: &[f64], y: &[i8]) -> Vec<f64> {
         .collect()
 }
 
-/// Calibrates the CP threshold from calibration scores rho_bar(x_i) and labels y_i (±1).
+/// Calibrates the CP threshold from calibration scores rho_bar(x_i) and labels y_i (±1, +1 = good
+/// outcome), for a target rate 0 < `epsilon` < 1. Errors: fewer than ceil(1/eps - 1) points, scores
+/// that are NaN or infinite ([`Error::NonFiniteScore`]), labels other than ±1 or not one per score.
+///
+/// ```
+/// use safety::{QuantileRule, conformal};
+/// let scores = [0.9, 0.7, 0.4, -0.1, 0.2, -0.6, 0.8, -0.3, 0.5, 0.1];
+/// let y = [1, 1, 1, -1, 1, -1, 1, -1, 1, -1];
+/// // k = ceil(11 * 0.8) = 9: the 9th smallest of s = -y rho_bar is -0.1, so rho_eps = 0.1.
+/// let cp = conformal(&scores, &y, 0.2, QuantileRule::OrderStatistic).unwrap();
+/// assert_eq!((cp.k, cp.s_eps, cp.rho_eps), (9, -0.1, 0.1));
+/// ```
 pub fn conformal(
     scores: &[f64],
     y: &[i8],

@@ -1,6 +1,7 @@
 //! The method: the adjustable classifier rho_bar ([`model`], fitted by [`svm`]), its calibration by
-//! probabilistic scaling ([`scaling`]) or conformal prediction ([`conformal`]), and the regions'
-//! evaluation ([`region`], [`metrics`]). Uses [`crate::data`] for its inputs, never the reverse.
+//! probabilistic scaling ([`scaling`]) or conformal prediction ([`mod@conformal`]), and the regions'
+//! evaluation ([`region`], [`metrics`]), with a check of the exchangeability
+//! assumption behind PS and CP ([`exchangeability`]). Uses [`crate::data`] for its inputs, never the reverse.
 
 pub mod conformal;
 pub mod exchangeability;

@@ -9,7 +9,7 @@ use std::path::Path;
 
 /// Anything that scores a feature vector. +1 (good outcome) is on the positive side.
 pub trait ScoreModel {
-    /// rho_bar(x) for one feature vector (in the model's feature order).
+    /// rho_bar(x) for one feature vector (in the model's feature order, one value per feature).
     fn score(&self, x: &[f64]) -> f64;
 
     /// Scores of many points (parallel; result order = input order, bit-identical for any thread
@@ -32,13 +32,14 @@ pub struct KernelModel {
     pub source: String,
     /// Input feature names, in order.
     pub feature_names: Vec<String>,
-    /// RBF width: K(x, x') = exp(-gamma |x - x'|^2); gamma = 1 / (2 sigma^2).
+    /// RBF width, in inverse squared feature units: K(x, x') = exp(-gamma |x - x'|^2);
+    /// gamma = 1 / (2 sigma^2).
     pub gamma: f64,
     /// Offset b.
     pub b: f64,
     /// Multiplier of the kernel sum.
     pub scale: f64,
-    /// Support vectors.
+    /// Support vectors, in `feature_names` order and the features' units.
     pub support: Vec<Vec<f64>>,
     /// Signed dual coefficients, one per support vector (positive pulls toward +1).
     pub coef: Vec<f64>,
@@ -137,13 +138,34 @@ impl KernelModel {
     }
 }
 
-/// Loads the paper's exported model. The kernel uses the exported sigma (gamma = 1/(2 sigma^2)).
+/// Loads the paper's exported model from `<exp>_svm_params.json` and the `<exp>_train_alpha.csv`
+/// beside it ([`read_paper_svm`] lists the checks). The kernel uses the exported sigma
+/// (gamma = 1/(2 sigma^2)). See [`load_paper_model_from_readers`] for an example.
 pub fn load_paper_model(params_path: &Path) -> Result<KernelModel> {
     read_paper_svm(params_path).map(KernelModel::from_paper)
 }
 
 /// [`load_paper_model`] from readers (the JSON and the alpha CSV); the names stand for the two files
-/// in messages.
+/// in messages. The same checks apply: the alpha file must hold exactly the `n_train` rows and the
+/// `features` the JSON declares.
+///
+/// ```
+/// use safety::{ScoreModel, load_paper_model_from_readers};
+/// let params = r#"{"kernel": "gaussian", "sigma": 0.5, "eta": 0.3, "b": -0.05, "n_train": 2,
+///                  "features": ["SafetyMargin", "Eta", "Tau"]}"#;
+/// let alpha = "SafetyMargin,Eta,Tau,y,alpha\n0.1,0.5,0.5,-1,0.5\n0.9,0.5,0.5,1,0.5\n";
+/// let load = |alpha: &str| {
+///     load_paper_model_from_readers("m_svm_params.json", params.as_bytes(), "m_alpha.csv", alpha.as_bytes())
+/// };
+/// let model = load(alpha).unwrap();
+/// // rho_bar(x) = b + eta sum_i alpha_i y_i exp(-|x_i - x|^2 / (2 sigma^2)): +1 near the safe run.
+/// assert!(model.score(&[0.9, 0.5, 0.5]) > 0.0 && model.score(&[0.1, 0.5, 0.5]) < 0.0);
+/// let truncated = "SafetyMargin,Eta,Tau,y,alpha\n0.1,0.5,0.5,-1,0.5\n";
+/// assert_eq!(
+///     load(truncated).unwrap_err().to_string(),
+///     "m_alpha.csv: 1 data rows, but m_svm_params.json declares n_train = 2"
+/// );
+/// ```
 pub fn load_paper_model_from_readers(
     params_name: impl AsRef<Path>,
     params: impl Read,

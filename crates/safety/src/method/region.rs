@@ -23,6 +23,7 @@ pub enum Method {
 }
 
 impl Method {
+    /// The three methods, in the order of [`RegionsResult::evaluations`].
     pub const ALL: [Method; 3] = [Method::Classic, Method::Ps, Method::Cp];
 
     /// `classic`, `ps`, `cp`.
@@ -38,7 +39,9 @@ impl Method {
 /// A safety region S(rho) = {x : rho_bar(x) > rho} (strict: a tie is outside).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Region {
+    /// How `rho` was chosen.
     pub method: Method,
+    /// Threshold on the score rho_bar (0 for the classic region).
     pub rho: f64,
 }
 
@@ -59,7 +62,9 @@ impl Region {
 pub struct RegionConfig {
     /// Target rate eps of bad outcomes inside the region, 0 < eps < 1.
     pub epsilon: f64,
+    /// Which calibration point's score becomes the PS threshold.
     pub ps_index: PsIndex,
+    /// Which quantile of the non-conformity scores becomes the CP threshold.
     pub cp_rule: QuantileRule,
 }
 
@@ -86,6 +91,7 @@ impl RegionConfig {
 /// One region evaluated on the test part.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Evaluation {
+    /// The region evaluated.
     pub region: Region,
     /// Per test row: inside the region (predicted +1)?
     pub in_region: Vec<bool>,
@@ -96,7 +102,9 @@ pub struct Evaluation {
 /// Calibrated regions and their test evaluation.
 #[derive(Debug, Clone)]
 pub struct RegionsResult {
+    /// The probabilistic-scaling calibration.
     pub ps: PsCalibration,
+    /// The conformal calibration.
     pub cp: CpCalibration,
     /// rho_bar on the calibration rows (in `SplitData::calib` order).
     pub calib_scores: Vec<f64>,
@@ -116,7 +124,44 @@ impl RegionsResult {
     }
 }
 
-/// Scores calibration and test rows, calibrates PS and CP, and evaluates the three regions.
+/// Scores calibration and test rows, calibrates PS and CP, and evaluates the three regions on the
+/// test part. Also compares the class rates of the training and calibration parts
+/// ([`RegionsResult::exchangeability`]). Errors: calibration errors of PS / CP, and a NaN or
+/// infinite score ([`Error::NonFiniteScore`], naming part, row and run).
+///
+/// ```
+/// use safety::{
+///     Dataset, FeatureSet, LabelMapping, Method, Outcome, RegionConfig, SolverOptions, Split,
+///     SplitData, SvmParams, calibrate_and_evaluate, fit_svm,
+/// };
+/// // 400 runs; a run collides (-1) when its safety margin is small, with a few exceptions.
+/// let mut runs = String::from("seed,safety_margin,eta,tau,collisions\n");
+/// for i in 0..400 {
+///     let margin = (i * 37 % 400) as f64 / 400.0;
+///     let collided = (margin < 0.3) != (i % 23 == 0);
+///     runs += &format!("{i},{margin},{},0.5,{}\n", (i % 5) as f64 / 5.0, u8::from(collided));
+/// }
+/// let dataset = Dataset::from_reader("runs.csv", runs.as_bytes()).unwrap();
+/// let split = Split::random(dataset.len(), 42, None).unwrap();
+/// let data =
+///     SplitData::new(&dataset, &split, FeatureSet::Behavior, Outcome::Safe, LabelMapping::Correct)
+///         .unwrap();
+/// let model = fit_svm(
+///     &data.train.x,
+///     &data.train.y,
+///     &data.feature_names,
+///     &SvmParams::PAPER,
+///     &SolverOptions::default(),
+/// )
+/// .unwrap();
+/// let result = calibrate_and_evaluate(&model, &data, &RegionConfig::correct(0.1, 0.05)).unwrap();
+/// // PS targets P(collision and inside the region) <= 10 %.
+/// let ps = result.evaluation(Method::Ps);
+/// assert_eq!(ps.region.rho, result.ps.rho_eps);
+/// let c = ps.confusion;
+/// assert_eq!(c.tp + c.fp + c.tn + c.fn_, data.test.len() as u64);
+/// assert!(result.exchangeability.warnings.is_empty());
+/// ```
 pub fn calibrate_and_evaluate<M: ScoreModel + Sync>(
     model: &M,
     data: &SplitData,

@@ -14,7 +14,10 @@ use serde::Serialize;
 #[serde(tag = "rule", rename_all = "snake_case")]
 pub enum PsIndex {
     /// Correct: the largest r >= 1 with BinomialCDF(r - 1; n_c, eps) <= delta; r-th largest.
-    Binomial { delta: f64 },
+    Binomial {
+        /// The guarantee holds with confidence 1 - delta over the calibration draw (0 < delta < 1).
+        delta: f64,
+    },
     /// The paper (§13.9): r = ceil(eps n_c / 2) as a 0-based index, i.e. the (r+1)-th largest.
     Paper,
 }
@@ -134,7 +137,20 @@ pub fn binomial_index(n: usize, epsilon: f64, delta: f64) -> Result<usize> {
     Ok(k + 1)
 }
 
-/// Calibrates the PS threshold from calibration scores rho_bar(x_i) and labels y_i (±1).
+/// Calibrates the PS threshold from calibration scores rho_bar(x_i) and labels y_i (±1, +1 = good
+/// outcome), for a target joint rate 0 < `epsilon` < 1. Errors: too few calibration points for the
+/// rule, scores that are NaN or infinite ([`Error::NonFiniteScore`]), labels other than ±1 or not
+/// one per score.
+///
+/// ```
+/// use safety::{PsIndex, probabilistic_scaling};
+/// let scores: Vec<f64> = (0..100).map(|i| i as f64 / 100.0 - 0.5).collect();
+/// let y: Vec<i8> = (0..100).map(|i| if i % 3 == 0 { -1 } else { 1 }).collect();
+/// let ps = probabilistic_scaling(&scores, &y, 0.2, PsIndex::Binomial { delta: 0.05 }).unwrap();
+/// // The region {rho_bar > rho_eps} keeps rank - 1 of the 34 bad calibration points.
+/// assert_eq!(ps.n_bad, 34);
+/// assert_eq!(scores.iter().zip(&y).filter(|&(&s, &l)| l < 0 && s > ps.rho_eps).count(), ps.rank - 1);
+/// ```
 pub fn probabilistic_scaling(
     scores: &[f64],
     y: &[i8],

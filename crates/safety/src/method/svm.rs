@@ -13,14 +13,24 @@ use serde::{Deserialize, Serialize};
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "kind", rename_all = "snake_case")]
 pub enum SvmParams {
-    /// The paper's scalable-SVM parameters: kernel width sigma, eta (the paper's "C"), class
-    /// weighting tau.
-    Adjustable { sigma: f64, eta: f64, tau: f64 },
-    /// libsvm/sklearn parameters: C, gamma and class weights (C_+ = c w_pos, C_- = c w_neg).
+    /// The paper's scalable-SVM parameters.
+    Adjustable {
+        /// Kernel width, in feature units (> 0, with 1/(2 sigma^2) finite and > 0).
+        sigma: f64,
+        /// Overall box bound, the paper's "C" (> 0).
+        eta: f64,
+        /// Class weighting, 0 < tau < 1: larger tau penalises errors on -1 points more.
+        tau: f64,
+    },
+    /// libsvm/sklearn parameters.
     Plain {
+        /// Box bound C (> 0).
         c: f64,
+        /// RBF gamma, in inverse squared feature units (> 0).
         gamma: f64,
+        /// Weight of class +1: C_+ = c weight_pos.
         weight_pos: f64,
+        /// Weight of class -1: C_- = c weight_neg.
         weight_neg: f64,
     },
 }
@@ -57,7 +67,16 @@ impl SvmParams {
         }
     }
 
-    /// Checks ranges: sigma, eta, C, gamma, weights > 0 and finite; tau in (0, 1).
+    /// Checks ranges: sigma, eta, C, gamma, weights > 0 and finite; tau in (0, 1); the derived gamma
+    /// and box bounds C_+, C_- finite and > 0 (so an extreme sigma or eta is rejected here rather
+    /// than giving libsvm an infinite gamma or a zero bound).
+    ///
+    /// ```
+    /// use safety::SvmParams;
+    /// assert!(SvmParams::PAPER.validate().is_ok());
+    /// let tiny = SvmParams::Adjustable { sigma: 1e-200, eta: 0.3, tau: 0.5 };
+    /// assert!(tiny.validate().unwrap_err().to_string().starts_with("sigma = 1e-200: gamma"));
+    /// ```
     pub fn validate(&self) -> Result<()> {
         let positive = |name: &str, v: f64| -> Result<()> {
             if v.is_finite() && v > 0.0 {
@@ -158,6 +177,21 @@ impl Default for SolverOptions {
 
 /// Fits the SVM on `x` (rows in `feature_names` order) and ±1 labels `y` (+1 = good outcome).
 /// The result's score is positive on the +1 side whatever libsvm's internal label order.
+///
+/// Errors: parameters out of range ([`SvmParams::validate`], `tol`, `cache_mb`), fewer than two
+/// classes, a row without one value per feature name, a training row with |x|^2 above
+/// f64::MAX / 4 ([`Error::FeatureRange`]; libsvm's kernel would overflow to NaN), and a solution
+/// that fails [`KernelModel::validate`].
+///
+/// ```
+/// use safety::{ScoreModel, SolverOptions, SvmParams, fit_svm};
+/// // Good outcome (+1) when the first feature is large.
+/// let x: Vec<Vec<f64>> = (0..40).map(|i| vec![i as f64 / 40.0, (i % 7) as f64 / 7.0]).collect();
+/// let y: Vec<i8> = x.iter().map(|r| if r[0] > 0.5 { 1 } else { -1 }).collect();
+/// let names = ["margin".to_string(), "noise".to_string()];
+/// let model = fit_svm(&x, &y, &names, &SvmParams::PAPER, &SolverOptions::default()).unwrap();
+/// assert!(model.score(&[0.95, 0.5]) > 0.0 && model.score(&[0.05, 0.5]) < 0.0);
+/// ```
 pub fn fit_svm(
     x: &[Vec<f64>],
     y: &[i8],
