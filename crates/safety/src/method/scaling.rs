@@ -14,7 +14,10 @@ use serde::Serialize;
 #[serde(tag = "rule", rename_all = "snake_case")]
 pub enum PsIndex {
     /// Correct: the largest r >= 1 with BinomialCDF(r - 1; n_c, eps) <= delta; r-th largest.
-    Binomial { delta: f64 },
+    Binomial {
+        /// The guarantee holds with confidence 1 - delta over the calibration draw (0 < delta < 1).
+        delta: f64,
+    },
     /// The paper (§13.9): r = ceil(eps n_c / 2) as a 0-based index, i.e. the (r+1)-th largest.
     Paper,
 }
@@ -51,6 +54,34 @@ pub fn check_epsilon(epsilon: f64) -> Result<()> {
             expected: "expected 0 < epsilon < 1".into(),
         })
     }
+}
+
+/// Checks calibration inputs: one ±1 label per score, every score finite (a NaN or infinite score
+/// would make the threshold NaN or meaningless).
+pub(super) fn check_calibration_scores(scores: &[f64], y: &[i8]) -> Result<()> {
+    if scores.len() != y.len() {
+        return Err(Error::Parameter {
+            name: "calibration labels".into(),
+            value: format!("{} labels", y.len()),
+            expected: format!("expected one per score ({})", scores.len()),
+        });
+    }
+    if let Some(row) = y.iter().position(|&l| l != 1 && l != -1) {
+        return Err(Error::Parameter {
+            name: format!("label of calibration row {row}"),
+            value: y[row].to_string(),
+            expected: "expected +1 or -1".into(),
+        });
+    }
+    if let Some(row) = scores.iter().position(|s| !s.is_finite()) {
+        return Err(Error::NonFiniteScore {
+            part: "calibration".into(),
+            row,
+            run: None,
+            value: scores[row],
+        });
+    }
+    Ok(())
 }
 
 /// ln BinomialCDF(k; n, p), summed in log space (exact up to rounding for any n).
@@ -106,7 +137,20 @@ pub fn binomial_index(n: usize, epsilon: f64, delta: f64) -> Result<usize> {
     Ok(k + 1)
 }
 
-/// Calibrates the PS threshold from calibration scores rho_bar(x_i) and labels y_i (±1).
+/// Calibrates the PS threshold from calibration scores rho_bar(x_i) and labels y_i (±1, +1 = good
+/// outcome), for a target joint rate 0 < `epsilon` < 1. Errors: too few calibration points for the
+/// rule, scores that are NaN or infinite ([`Error::NonFiniteScore`]), labels other than ±1 or not
+/// one per score.
+///
+/// ```
+/// use safety::{PsIndex, probabilistic_scaling};
+/// let scores: Vec<f64> = (0..100).map(|i| i as f64 / 100.0 - 0.5).collect();
+/// let y: Vec<i8> = (0..100).map(|i| if i % 3 == 0 { -1 } else { 1 }).collect();
+/// let ps = probabilistic_scaling(&scores, &y, 0.2, PsIndex::Binomial { delta: 0.05 }).unwrap();
+/// // The region {rho_bar > rho_eps} keeps rank - 1 of the 34 bad calibration points.
+/// assert_eq!(ps.n_bad, 34);
+/// assert_eq!(scores.iter().zip(&y).filter(|&(&s, &l)| l < 0 && s > ps.rho_eps).count(), ps.rank - 1);
+/// ```
 pub fn probabilistic_scaling(
     scores: &[f64],
     y: &[i8],
@@ -114,6 +158,7 @@ pub fn probabilistic_scaling(
     index: PsIndex,
 ) -> Result<PsCalibration> {
     check_epsilon(epsilon)?;
+    check_calibration_scores(scores, y)?;
     let n = scores.len();
     let mut bad: Vec<f64> = scores
         .iter()

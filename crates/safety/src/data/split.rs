@@ -1,14 +1,15 @@
 //! Train / test / calibration splits: the paper's 40 % / 10 % / 50 %, drawn from a seed (optionally
 //! stratified by label) or read from the paper's split files.
 
-use crate::dataset::Dataset;
+use super::dataset::Dataset;
+use super::table::RawTable;
 use crate::error::{Error, Result};
-use crate::feature::{Feature, FeatureSet};
-use crate::table::RawTable;
 use rand::{Rng, SeedableRng};
 use rand_pcg::Pcg64Mcg;
 use std::collections::HashMap;
+use std::io::Read;
 use std::path::{Path, PathBuf};
+use vocab::{Feature, FeatureSet};
 
 /// Fraction of the runs used to train the SVM.
 pub const TRAIN_FRACTION: f64 = 0.4;
@@ -21,8 +22,11 @@ pub const RUN_INDEX_FILE: &str = "split_run_indices.csv";
 /// One of the three parts of a split.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum Part {
+    /// Fits the SVM (40 % of the runs).
     Train,
+    /// Evaluates the regions (10 %).
     Test,
+    /// Calibrates the PS / CP thresholds (50 %).
     Calib,
 }
 
@@ -53,9 +57,17 @@ impl Part {
 #[derive(Debug, Clone, PartialEq)]
 pub enum SplitOrigin {
     /// A seeded permutation (PCG64-MCG seeded with `seed`), per class if `stratified`.
-    Random { seed: u64, stratified: bool },
+    Random {
+        /// The PCG64-MCG seed.
+        seed: u64,
+        /// Whether each class was permuted and split separately.
+        stratified: bool,
+    },
     /// Read from `train.csv`, `test.csv`, `calib.csv` in `dir`.
-    Files { dir: PathBuf },
+    Files {
+        /// The folder (for [`Split::from_readers`], the name given for it).
+        dir: PathBuf,
+    },
 }
 
 /// One row of a split file: the feature values it carries and its `output` count.
@@ -73,12 +85,33 @@ struct SplitFile {
     rows: Vec<FileRow>,
 }
 
+/// The inputs of [`Split::from_readers`]: the contents of the three split files and of the optional
+/// `split_run_indices.csv`.
+#[derive(Debug)]
+pub struct SplitReaders<R> {
+    /// The folder the files stand for: messages name `<dir>/train.csv` etc., and the split's
+    /// origin is `SplitOrigin::Files { dir }`.
+    pub dir: PathBuf,
+    /// `train.csv`.
+    pub train: R,
+    /// `test.csv`.
+    pub test: R,
+    /// `calib.csv`.
+    pub calib: R,
+    /// `split_run_indices.csv`, if there is one (else rows are matched by parameter values).
+    pub run_indices: Option<R>,
+}
+
 /// A split of a dataset's rows into train, test and calibration parts (dataset row numbers).
 #[derive(Debug, Clone)]
 pub struct Split {
+    /// Dataset rows of the training part.
     pub train: Vec<usize>,
+    /// Dataset rows of the test part.
     pub test: Vec<usize>,
+    /// Dataset rows of the calibration part.
     pub calib: Vec<usize>,
+    /// How the split was made.
     pub origin: SplitOrigin,
     files: Option<[SplitFile; 3]>,
 }
@@ -96,6 +129,14 @@ impl Split {
     /// The paper's proportions (40 / 10 / 50 %) from a seeded permutation of `n` rows. With
     /// `stratify` (one ±1 label per row) each class is split separately in those proportions. Each
     /// part is returned in increasing row order. Output depends only on `n`, `seed` and labels.
+    ///
+    /// ```
+    /// use safety::Split;
+    /// let split = Split::random(1000, 7, None).unwrap();
+    /// assert_eq!((split.train.len(), split.test.len(), split.calib.len()), (400, 100, 500));
+    /// assert_eq!(split.train, Split::random(1000, 7, None).unwrap().train);
+    /// assert!(Split::random(3, 7, None).is_err()); // no test row
+    /// ```
     pub fn random(n: usize, seed: u64, stratify: Option<&[i8]>) -> Result<Split> {
         let mut rng = Pcg64Mcg::seed_from_u64(seed);
         let groups: Vec<Vec<usize>> = match stratify {
@@ -156,14 +197,70 @@ impl Split {
     /// (SafetyMargin, Eta, Tau) values, which are unique per run. Every value a split row shares
     /// with the dataset must agree (relative tolerance 1e-9); a run may appear only once.
     pub fn from_dir(dir: &Path, dataset: &Dataset) -> Result<Split> {
-        let run_map = read_run_map(&dir.join(RUN_INDEX_FILE))?;
+        let map_path = dir.join(RUN_INDEX_FILE);
+        let run_map = if map_path.exists() {
+            Some(RawTable::read(&map_path)?)
+        } else {
+            None
+        };
+        Split::from_tables(dir, dataset, run_map, |_, path| RawTable::read(path))
+    }
+
+    /// [`Split::from_dir`] from readers: the same matching and checks, with `readers.dir` standing
+    /// for the folder in messages (`<dir>/train.csv:3: ...`) and in [`SplitOrigin::Files`].
+    ///
+    /// ```
+    /// use safety::{Dataset, Split, SplitReaders};
+    /// let runs = "seed,safety_margin,eta,tau,collisions\n\
+    ///             0,0.1,0.5,0.5,1\n1,0.2,0.5,0.5,0\n2,0.3,0.5,0.5,0\n3,0.4,0.5,0.5,0\n";
+    /// let dataset = Dataset::from_reader("runs.csv", runs.as_bytes()).unwrap();
+    /// let split = Split::from_readers(
+    ///     SplitReaders {
+    ///         dir: "mem".into(),
+    ///         train: "SafetyMargin,Eta,Tau\n0.1,0.5,0.5\n0.3,0.5,0.5\n".as_bytes(),
+    ///         test: "SafetyMargin,Eta,Tau\n0.4,0.5,0.5\n".as_bytes(),
+    ///         calib: "SafetyMargin,Eta,Tau\n0.2,0.5,0.5\n".as_bytes(),
+    ///         run_indices: None, // rows are matched by (SafetyMargin, Eta, Tau)
+    ///     },
+    ///     &dataset,
+    /// )
+    /// .unwrap();
+    /// assert_eq!((split.train, split.test, split.calib), (vec![0, 2], vec![3], vec![1]));
+    /// ```
+    pub fn from_readers<R: Read>(readers: SplitReaders<R>, dataset: &Dataset) -> Result<Split> {
+        let SplitReaders {
+            dir,
+            train,
+            test,
+            calib,
+            run_indices,
+        } = readers;
+        let run_map = run_indices
+            .map(|r| RawTable::from_reader(&dir.join(RUN_INDEX_FILE), r))
+            .transpose()?;
+        let mut parts = [Some(train), Some(test), Some(calib)];
+        Split::from_tables(&dir, dataset, run_map, |part, path| {
+            let reader = parts[part.index()].take().expect("each part is read once");
+            RawTable::from_reader(path, reader)
+        })
+    }
+
+    /// Matches the split files to `dataset`; `read_part(part, name)` reads the file of each part,
+    /// once, in [`Part::ALL`] order.
+    fn from_tables(
+        dir: &Path,
+        dataset: &Dataset,
+        run_map: Option<RawTable>,
+        mut read_part: impl FnMut(Part, &Path) -> Result<RawTable>,
+    ) -> Result<Split> {
+        let run_map = run_map.as_ref().map(parse_run_map).transpose()?;
         let matcher = ParamMatcher::new(dataset);
         let mut rows_by_part: [Vec<usize>; 3] = Default::default();
         let mut files: Vec<SplitFile> = Vec::new();
         let mut used: HashMap<usize, (PathBuf, u64)> = HashMap::new();
         for part in Part::ALL {
             let path = dir.join(part.file_name());
-            let table = RawTable::read(&path)?;
+            let table = read_part(part, &path)?;
             let mut cols: Vec<(Feature, usize, Vec<f64>)> = Vec::new();
             for (j, name) in table.header.iter().enumerate() {
                 if let Some(f) = Feature::from_column(name) {
@@ -317,11 +414,8 @@ fn below(rng: &mut Pcg64Mcg, n: u64) -> u64 {
     }
 }
 
-fn read_run_map(path: &Path) -> Result<Option<HashMap<(String, usize), u64>>> {
-    if !path.exists() {
-        return Ok(None);
-    }
-    let table = RawTable::read(path)?;
+fn parse_run_map(table: &RawTable) -> Result<HashMap<(String, usize), u64>> {
+    let path = table.path.as_path();
     let cols = [
         table.require_column("split", "split name")?,
         table.require_column("row_in_split_csv", "row of the split file")?,
@@ -339,7 +433,7 @@ fn read_run_map(path: &Path) -> Result<Option<HashMap<(String, usize), u64>>> {
         };
         map.insert((row[cols[0]].clone(), parse(1)? as usize), parse(2)?);
     }
-    Ok(Some(map))
+    Ok(map)
 }
 
 /// Finds the dataset row whose (safety margin, eta, tau) equal a split row's.
