@@ -19,6 +19,16 @@ use std::fs;
 use std::ops::Range;
 use std::path::{Path, PathBuf};
 
+/// Top-level entries a run directory may hold (what `--force` may replace).
+pub const RUN_DIR_ENTRIES: [&str; 6] = [
+    MANIFEST,
+    CHUNKS,
+    "runs.csv",
+    "runs.parquet",
+    "config.yaml",
+    "positions",
+];
+
 /// Name of the manifest file inside an output directory.
 pub const MANIFEST: &str = "manifest.json";
 const CHUNKS: &str = "chunks";
@@ -183,7 +193,10 @@ pub fn sha256_hex(bytes: &[u8]) -> String {
 /// line without its newline). Refuses a directory of a different run, a complete one (unless
 /// `force`), and a non-empty directory without a manifest.
 pub fn open_run_dir(dir: &Path, wanted: &Manifest, force: bool) -> Result<BTreeMap<u64, String>> {
+    crate::outdir::check_out_path(dir)?;
     if force && dir.exists() {
+        // --force replaces only a run directory's own entries, never a user's file.
+        crate::outdir::check_replaceable(dir, true, &RUN_DIR_ENTRIES)?;
         fs::remove_dir_all(dir).with_context(|| format!("removing {}", dir.display()))?;
     }
     match Manifest::load(dir)? {
@@ -310,6 +323,7 @@ fn runs_csv_text<'a>(header: &str, lines: impl Iterator<Item = &'a str>) -> Stri
 /// same sweep, is complete and intact (row count and checksum), and that together they cover the
 /// sweep's seeds with no gap and no overlap.
 pub fn merge_dirs(inputs: &[PathBuf], out: &Path, force: bool) -> Result<Manifest> {
+    crate::outdir::check_out_path(out)?;
     if inputs.is_empty() {
         return Err(Error::BadInput("merge: no input directories given".into()));
     }
@@ -396,14 +410,14 @@ pub fn merge_dirs(inputs: &[PathBuf], out: &Path, force: bool) -> Result<Manifes
         }
         lines.extend(it.map(str::to_owned));
     }
-    if out.exists() {
-        if !force && fs::read_dir(out)?.next().is_some() {
+    if out.exists() && fs::read_dir(out)?.next().is_some() {
+        if !force {
             return Err(Error::BadInput(format!(
                 "{} exists and is not empty; choose another --out or pass --force",
                 out.display()
             )));
         }
-        fs::remove_dir_all(out)?;
+        crate::outdir::check_replaceable(out, true, &RUN_DIR_ENTRIES)?;
     }
     let mut merged = Manifest::new(
         first.config_sha256.clone(),
@@ -432,7 +446,15 @@ pub fn merge_dirs(inputs: &[PathBuf], out: &Path, force: bool) -> Result<Manifes
         header.as_deref().unwrap_or_default(),
         &rows,
     )?;
+    // The old directory (which --force allowed) is moved aside only now that the new one is
+    // complete, and removed once the new one is in place.
+    let old = staging.with_extension("old");
+    if out.exists() {
+        let _ = fs::remove_dir_all(&old);
+        fs::rename(out, &old).with_context(|| format!("moving away {}", out.display()))?;
+    }
     fs::rename(&staging, out).with_context(|| format!("renaming to {}", out.display()))?;
+    let _ = fs::remove_dir_all(&old);
     merged.complete = true;
     Ok(merged)
 }

@@ -45,21 +45,81 @@ fn refuses_a_folder_holding_another_report() {
 }
 
 #[test]
-fn force_replaces_the_folder() {
+fn force_replaces_only_toposafes_own_results() {
     let dir = testkit::temp_dir("reproduce-force");
     let out = dir.join("r");
+    // A folder with a file toposafe did not write: --force refuses it, naming the file, and
+    // leaves everything in place (reliability issue: --force never deletes a user's file).
     std::fs::create_dir_all(&out).unwrap();
-    std::fs::write(out.join("stale.txt"), "x").unwrap();
+    std::fs::write(out.join("notes.txt"), "mine").unwrap();
+    let o = reproduce(
+        &["--from-published", &published(), "--runs", "400", "--force"],
+        &out,
+    );
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(stderr(&o).contains("notes.txt"), "{}", stderr(&o));
+    assert_eq!(
+        std::fs::read_to_string(out.join("notes.txt")).unwrap(),
+        "mine"
+    );
+    // A folder holding an earlier result is replaced as a whole, only once the new one is done.
+    std::fs::remove_file(out.join("notes.txt")).unwrap();
+    std::fs::write(out.join("report.html"), "an earlier report").unwrap();
+    std::fs::create_dir_all(out.join("tables")).unwrap();
+    std::fs::write(out.join("tables/stale.csv"), "x").unwrap();
     let o = reproduce(
         &["--from-published", &published(), "--runs", "400", "--force"],
         &out,
     );
     assert!(o.status.success(), "{}", stderr(&o));
     assert!(out.join("report.html").is_file());
-    assert!(
-        !out.join("stale.txt").exists(),
-        "the old folder was replaced, not merged"
+    assert_ne!(
+        std::fs::read_to_string(out.join("report.html")).unwrap(),
+        "an earlier report"
     );
+    assert!(
+        !out.join("tables/stale.csv").exists(),
+        "the old result was replaced, not merged"
+    );
+    let leftovers: Vec<_> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name())
+        .collect();
+    assert_eq!(
+        leftovers,
+        vec![std::ffi::OsString::from("r")],
+        "no staging left behind"
+    );
+}
+
+/// `--out .` (or a parent of the working directory) would replace the user's folder: refused
+/// before anything is written, whatever `--force` says.
+#[test]
+fn out_of_the_working_directory_is_refused() {
+    let dir = testkit::temp_dir("reproduce-dot");
+    std::fs::write(dir.join("notes.txt"), "mine").unwrap();
+    for out in [".", ".."] {
+        let o = Command::new(env!("CARGO_BIN_EXE_toposafe"))
+            .current_dir(&dir)
+            .args([
+                "reproduce",
+                "--from-published",
+                "--runs",
+                "300",
+                "--force",
+                "--out",
+                out,
+            ])
+            .output()
+            .unwrap();
+        assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+        assert!(stderr(&o).contains("working directory"), "{}", stderr(&o));
+    }
+    let names: Vec<_> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name())
+        .collect();
+    assert_eq!(names, vec![std::ffi::OsString::from("notes.txt")]);
 }
 
 #[test]

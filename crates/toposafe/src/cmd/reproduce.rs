@@ -4,14 +4,16 @@
 //! `DIR/provenance.json` (and, for simulated data, `DIR/data/<experiment>/runs.csv`).
 //! The method is `pipeline::reproduce`; this file holds the flags, the output folder and the bars.
 //!
-//! Output is built in a hidden sibling folder `.<DIR>.partial-<pid>` and renamed to DIR only when
-//! complete, so an interrupted run never leaves a complete-looking report. An existing non-empty
-//! DIR is refused unless `--force`.
+//! Output is built in a hidden sibling folder `.<DIR>.staging` (see `pipeline::outdir`) and renamed
+//! to DIR only when complete, so an interrupted run never leaves a complete-looking report; rerun,
+//! it resumes (its simulations continue where they stopped). An existing non-empty DIR is refused
+//! unless `--force`, which replaces only toposafe's own results.
 
 use crate::exit::bad_input_msg;
 use anyhow::{Context, Result};
 use indicatif::{MultiProgress, ProgressBar, ProgressStyle};
 use navsim::Semantics;
+use pipeline::outdir::Staging;
 use pipeline::output::write_atomic;
 use pipeline::published::{Published, Source};
 use pipeline::reproduce::specs::{DELTA, EPSILON};
@@ -22,6 +24,16 @@ use serde_json::json;
 use std::path::{Path, PathBuf};
 use std::sync::Mutex;
 use std::time::Instant;
+
+/// Top-level entries of a complete reproduction (what `--force` may replace).
+const OWNED: [&str; 6] = [
+    "report.html",
+    "report.md",
+    "provenance.json",
+    "tables",
+    "figures",
+    "data",
+];
 
 /// Arguments of `toposafe reproduce`.
 #[derive(clap::Args, Debug)]
@@ -125,8 +137,21 @@ pub fn run(args: Args) -> Result<()> {
             })
         })
         .transpose()?;
-    check_out(&args.out, args.force)?;
-    let staging = staging_dir(&args.out)?;
+    pipeline::outdir::check_replaceable(&args.out, args.force, &OWNED)?;
+    let fingerprint = format!(
+        "toposafe {} reproduce: runs {runs}, compat {}, from_published {:?}, split_seed {}",
+        env!("CARGO_PKG_VERSION"),
+        args.compat.profile().name(),
+        published.as_ref().map(|p| p.origin.clone()),
+        args.split_seed
+    );
+    let staging = Staging::open(&args.out, &fingerprint)?;
+    if staging.resumed {
+        eprintln!(
+            "reproduce: resuming the interrupted run in {}",
+            staging.dir().display()
+        );
+    }
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
         .build()
@@ -138,14 +163,14 @@ pub fn run(args: Args) -> Result<()> {
             compat,
             runs,
             threads,
-            &staging,
+            staging.dir(),
             t_start,
             started_unix,
         )
     });
     match result {
         Ok(timings) => {
-            publish(&staging, &args.out)?;
+            staging.publish()?;
             eprintln!("stage timings (wall, s):");
             for t in &timings {
                 eprintln!("  {:<34} {:>8.2}  {}", t.stage, t.seconds, t.status);
@@ -159,66 +184,16 @@ pub fn run(args: Args) -> Result<()> {
             Ok(())
         }
         Err(e) => {
-            let _ = std::fs::remove_dir_all(&staging);
+            eprintln!(
+                "reproduce: stopped; its partial work stays in {} (rerun the same command to resume)",
+                staging.dir().display()
+            );
             Err(e)
         }
     }
 }
 
 /// Refuses a non-empty output folder unless `force`.
-fn check_out(out: &Path, force: bool) -> Result<()> {
-    if out.is_file() {
-        return Err(bad_input_msg(format!(
-            "--out {}: is a file, expected a folder",
-            out.display()
-        )));
-    }
-    let non_empty = std::fs::read_dir(out)
-        .map(|mut d| d.next().is_some())
-        .unwrap_or(false);
-    if non_empty && !force {
-        let what = if out.join("report.html").exists() || out.join("provenance.json").exists() {
-            "holds another run's results"
-        } else {
-            "exists and is not empty"
-        };
-        return Err(bad_input_msg(format!(
-            "--out {}: {what}; choose another folder or pass --force to replace it",
-            out.display()
-        )));
-    }
-    Ok(())
-}
-
-fn staging_dir(out: &Path) -> Result<PathBuf> {
-    let name = out
-        .file_name()
-        .map(|n| n.to_string_lossy().into_owned())
-        .unwrap_or_else(|| "reproduce-out".into());
-    let parent = out
-        .parent()
-        .filter(|p| !p.as_os_str().is_empty())
-        .unwrap_or(Path::new("."));
-    let dir = parent.join(format!(".{name}.partial-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).with_context(|| format!("creating {}", dir.display()))?;
-    Ok(dir)
-}
-
-/// Moves the finished staging folder to `out` (replacing an old one, which --force allowed).
-fn publish(staging: &Path, out: &Path) -> Result<()> {
-    if out.exists() {
-        let old = staging.with_extension("old");
-        std::fs::rename(out, &old).with_context(|| format!("moving away {}", out.display()))?;
-        std::fs::rename(staging, out).with_context(|| format!("renaming to {}", out.display()))?;
-        let _ = std::fs::remove_dir_all(&old);
-    } else {
-        std::fs::rename(staging, out).with_context(|| format!("renaming to {}", out.display()))?;
-    }
-    Ok(())
-}
-
-#[allow(clippy::too_many_arguments)]
 #[allow(clippy::too_many_arguments)]
 fn build(
     args: &Args,

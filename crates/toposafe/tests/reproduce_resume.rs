@@ -1,0 +1,94 @@
+//! `reproduce` killed with SIGKILL part way through its simulations, then rerun with the same
+//! command, resumes from its staging folder (`.<out>.staging`, see `pipeline::outdir`) and gives
+//! the same report tables, byte for byte, as an uninterrupted run. Expected values: the
+//! uninterrupted run of the same binary (the property under test is "interruption changes
+//! nothing"; the tables' agreement with the paper is checked by `reproduce_published.rs`).
+
+use std::path::Path;
+use std::process::{Command, Stdio};
+use std::time::{Duration, Instant};
+
+const ARGS: [&str; 5] = ["reproduce", "--runs", "200", "--threads", "2"];
+
+fn run_to_end(out: &Path) -> String {
+    let o = Command::new(env!("CARGO_BIN_EXE_toposafe"))
+        .args(ARGS)
+        .arg("--out")
+        .arg(out)
+        .output()
+        .expect("run toposafe");
+    let err = String::from_utf8_lossy(&o.stderr).into_owned();
+    assert!(o.status.success(), "{err}");
+    err
+}
+
+fn tables(out: &Path) -> Vec<(String, Vec<u8>)> {
+    let mut v: Vec<(String, Vec<u8>)> = std::fs::read_dir(out.join("tables"))
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| !p.to_string_lossy().contains("timing"))
+        .map(|p| {
+            (
+                p.file_name().unwrap().to_string_lossy().into_owned(),
+                std::fs::read(&p).unwrap(),
+            )
+        })
+        .collect();
+    v.sort();
+    v
+}
+
+#[test]
+fn killed_then_rerun_gives_the_uninterrupted_tables() {
+    let dir = testkit::temp_dir("reproduce-resume");
+    let whole = dir.join("whole");
+    run_to_end(&whole);
+
+    let out = dir.join("resumed");
+    let staging = dir.join(".resumed.staging");
+    let mut child = Command::new(env!("CARGO_BIN_EXE_toposafe"))
+        .args(ARGS)
+        .arg("--out")
+        .arg(&out)
+        .stderr(Stdio::null())
+        .spawn()
+        .expect("spawn");
+    // Kill once the first chunk of the collision runs is on disk (or the deadlock runs started).
+    let t0 = Instant::now();
+    let progress = || {
+        let chunks = staging.join("data/collision/chunks");
+        std::fs::read_dir(&chunks).is_ok_and(|mut d| d.next().is_some())
+            || staging.join("data/deadlock").exists()
+    };
+    while !progress() {
+        assert!(
+            child.try_wait().unwrap().is_none(),
+            "the run ended before it could be interrupted"
+        );
+        assert!(
+            t0.elapsed() < Duration::from_secs(120),
+            "no progress in 120 s"
+        );
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    child.kill().unwrap(); // SIGKILL
+    child.wait().unwrap();
+    assert!(!out.exists(), "no output folder after the kill");
+    assert!(
+        staging.join("staging.json").is_file(),
+        "the staging folder is kept"
+    );
+
+    let err = run_to_end(&out);
+    assert!(err.contains("resuming"), "{err}");
+    assert!(!staging.exists(), "the staging folder became the output");
+    let (a, b) = (tables(&whole), tables(&out));
+    assert!(!a.is_empty());
+    assert_eq!(
+        a.iter().map(|t| &t.0).collect::<Vec<_>>(),
+        b.iter().map(|t| &t.0).collect::<Vec<_>>()
+    );
+    for ((name, x), (_, y)) in a.iter().zip(&b) {
+        assert!(x == y, "tables/{name} differs after the interruption");
+    }
+}
