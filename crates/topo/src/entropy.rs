@@ -7,23 +7,14 @@
 //! without any positive length (no points, one point, or all points equal) has entropy 0. The
 //! result is never `-0.0`.
 
-use crate::barcode::Barcode;
+use crate::barcode::{Barcode, InfiniteBar};
 use crate::mst::{PrimScratch, prim_lengths_and_diameter};
-use crate::numpy;
+use vocab::numpy;
 
-/// What to do with the infinite H0 bar.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
-pub enum InfiniteBar {
-    /// Cap its death at the cloud's diameter (the paper's choice, the default).
-    #[default]
-    Cap,
-    /// Leave it out of the entropy.
-    Drop,
-}
-
-/// Options of [`persistent_entropy`].
+/// Options of [`persistent_entropy`] and [`barcode_entropy`]. `Default` is [`EntropyOptions::paper`].
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct EntropyOptions {
+    /// Whether the infinite H0 bar enters the entropy capped at the diameter, or not at all.
     pub infinite_bar: InfiniteBar,
     /// Round the entropy to this many decimals with numpy's rule ([`numpy::round`]); `None` keeps
     /// full precision.
@@ -54,8 +45,17 @@ impl Default for EntropyOptions {
     }
 }
 
-/// Persistent entropy of bar `lengths` given in gudhi's order (see the module doc).
+/// Persistent entropy in nats of bar `lengths` given in gudhi's order (see the module doc).
 /// Non-positive lengths are skipped; 0 if none is left. Unrounded.
+///
+/// ```
+/// // The paper's worked example: lengths 1, 1, 2, 2, 8 give ln 3.5 nats ("PE = 1.25").
+/// let pe = topo::entropy_of_lengths(&[1.0, 1.0, 2.0, 2.0, 8.0]);
+/// assert!((pe - 3.5f64.ln()).abs() < 1e-15);
+/// // n equal lengths give ln n; no positive length gives 0.
+/// assert!((topo::entropy_of_lengths(&[2.0; 4]) - 4f64.ln()).abs() < 1e-15);
+/// assert_eq!(topo::entropy_of_lengths(&[0.0, 0.0]), 0.0);
+/// ```
 pub fn entropy_of_lengths(lengths: &[f64]) -> f64 {
     let mut buf = Vec::with_capacity(lengths.len());
     buf.extend(lengths.iter().copied().filter(|&l| l > 0.0));
@@ -86,7 +86,17 @@ fn finish(pe: f64, opts: &EntropyOptions) -> f64 {
     }
 }
 
-/// Persistent entropy of a barcode (any dimension) with the given options.
+/// Persistent entropy in nats of a barcode (any dimension) with the given options: the lengths of
+/// [`Barcode::lengths`] through [`entropy_of_lengths`], then the optional rounding.
+///
+/// ```
+/// use topo::{EntropyOptions, barcode_entropy, h0_barcode, persistent_entropy};
+///
+/// let points = [[0.0, 0.0], [3.0, 0.0], [3.0, 4.0]];
+/// let opts = EntropyOptions::unrounded();
+/// let pe = barcode_entropy(&h0_barcode(&points), &opts);
+/// assert_eq!(pe.to_bits(), persistent_entropy(&points, &opts).to_bits());
+/// ```
 pub fn barcode_entropy(barcode: &Barcode, opts: &EntropyOptions) -> f64 {
     finish(
         entropy_of_lengths(&barcode.lengths(opts.infinite_bar)),
@@ -144,7 +154,23 @@ fn sort_positive(values: &mut [f64]) {
 }
 
 /// Reusable scratch space for computing many entropies of large clouds without allocating
-/// (clouds of up to 32 points never allocate anyway).
+/// (clouds of up to 32 points never allocate anyway). Its results are bit-identical to
+/// [`persistent_entropy`]'s.
+///
+/// ```
+/// use topo::{EntropyOptions, EntropyWorkspace, persistent_entropy};
+///
+/// // 40 points 1 m apart on a line: 39 MST edges of 1 m and a diameter of 39 m, so the capped
+/// // lengths are 39 ones and 39, L = 78 and PE = (39/78) ln 78 + (1/2) ln 2 = (1/2) ln 156 nats.
+/// let opts = EntropyOptions::unrounded();
+/// let mut ws = EntropyWorkspace::new();
+/// for shift in [0.0, 10.0, -3.5] {
+///     let cloud: Vec<[f64; 2]> = (0..40).map(|i| [i as f64 + shift, 2.0]).collect();
+///     let pe = ws.persistent_entropy(&cloud, &opts);
+///     assert_eq!(pe.to_bits(), persistent_entropy(&cloud, &opts).to_bits());
+///     assert!((pe - 0.5 * 156f64.ln()).abs() < 1e-12);
+/// }
+/// ```
 #[derive(Default, Debug, Clone)]
 pub struct EntropyWorkspace {
     xs: Vec<f64>,
@@ -155,6 +181,7 @@ pub struct EntropyWorkspace {
 }
 
 impl EntropyWorkspace {
+    /// An empty workspace; its buffers grow to the largest cloud seen.
     pub fn new() -> Self {
         Self::default()
     }
@@ -184,9 +211,30 @@ impl EntropyWorkspace {
     }
 }
 
-/// Persistent entropy of the H0 Vietoris-Rips barcode of `points` (see the module doc for the
-/// exact arithmetic). Equals [`barcode_entropy`] of [`crate::h0_barcode`], without building the
-/// barcode.
+/// Persistent entropy in nats of the H0 Vietoris-Rips barcode of `points` (coordinates in any one
+/// length unit; the entropy does not depend on it). See the module doc for the exact arithmetic;
+/// fewer than two distinct points give 0. Equals [`barcode_entropy`] of [`crate::h0_barcode`],
+/// without building the barcode.
+///
+/// ```
+/// use topo::{EntropyOptions, InfiniteBar, persistent_entropy};
+///
+/// // A 3-4-5 right triangle: MST edges 3 and 4, diameter 5, so the capped lengths are 3, 4, 5
+/// // and PE = -(1/4 ln 1/4 + 1/3 ln 1/3 + 5/12 ln 5/12) = 1.07755... nats.
+/// let points = [[0.0, 0.0], [3.0, 0.0], [3.0, 4.0]];
+/// let exact: f64 = [3.0f64, 4.0, 5.0].iter().map(|l| -(l / 12.0) * (l / 12.0).ln()).sum();
+/// let pe = persistent_entropy(&points, &EntropyOptions::unrounded());
+/// assert!((pe - exact).abs() < 1e-15);
+/// // The paper's mode rounds to 4 decimals.
+/// assert_eq!(persistent_entropy(&points, &EntropyOptions::paper()), 1.0776);
+/// // Dropping the infinite bar leaves lengths 3 and 4.
+/// let drop = EntropyOptions { infinite_bar: InfiniteBar::Drop, round: None };
+/// let p = 3.0 / 7.0f64;
+/// let pe = persistent_entropy(&points, &drop);
+/// assert!((pe - (-p * p.ln() - (1.0 - p) * (1.0 - p).ln())).abs() < 1e-15);
+/// // One point, or all points equal: no positive length, entropy 0.
+/// assert_eq!(persistent_entropy(&[[1.0, 2.0]; 3], &EntropyOptions::paper()), 0.0);
+/// ```
 pub fn persistent_entropy(points: &[[f64; 2]], opts: &EntropyOptions) -> f64 {
     if points.len() > STACK_POINTS {
         return EntropyWorkspace::new().persistent_entropy(points, opts);

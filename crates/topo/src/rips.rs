@@ -8,7 +8,23 @@ use crate::mst::{PrimScratch, prim_lengths_and_diameter};
 /// Euclidean length). The finite bars are `[0, l]` for the n-1 Euclidean MST edge lengths `l`,
 /// zero lengths (duplicate points) dropped, sorted by increasing `l`; one infinite bar `[0, inf)`
 /// for n >= 1; an empty barcode for no points. Equals gudhi 3.11's `RipsComplex` +
-/// `persistence()` + `persistence_intervals_in_dimension(0)`, bit for bit.
+/// `persistence()` + `persistence_intervals_in_dimension(0)`, bit for bit. Deaths and the
+/// diameter are in the unit of the coordinates.
+///
+/// ```
+/// use topo::{Bar, h0_barcode};
+///
+/// // Distances 3, 4 and 5: the MST keeps 3 and 4, the diameter is 5.
+/// let bc = h0_barcode(&[[0.0, 0.0], [3.0, 4.0], [3.0, 0.0]]);
+/// assert_eq!(bc.dimension, 0);
+/// assert_eq!(bc.finite, [Bar { birth: 0.0, death: 3.0 }, Bar { birth: 0.0, death: 4.0 }]);
+/// assert_eq!(bc.infinite, [Bar { birth: 0.0, death: f64::INFINITY }]);
+/// assert_eq!(bc.diameter, 5.0);
+///
+/// // A duplicate point adds a zero-length bar, which is not kept; no point, no bar.
+/// assert_eq!(h0_barcode(&[[1.0, 1.0], [1.0, 1.0]]).finite, []);
+/// assert!(h0_barcode(&[]).is_empty());
+/// ```
 pub fn h0_barcode(points: &[[f64; 2]]) -> Barcode {
     let n = points.len();
     let mut xs = vec![0.0f64; n];

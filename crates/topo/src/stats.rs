@@ -3,7 +3,7 @@
 //! `scipy.stats.iqr`, `np.percentile`, `scipy.stats.kurtosis` / `skew` (defaults: Fisher, biased)
 //! and statsmodels `acf(x, nlags=1)[1]`.
 
-use crate::numpy;
+use vocab::numpy;
 
 /// Statistics of one series (e.g. the per-step persistent entropies of a run).
 ///
@@ -42,7 +42,31 @@ pub struct SeriesStats {
     pub acf1: f64,
 }
 
-/// Computes [`SeriesStats`] of `values` (in order; order matters only for `acf1`).
+/// Computes [`SeriesStats`] of `values` (in order; order matters only for `acf1`). The statistics
+/// are in the unit of the values (nats for an entropy series), except the unitless `kurtosis`,
+/// `skewness` and `acf1`.
+///
+/// ```
+/// let s = topo::series_stats(&[1.0, 2.0, 3.0, 4.0]);
+/// assert_eq!((s.steps, s.mean, s.median), (4, 2.5, 2.5));
+/// // Population std: sqrt(((1.5^2 + 0.5^2) * 2) / 4) = sqrt(1.25).
+/// assert_eq!(s.std, 1.25f64.sqrt());
+/// // Linear percentiles at ranks 0.3, 0.75, 2.25 and 2.7 of 0..=3.
+/// assert_eq!((s.p10, s.p25, s.p75, s.p90), (1.3, 1.75, 3.25, 3.7));
+/// assert_eq!((s.iqr, s.range), (1.5, 3.0));
+/// // Symmetric: skewness 0; Fisher kurtosis m4 / m2^2 - 3 = 2.5625 / 1.5625 - 3 = -1.36.
+/// assert_eq!(s.skewness, 0.0);
+/// assert!((s.kurtosis + 1.36).abs() < 1e-15);
+/// // d = -1.5, -0.5, 0.5, 1.5: acf1 = (0.75 - 0.25 + 0.75) / 5 = 0.25.
+/// assert_eq!(s.acf1, 0.25);
+///
+/// // A constant series has no defined kurtosis, skewness or acf1 (as scipy and statsmodels).
+/// let c = topo::series_stats(&[2.0; 5]);
+/// assert_eq!(c.std, 0.0);
+/// assert!(c.kurtosis.is_nan() && c.skewness.is_nan() && c.acf1.is_nan());
+/// // An empty series: everything but `steps` is NaN.
+/// assert!(topo::series_stats(&[]).mean.is_nan());
+/// ```
 pub fn series_stats(values: &[f64]) -> SeriesStats {
     let n = values.len();
     if n == 0 {
