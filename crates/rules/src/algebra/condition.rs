@@ -8,8 +8,10 @@ use std::fmt;
 /// `x > t` (a right branch, a lower bound).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize)]
 pub enum Op {
+    /// `x <= threshold`; serialised as `"<="`.
     #[serde(rename = "<=")]
     Le,
+    /// `x > threshold`; serialised as `">"`.
     #[serde(rename = ">")]
     Gt,
 }
@@ -34,15 +36,34 @@ impl Op {
 }
 
 /// `x[feature] op threshold`, where `feature` is the column index and `name` its display name.
+/// A NaN value satisfies neither `<=` nor `>`, so a condition and its [`negated`](Self::negated)
+/// form are complements only on non-NaN values.
+///
+/// ```
+/// use rules::{Condition, Op};
+///
+/// let c = Condition::new(1, "meanEntropy", Op::Gt, 2.68);
+/// assert!(c.holds(&[0.0, 2.7]));
+/// assert!(!c.holds(&[0.0, 2.68])); // strict
+/// assert!(!c.holds(&[0.0, f64::NAN]) && !c.negated().holds(&[0.0, f64::NAN]));
+/// assert!(!c.holds(&[0.0])); // the row has no column 1
+/// assert_eq!(c.to_string(), "meanEntropy > 2.68");
+/// assert_eq!(c.negated().display_with(Some(1)), "meanEntropy <= 2.7");
+/// ```
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Condition {
+    /// Column index of the feature in the rows the condition is evaluated on.
     pub feature: usize,
+    /// Display name of the feature (only used for printing; evaluation uses `feature`).
     pub name: String,
+    /// The comparison.
     pub op: Op,
+    /// The threshold, in the feature's unit; finite for every parsed or fitted rule.
     pub threshold: f64,
 }
 
 impl Condition {
+    /// `x[feature] op threshold`, printed with `name`.
     pub fn new(feature: usize, name: impl Into<String>, op: Op, threshold: f64) -> Self {
         Condition {
             feature,

@@ -4,6 +4,7 @@ use super::error::RuleError;
 
 /// Row access to a feature matrix (rows = samples, columns = features).
 pub trait Rows {
+    /// Number of rows (samples).
     fn n_rows(&self) -> usize;
     /// Row `i` (`i < n_rows()`).
     fn row(&self, i: usize) -> &[f64];
@@ -47,6 +48,14 @@ impl Rows for Vec<Vec<f64>> {
 }
 
 /// A row-major flat matrix: row i is `data[i*n_features .. (i+1)*n_features]`.
+///
+/// ```
+/// use rules::{FlatRows, Rows};
+///
+/// let m = FlatRows::new(&[1.0, 2.0, 3.0, 4.0, 5.0, 6.0], 3).unwrap();
+/// assert_eq!((m.n_rows(), m.row(1)), (2, &[4.0, 5.0, 6.0][..]));
+/// assert!(FlatRows::new(&[1.0, 2.0], 3).is_err()); // not a whole number of rows
+/// ```
 #[derive(Debug, Clone, Copy)]
 pub struct FlatRows<'a> {
     data: &'a [f64],
@@ -67,6 +76,7 @@ impl<'a> FlatRows<'a> {
         Ok(FlatRows { data, n_features })
     }
 
+    /// Columns per row.
     pub fn n_features(&self) -> usize {
         self.n_features
     }

@@ -9,7 +9,8 @@ use serde::{Deserialize, Serialize};
 pub use vocab::Confusion;
 use vocab::ZeroDivision;
 
-/// Every rule ratio with a zero denominator is 0 (scikit-learn's `zero_division=0`).
+/// The 0/0 rule of every rule ratio: a zero denominator gives 0 (scikit-learn's
+/// `zero_division=0`), e.g. the coverage of a rule on data without a positive row.
 pub const Z: ZeroDivision = ZeroDivision::Zero;
 
 /// Counts from predicted flags (rule fires) and true flags (row is of the positive class); the two
@@ -48,7 +49,23 @@ pub fn confusion_from_pm1<T: Copy + Into<f64>>(
 }
 
 /// The paper's rule metrics of `c`: coverage C = TP/(TP+FN), error E = FP/(TN+FP), relevance
-/// C·(1 − E), precision, and the union code's "error" FP/(FP+TP).
+/// C·(1 − E), precision, and the union code's "error" FP/(FP+TP); fractions in [0, 1], 0 for a
+/// zero denominator ([`RULE_ZERO_DIVISION`](crate::RULE_ZERO_DIVISION)).
+///
+/// ```
+/// use rules::{Condition, Op, Rule, confusion_from_pm1, rule_metrics};
+///
+/// // Labels ±1, +1 = the good outcome; the rule scopes the +1 class.
+/// let x = vec![vec![0.1], vec![0.6], vec![0.9], vec![0.7], vec![0.2]];
+/// let y = [1, 1, -1, 1, -1];
+/// let rule = Rule::single(Condition::new(0, "x", Op::Gt, 0.5));
+/// let fired = rule.evaluate(&x).unwrap(); // rows 1, 2, 3
+/// let c = confusion_from_pm1(&fired, &y, 1).unwrap();
+/// assert_eq!((c.tp, c.fp, c.tn, c.fn_), (2, 1, 1, 1));
+/// let m = rule_metrics(&c);
+/// assert_eq!((m.coverage, m.error_fpr, m.relevance), (2.0 / 3.0, 0.5, 1.0 / 3.0));
+/// assert_eq!((m.precision, m.error_fdr), (2.0 / 3.0, 1.0 / 3.0));
+/// ```
 pub fn rule_metrics(c: &Confusion) -> RuleMetrics {
     let coverage = c.tpr(Z);
     let error_fpr = c.fpr(Z);
@@ -65,6 +82,7 @@ pub fn rule_metrics(c: &Confusion) -> RuleMetrics {
 /// The paper's rule metrics with their confusion counts.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct RuleMetrics {
+    /// The counts the ratios are computed from (positive = the class the rule scopes).
     pub confusion: Confusion,
     /// C = TP/(TP+FN).
     pub coverage: f64,

@@ -10,6 +10,27 @@ use std::fmt;
 /// upper bound (`<=`, the smallest one given) and one lower bound (`>`, the largest one given),
 /// sorted by (feature index, op) with `<=` before `>`. Two rules are equal iff they are the same
 /// set of bounds. The empty rule is `true` (fires everywhere).
+///
+/// ```
+/// use rules::{Condition, Op, Rule};
+///
+/// let names = ["meanEntropy", "medianEntropy"];
+/// let rule = Rule::parse("meanEntropy > 2.68 and medianEntropy <= 2.75 and meanEntropy > 2.6", &names)
+///     .unwrap();
+/// // Canonical: the looser lower bound 2.6 is dropped, conditions sorted by feature.
+/// assert_eq!(rule.to_string(), "meanEntropy > 2.68 and medianEntropy <= 2.75");
+/// assert_eq!(rule, Rule::new([
+///     Condition::new(1, "medianEntropy", Op::Le, 2.75),
+///     Condition::new(0, "meanEntropy", Op::Gt, 2.68),
+/// ]));
+///
+/// // Evaluation on rows of feature values: every condition must hold; NaN fails.
+/// let rows = vec![vec![2.7, 2.7], vec![2.7, 2.8], vec![2.5, 2.7], vec![f64::NAN, 2.7]];
+/// assert_eq!(rule.evaluate(&rows).unwrap(), [true, false, false, false]);
+/// // A rule that uses a column the data lacks is an error, not a silent `false`.
+/// assert!(rule.evaluate(&vec![vec![2.7]]).is_err());
+/// assert!(Rule::always().fires(&[]));
+/// ```
 #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
 #[serde(from = "Vec<Condition>", into = "Vec<Condition>")]
 pub struct Rule {
@@ -19,7 +40,9 @@ pub struct Rule {
 /// The bounds a rule puts on one feature: `lower < x <= upper` (either side may be absent).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Interval {
+    /// Column index of the feature.
     pub feature: usize,
+    /// Display name of the feature.
     pub name: String,
     /// Strict lower bound (`x > lower`).
     pub lower: Option<f64>,
@@ -69,10 +92,12 @@ impl Rule {
         &self.conditions
     }
 
+    /// Number of canonical conditions (at most two per feature).
     pub fn len(&self) -> usize {
         self.conditions.len()
     }
 
+    /// Whether this is the always-firing rule `true`.
     pub fn is_empty(&self) -> bool {
         self.conditions.is_empty()
     }

@@ -8,21 +8,40 @@ use std::fmt;
 
 /// A logical OR of rules (in the given order; duplicates are allowed, they change nothing).
 /// The empty set never fires.
+///
+/// ```
+/// use rules::{Rule, RuleSet};
+///
+/// let names = ["x", "y"];
+/// let set = RuleSet::new(vec![
+///     Rule::parse("x > 1", &names).unwrap(),
+///     Rule::parse("y <= 0 and x > 0", &names).unwrap(),
+/// ]);
+/// let rows = vec![vec![2.0, 5.0], vec![0.5, -1.0], vec![0.5, 5.0]];
+/// assert_eq!(set.evaluate(&rows).unwrap(), [true, true, false]);
+/// assert_eq!(set.votes(&[2.0, -1.0]), 2);
+/// assert_eq!(set.to_string(), "(x > 1.0) or (x > 0.0 and y <= 0.0)");
+/// assert!(!RuleSet::default().fires(&[2.0, 5.0]));
+/// ```
 #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
 #[serde(transparent)]
 pub struct RuleSet {
+    /// The disjuncts, in evaluation and display order.
     pub rules: Vec<Rule>,
 }
 
 impl RuleSet {
+    /// The OR of `rules`, kept as given (no de-duplication).
     pub fn new(rules: Vec<Rule>) -> Self {
         RuleSet { rules }
     }
 
+    /// Number of rules.
     pub fn len(&self) -> usize {
         self.rules.len()
     }
 
+    /// Whether the set has no rule (and so never fires).
     pub fn is_empty(&self) -> bool {
         self.rules.is_empty()
     }

@@ -16,6 +16,26 @@ use serde::Serialize;
 /// Anchors for tabular data, fitted on a training set (the sampling distribution and the quartile
 /// cuts). Explanations are a pure function of (training data, classifier, point, config, seed,
 /// point index).
+///
+/// ```
+/// use rules::anchors::{AnchorConfig, AnchorExplainer};
+///
+/// // 40 training rows: x = 0, 0.025, ..., 0.975 and an irrelevant feature.
+/// let names = vec!["x".to_string(), "noise".to_string()];
+/// let train: Vec<f64> = (0..40).flat_map(|i| [i as f64 / 40.0, ((i * 7) % 10) as f64]).collect();
+/// let explainer = AnchorExplainer::new(names, &train).unwrap();
+/// // Quartiles of x (numpy linear percentiles): the candidate thresholds.
+/// assert_eq!(explainer.cuts(0), [0.24375, 0.4875, 0.73125]);
+///
+/// // The black box: +1 (good outcome) iff x >= 0.5.
+/// let model = |row: &[f64]| if row[0] >= 0.5 { 1i8 } else { -1 };
+/// let e = explainer.explain(&[0.9, 3.0], &model, &AnchorConfig::default(), 7, 0).unwrap();
+/// assert_eq!(e.label, 1);
+/// // Every training row above the median of x is labelled +1, so that bound alone is an anchor.
+/// assert_eq!(e.rule.to_string(), "x > 0.4875");
+/// assert_eq!(e.display(), "x > 0.49");
+/// assert!(e.valid && e.precision == 1.0);
+/// ```
 #[derive(Debug, Clone)]
 pub struct AnchorExplainer {
     names: Vec<String>,
@@ -38,8 +58,9 @@ pub struct Explanation {
     pub precision: f64,
     /// Coverage estimate on resampled training rows (1 for the empty anchor).
     pub coverage: f64,
-    /// Precision and coverage of each prefix, in insertion order.
+    /// Precision of each prefix of the anchor, in insertion order (the last is `precision`).
     pub prefix_precision: Vec<f64>,
+    /// Coverage of each prefix of the anchor, in insertion order (the last is `coverage`).
     pub prefix_coverage: Vec<f64>,
     /// False when no candidate met the threshold and the best candidate was returned instead.
     pub valid: bool,
@@ -87,10 +108,12 @@ impl AnchorExplainer {
         Ok(AnchorExplainer { names, disc, pool })
     }
 
+    /// The feature names, one per column.
     pub fn feature_names(&self) -> &[String] {
         &self.names
     }
 
+    /// Number of features (columns).
     pub fn n_features(&self) -> usize {
         self.names.len()
     }

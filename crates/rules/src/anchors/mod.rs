@@ -7,6 +7,30 @@
 //!
 //! The paper's local-rule procedure is in [`border`] (border points of a region) and [`union`]
 //! (de-duplicated anchors, their union and its metrics, the compliant rule).
+//!
+//! ```
+//! use rules::anchors::union::{Thresholds, distinct_anchors, evaluate, union_of};
+//! use rules::anchors::{AnchorConfig, AnchorExplainer};
+//!
+//! let names = vec!["x".to_string(), "noise".to_string()];
+//! let train: Vec<f64> = (0..40).flat_map(|i| [i as f64 / 40.0, ((i * 7) % 10) as f64]).collect();
+//! let model = |row: &[f64]| if row[0] >= 0.5 { 1i8 } else { -1 };
+//! let explainer = AnchorExplainer::new(names, &train).unwrap();
+//!
+//! // Explain three points (point i uses the stream (seed 7, i)); the third is labelled -1.
+//! let points = [0.9, 3.0, 0.6, 8.0, 0.2, 1.0];
+//! let explained = explainer.explain_many(&points, &model, &AnchorConfig::paper(), 7).unwrap();
+//! let explained: Vec<(usize, _)> = explained.into_iter().enumerate().collect();
+//!
+//! // The distinct +1 anchors, ORed, measured against the labels (positive = +1).
+//! let anchors = distinct_anchors(&explained, Thresholds::Exact);
+//! let union = union_of(&anchors);
+//! assert_eq!(union.to_string(), "(x > 0.73125) or (x > 0.4875)");
+//! let labels: Vec<i8> = train.chunks(2).map(|row| model(row)).collect();
+//! let m = evaluate(&union, &train, 2, &labels).unwrap();
+//! assert_eq!((m.confusion.tp, m.confusion.fp, m.confusion.tn, m.confusion.fn_), (20, 0, 20, 0));
+//! assert_eq!((m.coverage, m.error_fpr, m.error_fdr), (1.0, 0.0, 0.0));
+//! ```
 
 mod beam;
 mod bounds;
@@ -28,4 +52,7 @@ pub use error::AnchorError;
 pub use explainer::{AnchorExplainer, Explanation};
 
 pub mod border;
+// `union.rs` is being moved by another change; until then its two undocumented items
+// (`UnionMetrics::confusion`, `UnionMetrics::from_confusion`) are exempt from `missing_docs`.
+#[allow(missing_docs)]
 pub mod union;

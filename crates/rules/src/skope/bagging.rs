@@ -16,6 +16,7 @@ pub struct TreeDraw {
 }
 
 impl TreeDraw {
+    /// The tree splitter's generator (`rand_r` seeded from `tree_seed`).
     pub fn splitter_rng(&self) -> RandR {
         RandR::for_tree_seed(self.tree_seed)
     }
@@ -24,11 +25,17 @@ impl TreeDraw {
 /// Sizes and switches of one ensemble.
 #[derive(Debug, Clone, Copy)]
 pub struct BagSpec {
+    /// Rows of the training data.
     pub n_rows: usize,
+    /// Columns of the training data.
     pub n_features: usize,
+    /// Rows drawn per tree (already resolved from a fraction).
     pub max_samples: usize,
+    /// Columns drawn per tree (already resolved from a fraction).
     pub max_features: usize,
+    /// Draw rows with replacement.
     pub bootstrap: bool,
+    /// Draw columns with replacement.
     pub bootstrap_features: bool,
 }
 

@@ -29,6 +29,7 @@ pub enum Criterion {
 /// Growth limits of one tree.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct TreeParams {
+    /// Gini for a classification tree, squared error for a regression tree.
     pub criterion: Criterion,
     /// None = unlimited depth.
     pub max_depth: Option<usize>,
@@ -43,10 +44,15 @@ pub struct TreeParams {
 pub struct Node {
     /// (feature column, threshold): rows with `x <= threshold` go to `left`, others to `right`.
     pub split: Option<(usize, f64)>,
+    /// Index in [`Tree::nodes`] of the `x <= threshold` child (meaningless for a leaf).
     pub left: usize,
+    /// Index in [`Tree::nodes`] of the `x > threshold` child (meaningless for a leaf).
     pub right: usize,
+    /// Rows with non-zero weight reaching the node.
     pub n_samples: usize,
+    /// Sum of their weights (bagging multiplicities).
     pub weighted_n_samples: f64,
+    /// The criterion's impurity of the node (Gini index, or weighted variance of y).
     pub impurity: f64,
     /// Classification: weighted fraction of class 1; regression: weighted mean of y.
     pub value: f64,
@@ -55,6 +61,7 @@ pub struct Node {
 /// A fitted tree; node 0 is the root, nodes are numbered in depth-first (left first) order.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Tree {
+    /// The nodes, root first.
     pub nodes: Vec<Node>,
 }
 

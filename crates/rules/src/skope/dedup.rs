@@ -1,7 +1,7 @@
 //! skope-rules' semantic de-duplication: a recursive 3-way clustering of the rules on their most
 //! frequent feature (upper-bounded / lower-bounded / not used), keeping the best-F1 rule per cluster.
 
-use super::model::ScoredRule;
+use super::scored::ScoredRule;
 use crate::algebra::Op;
 
 /// The generic column name skope-rules orders and counts terms by.

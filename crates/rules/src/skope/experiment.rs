@@ -20,6 +20,7 @@ pub enum Target {
 }
 
 impl Target {
+    /// Snake-case name, as serialised (`"bad_outcome"`, `"good_outcome"`).
     pub fn name(self) -> &'static str {
         match self {
             Target::BadOutcome => "bad_outcome",
@@ -41,15 +42,23 @@ impl Target {
 pub struct TableMetrics {
     /// Number of rules (summed for the average row).
     pub n_rules: usize,
+    /// Accuracy (TP+TN)/N, a fraction in [0, 1].
     pub acc: f64,
+    /// F1 = 2TP/(2TP+FP+FN).
     pub f1: f64,
+    /// TP/(TP+FN).
     pub tpr: f64,
+    /// FP/(FP+TN).
     pub fpr: f64,
+    /// FN/(FN+TP).
     pub fnr: f64,
+    /// TN/(TN+FP).
     pub tnr: f64,
 }
 
 impl TableMetrics {
+    /// The metrics of `c`, each 0 when its denominator is 0
+    /// ([`RULE_ZERO_DIVISION`](crate::RULE_ZERO_DIVISION)).
     pub fn from_confusion(n_rules: usize, c: &Confusion) -> Self {
         TableMetrics {
             n_rules,
@@ -80,17 +89,24 @@ impl TableMetrics {
 /// One searched model and its test evaluation.
 #[derive(Debug, Clone, Serialize)]
 pub struct ModelReport {
+    /// The class the model's rules scope (its positive class).
     pub target: Target,
+    /// The hyper-parameter search on the training rows and the refitted model.
     pub search: SearchResult,
+    /// The model's confusion counts on the test rows, positive = `target`.
     pub test: Confusion,
+    /// Table 1 metrics of `test`.
     pub metrics: TableMetrics,
 }
 
 /// Both models and the averaged row.
 #[derive(Debug, Clone, Serialize)]
 pub struct ExperimentReport {
+    /// The model scoping label −1.
     pub bad_outcome: ModelReport,
+    /// The model scoping label +1.
     pub good_outcome: ModelReport,
+    /// The Table 1 row: [`TableMetrics::average`] of the two.
     pub average: TableMetrics,
 }
 
@@ -111,11 +127,12 @@ pub fn run_experiment<R: Rows + Sync + ?Sized>(
             .predict(test_x)
             .map_err(|e| SkopeError::Param(format!("test data: {e}")))?;
         let truth: Vec<bool> = test_y.iter().map(|&l| l == target.label()).collect();
-        let test =
-            crate::algebra::confusion_from_flags(&pred, &truth).map_err(|_| SkopeError::LengthMismatch {
+        let test = crate::algebra::confusion_from_flags(&pred, &truth).map_err(|_| {
+            SkopeError::LengthMismatch {
                 rows: pred.len(),
                 labels: truth.len(),
-            })?;
+            }
+        })?;
         let metrics = TableMetrics::from_confusion(s.model.rules.len(), &test);
         Ok(ModelReport {
             target,

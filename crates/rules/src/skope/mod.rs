@@ -16,11 +16,13 @@ mod matrix;
 mod model;
 pub mod numpy_rng;
 mod params;
+mod scored;
 mod search;
 
 pub use bagging::{BagSpec, TreeDraw, draw_tree, ensemble_seeds};
 pub use error::SkopeError;
 pub use experiment::{ExperimentReport, ModelReport, TableMetrics, Target, run_experiment};
-pub use model::{ScoredRule, SkopeRules};
+pub use model::SkopeRules;
 pub use params::{MaxSamples, OobMode, SkopeParams};
+pub use scored::ScoredRule;
 pub use search::{Config, SearchParams, SearchResult, SearchSpace, kfold, sample_configs, search};

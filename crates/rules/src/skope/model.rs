@@ -6,45 +6,42 @@ use super::dedup::deduplicate;
 use super::error::SkopeError;
 use super::matrix::Matrix;
 use super::params::SkopeParams;
-use crate::algebra::{Rows, Rule, RuleError, RuleSet};
+use super::scored::ScoredRule;
+use crate::algebra::{Rows, RuleError, RuleSet};
 use serde::Serialize;
 use std::collections::HashMap;
 
 /// Identity of an aggregated rule: canonical bounds plus the select-all column.
 type RuleKey = (Vec<(usize, crate::algebra::Op, u64)>, Option<usize>);
 
-/// A kept rule with its scores averaged over the trees in which it passed the thresholds.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct ScoredRule {
-    pub rule: Rule,
-    /// Mean precision on the trees' evaluation (OOB) rows.
-    pub precision: f64,
-    /// Mean recall on the trees' evaluation rows.
-    pub recall: f64,
-    /// Number of trees (of both ensembles) whose version of the rule passed the thresholds.
-    pub support: usize,
-    /// Set for the select-all rule (see skope-rules' `__C__k == __C__k`): the column k.
-    #[serde(skip)]
-    pub always_col: Option<usize>,
-}
-
-impl ScoredRule {
-    /// skope-rules' `f1_score`: 2PR/(P+R), 0 if P+R = 0.
-    pub fn f1(&self) -> f64 {
-        let (p, r) = (self.precision, self.recall);
-        if p + r > 0.0 {
-            2.0 * p * r / (p + r)
-        } else {
-            0.0
-        }
-    }
-}
-
 /// A fitted SkopeRules model (binary; the target class is `true` in the labels it was fitted on).
+///
+/// ```
+/// use rules::skope::{SkopeParams, SkopeRules};
+///
+/// // 40 rows: x = 0..39 and an irrelevant feature; the target class is x >= 20.
+/// let names = vec!["x".to_string(), "noise".to_string()];
+/// let rows: Vec<Vec<f64>> = (0..40).map(|i| vec![i as f64, ((i * 7) % 10) as f64]).collect();
+/// let y: Vec<bool> = rows.iter().map(|r| r[0] >= 20.0).collect();
+///
+/// // skope-rules' defaults (10 trees of depth 3 per ensemble, random_state 12).
+/// let model = SkopeRules::fit(&rows, &y, &names, &SkopeParams::default()).unwrap();
+/// let best = &model.rules[0];
+/// assert_eq!(best.rule.to_string(), "x > 19.0");
+/// assert_eq!((best.precision, best.recall, best.f1()), (1.0, 1.0, 1.0));
+/// // Prediction is the OR of the kept rules.
+/// assert_eq!(model.predict(&rows).unwrap(), y);
+///
+/// // With de-duplication only one rule per cluster survives.
+/// let dedup = SkopeParams { max_depth_duplication: Some(2), ..SkopeParams::default() };
+/// let model = SkopeRules::fit(&rows, &y, &names, &dedup).unwrap();
+/// assert_eq!(model.rules.len(), 1);
+/// ```
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct SkopeRules {
     /// Kept rules, best first (F1 descending).
     pub rules: Vec<ScoredRule>,
+    /// Names of the training columns, in column order.
     pub feature_names: Vec<String>,
 }
 

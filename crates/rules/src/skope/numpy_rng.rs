@@ -13,10 +13,12 @@ pub struct NumpyRandomState {
 pub const MAX_INT: u32 = i32::MAX as u32;
 
 impl NumpyRandomState {
+    /// `RandomState(seed)`.
     pub fn new(seed: u32) -> Self {
         NumpyRandomState { mt: Mt::new(seed) }
     }
 
+    /// The next raw 32-bit MT19937 output.
     pub fn next_u32(&mut self) -> u32 {
         self.mt.next_u32()
     }
@@ -105,6 +107,8 @@ pub struct RandR {
 pub const RAND_R_MAX: u32 = 0x7FFF_FFFF;
 
 impl RandR {
+    /// The generator with the given raw state (0 is replaced by 1 on the first draw, as in
+    /// scikit-learn).
     pub fn new(state: u32) -> Self {
         RandR { state }
     }

@@ -30,10 +30,13 @@ pub struct SkopeParams {
     pub recall_min: f64,
     /// Trees per bagging ensemble (one classification and one regression ensemble per depth).
     pub n_estimators: usize,
+    /// Rows drawn per tree.
     pub max_samples: MaxSamples,
     /// Fraction of the columns each tree sees.
     pub max_samples_features: f64,
+    /// Draw each tree's rows with replacement.
     pub bootstrap: bool,
+    /// Draw each tree's columns with replacement.
     pub bootstrap_features: bool,
     /// One pair of ensembles per entry; None = unlimited depth.
     pub max_depths: Vec<Option<usize>>,
@@ -41,9 +44,11 @@ pub struct SkopeParams {
     pub max_depth_duplication: Option<usize>,
     /// Fraction of the features examined per split inside a tree.
     pub max_features: f64,
+    /// A node with fewer rows is not split (≥ 2).
     pub min_samples_split: usize,
     /// `random_state` of both bagging ensembles (numpy MT19937 seed).
     pub seed: u32,
+    /// Which rows score each tree's rules.
     pub oob: OobMode,
 }
 

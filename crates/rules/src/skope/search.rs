@@ -16,8 +16,11 @@ use serde::Serialize;
 /// Values tried for each searched parameter (a scikit-learn grid of lists).
 #[derive(Debug, Clone, PartialEq)]
 pub struct SearchSpace {
+    /// Values of [`SkopeParams::n_estimators`].
     pub n_estimators: Vec<usize>,
+    /// Values of [`SkopeParams::max_depth_duplication`].
     pub max_depth_duplication: Vec<Option<usize>>,
+    /// Values of [`SkopeParams::precision_min`].
     pub precision_min: Vec<f64>,
 }
 
@@ -50,8 +53,11 @@ impl SearchSpace {
 /// One searched configuration.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Config {
+    /// See [`SkopeParams::n_estimators`].
     pub n_estimators: usize,
+    /// See [`SkopeParams::max_depth_duplication`].
     pub max_depth_duplication: Option<usize>,
+    /// See [`SkopeParams::precision_min`].
     pub precision_min: f64,
 }
 
@@ -71,8 +77,11 @@ impl Config {
 pub struct SearchParams {
     /// Everything not searched (seed 12, max_depth 3, …).
     pub base: SkopeParams,
+    /// The grid sampled.
     pub space: SearchSpace,
+    /// Configurations drawn (capped at the grid size).
     pub n_iter: usize,
+    /// Unshuffled K-fold folds (≥ 2, ≤ the number of rows).
     pub folds: usize,
     /// `random_state` of the parameter sampler.
     pub search_seed: u32,
@@ -94,9 +103,14 @@ impl Default for SearchParams {
 /// not be fitted), the chosen one and the refitted model.
 #[derive(Debug, Clone, Serialize)]
 pub struct SearchResult {
+    /// The sampled configurations, in sampling order.
     pub configs: Vec<Config>,
+    /// Mean test-fold F1 of each configuration (positive = the target class; NaN if a fold's
+    /// training part had one class only).
     pub cv_mean_f1: Vec<f64>,
+    /// Index of the chosen configuration in `configs`.
     pub best: usize,
+    /// The chosen configuration refitted on all rows.
     pub model: SkopeRules,
 }
 
