@@ -5,7 +5,9 @@ use crate::table::{Cell, Table};
 /// A value this run produced, or the reason it could not.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Measured {
+    /// The value, in the unit of the paper's column (e.g. %).
     Value(f64),
+    /// Why the stage producing it did not run.
     NotRun(String),
 }
 
@@ -21,6 +23,19 @@ impl Measured {
 
 /// Builder of a comparison table: key columns (e.g. features, method, metric) then
 /// `paper`, `this run`, `difference` (this run − paper).
+///
+/// ```
+/// use report::{ComparisonTable, Measured};
+///
+/// let mut c = ComparisonTable::new("t2", "Table 2", &["method", "metric"]);
+/// c.row(&["CP", "ACC"], Some(83.7), Measured::Value(84.1), 1);
+/// c.row(&["CP", "TPR"], Some(84.1), Measured::NotRun("no SVM".into()), 1);
+/// let t = c.finish();
+/// let shown: Vec<String> = t.rows[0].iter().map(|cell| cell.display()).collect();
+/// assert_eq!(shown, ["CP", "ACC", "83.7", "84.1", "0.4"]);
+/// assert_eq!(t.rows[1][3].display(), "not run [1]");
+/// assert_eq!(t.notes, ["[1] not run: no SVM"]);
+/// ```
 #[derive(Debug, Clone)]
 pub struct ComparisonTable {
     table: Table,

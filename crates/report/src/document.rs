@@ -1,12 +1,10 @@
-//! The report document: sections of blocks, rendered to HTML, Markdown and a set of files.
+//! The report document: sections of blocks. It only holds content; `html`, `markdown` and
+//! `output` render it (each adds its own `impl Report` block), so this module depends on none of
+//! them.
 
-use crate::error::Error;
 use crate::figure::Figure;
 use crate::provenance::Provenance;
 use crate::table::Table;
-use crate::{html, markdown};
-use std::collections::HashSet;
-use std::path::PathBuf;
 
 /// One piece of a section.
 #[derive(Debug, Clone)]
@@ -18,20 +16,35 @@ pub enum Block {
     /// A figure (written to `figures/<id>.png` and `.svg`; the HTML embeds the PNG).
     Figure(Figure),
     /// A list of rules or other items, shown in monospace.
-    Rules { title: String, rules: Vec<String> },
+    Rules {
+        /// Bold heading above the list.
+        title: String,
+        /// One item per line; an empty list is shown as "(no rule)".
+        rules: Vec<String>,
+    },
     /// A stage or item that was not run, and why.
-    NotRun { what: String, reason: String },
+    NotRun {
+        /// What was not run (e.g. "SkopeRules on the deadlock data").
+        what: String,
+        /// Why, shown as `"not run: <reason>"`.
+        reason: String,
+    },
 }
 
-/// A titled section with a stable anchor id.
+/// A titled section with a stable anchor id. The builder methods append one block each and
+/// return `&mut Self` so that calls chain.
 #[derive(Debug, Clone)]
 pub struct Section {
+    /// HTML anchor (`#<id>`) of the section; unique within a report.
     pub id: String,
+    /// Heading text.
     pub title: String,
+    /// The content, in display order.
     pub blocks: Vec<Block>,
 }
 
 impl Section {
+    /// An empty section.
     pub fn new(id: &str, title: &str) -> Self {
         Section {
             id: id.to_string(),
@@ -40,21 +53,25 @@ impl Section {
         }
     }
 
+    /// Appends a [`Block::Paragraph`].
     pub fn paragraph(&mut self, text: impl Into<String>) -> &mut Self {
         self.blocks.push(Block::Paragraph(text.into()));
         self
     }
 
+    /// Appends a [`Block::Table`].
     pub fn table(&mut self, table: Table) -> &mut Self {
         self.blocks.push(Block::Table(table));
         self
     }
 
+    /// Appends a [`Block::Figure`].
     pub fn figure(&mut self, figure: Figure) -> &mut Self {
         self.blocks.push(Block::Figure(figure));
         self
     }
 
+    /// Appends a [`Block::Rules`].
     pub fn rules(&mut self, title: impl Into<String>, rules: Vec<String>) -> &mut Self {
         self.blocks.push(Block::Rules {
             title: title.into(),
@@ -63,6 +80,7 @@ impl Section {
         self
     }
 
+    /// Appends a [`Block::NotRun`].
     pub fn not_run(&mut self, what: impl Into<String>, reason: impl Into<String>) -> &mut Self {
         self.blocks.push(Block::NotRun {
             what: what.into(),
@@ -72,21 +90,67 @@ impl Section {
     }
 }
 
-/// A whole report.
+/// A whole report: rendered by [`Report::to_html`] and [`Report::to_markdown`], written as files
+/// by [`Report::files`].
+///
+/// ```
+/// use report::{Cell, Provenance, Report, Section, Table};
+///
+/// let mut table = Table::new("t1", "Rules found", &["target", "rules", "accuracy (%)"]);
+/// table.push(vec![Cell::text("collision"), Cell::Int(11), Cell::num(83.72, 1)]).unwrap();
+/// table.push(vec![Cell::text("deadlock"), Cell::NotRun("no data".into()), Cell::Empty]).unwrap();
+///
+/// let mut section = Section::new("skope", "SkopeRules");
+/// section
+///     .paragraph("Rules of the collision model, positive = collision.")
+///     .table(table)
+///     .rules("Collision", vec!["meanEntropy > 2.68".into()]);
+/// let report = Report {
+///     title: "Example".into(),
+///     summary: vec!["A tiny report.".into()],
+///     sections: vec![section],
+///     provenance: Provenance {
+///         tool: "toposafe".into(),
+///         version: "0.1.0".into(),
+///         git_commit: "unknown".into(),
+///         command: "example".into(),
+///         config: serde_json::Value::Null,
+///         seeds: "none".into(),
+///         threads: 1,
+///         started_unix: 0,
+///         stages: vec![],
+///         wall_time_s: 0.0,
+///     },
+/// };
+///
+/// let html = report.to_html().unwrap();
+/// assert!(html.contains("<td class=\"num\">83.7</td>"));
+/// assert!(html.contains("<td class=\"notrun\">not run: no data</td>"));
+/// let md = report.to_markdown().unwrap();
+/// assert!(md.contains("| collision | 11 | 83.7 |"));
+///
+/// // Writing: the files in order, report.html last.
+/// let dir = std::env::temp_dir().join(format!("report-doc-{}", std::process::id()));
+/// for f in report.files().unwrap() {
+///     let path = dir.join(&f.path);
+///     std::fs::create_dir_all(path.parent().unwrap()).unwrap();
+///     std::fs::write(&path, &f.bytes).unwrap();
+/// }
+/// let csv = std::fs::read_to_string(dir.join("tables/t1.csv")).unwrap();
+/// assert_eq!(csv.lines().nth(1), Some("collision,11,83.72")); // CSV keeps full precision
+/// assert!(dir.join("report.html").exists() && dir.join("report.md").exists());
+/// std::fs::remove_dir_all(&dir).unwrap();
+/// ```
 #[derive(Debug, Clone)]
 pub struct Report {
+    /// Page title and top heading.
     pub title: String,
     /// Opening paragraphs (what was run, on which data).
     pub summary: Vec<String>,
+    /// The sections, in display order (section ids must be unique).
     pub sections: Vec<Section>,
+    /// Shown last and written as `provenance.json`.
     pub provenance: Provenance,
-}
-
-/// One output file, relative to the report directory.
-#[derive(Debug, Clone)]
-pub struct OutputFile {
-    pub path: PathBuf,
-    pub bytes: Vec<u8>,
 }
 
 impl Report {
@@ -108,64 +172,5 @@ impl Report {
 
     fn blocks(&self) -> impl Iterator<Item = &Block> {
         self.sections.iter().flat_map(|s| s.blocks.iter())
-    }
-
-    /// The self-contained HTML page.
-    pub fn to_html(&self) -> Result<String, Error> {
-        html::render(self)
-    }
-
-    /// The Markdown page (figures linked as `figures/<id>.png`).
-    pub fn to_markdown(&self) -> Result<String, Error> {
-        markdown::render(self)
-    }
-
-    /// All files of the report: `tables/*.csv`, `figures/*.png|svg`, `provenance.json`,
-    /// `report.md` and, last, `report.html` (write them in this order so that an interrupted
-    /// write never leaves a complete-looking `report.html`). Errors on duplicate ids.
-    pub fn files(&self) -> Result<Vec<OutputFile>, Error> {
-        let mut seen = HashSet::new();
-        let mut out = Vec::new();
-        for t in self.tables() {
-            if !seen.insert(format!("t:{}", t.id)) {
-                return Err(Error::DuplicateId {
-                    kind: "table",
-                    id: t.id.clone(),
-                });
-            }
-            out.push(OutputFile {
-                path: PathBuf::from("tables").join(format!("{}.csv", t.id)),
-                bytes: t.to_csv()?,
-            });
-        }
-        for f in self.figures() {
-            if !seen.insert(format!("f:{}", f.id)) {
-                return Err(Error::DuplicateId {
-                    kind: "figure",
-                    id: f.id.clone(),
-                });
-            }
-            out.push(OutputFile {
-                path: PathBuf::from("figures").join(format!("{}.png", f.id)),
-                bytes: f.png.clone(),
-            });
-            out.push(OutputFile {
-                path: PathBuf::from("figures").join(format!("{}.svg", f.id)),
-                bytes: f.svg.clone().into_bytes(),
-            });
-        }
-        out.push(OutputFile {
-            path: PathBuf::from("provenance.json"),
-            bytes: self.provenance.to_json()?.into_bytes(),
-        });
-        out.push(OutputFile {
-            path: PathBuf::from("report.md"),
-            bytes: self.to_markdown()?.into_bytes(),
-        });
-        out.push(OutputFile {
-            path: PathBuf::from("report.html"),
-            bytes: self.to_html()?.into_bytes(),
-        });
-        Ok(out)
     }
 }

@@ -3,22 +3,47 @@
 pub enum Error {
     /// plotters failed to draw a figure (the message names the figure).
     #[error("drawing figure {figure}: {message}")]
-    Plot { figure: String, message: String },
+    Plot {
+        /// Id of the figure.
+        figure: String,
+        /// plotters' message.
+        message: String,
+    },
     /// The PNG encoder failed.
     #[error("encoding figure {figure} as PNG: {message}")]
-    Png { figure: String, message: String },
+    Png {
+        /// Id of the figure.
+        figure: String,
+        /// The encoder's message.
+        message: String,
+    },
     /// Input data for a figure or table is inconsistent (lengths differ, empty, not finite...).
     #[error("{what}: {message}")]
-    Data { what: String, message: String },
+    Data {
+        /// The figure or table concerned (e.g. "pair plot fig6").
+        what: String,
+        /// What is wrong with its input.
+        message: String,
+    },
     /// Writing a CSV table failed.
     #[error("writing table {table} as CSV: {message}")]
-    Csv { table: String, message: String },
+    Csv {
+        /// Id of the table.
+        table: String,
+        /// The CSV writer's message.
+        message: String,
+    },
     /// Serialising provenance.json failed.
     #[error("serialising provenance: {0}")]
     Json(#[from] serde_json::Error),
     /// Two tables or figures share an id (their file names would collide).
     #[error("duplicate {kind} id `{id}` (file names must be unique)")]
-    DuplicateId { kind: &'static str, id: String },
+    DuplicateId {
+        /// `"table"` or `"figure"`.
+        kind: &'static str,
+        /// The repeated id.
+        id: String,
+    },
 }
 
 impl Error {

@@ -10,13 +10,17 @@ use plotters::prelude::*;
 pub struct Figure {
     /// File stem: `figures/<id>.png` and `figures/<id>.svg`.
     pub id: String,
+    /// Short title (alt text, and the start of the caption).
     pub title: String,
     /// One or two sentences saying what is drawn and how (shown under the figure).
     pub caption: String,
-    /// Pixel size of the PNG (the SVG has the same user units).
+    /// Width of the PNG in pixels (the SVG has the same user units).
     pub width: u32,
+    /// Height of the PNG in pixels.
     pub height: u32,
+    /// The PNG file (8-bit RGB, white background).
     pub png: Vec<u8>,
+    /// The SVG file, drawn by the same code as the PNG.
     pub svg: String,
 }
 

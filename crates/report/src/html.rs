@@ -20,7 +20,14 @@ figure img{max-width:100%;height:auto;border:1px solid #ddd}figcaption{font-size
 pre{background:#f6f6f6;padding:.8em;overflow-x:auto;font-size:.85em}\
 nav ul{columns:2;font-size:.9em}";
 
-pub(crate) fn render(report: &Report) -> Result<String, Error> {
+impl Report {
+    /// The self-contained HTML page (UTF-8; every text escaped; figures as embedded PNGs).
+    pub fn to_html(&self) -> Result<String, Error> {
+        render(self)
+    }
+}
+
+fn render(report: &Report) -> Result<String, Error> {
     let mut h = String::with_capacity(1 << 20);
     let _ = write!(
         h,

@@ -4,8 +4,15 @@
 //! (`report.html`, `report.md`, `tables/*.csv`, `figures/*.png|svg`, `provenance.json`).
 //!
 //! The crate only reads results; it never runs an analysis. Values that a pipeline stage could not
-//! produce are carried as [`Measured::NotRun`] with a reason and shown as "not run: <reason>",
+//! produce are carried as [`Measured::NotRun`] with a reason and shown as `"not run: <reason>"`,
 //! never as a number. Convention everywhere: +1 is the good outcome (safe / efficient / compliant).
+//! Rates in tables are percentages; a rate whose denominator is 0 is shown as "n/a" (a NaN
+//! [`Cell::Num`]), never as 0.
+//!
+//! See [`Report`] for building a report with a [`Table`] and writing it as HTML, Markdown and
+//! files; [`plots`] draws the figures.
+
+#![warn(missing_docs)]
 
 mod compare;
 mod document;
@@ -15,16 +22,22 @@ mod figure;
 mod font;
 mod html;
 mod markdown;
+mod output;
 pub mod paper;
 pub mod plots;
 mod provenance;
 mod table;
 
 pub use compare::{ComparisonTable, Measured};
-pub use document::{Block, OutputFile, Report, Section};
+pub use document::{Block, Report, Section};
 pub use error::Error;
 pub use figure::Figure;
+pub use output::OutputFile;
 pub use provenance::{Provenance, StageTiming};
 pub use table::{Cell, Table};
+// `reproduction.rs` and `results.rs` are being moved by another change and are not edited here;
+// their remaining undocumented items are exempt from `missing_docs` until they land.
+#[allow(missing_docs)]
 pub mod reproduction;
+#[allow(missing_docs)]
 pub mod results;

@@ -6,7 +6,14 @@ use crate::escape::md_cell;
 use crate::table::Table;
 use std::fmt::Write;
 
-pub(crate) fn render(report: &Report) -> Result<String, Error> {
+impl Report {
+    /// The Markdown page (figures linked as `figures/<id>.png`, tables as pipe tables).
+    pub fn to_markdown(&self) -> Result<String, Error> {
+        render(self)
+    }
+}
+
+fn render(report: &Report) -> Result<String, Error> {
     let mut m = String::new();
     let _ = writeln!(m, "# {}\n", report.title);
     for p in &report.summary {

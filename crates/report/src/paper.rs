@@ -7,11 +7,17 @@
 /// ACC, F1, TPR, FPR, FNR, TNR in %, positive = the model's target class.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Rates {
+    /// Accuracy (TP+TN)/N.
     pub acc: f64,
+    /// F1 = 2TP/(2TP+FP+FN).
     pub f1: f64,
+    /// TP/(TP+FN).
     pub tpr: f64,
+    /// FP/(FP+TN).
     pub fpr: f64,
+    /// FN/(FN+TP).
     pub fnr: f64,
+    /// TN/(TN+FP).
     pub tnr: f64,
 }
 
@@ -19,6 +25,7 @@ pub struct Rates {
 pub const RATE_NAMES: [&str; 6] = ["ACC", "F1", "TPR", "FPR", "FNR", "TNR"];
 
 impl Rates {
+    /// The six rates in the order of [`RATE_NAMES`].
     pub fn values(&self) -> [f64; 6] {
         [self.acc, self.f1, self.tpr, self.fpr, self.fnr, self.tnr]
     }
@@ -28,9 +35,11 @@ impl Rates {
 /// "no collision" models' metrics (the LaTeX averages the two; see spec §5.4).
 #[derive(Debug, Clone, Copy)]
 pub struct SkopeRow {
+    /// Feature set ("behaviour parameters" or "topological").
     pub features: &'static str,
     /// Rules of the two models together.
     pub rules: usize,
+    /// The two models' mean rates, in %.
     pub rates: Rates,
 }
 
@@ -72,9 +81,13 @@ pub const DEADLOCK_SKOPE: [(&str, f64); 4] =
 /// One safety-region row: features, method, ρ_ε as printed, rates in %.
 #[derive(Debug, Clone, Copy)]
 pub struct RegionRow {
+    /// Feature set ("behaviour parameters" or "topological").
     pub features: &'static str,
+    /// "PS" (probabilistic scaling), "CP" (conformal prediction) or "classic" (plain SVM).
     pub method: &'static str,
+    /// The region's score offset ρ_ε, as printed (0 for the classic SVM).
     pub rho: f64,
+    /// Rates in %, positive = +1 (no collision).
     pub rates: Rates,
 }
 
@@ -201,12 +214,19 @@ pub const SKOPE_COUNTS: [(&str, &str, usize, u32, u32, u32, u32); 6] = [
 /// ground truth (covering = TP/(TP+FN), error = FP/(FP+TP), positive = +1).
 #[derive(Debug, Clone, Copy)]
 pub struct AnchorRow {
+    /// Feature set ("behaviour parameters" or "topological").
     pub features: &'static str,
+    /// The region whose border points were explained ("PS" or "CP").
     pub method: &'static str,
+    /// Distinct anchors in the union.
     pub anchors: usize,
+    /// Covering against the region's labels, in %.
     pub method_coverage: f64,
+    /// Error against the region's labels, in %.
     pub method_error: f64,
+    /// Covering against the ground truth, in %.
     pub truth_coverage: f64,
+    /// Error against the ground truth, in %.
     pub truth_error: f64,
 }
 

@@ -5,17 +5,20 @@ use serde::Serialize;
 /// Wall time and status of one pipeline stage.
 #[derive(Debug, Clone, Serialize, PartialEq)]
 pub struct StageTiming {
+    /// Stage name (e.g. "simulate", "skope").
     pub stage: String,
     /// Wall time in seconds (0 for a stage that did not run).
     pub seconds: f64,
-    /// "ok", or "not run: <reason>", or "failed: <reason>".
+    /// "ok", or `"not run: <reason>"`, or `"failed: <reason>"`.
     pub status: String,
 }
 
 /// The provenance block of a report (also written as `provenance.json`).
 #[derive(Debug, Clone, Serialize)]
 pub struct Provenance {
+    /// Program name.
     pub tool: String,
+    /// Program version.
     pub version: String,
     /// `git rev-parse HEAD` at run time, or "unknown".
     pub git_commit: String,
@@ -25,9 +28,11 @@ pub struct Provenance {
     pub config: serde_json::Value,
     /// How the seeds were chosen (e.g. "run i uses seed i, i = 0..9999").
     pub seeds: String,
+    /// Worker threads used.
     pub threads: usize,
     /// Seconds since the Unix epoch when the run started.
     pub started_unix: u64,
+    /// Every stage, in run order.
     pub stages: Vec<StageTiming>,
     /// Whole run, seconds.
     pub wall_time_s: f64,

@@ -7,15 +7,27 @@ use crate::error::Error;
 pub enum Cell {
     /// Free text.
     Text(String),
-    /// A number shown with a fixed number of decimals (CSV keeps full precision).
-    Num { value: f64, decimals: usize },
+    /// A number shown with a fixed number of decimals (CSV keeps full precision). NaN is shown
+    /// as "n/a" (a rate with a zero denominator), and a negative value that rounds to zero
+    /// without its sign.
+    Num {
+        /// The value, full precision.
+        value: f64,
+        /// Decimals shown in HTML and Markdown.
+        decimals: usize,
+    },
     /// An integer (counts).
     Int(i64),
-    /// A value a stage did not produce; shown as "not run: <reason>".
+    /// A value a stage did not produce; shown as `"not run: <reason>"`.
     NotRun(String),
     /// A value a stage did not produce, whose reason is footnote `[key]` of the table: shown as
-    /// "not run [key]"; CSV keeps the full "not run: <reason>".
-    NotRunRef { key: usize, reason: String },
+    /// `"not run [key]"`; CSV keeps the full `"not run: <reason>"`.
+    NotRunRef {
+        /// Footnote number (1-based).
+        key: usize,
+        /// The reason in full.
+        reason: String,
+    },
     /// Nothing to show (e.g. a paper value the paper does not give).
     Empty,
 }
@@ -44,7 +56,7 @@ impl Cell {
     }
 
     /// How the cell is written to CSV: numbers in full precision (shortest round-trip form),
-    /// "not run: <reason>" for missing values, empty for [`Cell::Empty`].
+    /// `"not run: <reason>"` for missing values, empty for [`Cell::Empty`].
     pub fn csv(&self) -> String {
         match self {
             Cell::Num { value, .. } => format!("{value}"),
@@ -72,9 +84,13 @@ fn format_num(value: f64, decimals: usize) -> String {
 /// A table with a stable `id` (used as `tables/<id>.csv`), a title, columns, rows and notes.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Table {
+    /// File stem of `tables/<id>.csv` and the HTML anchor `#tab-<id>`; unique within a report.
     pub id: String,
+    /// Caption.
     pub title: String,
+    /// Column headers.
     pub columns: Vec<String>,
+    /// Rows, one cell per column each (enforced by [`Table::push`]).
     pub rows: Vec<Vec<Cell>>,
     /// Footnotes shown under the table (sources of reference values, caveats).
     pub notes: Vec<String>,

@@ -1,7 +1,6 @@
 //! One step's point cloud, its H0 barcode and its persistence diagram (the paper's Fig. 3).
 
-use super::style::{BAD, PALETTE, padded_range, text};
-use super::tick_decimals;
+use super::style::{BAD, PALETTE, padded_range, text, tick_decimals};
 use crate::error::Error;
 use crate::figure::{Figure, OrMsg, Plot, render};
 use plotters::coord::Shift;

@@ -1,7 +1,7 @@
 //! Marching squares: the line segments where a gridded function crosses a level.
 
 /// Segments ((x0, y0), (x1, y1)) of the level set `f = level` of `values`, sampled at
-/// `xs` × `ys` and stored row by row (`values[j * xs.len() + i]` = f(xs[i], ys[j])). Crossings are
+/// `xs` × `ys` and stored row by row (`values[j * xs.len() + i]` = `f(xs[i], ys[j])`). Crossings are
 /// placed by linear interpolation along cell edges; a saddle cell gives two segments.
 pub fn level_segments(
     xs: &[f64],

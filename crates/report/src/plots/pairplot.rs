@@ -2,8 +2,7 @@
 //! (the paper's Fig. 6).
 
 use super::kde::{gaussian_kde_scott, linspace};
-use super::style::{BAD, GOOD, padded_range, text, thin};
-use super::tick_decimals;
+use super::style::{BAD, GOOD, padded_range, text, thin, tick_decimals};
 use crate::error::Error;
 use crate::figure::{Figure, OrMsg, Plot, render};
 use plotters::coord::Shift;
@@ -11,10 +10,13 @@ use plotters::prelude::*;
 
 /// Input of [`pair_plot`]: named feature columns (equal lengths) and the class of each row.
 pub struct PairPlot<'a> {
+    /// (axis name with unit, one value per row); NaN and infinite values are left out.
     pub features: Vec<(&'a str, &'a [f64])>,
     /// `true` = +1 (the good outcome).
     pub good: &'a [bool],
+    /// Legend name of the +1 class (e.g. "no collision").
     pub good_label: &'a str,
+    /// Legend name of the −1 class.
     pub bad_label: &'a str,
     /// Scatter panels draw at most this many points per class (every k-th row); KDEs use all rows.
     pub max_points_per_class: usize,

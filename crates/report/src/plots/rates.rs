@@ -1,7 +1,6 @@
 //! Event rates (collision, deadlock) against the behaviour parameters σ, η, τ, in equal-width bins.
 
-use super::style::{PALETTE, text};
-use super::tick_decimals;
+use super::style::{PALETTE, text, tick_decimals};
 use crate::error::Error;
 use crate::figure::{Figure, OrMsg, Plot, render};
 use plotters::coord::Shift;
@@ -9,7 +8,9 @@ use plotters::prelude::*;
 
 /// One outcome per run, e.g. ("collision", runs with ≥ 1 collision).
 pub struct Outcome<'a> {
+    /// Legend name.
     pub name: &'a str,
+    /// Per run, whether the outcome happened (same order as the parameter columns).
     pub happened: &'a [bool],
 }
 
@@ -106,6 +107,17 @@ pub struct BinRate {
 
 /// Splits [min, max] of the finite `values` into `bins` equal-width bins (the maximum falls in the
 /// last bin) and returns, for each non-empty bin, the fraction of its runs with `happened`.
+///
+/// ```
+/// use report::plots::binned_rates;
+///
+/// // Values 0..=9 in 2 bins of width 4.5; the outcome happened in runs 0, 1 and 9.
+/// let values: Vec<f64> = (0..10).map(f64::from).collect();
+/// let happened: Vec<bool> = (0..10).map(|i| i <= 1 || i == 9).collect();
+/// let bins = binned_rates(&values, &happened, 2);
+/// assert_eq!((bins[0].centre, bins[0].rate, bins[0].runs), (2.25, 0.4, 5));
+/// assert_eq!((bins[1].centre, bins[1].rate, bins[1].runs), (6.75, 0.2, 5));
+/// ```
 pub fn binned_rates(values: &[f64], happened: &[bool], bins: usize) -> Vec<BinRate> {
     let Some((lo, hi)) = finite_range(values) else {
         return Vec::new();

@@ -2,8 +2,7 @@
 //! test points, with anchors' rectangles.
 
 use super::contour::level_segments;
-use super::style::{BAD, GOOD, PALETTE, padded_range, text, thin};
-use super::tick_decimals;
+use super::style::{BAD, GOOD, PALETTE, padded_range, text, thin, tick_decimals};
 use crate::error::Error;
 use crate::figure::{Figure, OrMsg, Plot, render};
 use plotters::coord::Shift;
@@ -11,29 +10,41 @@ use plotters::prelude::*;
 
 /// One region boundary: S_ε = {x : score(x) > level}, drawn where the grid crosses `level`.
 pub struct Boundary {
+    /// Legend name (e.g. "CP, ε = 0.1").
     pub label: String,
+    /// The score level ρ_ε, in the score's unit.
     pub level: f64,
 }
 
 /// An anchor's box in the plane; `None` = unbounded on that side (drawn to the plot edge).
 pub struct Rect {
+    /// Legend name (e.g. the anchor's rule).
     pub label: String,
+    /// (lower, upper) bound on the x feature, in its unit.
     pub x: (Option<f64>, Option<f64>),
+    /// (lower, upper) bound on the y feature, in its unit.
     pub y: (Option<f64>, Option<f64>),
 }
 
 /// Input of [`region_plane`].
 pub struct RegionPlane<'a> {
+    /// x axis label (feature name and unit).
     pub x_name: &'a str,
+    /// y axis label.
     pub y_name: &'a str,
-    /// Grid abscissae and ordinates; `score[j * grid_x.len() + i]` = score at (grid_x[i], grid_y[j]).
+    /// Grid abscissae (at least 2); `score[j * grid_x.len() + i]` = score at `(grid_x[i], grid_y[j])`.
     pub grid_x: &'a [f64],
+    /// Grid ordinates (at least 2).
     pub grid_y: &'a [f64],
+    /// Score on the grid, row by row (`grid_x.len() * grid_y.len()` values; NaN = unknown).
     pub score: &'a [f64],
+    /// Level sets of `score` to draw.
     pub boundaries: Vec<Boundary>,
     /// Test points (x, y, good?).
     pub points: &'a [(f64, f64, bool)],
+    /// Boxes to draw (anchors restricted to this plane).
     pub rects: Vec<Rect>,
+    /// At most this many test points are drawn (every k-th).
     pub max_points: usize,
 }
 

@@ -1,7 +1,6 @@
 //! Persistent-entropy time series of a few runs (one line per run).
 
-use super::style::{PALETTE, padded_range, text};
-use super::tick_decimals;
+use super::style::{PALETTE, padded_range, text, tick_decimals};
 use crate::error::Error;
 use crate::figure::{Figure, OrMsg, Plot, render};
 use plotters::coord::Shift;
@@ -9,7 +8,9 @@ use plotters::prelude::*;
 
 /// One line: a label (e.g. "run 12: collision (σ = 0.03)") and one value per recorded step.
 pub struct Series {
+    /// Legend text.
     pub label: String,
+    /// One value per step (NaN and infinite values are skipped).
     pub values: Vec<f64>,
 }
 
@@ -21,7 +22,18 @@ struct SeriesPlot<'a> {
     yr: (f64, f64),
 }
 
-/// Draws the series against the step index (0 = state after the first update).
+/// Draws the series against the step index (0 = state after the first update); `y_name` labels
+/// the y axis (e.g. "persistent entropy (nats)"). Errors if no value is finite.
+///
+/// ```
+/// use report::plots::{Series, entropy_series};
+///
+/// let series = [Series { label: "run 0".into(), values: vec![1.2, 1.25, 1.1, 1.3] }];
+/// let fig = entropy_series("pe", "Entropy", "One run.", "PE (nats)", &series).unwrap();
+/// assert_eq!((fig.width, fig.height), (1100, 560));
+/// assert!(fig.png.starts_with(b"\x89PNG") && fig.svg.contains("<svg"));
+/// assert!(entropy_series("pe", "Entropy", "", "PE", &[]).is_err());
+/// ```
 pub fn entropy_series(
     id: &str,
     title: &str,
