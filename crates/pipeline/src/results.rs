@@ -53,7 +53,7 @@ impl Features {
 }
 
 /// TP, FP, TN, FN: the shared confusion counts. The report's rates treat 0/0 as NaN, shown as
-/// "—" (see `report::Cell::num`).
+/// "n/a" (see `report::Cell::num`).
 pub use vocab::Confusion as Counts;
 
 const Z: vocab::ZeroDivision = vocab::ZeroDivision::Nan;

@@ -7,7 +7,9 @@ pub use pipeline::results::StageTiming;
 /// The provenance block of a report (also written as `provenance.json`).
 #[derive(Debug, Clone, Serialize)]
 pub struct Provenance {
+    /// Program name.
     pub tool: String,
+    /// Program version.
     pub version: String,
     /// `git rev-parse HEAD` at run time, or "unknown".
     pub git_commit: String,
@@ -17,9 +19,11 @@ pub struct Provenance {
     pub config: serde_json::Value,
     /// How the seeds were chosen (e.g. "run i uses seed i, i = 0..9999").
     pub seeds: String,
+    /// Worker threads used.
     pub threads: usize,
     /// Seconds since the Unix epoch when the run started.
     pub started_unix: u64,
+    /// Every stage, in run order.
     pub stages: Vec<StageTiming>,
     /// Whole run, seconds.
     pub wall_time_s: f64,

@@ -1,9 +1,9 @@
 //! The compat profile: one value, built once from `--compat`, from which every stage reads its
 //! deviations from the correct method. The default is correct; [`Compat::Paper`] reproduces the
 //! numbers of the paper's notebooks, bugs included. The whole list, with its reasons, is
-//! `docs/compat-paper.md`; each crate maps the profile to its own settings in one function
-//! (`safety::RegionConfig::for_compat`, `rules::skope::OobMode::for_compat`,
-//! `rules::anchors::AnchorConfig::for_compat`, `rules::anchors::union::Thresholds::for_compat`).
+//! `docs/compat-paper.md`; the pipeline maps the profile to each stage's settings in one function
+//! per stage (`pipeline::regions::region_config`, `pipeline::skope::oob_mode`, the Anchors
+//! settings in `pipeline::anchors` and `pipeline::reproduce::anchors`).
 
 use crate::outcome::{LabelMapping, Outcome};
 
