@@ -12,7 +12,7 @@ pub type Result<T, E = Error> = std::result::Result<T, E>;
 ///
 /// ```
 /// use pipeline::error::{Context, Error};
-/// let e: pipeline::Result<()> = Err(Error::bad_input("--runs 0: expected at least 1"));
+/// let e: pipeline::Result<()> = Err(Error::BadInput("--runs 0: expected at least 1".into()));
 /// let e = e.context("simulate").unwrap_err();
 /// assert!(e.is_bad_input());
 /// assert_eq!(e.to_string(), "simulate: --runs 0: expected at least 1");
