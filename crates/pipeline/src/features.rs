@@ -165,3 +165,24 @@ pub fn entropy_series(steps: &[Vec<[f64; 2]>], opts: &EntropyOptions) -> Vec<f64
         .map(|pts| ws.persistent_entropy(pts, opts))
         .collect()
 }
+
+/// The `cloud,n,entropy` table of named point clouds (in their order): each cloud's persistent
+/// entropy (nats) with `opts`, written in shortest round-trip form.
+///
+/// ```
+/// let clouds = vec![("a".to_string(), vec![[0.0, 0.0], [1.0, 0.0]])];
+/// let csv = pipeline::features::entropy_table(&clouds, &topo::EntropyOptions::paper()).unwrap();
+/// // Two points: bars of length 1 (finite) and 1 (the infinite bar capped at the diameter), so
+/// // ln 2 = 0.693147..., rounded to 4 decimals (hand calculation).
+/// assert_eq!(String::from_utf8(csv).unwrap(), "cloud,n,entropy\na,2,0.6931\n");
+/// ```
+pub fn entropy_table(clouds: &[(String, Vec<[f64; 2]>)], opts: &EntropyOptions) -> Result<Vec<u8>> {
+    let mut ws = topo::EntropyWorkspace::new();
+    let mut out = csv::Writer::from_writer(Vec::new());
+    out.write_record(["cloud", "n", "entropy"])?;
+    for (id, pts) in clouds {
+        let pe = ws.persistent_entropy(pts, opts);
+        out.write_record([id.as_str(), &pts.len().to_string(), &pe.to_string()])?;
+    }
+    out.into_inner().map_err(|e| Error::Internal(e.to_string()))
+}

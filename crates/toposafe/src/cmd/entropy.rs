@@ -30,14 +30,7 @@ pub fn run(args: Args) -> Result<()> {
         infinite_bar: args.infinite_bar.into(),
         round: args.round,
     };
-    let mut ws = topo::EntropyWorkspace::new();
-    let mut out = csv::Writer::from_writer(Vec::new());
-    out.write_record(["cloud", "n", "entropy"])?;
-    for (id, pts) in &clouds {
-        let pe = ws.persistent_entropy(pts, &opts);
-        out.write_record([id.as_str(), &pts.len().to_string(), &pe.to_string()])?;
-    }
-    let bytes = out.into_inner().map_err(|e| anyhow::anyhow!("{e}"))?;
+    let bytes = pipeline::features::entropy_table(&clouds, &opts)?;
     let mut stdout = std::io::stdout().lock();
     stdout.write_all(&bytes)?;
     stdout.flush()?;
