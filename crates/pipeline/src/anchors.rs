@@ -5,6 +5,7 @@
 //! rule (lower bounds of the safe anchors, upper bounds of the efficient ones) and evaluates it
 //! next to the compliant region. Formats: docs/rules-anchors.md.
 
+use crate::data::DataSelection;
 use crate::error::{Error, Result};
 use crate::region_classifier::RegionClassifier;
 use crate::regions::{ModelSource, model_for, region_config};
@@ -14,7 +15,7 @@ use rules::anchors::union::{
 };
 use rules::anchors::{AnchorConfig, AnchorExplainer, Explanation};
 use rules::{Condition, Op, Rule, RuleSet};
-use safety::{FeatureSet, Method, Outcome, SolverOptions, SplitData, SvmParams};
+use safety::{Method, Outcome, SolverOptions, SplitData, SvmParams};
 use serde_json::json;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -23,20 +24,10 @@ use vocab::Compat;
 /// What `toposafe rules anchors` computes (its flags, parsed).
 #[derive(Clone, Debug)]
 pub struct AnchorsRequest {
-    /// Runs table.
-    pub dataset: PathBuf,
-    /// Folder with the paper's split files, else a seeded split.
-    pub split_dir: Option<PathBuf>,
-    /// Seed of the random split (default 0) and of the anchors.
-    pub seed: Option<u64>,
-    /// Stratify the random split by class.
-    pub stratify: bool,
+    /// The data (its seed is also the anchors' default seed).
+    pub data: DataSelection,
     /// Seed of the anchor sampling (default: `seed`, else 0).
     pub anchor_seed: Option<u64>,
-    /// Outcome (+1 = good).
-    pub label: Outcome,
-    /// Model inputs.
-    pub features: FeatureSet,
     /// Which region to explain: [`Method::Ps`] or [`Method::Cp`].
     pub region: Method,
     /// Target rate of bad outcomes inside the region.
@@ -62,8 +53,7 @@ pub struct AnchorsRequest {
 /// Runs the Anchors stage of `req` and renders `anchors.json` and `union_metrics.csv`.
 pub fn run(req: &AnchorsRequest) -> Result<Vec<(&'static str, Vec<u8>)>> {
     let args = req;
-    let label = req.label;
-    let set = req.features;
+    let label = req.data.label;
     let paper = req.compat.is_paper();
     let mapping = req.compat.svm_labels(label);
     crate::data::check_open_unit("epsilon", args.epsilon)?;
@@ -74,7 +64,7 @@ pub fn run(req: &AnchorsRequest) -> Result<Vec<(&'static str, Vec<u8>)>> {
             args.border
         )));
     }
-    if args.safe_anchors.is_some() && args.label != Outcome::Compliant {
+    if args.safe_anchors.is_some() && args.data.label != Outcome::Compliant {
         return Err(Error::BadInput(
             "--safe-anchors/--efficient-anchors combine rules for --label compliant only".into(),
         ));
@@ -93,21 +83,13 @@ pub fn run(req: &AnchorsRequest) -> Result<Vec<(&'static str, Vec<u8>)>> {
     config
         .validate()
         .map_err(|e| Error::BadInput(format!("--threshold/--beam-size: {e}")))?;
-    let anchor_seed = args.anchor_seed.or(args.seed).unwrap_or(0);
+    let anchor_seed = args.anchor_seed.or(args.data.seed).unwrap_or(0);
 
-    let (_, data) = crate::data::load_split_data(
-        &args.dataset,
-        args.split_dir.as_deref(),
-        args.seed,
-        args.stratify,
-        label,
-        set,
-        mapping,
-    )?;
+    let (_, data) = args.data.load(mapping)?;
     if data.train.is_empty() || data.test.is_empty() || data.calib.is_empty() {
         return Err(Error::BadInput(format!(
             "{}: the split has an empty part (train {}, test {}, calibration {} rows)",
-            args.dataset.display(),
+            args.data.dataset.display(),
             data.train.len(),
             data.test.len(),
             data.calib.len()
@@ -204,7 +186,7 @@ pub fn run(req: &AnchorsRequest) -> Result<Vec<(&'static str, Vec<u8>)>> {
     }
 
     let doc = anchors_json(
-        &args,
+        args,
         &data,
         &explained,
         &anchors,
@@ -331,7 +313,7 @@ fn anchors_json(
         .collect::<Vec<_>>()
         .join(" or ");
     json!({
-        "dataset": args.dataset.display().to_string(),
+        "dataset": args.data.dataset.display().to_string(),
         "label": data.label.name(),
         "positive_class": format!("+1 = {} (no {})", data.label.name(), data.label.bad_outcome()),
         "features": data.feature_names,

@@ -3,7 +3,7 @@
 
 use crate::error::{Error, Result};
 use safety::{Dataset, FeatureSet, LabelMapping, Outcome, Split, SplitData};
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 /// `--name value` must lie in the open interval (0, 1).
 pub fn check_open_unit(name: &str, value: f64) -> Result<()> {
@@ -48,4 +48,36 @@ pub fn load_split_data(
     };
     let data = SplitData::new(&dataset, &split, set, label, mapping).map_err(Error::bad_input)?;
     Ok((split, data))
+}
+
+/// Which data an analysis runs on: a runs table, its split, the label and the features.
+#[derive(Clone, Debug)]
+pub struct DataSelection {
+    /// Runs table: toposafe's runs.csv or the paper's dataset.csv.
+    pub dataset: PathBuf,
+    /// Folder with the paper's split files, else a seeded 40/10/50 split.
+    pub split_dir: Option<PathBuf>,
+    /// Seed of the random split (default 0).
+    pub seed: Option<u64>,
+    /// Stratify the random split by class.
+    pub stratify: bool,
+    /// Outcome to predict (+1 = good).
+    pub label: Outcome,
+    /// Model inputs.
+    pub features: FeatureSet,
+}
+
+impl DataSelection {
+    /// Loads the dataset and its split with `mapping` ([`load_split_data`]).
+    pub fn load(&self, mapping: LabelMapping) -> Result<(Split, SplitData)> {
+        load_split_data(
+            &self.dataset,
+            self.split_dir.as_deref(),
+            self.seed,
+            self.stratify,
+            self.label,
+            self.features,
+            mapping,
+        )
+    }
 }

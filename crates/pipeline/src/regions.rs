@@ -3,11 +3,12 @@
 //! (`model.json`, `regions.json`, `metrics.csv`, `metrics.md`, `predictions.csv`).
 //! Positive class everywhere: +1 = the good outcome of the label (inside the region).
 
-use crate::data::{check_open_unit, load_split_data};
+use crate::data::DataSelection;
+use crate::data::check_open_unit;
 use crate::error::{Error, Result};
 use safety::{
-    Confusion, FeatureSet, KernelModel, Method, Outcome, Part, RegionConfig, RegionsResult,
-    SolverOptions, Split, SplitData, SplitOrigin, SvmParams,
+    Confusion, KernelModel, Method, Part, RegionConfig, RegionsResult, SolverOptions, Split,
+    SplitData, SplitOrigin, SvmParams,
 };
 use serde_json::json;
 use std::fmt::Write as _;
@@ -17,18 +18,8 @@ use vocab::Compat;
 /// What `toposafe regions` computes (its flags, parsed).
 #[derive(Clone, Debug)]
 pub struct RegionsRequest {
-    /// Runs table: toposafe's runs.csv or the paper's dataset.csv.
-    pub dataset: PathBuf,
-    /// Folder with the paper's split files, else a seeded split.
-    pub split_dir: Option<PathBuf>,
-    /// Seed of the random split (default 0).
-    pub seed: Option<u64>,
-    /// Stratify the random split by class.
-    pub stratify: bool,
-    /// Outcome to predict (+1 = good).
-    pub label: Outcome,
-    /// Model inputs.
-    pub features: FeatureSet,
+    /// The data.
+    pub data: DataSelection,
     /// Target rate of bad outcomes inside the region, 0 < eps < 1.
     pub epsilon: f64,
     /// Confidence parameter of probabilistic scaling.
@@ -101,21 +92,13 @@ pub fn region_config(compat: Compat, epsilon: f64, delta: f64) -> RegionConfig {
 /// Runs the regions stage of `req` and renders its files.
 pub fn run(req: &RegionsRequest) -> Result<RegionsOutput> {
     let paper = req.compat.is_paper();
-    let mapping = req.compat.svm_labels(req.label);
+    let mapping = req.compat.svm_labels(req.data.label);
     check_open_unit("epsilon", req.epsilon)?;
     check_open_unit("delta", req.delta)?;
     if let ModelSource::Fit { params, .. } = &req.model {
         params.validate().map_err(Error::bad_input)?;
     }
-    let (split, data) = load_split_data(
-        &req.dataset,
-        req.split_dir.as_deref(),
-        req.seed,
-        req.stratify,
-        req.label,
-        req.features,
-        mapping,
-    )?;
+    let (split, data) = req.data.load(mapping)?;
     let model = model_for(&req.model, &data)?;
     let config = region_config(req.compat, req.epsilon, req.delta);
     let result =
@@ -213,7 +196,7 @@ fn regions_json(
     let ps = &result.ps;
     let cp = &result.cp;
     let doc = json!({
-        "dataset": args.dataset.display().to_string(),
+        "dataset": args.data.dataset.display().to_string(),
         "label": data.label.name(),
         "positive_class": format!("+1 = {} (no {})", data.label.name(), data.label.bad_outcome()),
         "features": data.feature_names,

@@ -4,10 +4,11 @@
 //! good outcome (count == 0), always with the correct mapping (the paper's SkopeRules used correct
 //! labels too).
 
+use crate::data::DataSelection;
 use crate::error::{Error, Result};
 use rules::skope::{OobMode, SearchParams, SkopeParams, TableMetrics, Target, run_experiment};
 use rules::{Rule, confusion_from_pm1};
-use safety::{FeatureSet, LabelMapping, Outcome, Part, SplitData};
+use safety::{LabelMapping, Outcome, Part, SplitData};
 use serde_json::json;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -16,18 +17,8 @@ use vocab::Compat;
 /// What `toposafe rules skope` computes (its flags, parsed).
 #[derive(Clone, Debug)]
 pub struct SkopeRequest {
-    /// Runs table.
-    pub dataset: PathBuf,
-    /// Folder with the paper's split files, else a seeded split.
-    pub split_dir: Option<PathBuf>,
-    /// Seed of the random split (default 0).
-    pub seed: Option<u64>,
-    /// Stratify the random split.
-    pub stratify: bool,
-    /// Outcome (+1 = good).
-    pub label: Outcome,
-    /// Rule inputs.
-    pub features: FeatureSet,
+    /// The data.
+    pub data: DataSelection,
     /// Correct method or the paper's (its mirrored "OOB" rows).
     pub compat: Compat,
     /// SkopeRules random_state (numpy MT19937 seed of the bagging); the paper's is 12.
@@ -60,25 +51,16 @@ struct ModelOut {
 
 /// Runs the SkopeRules stage of `req` and renders `skope_rules.json` and `skope_metrics.csv`.
 pub fn run(req: &SkopeRequest) -> Result<Vec<(&'static str, Vec<u8>)>> {
-    let label = req.label;
-    let set = req.features;
+    let label = req.data.label;
     let paper = req.compat.is_paper();
     if req.n_iter == 0 {
         return Err(Error::BadInput("--n-iter must be at least 1".into()));
     }
-    let (_, data) = crate::data::load_split_data(
-        &req.dataset,
-        req.split_dir.as_deref(),
-        req.seed,
-        req.stratify,
-        label,
-        set,
-        LabelMapping::Correct,
-    )?;
+    let (_, data) = req.data.load(LabelMapping::Correct)?;
     if data.test.is_empty() {
         return Err(Error::BadInput(format!(
             "{}: the test part is empty",
-            req.dataset.display()
+            req.data.dataset.display()
         )));
     }
     let names = &data.feature_names;
@@ -150,9 +132,9 @@ pub fn run(req: &SkopeRequest) -> Result<Vec<(&'static str, Vec<u8>)>> {
         "oob": if paper { "paper_mirror" } else { "out_of_bag" },
         "random_state": req.random_state,
         "search_seed": req.search_seed,
-        "split": match &req.split_dir {
+        "split": match &req.data.split_dir {
             Some(d) => json!({"origin": "files", "dir": d.display().to_string()}),
-            None => json!({"origin": "random", "seed": req.seed.unwrap_or(0), "stratified": req.stratify}),
+            None => json!({"origin": "random", "seed": req.data.seed.unwrap_or(0), "stratified": req.data.stratify}),
         },
         "n_train": data.train.len(),
         "n_test": data.test.len(),

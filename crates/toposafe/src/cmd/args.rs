@@ -27,6 +27,20 @@ pub struct DataArgs {
     pub features: FeaturesArg,
 }
 
+impl DataArgs {
+    /// The pipeline's data selection.
+    pub fn selection(&self) -> pipeline::data::DataSelection {
+        pipeline::data::DataSelection {
+            dataset: self.dataset.clone(),
+            split_dir: self.split_dir.clone(),
+            seed: self.seed,
+            stratify: self.stratify,
+            label: self.label.into(),
+            features: self.features.into(),
+        }
+    }
+}
+
 /// `--compat paper`: reproduce the paper's numbers (its label mapping, PS index, CP quantile,
 /// SkopeRules build, Anchors settings); the whole list is docs/compat-paper.md.
 #[derive(clap::Args, Debug, Clone, Copy)]

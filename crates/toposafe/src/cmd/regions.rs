@@ -78,12 +78,7 @@ pub fn run(args: Args) -> Result<()> {
         },
     };
     let req = RegionsRequest {
-        dataset: args.data.dataset.clone(),
-        split_dir: args.data.split_dir.clone(),
-        seed: args.data.seed,
-        stratify: args.data.stratify,
-        label: args.data.label.into(),
-        features: args.data.features.into(),
+        data: args.data.selection(),
         epsilon: args.epsilon,
         delta: args.delta,
         compat: args.compat.profile(),

@@ -63,13 +63,8 @@ pub enum RegionArg {
 
 pub fn run(args: Args) -> Result<()> {
     let req = AnchorsRequest {
-        dataset: args.data.dataset.clone(),
-        split_dir: args.data.split_dir.clone(),
-        seed: args.data.seed,
-        stratify: args.data.stratify,
+        data: args.data.selection(),
         anchor_seed: args.anchor_seed,
-        label: args.data.label.into(),
-        features: args.data.features.into(),
         region: match args.region {
             RegionArg::Ps => safety::Method::Ps,
             RegionArg::Cp => safety::Method::Cp,

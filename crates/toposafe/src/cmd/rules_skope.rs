@@ -42,12 +42,7 @@ pub struct Args {
 
 pub fn run(args: Args) -> Result<()> {
     let req = SkopeRequest {
-        dataset: args.data.dataset.clone(),
-        split_dir: args.data.split_dir.clone(),
-        seed: args.data.seed,
-        stratify: args.data.stratify,
-        label: args.data.label.into(),
-        features: args.data.features.into(),
+        data: args.data.selection(),
         compat: args.compat.profile(),
         random_state: args.random_state,
         search_seed: args.search_seed,
