@@ -37,10 +37,20 @@ fn main() {
         Err(err) if !err.use_stderr() => err.exit(), // --help, --version
         Err(err) => {
             // One line, like every other error: clap's first line plus a pointer to --help.
+            // A list under the first line (the missing required arguments) is kept, joined.
             let text = err.to_string();
-            let first = text.lines().next().unwrap_or("invalid arguments");
+            let mut lines = text.lines();
+            let first = lines.next().unwrap_or("invalid arguments");
             let first = first.strip_prefix("error: ").unwrap_or(first);
-            eprintln!("error: {first} (see --help)");
+            let listed: Vec<&str> = lines
+                .take_while(|l| l.starts_with("  "))
+                .map(str::trim)
+                .collect();
+            if listed.is_empty() {
+                eprintln!("error: {first} (see --help)");
+            } else {
+                eprintln!("error: {first} {} (see --help)", listed.join(", "));
+            }
             std::process::exit(2);
         }
     };
