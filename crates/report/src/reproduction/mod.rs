@@ -1,0 +1,199 @@
+//! The reproduction report: the paper's Tables 1-3 and in-text numbers side by side with this
+//! run's ([`crate::results::Results`]), the rules found, the figures and the provenance.
+
+use crate::document::{Report, Section};
+use crate::figure::Figure;
+use crate::provenance::Provenance;
+use crate::results::{Features, Results, Stage, Target};
+
+mod sections;
+mod tables;
+use sections::*;
+use tables::*;
+
+/// A figure slot: its title and the figure, or why it was not drawn.
+pub struct FigureSlot {
+    pub title: String,
+    pub figure: Stage<Figure>,
+}
+
+const T: Features = Features::Topological;
+const B: Features = Features::Behaviour;
+
+/// Assembles the report.
+pub fn build(
+    title: &str,
+    results: &Results,
+    figures: Vec<FigureSlot>,
+    provenance: Provenance,
+) -> Report {
+    let summary = vec![
+        format!(
+            "Data: {}. Mode: {}. Percentages are in %, on the test part (1000 rows at the paper's scale) unless stated; \
+             +1 (positive) = the good outcome (safe / efficient / compliant) except in SkopeRules \
+             per-model rows, where positive = the model's target class.",
+            results.source,
+            if results.compat_paper {
+                "--compat paper (the paper's label mapping, PS index, CP quantile, SkopeRules build)"
+            } else {
+                "default (correct labels and rules)"
+            }
+        ),
+        "Columns: paper = the number printed in the paper (or its notebook output where the \
+         paper prints none, cited in the table notes); this run = computed now; difference = \
+         this run − paper. \"not run: …\" means the stage did not produce a value, and why."
+            .to_string(),
+    ];
+    let mut sections = vec![
+        table1(results),
+        table2(results),
+        table3(results),
+        deadlock(results),
+        compliant(results),
+        rules_found(results),
+    ];
+    let mut figs = Section::new("figures", "Figures");
+    for slot in figures {
+        match slot.figure {
+            Stage::Done(f) => {
+                figs.figure(f);
+            }
+            Stage::NotRun(reason) => {
+                figs.not_run(slot.title, reason);
+            }
+        }
+    }
+    sections.push(figs);
+    let mut gaps = Section::new("gaps", "Known gaps and where they come from");
+    for g in &results.gaps {
+        gaps.paragraph(g.clone());
+    }
+    sections.push(gaps);
+    Report {
+        title: title.to_string(),
+        summary,
+        sections,
+        provenance,
+    }
+}
+
+fn stage_reason<T>(s: &Stage<T>) -> String {
+    s.reason().to_string()
+}
+
+fn missing(results: &Results, target: Target, features: Features) -> String {
+    let _ = results;
+    format!(
+        "no {} / {} experiment in this run",
+        target.name(),
+        features.name()
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::results::*;
+    use crate::table::Table;
+
+    fn provenance() -> Provenance {
+        Provenance {
+            tool: "toposafe".into(),
+            version: "0".into(),
+            git_commit: "unknown".into(),
+            command: "test".into(),
+            config: serde_json::Value::Null,
+            seeds: String::new(),
+            threads: 1,
+            started_unix: 0,
+            stages: vec![],
+            wall_time_s: 0.0,
+        }
+    }
+
+    fn cell(t: &Table, keys: &[&str], col: &str) -> String {
+        let j = t.columns.iter().position(|c| c == col).unwrap();
+        let row = t
+            .rows
+            .iter()
+            .find(|r| keys.iter().enumerate().all(|(i, k)| r[i].display() == *k))
+            .unwrap_or_else(|| panic!("no row {keys:?}"));
+        row[j].display()
+    }
+
+    // The paper's counts (spec §9, topological collision PS: 449/47/349/155) fed in as "this run"
+    // must give difference 0 in the counts table and Table 2's printed 79.8 % accuracy.
+    #[test]
+    fn region_results_land_in_table2_and_counts() {
+        let regions = RegionsResult {
+            model: "test".into(),
+            regions: vec![RegionResult {
+                method: "PS".into(),
+                rho: 0.423407,
+                counts: Counts {
+                    tp: 449,
+                    fp: 47,
+                    tn: 349,
+                    fn_: 155,
+                },
+            }],
+        };
+        let results = Results {
+            source: "test".into(),
+            compat_paper: true,
+            experiments: vec![Experiment {
+                target: Target::Safe,
+                features: Features::Topological,
+                data: "test".into(),
+                skope: Stage::NotRun("rules crate not wired".into()),
+                regions: Stage::Done(regions),
+                anchors: Stage::NotRun("no anchors".into()),
+            }],
+            compliant_rules: Stage::NotRun("no anchors".into()),
+            gaps: vec!["a gap".into()],
+        };
+        let report = build(
+            "t",
+            &results,
+            vec![FigureSlot {
+                title: "pair plot".into(),
+                figure: Stage::NotRun("no data".into()),
+            }],
+            provenance(),
+        );
+        let tables: Vec<&Table> = report.tables().collect();
+        let t2 = tables
+            .iter()
+            .find(|t| t.id == "table2_safety_regions")
+            .unwrap();
+        assert_eq!(cell(t2, &["topological", "PS", "ACC"], "this run"), "79.8");
+        assert_eq!(cell(t2, &["topological", "PS", "ACC"], "difference"), "0.0");
+        // Footnotes in order of first appearance: behaviour rows (no experiment), the topological
+        // classic row (no classic region), the topological CP row.
+        assert_eq!(
+            cell(t2, &["topological", "CP", "ACC"], "this run"),
+            "not run [3]"
+        );
+        assert_eq!(
+            cell(t2, &["behaviour parameters", "PS", "ACC"], "this run"),
+            "not run [1]"
+        );
+        assert!(t2.notes.contains(&"[3] not run: no CP region".to_string()));
+        let no_exp = "[1] not run: no safe / behaviour parameters experiment in this run";
+        assert!(t2.notes.contains(&no_exp.to_string()));
+        let counts = tables.iter().find(|t| t.id == "region_counts").unwrap();
+        assert_eq!(cell(counts, &["collision", "PS", "TP"], "difference"), "0");
+        let t1 = tables
+            .iter()
+            .find(|t| t.id == "table1_skope_rules")
+            .unwrap();
+        assert_eq!(cell(t1, &["topological", "ACC"], "this run"), "not run [2]");
+        assert!(
+            t1.notes
+                .contains(&"[2] not run: rules crate not wired".to_string())
+        );
+        let html = report.to_html().unwrap();
+        assert!(html.contains("<b>pair plot</b>: not run: no data"));
+        assert!(report.files().is_ok(), "table ids are unique");
+    }
+}

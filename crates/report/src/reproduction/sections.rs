@@ -1,0 +1,292 @@
+//! The reproduction's deadlock, compliant and rules-found sections.
+
+use super::*;
+use crate::compare::{ComparisonTable, Measured};
+use crate::document::Section;
+use crate::paper::{self, RATE_NAMES};
+use crate::results::{self as res, Counts, Results, Stage, Target};
+use crate::table::{Cell, Table};
+
+pub(super) fn deadlock(results: &Results) -> Section {
+    let mut s = Section::new(
+        "deadlock",
+        "Deadlocks (efficient target): the paper's in-text numbers",
+    );
+    let e = results.experiment(Target::Efficient, T);
+    let mut c = ComparisonTable::new(
+        "deadlock_results",
+        "Deadlock experiment: SkopeRules, SVM / PS / CP and anchors on test",
+        &["stage", "metric"],
+    );
+    let skope = e.map(|e| &e.skope);
+    let (rules, rates) = match skope {
+        Some(Stage::Done(r)) => (
+            Ok(r.n_rules() as f64),
+            r.mean_rates_pct().ok_or("no model".to_string()),
+        ),
+        Some(st) => (Err(stage_reason(st)), Err(stage_reason(st))),
+        None => {
+            let m = missing(results, Target::Efficient, T);
+            (Err(m.clone()), Err(m))
+        }
+    };
+    let meas = |r: &Result<f64, String>| match r {
+        Ok(v) => Measured::Value(*v),
+        Err(e) => Measured::NotRun(e.clone()),
+    };
+    c.row(
+        &["SkopeRules", "# of rules"],
+        Some(paper::DEADLOCK_SKOPE_RULES as f64),
+        meas(&rules),
+        0,
+    );
+    for (name, p) in paper::DEADLOCK_SKOPE {
+        let k = RATE_NAMES.iter().position(|n| *n == name).unwrap_or(0);
+        let v = rates.as_ref().map(|r| r[k]).map_err(|e| e.clone());
+        c.row(&["SkopeRules", name], Some(p), meas(&v), 1);
+    }
+    for (method, rho, acc, f1, tpr, tnr) in paper::DEADLOCK_REGIONS {
+        let ours = region_of(results, Target::Efficient, T, method);
+        let stage = format!("SVM {method}");
+        if method != "classic" {
+            let v = ours.as_ref().map(|r| r.rho).map_err(|e| e.clone());
+            c.row(&[&stage, "ρ_ε"], Some(rho), meas(&v), 2);
+        }
+        for (name, p, k) in [
+            ("ACC", acc, 0),
+            ("F1", f1, 1),
+            ("TPR", tpr, 2),
+            ("TNR", tnr, 5),
+        ] {
+            let v = ours
+                .as_ref()
+                .map(|r| res::rates_pct(&r.counts)[k])
+                .map_err(|e| e.clone());
+            c.row(&[&stage, name], Some(p), meas(&v), 1);
+        }
+    }
+    let mut a = ComparisonTable::new(
+        "deadlock_anchors",
+        "Deadlock anchors: union of the border points' anchors",
+        &["features", "method", "metric"],
+    );
+    anchor_rows(&mut a, results, Target::Efficient, &paper::DEADLOCK_ANCHORS);
+    c.note("Paper: §5.3 text after Table 3 (\"18 rules, 88.6% accuracy ...\", \"ρ_ε equal to -0.12 ...\"). The SkopeRules figures are the mean of the deadlock and no-deadlock models, as in Table 1.");
+    a.note("Paper: the two bullet points after the deadlock regions (\"91% coverage and 21% error ...\"). The paper's CP union ORs the atoms of a conjunctive anchor (spec §13 item 4); this run evaluates anchors as found.");
+    s.table(c.finish());
+    s.table(a.finish());
+    s
+}
+
+pub(super) fn counts_table(id: &str, title: &str) -> Table {
+    Table::new(
+        id,
+        title,
+        &[
+            "stage", "method", "TP", "FP", "TN", "FN", "ACC", "F1", "TPR", "FPR", "FNR", "TNR",
+        ],
+    )
+}
+
+pub(super) fn push_counts(t: &mut Table, stage: &str, method: &str, c: &Counts) {
+    let mut row = vec![
+        Cell::text(stage),
+        Cell::text(method),
+        Cell::Int(c.tp as i64),
+        Cell::Int(c.fp as i64),
+        Cell::Int(c.tn as i64),
+        Cell::Int(c.fn_ as i64),
+    ];
+    row.extend(res::rates_pct(c).iter().map(|v| Cell::num(*v, 1)));
+    let _ = t.push(row);
+}
+
+pub(super) fn compliant(results: &Results) -> Section {
+    let mut s = Section::new(
+        "compliant",
+        "Compliant target (no collision and no deadlock): ours; the paper gives only the rule",
+    );
+    let mut rules = Table::new(
+        "compliant_rule",
+        "The compliant rule: the paper's and this run's, with this run's metrics (ground truth, test)",
+        &[
+            "method",
+            "paper's rule",
+            "this run's rule",
+            "coverage",
+            "error (FP/(FP+TP))",
+            "ACC",
+        ],
+    );
+    for (method, paper_rule) in paper::COMPLIANT_RULES {
+        let ours = match &results.compliant_rules {
+            Stage::Done(list) => list
+                .iter()
+                .find(|r| r.method.eq_ignore_ascii_case(method))
+                .ok_or_else(|| format!("no {method} rule")),
+            Stage::NotRun(r) => Err(r.clone()),
+        };
+        let row = match ours {
+            Ok(r) => vec![
+                Cell::text(method),
+                Cell::text(paper_rule),
+                Cell::text(r.rule.clone()),
+                Cell::num(100.0 * res::covering(&r.vs_truth), 1),
+                Cell::num(100.0 * res::error_fdr(&r.vs_truth), 1),
+                Cell::num(100.0 * res::accuracy(&r.vs_truth), 1),
+            ],
+            Err(e) => vec![
+                Cell::text(method),
+                Cell::text(paper_rule),
+                Cell::NotRun(e.clone()),
+                Cell::Empty,
+                Cell::Empty,
+                Cell::Empty,
+            ],
+        };
+        let _ = rules.push(row);
+    }
+    rules.note("Paper: the last paragraph of §5.3. The paper reports no metric for these rules; the metrics here are ours (on the compliant test part).");
+    s.table(rules);
+    match results.experiment(Target::Compliant, T) {
+        None => {
+            s.not_run(
+                "compliant experiment",
+                missing(results, Target::Compliant, T),
+            );
+        }
+        Some(e) => {
+            let mut t = counts_table(
+                "compliant_results",
+                "Compliant experiment, ours (not in the paper): SkopeRules models, SVM / PS / CP, anchors vs ground truth",
+            );
+            match &e.skope {
+                Stage::Done(r) => {
+                    for m in &r.models {
+                        push_counts(
+                            &mut t,
+                            "SkopeRules",
+                            &format!("{} ({} rules)", m.target_class, m.rules.len()),
+                            &m.counts,
+                        );
+                    }
+                }
+                Stage::NotRun(r) => {
+                    s.not_run("compliant SkopeRules", r.clone());
+                }
+            }
+            match &e.regions {
+                Stage::Done(r) => {
+                    for reg in &r.regions {
+                        push_counts(
+                            &mut t,
+                            "SVM",
+                            &format!("{} (ρ_ε = {:.4})", reg.method, reg.rho),
+                            &reg.counts,
+                        );
+                    }
+                }
+                Stage::NotRun(r) => {
+                    s.not_run("compliant SVM / PS / CP", r.clone());
+                }
+            }
+            match &e.anchors {
+                Stage::Done(list) => {
+                    for a in list {
+                        push_counts(&mut t, "anchors' union", &a.method, &a.vs_truth);
+                    }
+                }
+                Stage::NotRun(r) => {
+                    s.not_run("compliant anchors", r.clone());
+                }
+            }
+            t.note(format!("Ours: {}. Positive = compliant (+1) except SkopeRules rows (positive = the model's target class).", e.data));
+            s.table(t);
+        }
+    }
+    s
+}
+
+pub(super) fn rules_found(results: &Results) -> Section {
+    let mut s = Section::new("rules", "The rules found");
+    for e in &results.experiments {
+        let what = format!("{} / {}", e.target.name(), e.features.name());
+        match &e.skope {
+            Stage::Done(r) => {
+                for m in &r.models {
+                    s.rules(
+                        format!(
+                            "SkopeRules, {what}, target class `{}` ({}): {} rules",
+                            m.target_class,
+                            m.params,
+                            m.rules.len()
+                        ),
+                        m.rules.clone(),
+                    );
+                }
+            }
+            Stage::NotRun(r) => {
+                s.not_run(format!("SkopeRules, {what}"), r.clone());
+            }
+        }
+        match &e.anchors {
+            Stage::Done(list) => {
+                for a in list {
+                    let mut lines: Vec<String> = a
+                        .anchors
+                        .iter()
+                        .map(|(rule, n)| format!("{rule}    ({n}×)"))
+                        .collect();
+                    lines.push(format!("union: {}", a.union));
+                    s.rules(
+                        format!("Anchors, {what}, {} region: {} border points, {} distinct anchors with output +1", a.method, a.border_points, a.anchors.len()),
+                        lines,
+                    );
+                }
+            }
+            Stage::NotRun(r) => {
+                s.not_run(format!("Anchors, {what}"), r.clone());
+            }
+        }
+    }
+    let mut found = Table::new(
+        "anchors_found",
+        "Distinct anchors (output +1) of the border points, this run",
+        &[
+            "target",
+            "features",
+            "method",
+            "border points",
+            "anchor",
+            "points with this anchor",
+        ],
+    );
+    for e in &results.experiments {
+        if let Stage::Done(list) = &e.anchors {
+            for a in list {
+                for (rule, n) in &a.anchors {
+                    let _ = found.push(vec![
+                        Cell::text(e.target.name()),
+                        Cell::text(e.features.name()),
+                        Cell::text(a.method.clone()),
+                        Cell::Int(a.border_points as i64),
+                        Cell::text(rule.clone()),
+                        Cell::Int(*n as i64),
+                    ]);
+                }
+            }
+        }
+    }
+    s.table(found);
+    let mut printed = Table::new(
+        "paper_anchors",
+        "The anchors the paper prints",
+        &["experiment", "method", "anchors"],
+    );
+    for (exp, method, text) in paper::ANCHORS_PRINTED {
+        let _ = printed.push(vec![Cell::text(exp), Cell::text(method), Cell::text(text)]);
+    }
+    printed.note("Paper: §5.3 text after Table 3 and after the deadlock regions.");
+    s.table(printed);
+    s
+}
