@@ -278,8 +278,14 @@ fn refuses_non_empty_out_unless_forced() {
     let o = toposafe(&args);
     assert_eq!(o.status.code(), Some(2));
     assert!(out.join("keep.txt").exists());
+    // --force replaces only a run directory's own files: a foreign file is named and kept
+    // (reliability issue; force_safety.rs checks the rest of the rule).
+    let o = toposafe(&[&args[..], &["--force"]].concat());
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("keep.txt"));
+    assert!(out.join("keep.txt").exists());
+    std::fs::remove_file(out.join("keep.txt")).unwrap();
     ok(&[&args[..], &["--force"]].concat());
-    assert!(!out.join("keep.txt").exists());
     assert!(out.join("runs.csv").exists());
 }
 
