@@ -241,14 +241,15 @@ fn example_runs(
     (series_fig, cloud_fig)
 }
 
+/// numpy's median of `v` (NaN when empty). The features are finite by construction (the data
+/// loaders reject anything else), so nothing is dropped.
 fn median(v: &[f64]) -> f64 {
-    let mut s: Vec<f64> = v.iter().copied().filter(|x| x.is_finite()).collect();
+    let mut s = v.to_vec();
     s.sort_by(f64::total_cmp);
-    let n = s.len();
-    match n {
-        0 => f64::NAN,
-        _ if n % 2 == 1 => s[n / 2],
-        _ => 0.5 * (s[n / 2 - 1] + s[n / 2]),
+    if s.is_empty() {
+        f64::NAN
+    } else {
+        vocab::numpy::median_sorted(&s)
     }
 }
 
