@@ -130,6 +130,16 @@ pub fn check_replaceable(out: &Path, force: bool, owned: &[&str]) -> Result<()> 
 }
 
 impl Staging {
+    /// ```
+    /// let dir = tempfile::tempdir().unwrap();
+    /// let out = dir.path().join("result");
+    /// let s = pipeline::outdir::Staging::open(&out, "request 1").unwrap();
+    /// assert!(!s.resumed);
+    /// std::fs::write(s.dir().join("table.csv"), "a,b\n").unwrap();
+    /// s.publish().unwrap();
+    /// assert!(out.join("table.csv").is_file());
+    /// ```
+    ///
     /// The staging folder of `out` for a request whose inputs are summed up by `fingerprint`
     /// (e.g. the command line's effective options): created, or resumed when an interrupted run
     /// of the same request left it, or started afresh when it was another request's. Refused

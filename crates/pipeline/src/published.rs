@@ -47,6 +47,13 @@ pub struct Published {
 impl Published {
     /// Resolves `source`, checking that every input exists before any work (exit 2 naming the
     /// missing file otherwise).
+    ///
+    /// ```
+    /// use pipeline::published::{Published, Source};
+    /// let p = Published::resolve(&Source::Embedded).unwrap();
+    /// assert!(p.folder("ExpTopologicalCollision").join("dataset.csv").is_file());
+    /// assert!(Published::resolve(&Source::Dir("no/such/folder".into())).unwrap_err().is_bad_input());
+    /// ```
     pub fn resolve(source: &Source) -> Result<Published> {
         match source {
             Source::Embedded => {

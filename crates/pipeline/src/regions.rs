@@ -90,6 +90,30 @@ pub fn region_config(compat: Compat, epsilon: f64, delta: f64) -> RegionConfig {
 }
 
 /// Runs the regions stage of `req` and renders its files.
+///
+/// ```
+/// use pipeline::data::DataSelection;
+/// use pipeline::regions::*;
+/// let published = pipeline::published::Published::resolve(&pipeline::published::Source::Embedded).unwrap();
+/// let folder = published.folder("ExpTopologicalCollision");
+/// let req = RegionsRequest {
+///     data: DataSelection {
+///         dataset: folder.join("dataset.csv"),
+///         split_dir: Some(folder.to_path_buf()),
+///         seed: None,
+///         stratify: false,
+///         label: vocab::Outcome::Safe,
+///         features: vocab::FeatureSet::Topological,
+///     },
+///     epsilon: 0.1,
+///     delta: 1e-6,
+///     compat: vocab::Compat::Paper,
+///     model: ModelSource::File(published.models().join("ExpTopologicalCollision_svm_params.json")),
+/// };
+/// let out = run(&req).unwrap();
+/// // The paper's PS threshold for the topological collision experiment (its notebook: 0.42341).
+/// assert!((out.result.ps.rho_eps - 0.42341).abs() < 5e-6);
+/// ```
 pub fn run(req: &RegionsRequest) -> Result<RegionsOutput> {
     let paper = req.compat.is_paper();
     let mapping = req.compat.svm_labels(req.data.label);

@@ -239,6 +239,25 @@ pub struct SweepSummary {
 /// Finished runs are stored in chunks of this many runs; a resumed sweep redoes at most one.
 pub const CHUNK_RUNS: usize = 64;
 
+/// ```
+/// use pipeline::runs::*;
+/// let dir = tempfile::tempdir().unwrap();
+/// let out = dir.path().join("runs");
+/// let over = Overrides { runs: Some(2), steps: Some(20), ..Default::default() };
+/// let experiment = load_experiment(&ConfigSource::Preset(Preset::Collision), over).unwrap();
+/// let req = SweepRequest {
+///     experiment: &experiment,
+///     semantics: navsim::Semantics::default(),
+///     shard: pipeline::sweep::ShardSpec::WHOLE,
+///     out: &out,
+///     force: false,
+///     positions: None,
+/// };
+/// run_sweep(&req, &pipeline::Silent).unwrap();
+/// let table = std::fs::read_to_string(out.join("runs.csv")).unwrap();
+/// assert_eq!(table.lines().count(), 3); // header + seeds 0 and 1
+/// ```
+///
 /// Runs a sweep (or one shard of it) in a resumable run directory on the current rayon pool:
 /// `manifest.json` from the start, finished blocks of [`CHUNK_RUNS`] runs in `chunks/`, then
 /// `runs.csv` and `runs.parquet` written atomically. Rerunning an interrupted request continues

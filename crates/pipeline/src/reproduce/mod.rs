@@ -116,6 +116,24 @@ pub struct Analysis {
 
 /// Runs the reproduction's analysis stages (data, SkopeRules, regions, Anchors, compliant rule)
 /// on the current rayon pool; stage timings go to `st`.
+///
+/// ```no_run
+/// use pipeline::published::{Published, Source};
+/// use pipeline::reproduce::{Request, Stages, analyse};
+/// let published = Published::resolve(&Source::Embedded).unwrap();
+/// let staging = tempfile::tempdir().unwrap();
+/// let req = Request {
+///     compat: true,
+///     runs: 10_000,
+///     subset: false,
+///     published: Some(&published),
+///     split_seed: 0,
+///     staging: staging.path(),
+/// };
+/// let mut stages = Stages::new(&pipeline::Silent);
+/// let analysis = analyse(&req, &mut stages).unwrap();
+/// assert_eq!(analysis.results.experiments.len(), 4);
+/// ```
 pub fn analyse(req: &Request, st: &mut Stages) -> Result<Analysis> {
     let compat = req.compat;
     let runs = req.runs;
