@@ -4,4 +4,5 @@
 
 pub mod cmd;
 pub mod exit;
+pub mod progress;
 pub use pipeline::{output, published, runs_parquet, sweep};

@@ -247,3 +247,38 @@ pub fn analyse(req: &Request, st: &mut Stages) -> Result<Analysis> {
         anchors,
     })
 }
+
+impl Request<'_> {
+    /// The effective settings, as recorded in the report's provenance.
+    pub fn config_json(&self) -> serde_json::Value {
+        let compat = self.compat;
+        serde_json::json!({
+            "runs": self.runs,
+            "from_published": self.published.map(|p| p.origin.clone()),
+            "compat": if compat { "paper" } else { "none" },
+            "epsilon": specs::EPSILON,
+            "delta_ps": if compat { serde_json::Value::Null } else { serde_json::json!(specs::DELTA) },
+            "svm": "Gaussian kernel, sigma 0.5 (gamma 2), eta 0.3, tau 0.5 (= C 0.15 both classes)",
+            "split_seed": if self.published.is_some() { serde_json::Value::Null } else { serde_json::json!(self.split_seed) },
+            "semantics": Semantics::default().name(),
+            "collision_config": "embedded paper config, sigma_max 0.1, 2000 steps",
+            "deadlock_config": "embedded paper config, sigma_max 0.5, 2000 steps",
+            "baseline_steps": if compat { 3000 } else { 2000 },
+        })
+    }
+
+    /// How every random choice was seeded, for the provenance.
+    pub fn seeds_note(&self) -> String {
+        match self.published {
+            Some(_) => {
+                "published data: run i was simulated with seed i; the paper's split had no seed"
+                    .into()
+            }
+            None => format!(
+                "run i uses seed i, i = 0..{}; split seed {}; SkopeRules random_state 12",
+                self.runs - 1,
+                self.split_seed
+            ),
+        }
+    }
+}

@@ -10,19 +10,15 @@
 //! unless `--force`, which replaces only toposafe's own results.
 
 use crate::exit::bad_input_msg;
+use crate::progress::StageBars;
 use anyhow::{Context, Result};
-use indicatif::{MultiProgress, ProgressBar, ProgressStyle};
-use navsim::Semantics;
 use pipeline::outdir::Staging;
 use pipeline::output::write_atomic;
 use pipeline::published::{Published, Source};
-use pipeline::reproduce::specs::{DELTA, EPSILON};
 use pipeline::reproduce::{Request, Stages};
 use report::reproduction;
 use report::{Provenance, StageTiming};
-use serde_json::json;
 use std::path::{Path, PathBuf};
-use std::sync::Mutex;
 use std::time::Instant;
 
 /// Top-level entries of a complete reproduction (what `--force` may replace).
@@ -64,46 +60,6 @@ pub struct Args {
     /// Seed of the 40/10/50 train/test/calibration split of simulated data.
     #[arg(long, default_value_t = 0)]
     pub split_seed: u64,
-}
-
-/// One indicatif bar per stage, under one `MultiProgress`.
-struct StageBars {
-    multi: MultiProgress,
-    current: Mutex<Option<ProgressBar>>,
-}
-
-impl pipeline::Progress for StageBars {
-    fn start(&self, name: &str, total: u64) {
-        let style = ProgressStyle::with_template(
-            "{prefix:>22} [{bar:32}] {pos}/{len} {elapsed_precise} eta {eta}",
-        )
-        .unwrap_or_else(|_| ProgressStyle::default_bar())
-        .progress_chars("=> ");
-        let pb = self.multi.add(ProgressBar::new(total));
-        pb.set_style(style);
-        pb.set_prefix(name.to_string());
-        *self.current.lock().unwrap_or_else(|e| e.into_inner()) = Some(pb);
-    }
-    fn inc(&self, n: u64) {
-        if let Some(pb) = self
-            .current
-            .lock()
-            .unwrap_or_else(|e| e.into_inner())
-            .as_ref()
-        {
-            pb.inc(n);
-        }
-    }
-    fn finish(&self, _: &str) {
-        if let Some(pb) = self
-            .current
-            .lock()
-            .unwrap_or_else(|e| e.into_inner())
-            .take()
-        {
-            pb.finish();
-        }
-    }
 }
 
 pub fn run(args: Args) -> Result<()> {
@@ -205,10 +161,7 @@ fn build(
     t_start: Instant,
     started_unix: u64,
 ) -> Result<Vec<StageTiming>> {
-    let bars = StageBars {
-        multi: MultiProgress::new(),
-        current: Mutex::new(None),
-    };
+    let bars = StageBars::new();
     let mut st = Stages::new(&bars);
     let req = Request {
         compat,
@@ -243,30 +196,8 @@ fn build(
         version: env!("CARGO_PKG_VERSION").into(),
         git_commit: git_commit(),
         command: std::env::args().collect::<Vec<_>>().join(" "),
-        config: json!({
-            "runs": runs,
-            "from_published": published.map(|p| p.origin.clone()),
-            "compat": if compat { "paper" } else { "none" },
-            "epsilon": EPSILON,
-            "delta_ps": if compat { serde_json::Value::Null } else { json!(DELTA) },
-            "svm": "Gaussian kernel, sigma 0.5 (gamma 2), eta 0.3, tau 0.5 (= C 0.15 both classes)",
-            "split_seed": if args.from_published.is_some() { serde_json::Value::Null } else { json!(args.split_seed) },
-            "semantics": Semantics::default().name(),
-            "collision_config": "embedded paper config, sigma_max 0.1, 2000 steps",
-            "deadlock_config": "embedded paper config, sigma_max 0.5, 2000 steps",
-            "baseline_steps": if compat { 3000 } else { 2000 },
-        }),
-        seeds: match &args.from_published {
-            Some(_) => {
-                "published data: run i was simulated with seed i; the paper's split had no seed"
-                    .into()
-            }
-            None => format!(
-                "run i uses seed i, i = 0..{}; split seed {}; SkopeRules random_state 12",
-                runs - 1,
-                args.split_seed
-            ),
-        },
+        config: req.config_json(),
+        seeds: req.seeds_note(),
         threads,
         started_unix,
         stages: timings.clone(),
