@@ -53,6 +53,10 @@ pub struct RegionsOutput {
     pub result: RegionsResult,
     /// The result files: (name, bytes), in writing order.
     pub files: Vec<(&'static str, Vec<u8>)>,
+    /// Why the region's guarantee may not hold (the training and calibration parts' class rates
+    /// differ beyond sampling error, or the calibration part has no bad outcome), readable; also
+    /// in `regions.json`.
+    pub warnings: Vec<String>,
 }
 
 /// The SVM of `source` for `data`: loaded (its features checked against `data`'s) or fitted on
@@ -145,7 +149,14 @@ pub fn run(req: &RegionsRequest) -> Result<RegionsOutput> {
     let metrics_csv = metrics_csv(&result);
     let metrics_md = metrics_md(&result, &data);
     let predictions = predictions_csv(&data, &result);
+    let warnings = result
+        .exchangeability
+        .warnings
+        .iter()
+        .map(|w| w.to_string())
+        .collect();
     Ok(RegionsOutput {
+        warnings,
         files: vec![
             ("model.json", model_json),
             ("regions.json", regions),
@@ -247,6 +258,8 @@ fn regions_json(
         "n_train": data.train.len(),
         "n_calib": data.calib.len(),
         "n_test": data.test.len(),
+        "exchangeability": result.exchangeability,
+        "warnings": result.exchangeability.warnings.iter().map(|w| w.to_string()).collect::<Vec<_>>(),
         "test": test,
     });
     Ok(serde_json::to_vec_pretty(&doc)?)

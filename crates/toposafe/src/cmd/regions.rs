@@ -85,6 +85,9 @@ pub fn run(args: Args) -> Result<()> {
         model,
     };
     let out = pipeline::regions::run(&req)?;
+    for w in &out.warnings {
+        eprintln!("warning: {w}");
+    }
     for (name, bytes) in &out.files {
         write_atomic(&args.out.join(name), bytes)?;
     }
