@@ -384,6 +384,17 @@ impl Parser {
         let get = |p: &mut Self, key: &str, dflt: Param| -> Result<Param, ConfigError> {
             Ok(opt(p, key)?.unwrap_or(dflt))
         };
+        let resolution = get(self, "resolution", d.resolution)?;
+        if let Param::Const(r) = resolution
+            && (r.fract() != 0.0 || r.abs() > i32::MAX as f32)
+        {
+            return Err(err(
+                &join(path, "resolution"),
+                format!(
+                    "{r} is not an integer: navground reads `resolution` as an int (navground 0.2.2 and 0.7.0 fail to build the world with a non-integer value); expected a whole number, clamped to 1..=361"
+                ),
+            ));
+        }
         Ok(HlConfig {
             optimal_speed: opt(self, "optimal_speed")?,
             optimal_angular_speed: opt(self, "optimal_angular_speed")?,
@@ -392,7 +403,7 @@ impl Parser {
             tau: get(self, "tau", d.tau)?,
             eta: get(self, "eta", d.eta)?,
             aperture: get(self, "aperture", d.aperture)?,
-            resolution: get(self, "resolution", d.resolution)?,
+            resolution,
             barrier_angle: get(self, "barrier_angle", d.barrier_angle)?,
             epsilon: get(self, "epsilon", d.epsilon)?,
             rotation_tau: get(self, "rotation_tau", d.rotation_tau)?,

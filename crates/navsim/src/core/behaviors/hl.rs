@@ -71,7 +71,12 @@ impl Hl {
         epsilon: f32,
         rotation_tau: f32,
     ) -> Self {
-        let resolution = (resolution as i64).clamp(1, 361) as f32;
+        // navground's `HLBehavior::set_resolution(unsigned)` clamps to [1, 361]; its YAML reads an
+        // int, so a negative value wraps as unsigned first (-7 becomes 4294967289, then 361:
+        // measured with navground 0.2.2 and 0.7.0, tests/navground_clamps.rs).
+        let r = resolution as i64;
+        let r = if r < 0 { i64::from(r as i32 as u32) } else { r };
+        let resolution = r.clamp(1, 361) as f32;
         let da = 2.0 * aperture / resolution;
         let mut angs = Vec::new();
         let mut ang = 0.0f32;
