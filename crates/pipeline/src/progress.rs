@@ -25,6 +25,10 @@ pub trait Progress: Sync {
     fn resumed(&self, done: u64, of: u64) {
         let _ = (done, of);
     }
+    /// A message the user should see (e.g. a chunk of a resumed sweep that is redone).
+    fn note(&self, message: &str) {
+        let _ = message;
+    }
     /// True when the user asked to stop; work checks it between steps and returns
     /// [`crate::Error::Cancelled`].
     fn cancelled(&self) -> bool {

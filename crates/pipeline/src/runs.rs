@@ -269,13 +269,28 @@ pub fn run_sweep(req: &SweepRequest, progress: &dyn Progress) -> Result<SweepSum
         "semantics: {sem}\nsteps: {}\n---\n{}",
         cfg.steps, req.experiment.yaml
     );
+    let positions = match req.positions {
+        None => "none",
+        Some(PositionsFormat::Csv) => "csv",
+        Some(PositionsFormat::Bin) => "bin",
+    };
     let manifest = sweep::Manifest::new(
         sweep::sha256_hex(effective.as_bytes()),
         cfg.run_index as u64,
         cfg.runs as u64,
         req.shard,
-    );
-    let mut done = sweep::open_run_dir(req.out, &manifest, req.force)?;
+    )
+    .with_outputs(format!(
+        "semantics {sem}, steps {}, positions {positions}",
+        cfg.steps
+    ));
+    let mut redo = Vec::new();
+    let mut done = sweep::open_run_dir(req.out, &manifest, req.force, &mut redo)?;
+    for chunk in &redo {
+        progress.note(&format!(
+            "{chunk}: its checksum does not match (an interrupted write or an edit); its runs are simulated again"
+        ));
+    }
     let resumed = done.len();
     if resumed > 0 {
         progress.resumed(resumed as u64, manifest.seed_end - manifest.seed_start);

@@ -96,6 +96,10 @@ pub struct Manifest {
     pub rows: Option<u64>,
     /// SHA-256 of `runs.csv`, once complete.
     pub runs_csv_sha256: Option<String>,
+    /// The output options that change what the directory holds (simulator semantics, steps per
+    /// run, positions format), readable; a resume with other options is refused, naming them.
+    #[serde(default)]
+    pub outputs: Option<String>,
 }
 
 impl Manifest {
@@ -114,7 +118,14 @@ impl Manifest {
             complete: false,
             rows: None,
             runs_csv_sha256: None,
+            outputs: None,
         }
+    }
+
+    /// The same manifest recording `outputs` (see [`Manifest::outputs`]).
+    pub fn with_outputs(mut self, outputs: String) -> Self {
+        self.outputs = Some(outputs);
+        self
     }
 
     /// This directory's seeds.
@@ -152,6 +163,11 @@ impl Manifest {
     /// The first difference that forbids resuming `self` from `other`, as `field: a vs b`.
     pub fn difference(&self, other: &Manifest) -> Option<String> {
         let pairs = [
+            (
+                "output options",
+                self.outputs.clone().unwrap_or_default(),
+                other.outputs.clone().unwrap_or_default(),
+            ),
             (
                 "config_sha256",
                 self.config_sha256.clone(),
@@ -192,7 +208,15 @@ pub fn sha256_hex(bytes: &[u8]) -> String {
 /// an incomplete run of the same sweep. Returns the rows already done, keyed by seed (each a CSV
 /// line without its newline). Refuses a directory of a different run, a complete one (unless
 /// `force`), and a non-empty directory without a manifest.
-pub fn open_run_dir(dir: &Path, wanted: &Manifest, force: bool) -> Result<BTreeMap<u64, String>> {
+///
+/// A chunk whose checksum (written after its data) is missing or does not match is dropped and its
+/// runs are done again; its path is added to `redo`.
+pub fn open_run_dir(
+    dir: &Path,
+    wanted: &Manifest,
+    force: bool,
+    redo: &mut Vec<String>,
+) -> Result<BTreeMap<u64, String>> {
     crate::outdir::check_out_path(dir)?;
     if force && dir.exists() {
         // --force replaces only a run directory's own entries, never a user's file.
@@ -213,7 +237,7 @@ pub fn open_run_dir(dir: &Path, wanted: &Manifest, force: bool) -> Result<BTreeM
                     dir.display()
                 )));
             }
-            read_chunks(dir, &wanted.seeds())
+            read_chunks(dir, &wanted.seeds(), redo)
         }
         None => {
             if dir.exists() && fs::read_dir(dir)?.next().is_some() {
@@ -230,7 +254,11 @@ pub fn open_run_dir(dir: &Path, wanted: &Manifest, force: bool) -> Result<BTreeM
     }
 }
 
-fn read_chunks(dir: &Path, seeds: &Range<u64>) -> Result<BTreeMap<u64, String>> {
+fn read_chunks(
+    dir: &Path,
+    seeds: &Range<u64>,
+    redo: &mut Vec<String>,
+) -> Result<BTreeMap<u64, String>> {
     let mut rows = BTreeMap::new();
     let chunk_dir = dir.join(CHUNKS);
     fs::create_dir_all(&chunk_dir)?;
@@ -243,8 +271,19 @@ fn read_chunks(dir: &Path, seeds: &Range<u64>) -> Result<BTreeMap<u64, String>> 
         if !name.ends_with(".csv") || name.starts_with('.') {
             continue; // a temporary file of a write that was interrupted
         }
-        let text =
-            fs::read_to_string(&path).with_context(|| format!("reading {}", path.display()))?;
+        let bytes = fs::read(&path).with_context(|| format!("reading {}", path.display()))?;
+        let sum_path = path.with_extension("sha256");
+        let recorded = fs::read_to_string(&sum_path).unwrap_or_default();
+        let text = match String::from_utf8(bytes) {
+            Ok(t) if recorded.trim() == sha256_hex(t.as_bytes()) => t,
+            _ => {
+                // Ours and unverifiable: dropped, and its runs are simulated again.
+                redo.push(path.display().to_string());
+                let _ = fs::remove_file(&path);
+                let _ = fs::remove_file(&sum_path);
+                continue;
+            }
+        };
         for (n, line) in text.lines().enumerate() {
             let seed: u64 = line
                 .split(',')
@@ -278,9 +317,13 @@ pub fn write_chunk(dir: &Path, rows: &[(u64, String)]) -> Result<()> {
         text.push_str(line);
         text.push('\n');
     }
+    // The data is synced and renamed into place first; its checksum is written after it, so a
+    // chunk without a matching checksum is one whose write did not finish (or was edited).
+    let path = dir.join(CHUNKS).join(format!("{first:020}.csv"));
+    crate::output::write_atomic(&path, text.as_bytes())?;
     crate::output::write_atomic(
-        &dir.join(CHUNKS).join(format!("{first:020}.csv")),
-        text.as_bytes(),
+        &path.with_extension("sha256"),
+        sha256_hex(text.as_bytes()).as_bytes(),
     )
 }
 
@@ -425,6 +468,7 @@ pub fn merge_dirs(inputs: &[PathBuf], out: &Path, force: bool) -> Result<Manifes
         first.sweep_runs,
         ShardSpec::WHOLE,
     );
+    merged.outputs = first.outputs.clone();
     let rows: BTreeMap<u64, String> = lines
         .into_iter()
         .map(|l| {

@@ -164,6 +164,9 @@ impl pipeline::Progress for ResumeNote<'_> {
     fn finish(&self, _: &str) {
         self.bar.0.finish_and_clear();
     }
+    fn note(&self, message: &str) {
+        self.bar.0.suspend(|| eprintln!("simulate: {message}"));
+    }
     fn resumed(&self, done: u64, of: u64) {
         eprintln!(
             "simulate: resuming {}: {done} of {of} runs already done",
