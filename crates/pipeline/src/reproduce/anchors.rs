@@ -4,6 +4,7 @@
 use super::{Fitted, Prepared};
 use crate::error::Result;
 use crate::results::{self as res, Counts, Features, Stage, Target};
+use vocab::Compat;
 
 /// Flattens rows into one row-major buffer.
 /// Anchors of one region: the report's summary plus the distinct rules (for the compliant rule and
@@ -28,19 +29,19 @@ fn counts_of(c: &rules::Confusion) -> Counts {
 /// anchor-exp settings under --compat paper, else the intended beam search with threshold 0.95),
 /// the distinct +1 anchors and their union, evaluated on test against the region's labels and the
 /// ground truth; for the PS and CP regions.
-pub fn anchors_experiment(p: &Prepared, f: &Fitted, compat: bool) -> Result<Vec<AnchorsOut>> {
+pub fn anchors_experiment(p: &Prepared, f: &Fitted, compat: Compat) -> Result<Vec<AnchorsOut>> {
     use rules::anchors::border::border_points;
     use rules::anchors::union::{Thresholds, distinct_anchors, evaluate, union_of};
     use rules::anchors::{AnchorConfig, AnchorExplainer};
     let names = p.data.feature_names.clone();
     let nf = names.len();
     let explainer = AnchorExplainer::new(names, &flat(&p.data.train.x))?;
-    let config = if compat {
+    let config = if compat.is_paper() {
         AnchorConfig::paper()
     } else {
         AnchorConfig::default()
     };
-    let thresholds = if compat {
+    let thresholds = if compat.is_paper() {
         Thresholds::TwoDecimals
     } else {
         Thresholds::Exact
@@ -57,8 +58,12 @@ pub fn anchors_experiment(p: &Prepared, f: &Fitted, compat: bool) -> Result<Vec<
         let margins: Vec<f64> = f.regions.test_scores.iter().map(|s| s - rho).collect();
         // The same classifier as `rules anchors` (exact, with the fast path; a tie is 0 under
         // the paper, -1 otherwise: the region is open).
-        let clf =
-            crate::region_classifier::RegionClassifier::new(&f.model, rho, compat, &p.data.train.x);
+        let clf = crate::region_classifier::RegionClassifier::new(
+            &f.model,
+            rho,
+            compat.is_paper(),
+            &p.data.train.x,
+        );
         let labels: Vec<i8> = f
             .regions
             .test_scores
@@ -74,7 +79,7 @@ pub fn anchors_experiment(p: &Prepared, f: &Fitted, compat: bool) -> Result<Vec<
         let explained: Vec<_> = border.iter().copied().zip(exps).collect();
         let distinct = distinct_anchors(&explained, thresholds);
         let union = union_of(&distinct);
-        let decimals = if compat { Some(2) } else { Some(5) };
+        let decimals = if compat.is_paper() { Some(2) } else { Some(5) };
         let vs_method = evaluate(&union, &test_flat, nf, &labels)?;
         let vs_truth = evaluate(&union, &test_flat, nf, &p.data.test.y)?;
         let rules: Vec<rules::Rule> = distinct.iter().map(|d| d.rule.clone()).collect();

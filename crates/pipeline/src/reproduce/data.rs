@@ -17,7 +17,7 @@ use vocab::Compat;
 /// rows of runs 0..runs-1.
 pub fn load_published(
     data: &Published,
-    compat: bool,
+    compat: Compat,
     runs: u32,
     subset: bool,
     pb: &dyn Progress,
@@ -69,8 +69,8 @@ pub fn load_published(
 
 /// Label mapping of the SVM / PS / CP stage: the paper's count-1 bug under --compat paper
 /// (spec §4.3), except for the compliant label, which the paper mapped correctly.
-pub fn svm_mapping(spec: Spec, compat: bool) -> LabelMapping {
-    let profile = if compat {
+pub fn svm_mapping(spec: Spec, compat: Compat) -> LabelMapping {
+    let profile = if compat.is_paper() {
         Compat::Paper
     } else {
         Compat::Correct
@@ -105,7 +105,7 @@ pub struct SimSets {
 /// Simulates the paper's experiments (seeds 0..runs-1) into `staging/data/<name>/`, each a
 /// resumable run directory (manifest, chunks, `runs.csv`, `runs.parquet`): an interrupted
 /// reproduction continues its simulations where they stopped.
-pub fn simulate_all(st: &mut Stages, compat: bool, runs: u32, staging: &Path) -> Result<SimSets> {
+pub fn simulate_all(st: &mut Stages, compat: Compat, runs: u32, staging: &Path) -> Result<SimSets> {
     let sem = Semantics::default();
     let sim = |name: &str,
                preset: Preset,
@@ -138,7 +138,7 @@ pub fn simulate_all(st: &mut Stages, compat: bool, runs: u32, staging: &Path) ->
     };
     let collision = sim("collision", Preset::Collision, None, st)?;
     let deadlock = sim("deadlock", Preset::Deadlock, None, st)?;
-    let (baseline, baseline_steps) = if compat {
+    let (baseline, baseline_steps) = if compat.is_paper() {
         (
             sim("baseline-3000-steps", Preset::Collision, Some(3000), st)?,
             3000,
@@ -171,7 +171,7 @@ impl Progress for Forward<'_> {
 /// Splits each simulated dataset (seeded 40/10/50, one split per dataset) for its experiments.
 pub fn prepare_simulated(
     sets: &SimSets,
-    compat: bool,
+    compat: Compat,
     seed: u64,
     pb: &dyn Progress,
 ) -> Result<Vec<Prepared>> {

@@ -89,7 +89,7 @@ impl<'a> Stages<'a> {
 /// What to reproduce.
 pub struct Request<'a> {
     /// The paper's numbers (`--compat paper`) or the correct method.
-    pub compat: bool,
+    pub compat: vocab::Compat,
     /// Runs per experiment (seeds 0..runs-1).
     pub runs: u32,
     /// With published data: keep only runs 0..runs-1 (a quick look).
@@ -123,7 +123,7 @@ pub struct Analysis {
 /// let published = Published::resolve(&Source::Embedded).unwrap();
 /// let staging = tempfile::tempdir().unwrap();
 /// let req = Request {
-///     compat: true,
+///     compat: vocab::Compat::Paper,
 ///     runs: 10_000,
 ///     subset: false,
 ///     published: Some(&published),
@@ -235,7 +235,7 @@ pub fn analyse(req: &Request, st: &mut Stages) -> Result<Analysis> {
         .collect();
     let results = Results {
         source,
-        compat_paper: compat,
+        compat_paper: compat.is_paper(),
         experiments,
         compliant_rules,
         gaps: gaps::gap_notes(req.published.is_some(), compat),
@@ -255,15 +255,15 @@ impl Request<'_> {
         serde_json::json!({
             "runs": self.runs,
             "from_published": self.published.map(|p| p.origin.clone()),
-            "compat": if compat { "paper" } else { "none" },
+            "compat": if compat.is_paper() { "paper" } else { "none" },
             "epsilon": specs::EPSILON,
-            "delta_ps": if compat { serde_json::Value::Null } else { serde_json::json!(specs::DELTA) },
+            "delta_ps": if compat.is_paper() { serde_json::Value::Null } else { serde_json::json!(specs::DELTA) },
             "svm": "Gaussian kernel, sigma 0.5 (gamma 2), eta 0.3, tau 0.5 (= C 0.15 both classes)",
             "split_seed": if self.published.is_some() { serde_json::Value::Null } else { serde_json::json!(self.split_seed) },
             "semantics": Semantics::default().name(),
             "collision_config": "embedded paper config, sigma_max 0.1, 2000 steps",
             "deadlock_config": "embedded paper config, sigma_max 0.5, 2000 steps",
-            "baseline_steps": if compat { 3000 } else { 2000 },
+            "baseline_steps": if compat.is_paper() { 3000 } else { 2000 },
         })
     }
 

@@ -6,15 +6,16 @@ use crate::error::{Error, Result};
 use crate::results as res;
 use safety::{SolverOptions, SvmParams};
 use std::path::Path;
+use vocab::Compat;
 
 /// The region model of one experiment (the paper's exported SVM under `--compat paper` where it
 /// has one, else a libsvm fit with the paper's hyper-parameters) and its calibrated regions.
 pub fn fit_regions(
     p: &Prepared,
-    compat: bool,
+    compat: Compat,
     published_models: Option<&Path>,
 ) -> Result<(Fitted, String)> {
-    let exported = match (compat, published_models, p.spec.svm) {
+    let exported = match (compat.is_paper(), published_models, p.spec.svm) {
         (true, Some(dir), Some(prefix)) => {
             let path = dir.join(format!("{prefix}_svm_params.json"));
             path.is_file().then_some(path)
@@ -49,12 +50,7 @@ pub fn fit_regions(
             )
         }
     };
-    let profile = if compat {
-        vocab::Compat::Paper
-    } else {
-        vocab::Compat::Correct
-    };
-    let config = crate::regions::region_config(profile, EPSILON, DELTA);
+    let config = crate::regions::region_config(compat, EPSILON, DELTA);
     let regions = safety::calibrate_and_evaluate(&model, &p.data, &config)?;
     Ok((Fitted { model, regions }, desc))
 }

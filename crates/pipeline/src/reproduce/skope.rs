@@ -6,9 +6,10 @@ use crate::progress::Progress;
 use crate::results::{Counts, SkopeModel, SkopeResult};
 use rules::skope::{SearchParams, SkopeParams, run_experiment};
 use safety::LabelMapping;
+use vocab::Compat;
 
 /// SkopeRules for one experiment: the paper's search, two models (bad / good outcome).
-pub fn skope_experiment(p: &Prepared, compat: bool, pb: &dyn Progress) -> Result<SkopeResult> {
+pub fn skope_experiment(p: &Prepared, compat: Compat, pb: &dyn Progress) -> Result<SkopeResult> {
     // SkopeRules used correct labels in the paper (count > 0 = bad), whatever the SVM mapping.
     let truth = |part: &safety::PartData| -> Result<Vec<i8>> {
         Ok(p.dataset
@@ -18,11 +19,7 @@ pub fn skope_experiment(p: &Prepared, compat: bool, pb: &dyn Progress) -> Result
     let y_test = truth(&p.data.test)?;
     let params = SearchParams {
         base: SkopeParams {
-            oob: crate::skope::oob_mode(if compat {
-                vocab::Compat::Paper
-            } else {
-                vocab::Compat::Correct
-            }),
+            oob: crate::skope::oob_mode(compat),
             ..SkopeParams::default()
         },
         ..SearchParams::default()
@@ -47,7 +44,7 @@ pub fn skope_experiment(p: &Prepared, compat: bool, pb: &dyn Progress) -> Result
                 best.n_estimators,
                 best.max_depth_duplication
                     .map_or("none".to_string(), |d| d.to_string()),
-                if compat {
+                if compat.is_paper() {
                     "PyPI 1.0.1 mirrored-OOB"
                 } else {
                     "true out-of-bag"

@@ -68,7 +68,7 @@ pub fn run(args: Args) -> Result<()> {
         .duration_since(std::time::UNIX_EPOCH)
         .map(|d| d.as_secs())
         .unwrap_or(0);
-    let compat = args.compat.profile().is_paper();
+    let compat = args.compat.profile();
     let runs = args.runs.unwrap_or(10_000);
     if runs < 20 {
         return Err(bad_input_msg(format!(
@@ -154,7 +154,7 @@ pub fn run(args: Args) -> Result<()> {
 fn build(
     args: &Args,
     published: Option<&Published>,
-    compat: bool,
+    compat: vocab::Compat,
     runs: u32,
     threads: usize,
     staging: &Path,

@@ -8,10 +8,11 @@
 //! stopped. Bad input is detected before the directory is created.
 
 use crate::exit::bad_input_msg;
+use crate::progress::RunsBar;
 use anyhow::{Context, Result};
 use navsim::Semantics;
 use pipeline::runs::{self, ConfigSource, Experiment, Overrides, SweepRequest};
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 /// Arguments of `toposafe simulate`.
 #[derive(clap::Args, Debug)]
@@ -91,21 +92,6 @@ fn load_config(args: &Args) -> Result<Experiment> {
     Ok(e)
 }
 
-fn progress_bar(quiet: bool, len: u64) -> indicatif::ProgressBar {
-    let bar = if quiet {
-        indicatif::ProgressBar::hidden()
-    } else {
-        indicatif::ProgressBar::new(len)
-    };
-    bar.set_style(
-        indicatif::ProgressStyle::with_template(
-            "{elapsed_precise} [{bar:40}] {pos}/{len} runs ({per_sec}, eta {eta})",
-        )
-        .expect("valid template"),
-    );
-    bar
-}
-
 fn thread_pool(threads: usize) -> Result<rayon::ThreadPool> {
     rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
@@ -120,7 +106,7 @@ fn run_resumable(
     shard: pipeline::sweep::ShardSpec,
 ) -> Result<()> {
     let pool = thread_pool(args.threads)?;
-    let bar = Bar(progress_bar(args.quiet, 0));
+    let bar = RunsBar::new(args.quiet);
     let req = SweepRequest {
         experiment,
         semantics: sem,
@@ -133,7 +119,7 @@ fn run_resumable(
         }),
     };
     let out = &args.out;
-    let summary = pool.install(|| runs::run_sweep(&req, &ResumeNote { bar: &bar, out }))?;
+    let summary = pool.install(|| runs::run_sweep(&req, &bar.for_dir(out)))?;
     let m = &summary.manifest;
     eprintln!(
         "simulate: shard {}/{} seeds {}..{} ({sem}) -> {}",
@@ -144,35 +130,6 @@ fn run_resumable(
         args.out.display()
     );
     Ok(())
-}
-
-/// The CLI's progress: one indicatif bar, and the "resuming" line when runs were already done.
-struct Bar(indicatif::ProgressBar);
-
-struct ResumeNote<'a> {
-    bar: &'a Bar,
-    out: &'a Path,
-}
-
-impl pipeline::Progress for ResumeNote<'_> {
-    fn start(&self, _: &str, total: u64) {
-        self.bar.0.set_length(total);
-    }
-    fn inc(&self, n: u64) {
-        self.bar.0.inc(n);
-    }
-    fn finish(&self, _: &str) {
-        self.bar.0.finish_and_clear();
-    }
-    fn note(&self, message: &str) {
-        self.bar.0.suspend(|| eprintln!("simulate: {message}"));
-    }
-    fn resumed(&self, done: u64, of: u64) {
-        eprintln!(
-            "simulate: resuming {}: {done} of {of} runs already done",
-            self.out.display()
-        );
-    }
 }
 
 pub fn run(args: Args) -> Result<()> {
