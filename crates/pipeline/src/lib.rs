@@ -9,6 +9,7 @@ pub mod data;
 pub mod error;
 pub mod features;
 pub mod inputs;
+pub mod limits;
 pub mod outdir;
 pub mod output;
 pub mod progress;

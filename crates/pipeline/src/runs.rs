@@ -265,6 +265,22 @@ pub const CHUNK_RUNS: usize = 64;
 pub fn run_sweep(req: &SweepRequest, progress: &dyn Progress) -> Result<SweepSummary> {
     let cfg = &req.experiment.config;
     let sem = req.semantics;
+    let seeds = req.shard.seeds(cfg.run_index as u64, cfg.runs as u64);
+    crate::limits::check_memory(
+        &format!(
+            "{} runs of {} agents and {} steps",
+            seeds.end - seeds.start,
+            cfg.agents(),
+            cfg.steps
+        ),
+        crate::limits::sweep_bytes(
+            seeds.end - seeds.start,
+            cfg.agents() as u64,
+            cfg.steps as u64,
+            rayon::current_num_threads() as u64,
+            req.positions.is_some(),
+        ),
+    )?;
     let effective = format!(
         "semantics: {sem}\nsteps: {}\n---\n{}",
         cfg.steps, req.experiment.yaml

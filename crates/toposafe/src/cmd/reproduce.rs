@@ -78,6 +78,7 @@ pub fn run(args: Args) -> Result<()> {
     if args.threads == Some(0) {
         return Err(bad_input_msg("--threads 0: expected at least 1"));
     }
+    pipeline::limits::check_threads(args.threads.unwrap_or(1))?;
     let threads = args.threads.unwrap_or_else(|| {
         std::thread::available_parallelism()
             .map(|n| n.get())

@@ -93,6 +93,7 @@ fn load_config(args: &Args) -> Result<Experiment> {
 }
 
 fn thread_pool(threads: usize) -> Result<rayon::ThreadPool> {
+    pipeline::limits::check_threads(threads)?;
     rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
         .build()

@@ -1,0 +1,68 @@
+//! Resource limits checked before any allocation: a request whose estimated memory exceeds what
+//! the machine has available is refused with the estimate (instead of an allocation abort), and
+//! thread counts are bounded.
+
+use crate::error::{Error, Result};
+
+/// The most worker threads a command accepts.
+pub const MAX_THREADS: usize = 1024;
+
+/// Bytes of a runs-table row held until the sweep is written (its CSV line and map entry).
+const ROW_BYTES: u64 = 320;
+
+/// Estimated peak memory (bytes) of a sweep of `runs` runs of `agents` agents and `steps` steps on
+/// `threads` workers, with `positions` recorded: per worker, the run's entropy series (8 B a
+/// step), its positions (8 B an agent a step), the world and the behaviours' neighbour lists
+/// (about 64 B per agent pair); for the sweep, the rows held until `runs.csv` is written.
+///
+/// ```
+/// let small = pipeline::limits::sweep_bytes(1000, 20, 2000, 2, false);
+/// assert!(small < 64 << 20);
+/// ```
+pub fn sweep_bytes(runs: u64, agents: u64, steps: u64, threads: u64, positions: bool) -> u128 {
+    let per_run = 8 * steps as u128
+        + if positions {
+            8 * steps as u128 * agents as u128
+        } else {
+            0
+        }
+        + 64 * (agents as u128) * (agents as u128)
+        + 1024 * agents as u128;
+    threads.max(1) as u128 * per_run + ROW_BYTES as u128 * runs as u128
+}
+
+/// Bytes of memory available now (Linux `MemAvailable`), if known.
+pub fn available_bytes() -> Option<u128> {
+    let text = std::fs::read_to_string("/proc/meminfo").ok()?;
+    let line = text.lines().find(|l| l.starts_with("MemAvailable:"))?;
+    let kib: u128 = line.split_whitespace().nth(1)?.parse().ok()?;
+    Some(kib * 1024)
+}
+
+fn gib(b: u128) -> String {
+    format!("{:.1} GiB", b as f64 / (1u64 << 30) as f64)
+}
+
+/// Refuses a request needing more than the available memory (`what` names it in the message).
+pub fn check_memory(what: &str, needed: u128) -> Result<()> {
+    if let Some(avail) = available_bytes()
+        && needed > avail
+    {
+        return Err(Error::BadInput(format!(
+            "{what} needs about {} of memory, more than the {} this machine has available; use fewer runs, steps or agents (or shard the sweep)",
+            gib(needed),
+            gib(avail)
+        )));
+    }
+    Ok(())
+}
+
+/// Refuses a thread count above [`MAX_THREADS`] (0 means all cores and is accepted).
+pub fn check_threads(threads: usize) -> Result<()> {
+    if threads > MAX_THREADS {
+        return Err(Error::BadInput(format!(
+            "--threads {threads}: expected at most {MAX_THREADS} (0 = one per core)"
+        )));
+    }
+    Ok(())
+}
