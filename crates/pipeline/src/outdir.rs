@@ -214,3 +214,40 @@ fn process_alive(pid: u32) -> bool {
         true
     }
 }
+
+/// Runs `work` for the output folder `out` the way every analysis command does: `out` is checked
+/// before the work (see [`check_replaceable`]: refused if not empty, unless `force`, and then only
+/// if it holds nothing but the files in `owned`); the files `work` returns are written into a
+/// staging folder that replaces `out` as a whole only once all are written. On an error nothing
+/// is left behind and `out` is untouched.
+///
+/// ```
+/// let dir = tempfile::tempdir().unwrap();
+/// let out = dir.path().join("regions");
+/// pipeline::outdir::write_result(&out, false, &["a.csv"], || Ok(vec![("a.csv", b"x\n".to_vec())])).unwrap();
+/// // A second run without --force is refused; with it, the folder is replaced.
+/// assert!(pipeline::outdir::write_result(&out, false, &["a.csv"], || Ok(vec![])).is_err());
+/// pipeline::outdir::write_result(&out, true, &["a.csv"], || Ok(vec![("a.csv", b"y\n".to_vec())])).unwrap();
+/// assert_eq!(std::fs::read(out.join("a.csv")).unwrap(), b"y\n");
+/// ```
+pub fn write_result<F>(out: &Path, force: bool, owned: &[&str], work: F) -> Result<()>
+where
+    F: FnOnce() -> Result<Vec<(&'static str, Vec<u8>)>>,
+{
+    check_replaceable(out, force, owned)?;
+    let files = work()?;
+    let staging = Staging::open(out, "result")?;
+    let written = (|| -> Result<()> {
+        for (name, bytes) in &files {
+            crate::output::write_atomic(&staging.dir().join(name), bytes)?;
+        }
+        Ok(())
+    })();
+    match written {
+        Ok(()) => staging.publish(),
+        Err(e) => {
+            let _ = fs::remove_dir_all(staging.dir());
+            Err(e)
+        }
+    }
+}

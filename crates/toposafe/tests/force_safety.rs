@@ -96,3 +96,83 @@ fn force_refuses_a_folder_with_foreign_files() {
     let o = run(&["--force"]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
 }
+
+/// The analysis commands follow the same rule (reliability issue): a non-empty `--out` is refused
+/// before any work unless `--force`; `--force` replaces the result as a whole once the new one is
+/// complete, and never a folder holding a foreign file.
+#[test]
+fn analysis_commands_refuse_a_non_empty_out_and_replace_whole_results() {
+    let d = testkit::temp_dir("force-analysis");
+    let exp = testkit::reference("paper-data/repo_csv/ExpTopologicalCollision");
+    let out = d.join("regions");
+    let regions = |extra: &[&str]| {
+        let mut a = vec![
+            "regions".to_string(),
+            "--dataset".into(),
+            exp.join("dataset.csv").display().to_string(),
+            "--split-dir".into(),
+            exp.display().to_string(),
+            "--label".into(),
+            "safe".into(),
+            "--out".into(),
+            out.display().to_string(),
+        ];
+        a.extend(extra.iter().map(|s| s.to_string()));
+        let a: Vec<&str> = a.iter().map(String::as_str).collect();
+        toposafe(&d, &a)
+    };
+    assert!(regions(&[]).status.success());
+    let first = std::fs::read(out.join("metrics.csv")).unwrap();
+    let o = regions(&[]);
+    assert_eq!(
+        o.status.code(),
+        Some(2),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    assert!(String::from_utf8_lossy(&o.stderr).contains("--force"));
+    assert!(regions(&["--force"]).status.success());
+    assert_eq!(
+        std::fs::read(out.join("metrics.csv")).unwrap(),
+        first,
+        "same result"
+    );
+    std::fs::write(out.join("notes.txt"), "mine").unwrap();
+    let o = regions(&["--force"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("notes.txt"));
+    assert_eq!(
+        std::fs::read_to_string(out.join("notes.txt")).unwrap(),
+        "mine"
+    );
+    // An --out that is a file is noticed before the fit.
+    let file = d.join("a-file");
+    std::fs::write(&file, "x").unwrap();
+    let o = toposafe(
+        &d,
+        &[
+            "rules",
+            "skope",
+            "--dataset",
+            exp.join("dataset.csv").to_str().unwrap(),
+            "--split-dir",
+            exp.to_str().unwrap(),
+            "--label",
+            "safe",
+            "--out",
+            file.to_str().unwrap(),
+        ],
+    );
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("is a file"));
+    let leftovers: Vec<_> = std::fs::read_dir(&d)
+        .unwrap()
+        .map(|e| e.unwrap().file_name())
+        .collect();
+    assert!(
+        leftovers
+            .iter()
+            .all(|n| !n.to_string_lossy().contains("staging")),
+        "no staging folder left: {leftovers:?}"
+    );
+}

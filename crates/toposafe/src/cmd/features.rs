@@ -4,7 +4,7 @@
 use super::args::InfiniteBarArg;
 use anyhow::Result;
 use pipeline::features::{Summary, entropy_series, load_positions};
-use pipeline::output::write_atomic;
+use pipeline::outdir::write_result;
 use std::fmt::Write as _;
 use std::path::PathBuf;
 use topo::{EntropyOptions, series_stats};
@@ -20,6 +20,9 @@ pub struct Args {
     /// goes to stdout and no entropy series is written.
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
+    /// Replace an earlier result in --out (only toposafe's own files).
+    #[arg(long, requires = "out")]
+    pub force: bool,
     /// Cap the infinite bar at the cloud's diameter (paper), or drop it.
     #[arg(long, value_enum, default_value = "cap")]
     pub infinite_bar: InfiniteBarArg,
@@ -32,28 +35,34 @@ pub struct Args {
 }
 
 pub fn run(args: Args) -> Result<()> {
-    let positions = load_positions(&args.positions)?;
-    let opts = EntropyOptions {
-        infinite_bar: args.infinite_bar.into(),
-        round: if args.no_round {
-            None
-        } else {
-            Some(args.round.unwrap_or(4))
-        },
-    };
-    let series = entropy_series(&positions, &opts);
-    let mut summary = serde_json::to_string_pretty(&Summary::from(series_stats(&series)))?;
-    summary.push('\n');
-    match &args.out {
-        None => print!("{summary}"),
-        Some(dir) => {
-            let mut csv = String::from("step,entropy\n");
-            for (k, pe) in series.iter().enumerate() {
-                writeln!(csv, "{k},{pe}")?;
-            }
-            write_atomic(&dir.join("entropy.csv"), csv.as_bytes())?;
-            write_atomic(&dir.join("summary.json"), summary.as_bytes())?;
+    let compute = || -> pipeline::Result<(String, String)> {
+        let positions = load_positions(&args.positions)?;
+        let opts = EntropyOptions {
+            infinite_bar: args.infinite_bar.into(),
+            round: if args.no_round {
+                None
+            } else {
+                Some(args.round.unwrap_or(4))
+            },
+        };
+        let series = entropy_series(&positions, &opts);
+        let mut summary = serde_json::to_string_pretty(&Summary::from(series_stats(&series)))?;
+        summary.push('\n');
+        let mut csv = String::from("step,entropy\n");
+        for (k, pe) in series.iter().enumerate() {
+            let _ = writeln!(csv, "{k},{pe}");
         }
+        Ok((summary, csv))
+    };
+    match &args.out {
+        None => print!("{}", compute()?.0),
+        Some(dir) => write_result(dir, args.force, &["entropy.csv", "summary.json"], || {
+            let (summary, csv) = compute()?;
+            Ok(vec![
+                ("entropy.csv", csv.into_bytes()),
+                ("summary.json", summary.into_bytes()),
+            ])
+        })?,
     }
     Ok(())
 }

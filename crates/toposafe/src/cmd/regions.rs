@@ -4,10 +4,19 @@
 
 use super::args::{CompatFlag, DataArgs};
 use anyhow::Result;
-use pipeline::output::write_atomic;
+use pipeline::outdir::write_result;
 use pipeline::regions::{ModelSource, RegionsRequest};
 use safety::{SolverOptions, SvmParams};
 use std::path::PathBuf;
+
+/// The files a regions result holds (what `--force` may replace).
+const OWNED: [&str; 5] = [
+    "model.json",
+    "regions.json",
+    "metrics.csv",
+    "metrics.md",
+    "predictions.csv",
+];
 
 /// Arguments of `toposafe regions`.
 #[derive(clap::Args)]
@@ -49,9 +58,14 @@ pub struct Args {
     /// SMO stopping tolerance (libsvm -e / sklearn tol).
     #[arg(long, default_value_t = 1e-3)]
     pub tol: f64,
-    /// Output folder (model.json, regions.json, metrics.csv, metrics.md, predictions.csv).
+    /// Output folder (model.json, regions.json, metrics.csv, metrics.md, predictions.csv);
+    /// refused if not empty, unless --force.
     #[arg(long, value_name = "DIR")]
     pub out: PathBuf,
+    /// Replace an earlier result in --out (only toposafe's own files; the new one is published
+    /// whole, once complete).
+    #[arg(long)]
+    pub force: bool,
 }
 
 pub fn run(args: Args) -> Result<()> {
@@ -84,12 +98,12 @@ pub fn run(args: Args) -> Result<()> {
         compat: args.compat.profile(),
         model,
     };
-    let out = pipeline::regions::run(&req)?;
-    for w in &out.warnings {
-        eprintln!("warning: {w}");
-    }
-    for (name, bytes) in &out.files {
-        write_atomic(&args.out.join(name), bytes)?;
-    }
+    write_result(&args.out, args.force, &OWNED, || {
+        let out = pipeline::regions::run(&req)?;
+        for w in &out.warnings {
+            eprintln!("warning: {w}");
+        }
+        Ok(out.files)
+    })?;
     Ok(())
 }

@@ -8,7 +8,7 @@
 use super::args::{CompatFlag, DataArgs};
 use anyhow::Result;
 use pipeline::anchors::AnchorsRequest;
-use pipeline::output::write_atomic;
+use pipeline::outdir::write_result;
 use std::path::PathBuf;
 
 /// Arguments of `toposafe rules anchors`.
@@ -53,6 +53,9 @@ pub struct Args {
     /// Output folder (anchors.json, union_metrics.csv).
     #[arg(long, value_name = "DIR")]
     pub out: PathBuf,
+    /// Replace an earlier result in --out (only toposafe's own files).
+    #[arg(long)]
+    pub force: bool,
 }
 
 #[derive(Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
@@ -79,8 +82,11 @@ pub fn run(args: Args) -> Result<()> {
         safe_anchors: args.safe_anchors.clone(),
         efficient_anchors: args.efficient_anchors.clone(),
     };
-    for (name, bytes) in pipeline::anchors::run(&req)? {
-        write_atomic(&args.out.join(name), &bytes)?;
-    }
+    write_result(
+        &args.out,
+        args.force,
+        &["anchors.json", "union_metrics.csv"],
+        || pipeline::anchors::run(&req),
+    )?;
     Ok(())
 }

@@ -6,7 +6,7 @@
 
 use super::args::{CompatFlag, DataArgs};
 use anyhow::Result;
-use pipeline::output::write_atomic;
+use pipeline::outdir::write_result;
 use pipeline::skope::SkopeRequest;
 use std::path::PathBuf;
 
@@ -38,6 +38,9 @@ pub struct Args {
     /// Output folder: skope_rules.json and skope_metrics.csv.
     #[arg(long, value_name = "DIR")]
     pub out: PathBuf,
+    /// Replace an earlier result in --out (only toposafe's own files).
+    #[arg(long)]
+    pub force: bool,
 }
 
 pub fn run(args: Args) -> Result<()> {
@@ -50,8 +53,11 @@ pub fn run(args: Args) -> Result<()> {
         rules_bad: args.rules_bad.clone(),
         rules_good: args.rules_good.clone(),
     };
-    for (name, bytes) in pipeline::skope::run(&req)? {
-        write_atomic(&args.out.join(name), &bytes)?;
-    }
+    write_result(
+        &args.out,
+        args.force,
+        &["skope_rules.json", "skope_metrics.csv"],
+        || pipeline::skope::run(&req),
+    )?;
     Ok(())
 }
