@@ -142,11 +142,3 @@ macro_rules! bail {
         return Err($crate::error::Error::Internal(format!($($arg)*)))
     };
 }
-
-/// Returns early with a bad-input error built like `format!`.
-#[macro_export]
-macro_rules! bail_bad {
-    ($($arg:tt)*) => {
-        return Err($crate::error::Error::BadInput(format!($($arg)*)))
-    };
-}

@@ -119,7 +119,6 @@ pub fn region_config(compat: Compat, epsilon: f64, delta: f64) -> RegionConfig {
 /// assert!((out.result.ps.rho_eps - 0.42341).abs() < 5e-6);
 /// ```
 pub fn run(req: &RegionsRequest) -> Result<RegionsOutput> {
-    let paper = req.compat.is_paper();
     let mapping = req.compat.svm_labels(req.data.label);
     check_open_unit("epsilon", req.epsilon)?;
     check_open_unit("delta", req.delta)?;
@@ -145,16 +144,16 @@ pub fn run(req: &RegionsRequest) -> Result<RegionsOutput> {
         "from_file": from_file,
         "model": model,
     }))?;
-    let regions = regions_json(req, &data, &split, &result, &model, paper)?;
-    let metrics_csv = metrics_csv(&result);
-    let metrics_md = metrics_md(&result, &data);
-    let predictions = predictions_csv(&data, &result);
-    let warnings = result
+    let warnings: Vec<String> = result
         .exchangeability
         .warnings
         .iter()
         .map(|w| w.to_string())
         .collect();
+    let regions = regions_json(req, &data, &split, &result, &model, &warnings)?;
+    let metrics_csv = metrics_csv(&result);
+    let metrics_md = metrics_md(&result, &data);
+    let predictions = predictions_csv(&data, &result);
     Ok(RegionsOutput {
         warnings,
         files: vec![
@@ -213,8 +212,9 @@ fn regions_json(
     split: &Split,
     result: &RegionsResult,
     model: &KernelModel,
-    paper: bool,
+    warnings: &[String],
 ) -> Result<Vec<u8>> {
+    let paper = args.compat.is_paper();
     let split_json = match &split.origin {
         SplitOrigin::Random { seed, stratified } => {
             json!({"origin": "random", "seed": seed, "stratified": stratified})
@@ -259,7 +259,7 @@ fn regions_json(
         "n_calib": data.calib.len(),
         "n_test": data.test.len(),
         "exchangeability": result.exchangeability,
-        "warnings": result.exchangeability.warnings.iter().map(|w| w.to_string()).collect::<Vec<_>>(),
+        "warnings": warnings,
         "test": test,
     });
     Ok(serde_json::to_vec_pretty(&doc)?)

@@ -481,35 +481,18 @@ pub fn merge_dirs(inputs: &[PathBuf], out: &Path, force: bool) -> Result<Manifes
             )
         })
         .collect();
-    let staging = staging_dir(out);
-    let _ = fs::remove_dir_all(&staging);
-    fs::create_dir_all(&staging)?;
+    // Built in the output's staging folder; the old directory (which --force allowed) is moved
+    // aside only once the new one is complete (see `outdir::Staging::publish`).
+    let staging = crate::outdir::Staging::open(out, "merge")?;
     finish_run_dir(
-        &staging,
+        staging.dir(),
         &merged,
         header.as_deref().unwrap_or_default(),
         &rows,
     )?;
-    // The old directory (which --force allowed) is moved aside only now that the new one is
-    // complete, and removed once the new one is in place.
-    let old = staging.with_extension("old");
-    if out.exists() {
-        let _ = fs::remove_dir_all(&old);
-        fs::rename(out, &old).with_context(|| format!("moving away {}", out.display()))?;
-    }
-    fs::rename(&staging, out).with_context(|| format!("renaming to {}", out.display()))?;
-    let _ = fs::remove_dir_all(&old);
+    staging.publish()?;
     merged.complete = true;
     Ok(merged)
-}
-
-/// A sibling of `out` used to build a directory before renaming it into place.
-pub fn staging_dir(out: &Path) -> PathBuf {
-    let name = out
-        .file_name()
-        .map(|n| n.to_string_lossy().into_owned())
-        .unwrap_or_default();
-    out.with_file_name(format!(".{name}.partial-{}", std::process::id()))
 }
 
 #[cfg(test)]

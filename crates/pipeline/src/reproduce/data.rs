@@ -1,7 +1,7 @@
 //! The reproduction's data: the paper's published datasets and splits, or runs simulated here
 //! with a seeded split.
 
-use super::specs::{SPECS, SimSet, Spec};
+use super::specs::{SPECS, SimSet};
 use super::{Prepared, Stages};
 use crate::error::{Context, Error, Result};
 use crate::progress::Progress;
@@ -9,7 +9,7 @@ use crate::published::Published;
 use crate::runs::{ConfigSource, Overrides, Preset, SweepRequest, load_experiment, run_sweep};
 use crate::sweep::ShardSpec;
 use navsim::Semantics;
-use safety::{Dataset, LabelMapping, Split, SplitData};
+use safety::{Dataset, Split, SplitData};
 use std::path::Path;
 use vocab::Compat;
 
@@ -40,7 +40,7 @@ pub fn load_published(
             split,
             spec.set(),
             spec.label(),
-            svm_mapping(spec, compat),
+            compat.svm_labels(spec.target),
         )
         .map_err(Error::bad_input)?;
         if subset {
@@ -65,17 +65,6 @@ pub fn load_published(
         pb.inc(1);
     }
     Ok(out)
-}
-
-/// Label mapping of the SVM / PS / CP stage: the paper's count-1 bug under --compat paper
-/// (spec §4.3), except for the compliant label, which the paper mapped correctly.
-pub fn svm_mapping(spec: Spec, compat: Compat) -> LabelMapping {
-    let profile = if compat.is_paper() {
-        Compat::Paper
-    } else {
-        Compat::Correct
-    };
-    profile.svm_labels(spec.target)
 }
 
 fn keep_runs_below(part: &mut safety::PartData, n: u64) {
@@ -204,7 +193,7 @@ pub fn prepare_simulated(
             &split,
             spec.set(),
             spec.label(),
-            svm_mapping(spec, compat),
+            compat.svm_labels(spec.target),
         )?;
         out.push(Prepared {
             spec,
