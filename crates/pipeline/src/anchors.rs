@@ -51,6 +51,44 @@ pub struct AnchorsRequest {
 }
 
 /// Runs the Anchors stage of `req` and renders `anchors.json` and `union_metrics.csv`.
+///
+/// ```
+/// let dir = tempfile::tempdir().unwrap();
+/// let dataset = dir.path().join("runs.csv");
+/// // 300 runs: a collision whenever the safety margin is below 0.2 m, or for every 7th run.
+/// let mut csv = String::from("seed,safety_margin,eta,tau,collisions\n");
+/// for i in 0..300 {
+///     let sigma = 0.5 * i as f64 / 300.0;
+///     let collisions = u32::from(sigma < 0.2 || i % 7 == 0);
+///     csv += &format!("{i},{sigma},{},{},{collisions}\n", 0.3 + 0.05 * (i % 9) as f64, 0.2 + 0.1 * (i % 5) as f64);
+/// }
+/// std::fs::write(&dataset, csv).unwrap();
+/// let data = pipeline::data::DataSelection {
+///     dataset,
+///     split_dir: None,
+///     seed: Some(0),
+///     stratify: true,
+///     label: vocab::Outcome::Safe,
+///     features: vocab::FeatureSet::Behavior,
+/// };
+/// let req = pipeline::anchors::AnchorsRequest {
+///     data,
+///     anchor_seed: None,
+///     region: safety::Method::Ps,
+///     epsilon: 0.1,
+///     delta: 1e-6,
+///     border: 0.5,
+///     threshold: None,
+///     beam_size: None,
+///     compat: vocab::Compat::Correct,
+///     model_from: None,
+///     safe_anchors: None,
+///     efficient_anchors: None,
+/// };
+/// let files = pipeline::anchors::run(&req).unwrap();
+/// let names: Vec<&str> = files.iter().map(|(name, _)| *name).collect();
+/// assert_eq!(names, ["anchors.json", "union_metrics.csv"]);
+/// ```
 pub fn run(req: &AnchorsRequest) -> Result<Vec<(&'static str, Vec<u8>)>> {
     let args = req;
     let label = req.data.label;
@@ -215,7 +253,7 @@ fn conditions_json(rule: &Rule) -> serde_json::Value {
 /// The anchors (`anchors[].conditions`) of an earlier run's anchors.json, mapped onto `names`.
 fn read_anchor_rules(path: &Path, names: &[String]) -> Result<Vec<Rule>> {
     let at = |msg: String| Error::BadInput(format!("{}: {msg}", path.display()));
-    let text = std::fs::read_to_string(path).map_err(|e| at(e.to_string()))?;
+    let text = crate::inputs::read_text(path, crate::inputs::InputKind::Binary)?;
     let doc: serde_json::Value =
         serde_json::from_str(&text).map_err(|e| at(format!("not JSON: {e}")))?;
     let anchors = doc["anchors"]

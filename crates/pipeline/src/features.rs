@@ -27,8 +27,7 @@ pub fn load_positions(path: &Path) -> Result<Vec<Vec<[f64; 2]>>> {
 
 fn load_positions_compact(path: &Path) -> Result<Vec<Vec<[f64; 2]>>> {
     let file = path.display();
-    let bytes =
-        std::fs::read(path).map_err(|e| Error::BadInput(format!("{file}: cannot read: {e}")))?;
+    let bytes = crate::inputs::read_input(path, crate::inputs::InputKind::Binary)?;
     let positions = navsim::positions::read_compact(&mut bytes.as_slice())
         .map_err(|e| Error::BadInput(format!("{file}: compact positions file: {e}")))?;
     if positions.agents == 0 || positions.steps() == 0 {
@@ -114,20 +113,32 @@ fn load_positions_csv(path: &Path) -> Result<Vec<Vec<[f64; 2]>>> {
 /// `summary.json`: the statistics of the per-step entropy series (keys in this order; NaN, e.g.
 /// the kurtosis of a constant series, is written as null).
 #[derive(Serialize)]
-#[allow(missing_docs)]
 pub struct Summary {
+    /// Steps in the series.
     pub steps: usize,
+    /// Mean of the per-step entropy (nats).
     pub mean_entropy: f64,
+    /// Median (numpy's linear interpolation).
     pub median_entropy: f64,
+    /// Population standard deviation (ddof 0).
     pub std_entropy: f64,
+    /// Interquartile range, 75th minus 25th percentile.
     pub iqr_entropy: f64,
+    /// Maximum minus minimum.
     pub range_entropy: f64,
+    /// 10th percentile.
     pub p10_entropy: f64,
+    /// 25th percentile.
     pub p25_entropy: f64,
+    /// 75th percentile.
     pub p75_entropy: f64,
+    /// 90th percentile.
     pub p90_entropy: f64,
+    /// Excess (Fisher) kurtosis; NaN (null) for a constant series.
     pub kurtosis_entropy: f64,
+    /// Skewness; NaN (null) for a constant series.
     pub skewness_entropy: f64,
+    /// Lag-1 autocorrelation; NaN (null) for a constant series.
     pub acf1_entropy: f64,
 }
 

@@ -13,12 +13,62 @@ pub struct Row {
     pub fields: Vec<String>,
 }
 
+/// How [`read_input`] bounds a file (see [`vocab::bounded`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum InputKind {
+    /// Text read line by line (CSV, rule files): lines of at most 1 MiB.
+    Text,
+    /// Binary or one-line text (positions, JSON): only the total size is bounded.
+    Binary,
+}
+
+/// Reads a user's input file whole, bounded (a quarter of the available memory; for text, lines
+/// of at most 1 MiB), so that `/dev/zero` or an endless pipe is refused instead of exhausting
+/// the memory. Errors are bad input naming the file.
+///
+/// ```
+/// use pipeline::inputs::{InputKind, read_input};
+/// let err = read_input(std::path::Path::new("/dev/zero"), InputKind::Text).unwrap_err();
+/// assert_eq!(err.to_string(), "/dev/zero: cannot read: line 1 is longer than 1048576 bytes: not a text table");
+/// assert!(read_input(std::path::Path::new("/no/such/file"), InputKind::Binary).is_err());
+/// ```
+pub fn read_input(path: &Path, kind: InputKind) -> Result<Vec<u8>> {
+    use std::io::Read;
+    let err = |e: std::io::Error| Error::BadInput(format!("{}: cannot read: {e}", path.display()));
+    let file = std::fs::File::open(path).map_err(err)?;
+    let mut bytes = Vec::new();
+    match kind {
+        InputKind::Text => vocab::bounded::Bounded::text_default(file).read_to_end(&mut bytes),
+        InputKind::Binary => vocab::bounded::Bounded::binary_default(file).read_to_end(&mut bytes),
+    }
+    .map_err(err)?;
+    Ok(bytes)
+}
+
+/// [`read_input`] as UTF-8 text.
+///
+/// ```
+/// let dir = tempfile::tempdir().unwrap();
+/// let path = dir.path().join("rules.txt");
+/// std::fs::write(&path, "x <= 1\n").unwrap();
+/// let text = pipeline::inputs::read_text(&path, pipeline::inputs::InputKind::Text).unwrap();
+/// assert_eq!(text, "x <= 1\n");
+/// ```
+pub fn read_text(path: &Path, kind: InputKind) -> Result<String> {
+    String::from_utf8(read_input(path, kind)?).map_err(|e| {
+        Error::BadInput(format!(
+            "{}: byte {}: not valid UTF-8",
+            path.display(),
+            e.utf8_error().valid_up_to()
+        ))
+    })
+}
+
 /// Reads `path` as CSV whose header must be exactly `header`; every data row must have
 /// `header.len()` fields. Errors are bad input, one line naming the file and line (and column).
 pub fn read_csv(path: &Path, header: &[&str]) -> Result<Vec<Row>> {
     let file = path.display().to_string();
-    let bytes =
-        std::fs::read(path).map_err(|e| Error::BadInput(format!("cannot read {file}: {e}")))?;
+    let bytes = read_input(path, InputKind::Text)?;
     parse_csv(&file, &bytes, header)
 }
 

@@ -142,9 +142,7 @@ pub struct Experiment {
 pub fn load_experiment(source: &ConfigSource, over: Overrides) -> Result<Experiment> {
     let (text, name) = match source {
         ConfigSource::File(path) => {
-            let text = std::fs::read_to_string(path).map_err(|e| {
-                Error::BadInput(format!("{}: cannot read config: {e}", path.display()))
-            })?;
+            let text = crate::inputs::read_text(path, crate::inputs::InputKind::Text)?;
             (text, path.display().to_string())
         }
         ConfigSource::Preset(Preset::Deadlock) => (

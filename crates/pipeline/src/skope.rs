@@ -50,6 +50,39 @@ struct ModelOut {
 }
 
 /// Runs the SkopeRules stage of `req` and renders `skope_rules.json` and `skope_metrics.csv`.
+///
+/// ```
+/// let dir = tempfile::tempdir().unwrap();
+/// let dataset = dir.path().join("runs.csv");
+/// // 300 runs: a collision whenever the safety margin is below 0.2 m, or for every 7th run.
+/// let mut csv = String::from("seed,safety_margin,eta,tau,collisions\n");
+/// for i in 0..300 {
+///     let sigma = 0.5 * i as f64 / 300.0;
+///     let collisions = u32::from(sigma < 0.2 || i % 7 == 0);
+///     csv += &format!("{i},{sigma},{},{},{collisions}\n", 0.3 + 0.05 * (i % 9) as f64, 0.2 + 0.1 * (i % 5) as f64);
+/// }
+/// std::fs::write(&dataset, csv).unwrap();
+/// let data = pipeline::data::DataSelection {
+///     dataset,
+///     split_dir: None,
+///     seed: Some(0),
+///     stratify: true,
+///     label: vocab::Outcome::Safe,
+///     features: vocab::FeatureSet::Behavior,
+/// };
+/// let req = pipeline::skope::SkopeRequest {
+///     data,
+///     compat: vocab::Compat::Correct,
+///     random_state: 12,
+///     search_seed: 25,
+///     n_iter: 2,
+///     rules_bad: None,
+///     rules_good: None,
+/// };
+/// let files = pipeline::skope::run(&req).unwrap();
+/// let names: Vec<&str> = files.iter().map(|(name, _)| *name).collect();
+/// assert_eq!(names, ["skope_rules.json", "skope_metrics.csv"]);
+/// ```
 pub fn run(req: &SkopeRequest) -> Result<Vec<(&'static str, Vec<u8>)>> {
     let label = req.data.label;
     let paper = req.compat.is_paper();
@@ -175,8 +208,7 @@ fn given_rules(
     names: &[String],
     data: &SplitData,
 ) -> Result<ModelOut> {
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| Error::BadInput(format!("{}: cannot read: {e}", path.display())))?;
+    let text = crate::inputs::read_text(path, crate::inputs::InputKind::Text)?;
     let mut rules = Vec::new();
     for (i, line) in text.lines().enumerate() {
         let l = line.trim();

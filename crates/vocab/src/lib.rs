@@ -4,6 +4,7 @@
 //! numerical helpers. It depends on nothing of the project.
 #![warn(missing_docs)]
 
+pub mod bounded;
 pub mod compat;
 pub mod confusion;
 pub mod feature;

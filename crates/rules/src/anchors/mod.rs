@@ -52,7 +52,4 @@ pub use error::AnchorError;
 pub use explainer::{AnchorExplainer, Explanation};
 
 pub mod border;
-// `union.rs` is being moved by another change; until then its two undocumented items
-// (`UnionMetrics::confusion`, `UnionMetrics::from_confusion`) are exempt from `missing_docs`.
-#[allow(missing_docs)]
 pub mod union;

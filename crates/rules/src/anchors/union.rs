@@ -98,6 +98,7 @@ pub fn union_of(anchors: &[DistinctAnchor]) -> RuleSet {
 /// "the rule fires" is the prediction +1.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct UnionMetrics {
+    /// TP, FP, TN, FN of "the rule fires" against the labels.
     pub confusion: Confusion,
     /// TP/(TP+FN).
     pub coverage: f64,
@@ -110,6 +111,15 @@ pub struct UnionMetrics {
 }
 
 impl UnionMetrics {
+    /// The metrics of the counts `c`; a 0/0 ratio is 0 ([`RULE_ZERO_DIVISION`](crate::RULE_ZERO_DIVISION)).
+    ///
+    /// ```
+    /// use rules::anchors::union::UnionMetrics;
+    /// // 8 true positives, 2 false positives, 5 true negatives, 0 false negatives.
+    /// let m = UnionMetrics::from_confusion(vocab::Confusion { tp: 8, fp: 2, tn: 5, fn_: 0 });
+    /// assert_eq!((m.coverage, m.precision, m.error_fdr), (1.0, 0.8, 0.2));
+    /// assert!((m.error_fpr - 2.0 / 7.0).abs() < 1e-15);
+    /// ```
     pub fn from_confusion(c: Confusion) -> Self {
         UnionMetrics {
             confusion: c,

@@ -53,10 +53,14 @@ pub struct PaperSvm {
 /// ([`Error::CountMismatch`] otherwise), y = ±1, finite values, and a finite |b| + eta sum |alpha_i|
 /// (the bound of |rho_bar|).
 pub fn read_paper_svm(params_path: &Path) -> Result<PaperSvm> {
-    let text = std::fs::read_to_string(params_path).map_err(|source| Error::Io {
+    let io_err = |source| Error::Io {
         path: params_path.to_path_buf(),
         source,
-    })?;
+    };
+    let mut text = String::new();
+    vocab::bounded::Bounded::binary_default(std::fs::File::open(params_path).map_err(io_err)?)
+        .read_to_string(&mut text)
+        .map_err(io_err)?;
     parse(params_path, &text, || {
         RawTable::read(&alpha_path(params_path)?)
     })
@@ -72,7 +76,7 @@ pub fn read_paper_svm_from_readers(
 ) -> Result<PaperSvm> {
     let params_path = params_name.as_ref();
     let mut text = String::new();
-    params
+    vocab::bounded::Bounded::binary_default(&mut params)
         .read_to_string(&mut text)
         .map_err(|source| Error::Io {
             path: params_path.to_path_buf(),

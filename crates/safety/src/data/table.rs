@@ -19,15 +19,17 @@ impl RawTable {
             path: path.to_path_buf(),
             source,
         })?;
-        RawTable::from_reader(path, std::io::BufReader::new(file))
+        RawTable::from_reader(path, file)
     }
 
-    /// Reads CSV text from `reader`; `path` is the name that messages report.
+    /// Reads CSV text from `reader`; `path` is the name that messages report. The input is
+    /// bounded ([`vocab::bounded`]): lines of at most 1 MiB, a quarter of the available memory in
+    /// all, so an endless input is refused instead of exhausting the memory.
     pub fn from_reader(path: &Path, reader: impl Read) -> Result<RawTable> {
         let mut reader = csv::ReaderBuilder::new()
             .has_headers(true)
             .flexible(false)
-            .from_reader(reader);
+            .from_reader(vocab::bounded::Bounded::text_default(reader));
         let csv_err = |e: csv::Error| Error::Csv {
             path: path.to_path_buf(),
             line: e.position().map(|p| p.line()).unwrap_or(1),
