@@ -303,6 +303,95 @@ fn cases() -> Vec<Case> {
             "features --positions {dir}/pos.bin --out {out}",
             "pos.bin",
         ),
+        case(
+            "positions binary with trailing bytes",
+            vec![("pos.bin", {
+                // 1 agent, 1 step: 8 bytes of coordinates, then 3 bytes nothing declares.
+                let mut b = b"NAVPOS1\0".to_vec();
+                b.extend_from_slice(&1u32.to_le_bytes());
+                b.extend_from_slice(&1u32.to_le_bytes());
+                b.extend_from_slice(&[0u8; 8]);
+                b.extend_from_slice(b"xyz");
+                b
+            })],
+            "features --positions {dir}/pos.bin --out {out}",
+            "pos.bin",
+        ),
+        // --- endless inputs (issue 10): refused at the line or size bound, not read until the
+        // memory is gone ---
+        case(
+            "dataset is /dev/zero",
+            vec![],
+            "regions --dataset /dev/zero --seed 0 --label safe --out {out}",
+            "/dev/zero",
+        ),
+        case(
+            "config is /dev/zero",
+            vec![],
+            "simulate --config /dev/zero --runs 1 --out {out}",
+            "/dev/zero",
+        ),
+        case(
+            "points are /dev/zero",
+            vec![],
+            "entropy --points /dev/zero",
+            "/dev/zero",
+        ),
+        case(
+            "positions are /dev/zero",
+            vec![],
+            "features --positions /dev/zero --out {out}",
+            "/dev/zero",
+        ),
+        case(
+            "given rules are /dev/zero",
+            vec![],
+            &format!(
+                "rules skope --dataset {} --split-dir {} --label safe --rules-bad /dev/zero --rules-good /dev/zero --out {{out}}",
+                dataset.display(),
+                dataset.parent().unwrap().display()
+            ),
+            "/dev/zero",
+        ),
+        // --- exported SVMs (regions --model-from) ---
+        case(
+            "model alpha file truncated",
+            vec![
+                (
+                    "m/ExpTopologicalCollision_svm_params.json",
+                    std::fs::read(testkit::reference(
+                        "paper-data/svm_models/ExpTopologicalCollision_svm_params.json",
+                    ))
+                    .unwrap(),
+                ),
+                (
+                    "m/ExpTopologicalCollision_train_alpha.csv",
+                    head_lines(
+                        &testkit::reference(
+                            "paper-data/svm_models/ExpTopologicalCollision_train_alpha.csv",
+                        ),
+                        100,
+                    )
+                    .into_bytes(),
+                ),
+            ],
+            &format!(
+                "regions --dataset {} --split-dir {} --label safe --model-from {{dir}}/m/ExpTopologicalCollision_svm_params.json --out {{out}}",
+                dataset.display(),
+                dataset.parent().unwrap().display()
+            ),
+            "n_train = 4000",
+        ),
+        case(
+            "sigma with infinite gamma",
+            vec![],
+            &format!(
+                "regions --dataset {} --split-dir {} --label safe --sigma 1e-200 --out {{out}}",
+                dataset.display(),
+                dataset.parent().unwrap().display()
+            ),
+            "sigma",
+        ),
         // --- merge ---
         case(
             "merge a non-run directory",
