@@ -12,3 +12,6 @@ pub use error::{ConfigError, ConfigWarning};
 pub use paper::{COLLISION_YAML, DEADLOCK_YAML};
 pub use parser::parse;
 pub use schema::{CrossConfig, ExperimentConfig, GroupConfig, HlConfig, KinematicsConfig, Param};
+
+#[cfg(test)]
+mod range_tests;

@@ -3,9 +3,10 @@
 //! [`ExperimentConfig`].
 
 use super::error::{ConfigError, ConfigWarning, err};
+use super::scalars::Quantity::{AngularSpeed, Duration, Length, Speed, Tolerance};
 use super::scalars::{
-    boolean, describe, join, nonneg_f32, number, path_or_root, pos_f32, required_number, type_is,
-    uint,
+    boolean, describe, join, nonneg_f32, number, path_or_root, pos_f32, required_number, show,
+    show32, type_is, uint,
 };
 use super::schema::{
     CrossConfig, ExperimentConfig, GroupConfig, HlConfig, KinematicsConfig, Param,
@@ -138,7 +139,7 @@ impl Parser {
         };
         let cfg = ExperimentConfig {
             steps: uint(m, "", "steps", 1000)?,
-            time_step: pos_f32(m, "", "time_step", 0.1)?,
+            time_step: pos_f32(m, "", "time_step", 0.1, Duration)?,
             runs: uint(m, "", "runs", 1)?,
             run_index: uint(m, "", "run_index", 0)?,
             record_pose: boolean(m, "", "record_pose", false)?,
@@ -202,10 +203,10 @@ impl Parser {
         }
         let d = CrossConfig::default();
         let mut c = CrossConfig {
-            side: nonneg_f32(m, path, "side", d.side)?,
-            tolerance: nonneg_f32(m, path, "tolerance", d.tolerance)?,
-            agent_margin: nonneg_f32(m, path, "agent_margin", d.agent_margin)?,
-            target_margin: nonneg_f32(m, path, "target_margin", d.target_margin)?,
+            side: pos_f32(m, path, "side", d.side, Length)?,
+            tolerance: nonneg_f32(m, path, "tolerance", d.tolerance, Length)?,
+            agent_margin: nonneg_f32(m, path, "agent_margin", d.agent_margin, Length)?,
+            target_margin: nonneg_f32(m, path, "target_margin", d.target_margin, Length)?,
             add_safety_to_agent_margin: boolean(m, path, "add_safety_to_agent_margin", true)?,
             groups: Vec::new(),
         };
@@ -228,12 +229,14 @@ impl Parser {
         for (k, g) in groups.iter().enumerate() {
             c.groups.push(self.group(g, &format!("{gpath}[{k}]"))?);
         }
-        if c.groups.iter().map(|g| g.number).sum::<usize>() == 0 {
+        let agents = c.groups.iter().map(|g| g.number).sum::<usize>();
+        if agents == 0 {
             return Err(err(
                 &gpath,
                 "the scenario has zero agents (set `number` >= 1 in a group)",
             ));
         }
+        start_square(m, path, &c, agents)?;
         Ok(c)
     }
 
@@ -301,17 +304,18 @@ impl Parser {
         };
         Ok(GroupConfig {
             number: number as usize,
-            radius: nonneg_f32(m, path, "radius", d.radius)?,
-            control_period: nonneg_f32(m, path, "control_period", d.control_period)?,
+            radius: nonneg_f32(m, path, "radius", d.radius, Length)?,
+            control_period: nonneg_f32(m, path, "control_period", d.control_period, Duration)?,
             speed_tolerance: match m.get("speed_tolerance") {
                 None => None,
-                Some(_) => Some(nonneg_f32(m, path, "speed_tolerance", 0.01)?),
+                Some(_) => Some(nonneg_f32(m, path, "speed_tolerance", 0.01, Tolerance)?),
             },
             angular_speed_tolerance: nonneg_f32(
                 m,
                 path,
                 "angular_speed_tolerance",
                 d.angular_speed_tolerance,
+                Tolerance,
             )?,
             kinematics: kin,
             behavior,
@@ -338,11 +342,29 @@ impl Parser {
         type_is(m, path, "2WDiff", "kinematics")?;
         let d = KinematicsConfig::default();
         let k = KinematicsConfig {
-            wheel_axis: pos_f32(m, path, "wheel_axis", d.wheel_axis)?,
-            max_speed: nonneg_f32(m, path, "max_speed", d.max_speed)?,
-            max_forward_speed: nonneg_f32(m, path, "max_forward_speed", d.max_forward_speed)?,
-            max_backward_speed: nonneg_f32(m, path, "max_backward_speed", d.max_backward_speed)?,
-            max_angular_speed: nonneg_f32(m, path, "max_angular_speed", d.max_angular_speed)?,
+            wheel_axis: pos_f32(m, path, "wheel_axis", d.wheel_axis, Length)?,
+            max_speed: nonneg_f32(m, path, "max_speed", d.max_speed, Speed)?,
+            max_forward_speed: nonneg_f32(
+                m,
+                path,
+                "max_forward_speed",
+                d.max_forward_speed,
+                Speed,
+            )?,
+            max_backward_speed: nonneg_f32(
+                m,
+                path,
+                "max_backward_speed",
+                d.max_backward_speed,
+                Speed,
+            )?,
+            max_angular_speed: nonneg_f32(
+                m,
+                path,
+                "max_angular_speed",
+                d.max_angular_speed,
+                AngularSpeed,
+            )?,
         };
         Ok(k)
     }
@@ -426,7 +448,7 @@ impl Parser {
         } else {
             "range"
         };
-        nonneg_f32(m, path, key, 1.0)
+        nonneg_f32(m, path, key, 1.0, Length)
     }
 
     fn param(&mut self, v: &Value, path: &str) -> Result<Param, ConfigError> {
@@ -457,6 +479,17 @@ impl Parser {
                 if to < from {
                     return Err(err(path, format!("`to` ({to}) is below `from` ({from})")));
                 }
+                if (to - from).is_infinite() {
+                    let spread =
+                        m["to"].as_f64().unwrap_or(0.0) - m["from"].as_f64().unwrap_or(0.0);
+                    return Err(err(
+                        path,
+                        format!(
+                            "to - from = {} is out of range: expected at most 3.4e38 (navground draws r·(to - from) + from in 32-bit floats)",
+                            show(spread)
+                        ),
+                    ));
+                }
                 Ok(Param::Uniform {
                     from,
                     to,
@@ -472,6 +505,54 @@ impl Parser {
             )),
         }
     }
+}
+
+/// The smallest half-width `p = side/2 - target_margin` of the square the Cross agents start in:
+/// 2^-63, so that `p²` is a normal f32 (the messages write it as 1.1e-19, and `side >= 2p` as
+/// 2.2e-19).
+pub(super) const MIN_HALF_WIDTH: f32 = 1.0842022e-19;
+
+/// The Cross start square must hold two or more agents apart: they are drawn in `[-p, p]²` with
+/// `p = max(side/2 - target_margin, 0)` (`scenarios/cross.rs`, as navground). At `p = 0` they all
+/// start at the centre, and so small a `p` that squared distances underflow puts them on one point
+/// as far as f32 can tell; either way the initial spacing divides 0 by 0 (NaN positions, as
+/// navground 0.2.2 and 0.7.0 give). One agent has no partner, so any margin works for it.
+fn start_square(
+    m: &Map<String, Value>,
+    path: &str,
+    c: &CrossConfig,
+    agents: usize,
+) -> Result<(), ConfigError> {
+    if agents < 2 {
+        return Ok(());
+    }
+    const WHY: &str = "the agents start in [-p, p]² with p = side/2 - target_margin, and at p = 0 (or so small that squared distances underflow to 0 in 32-bit floats) they start on one point, where the initial spacing divides 0 by 0";
+    let written = |key: &str, dflt: f32| match m.get(key).and_then(Value::as_f64) {
+        Some(x) => show(x),
+        None => format!("{} (the default)", show32(dflt)),
+    };
+    let half = 0.5 * c.side;
+    if half < MIN_HALF_WIDTH {
+        return Err(err(
+            &join(path, "side"),
+            format!(
+                "{} is out of range: with {agents} agents expected a finite length >= 2.2e-19 (at most 3.4e38): {WHY}",
+                written("side", c.side),
+            ),
+        ));
+    }
+    // `side` and `target_margin` are finite and >= 0 here, so the difference is never NaN.
+    if half - c.target_margin < MIN_HALF_WIDTH {
+        return Err(err(
+            &join(path, "target_margin"),
+            format!(
+                "{} is out of range: with {agents} agents expected a length < side/2 = {} (by at least 1.1e-19): {WHY}",
+                written("target_margin", c.target_margin),
+                show32(half),
+            ),
+        ));
+    }
+    Ok(())
 }
 
 #[cfg(test)]
