@@ -116,6 +116,49 @@ fn cases() -> Vec<Case> {
             sim,
             "scenario.groups",
         ),
+        // extreme but finite values: what f32 cannot compute is refused, naming key and range
+        case(
+            "yaml side 0",
+            vec![("exp.yaml", yaml_with("side: 4", "side: 0"))],
+            sim,
+            "key `scenario.side`: 0 is out of range: expected a finite length > 0",
+        ),
+        case(
+            "yaml side beyond f32",
+            vec![("exp.yaml", yaml_with("side: 4", "side: 1e39"))],
+            sim,
+            "key `scenario.side`: 1e39 is out of range: expected a finite length > 0 (at most 3.4e38",
+        ),
+        case(
+            "yaml radius beyond f32",
+            vec![("exp.yaml", yaml_with("radius: 0.08", "radius: 1e39"))],
+            sim,
+            "key `scenario.groups[0].radius`: 1e39 is out of range: expected a finite length >= 0 (at most 3.4e38",
+        ),
+        case(
+            "yaml time_step beyond f32",
+            vec![("exp.yaml", yaml_with("time_step: 0.1", "time_step: 1e39"))],
+            sim,
+            "key `time_step`: 1e39 is out of range: expected a finite duration > 0 (at most 3.4e38",
+        ),
+        case(
+            "yaml target_margin at side/2",
+            vec![(
+                "exp.yaml",
+                yaml_with("target_margin: 0.1", "target_margin: 2"),
+            )],
+            sim,
+            "key `scenario.target_margin`: 2 is out of range: with 20 agents expected a length < side/2 = 2",
+        ),
+        case(
+            "yaml target_margin beyond side/2",
+            vec![(
+                "exp.yaml",
+                yaml_with("target_margin: 0.1", "target_margin: 2.5"),
+            )],
+            sim,
+            "key `scenario.target_margin`: 2.5 is out of range",
+        ),
         case(
             "yaml unknown behaviour",
             vec![("exp.yaml", yaml_with("type: HL", "type: ORCA2"))],
@@ -434,4 +477,56 @@ fn compact_and_csv_positions_give_the_runs_table_features() {
         summaries.push(summary);
     }
     assert_eq!(summaries[0], summaries[1]);
+}
+
+/// Values at the edge that f32 can still compute are not refused: a side of 1e6 m, a target margin
+/// just below side/2, the largest f32 side. Each simulates with exit 0, finite positions and finite
+/// entropy statistics (kurtosis and skewness may be NaN: documented for a constant series).
+#[test]
+fn large_but_computable_configs_simulate_with_finite_output() {
+    let dir = testkit::temp_dir("hardening-edge");
+    let edges = [
+        ("side: 4", "side: 1e6"),
+        ("side: 4", "side: 3.4e38"),
+        ("target_margin: 0.1", "target_margin: 1.9999"),
+        ("time_step: 0.1", "time_step: 1e10"),
+    ];
+    for (k, (from, to)) in edges.iter().enumerate() {
+        let cfg = dir.join(format!("edge{k}.yaml"));
+        std::fs::write(&cfg, yaml_with(from, to)).unwrap();
+        let out = dir.join(format!("out{k}"));
+        let run = Command::new(BIN)
+            .args(["simulate", "--config"])
+            .arg(&cfg)
+            .args(["--runs", "2", "--steps", "80", "--quiet"])
+            .args(["--record-positions", "csv", "--out"])
+            .arg(&out)
+            .output()
+            .unwrap();
+        assert!(
+            run.status.success(),
+            "{to}: {}",
+            String::from_utf8_lossy(&run.stderr)
+        );
+        for entry in std::fs::read_dir(out.join("positions")).unwrap() {
+            let text = std::fs::read_to_string(entry.unwrap().path()).unwrap();
+            for line in text.lines().skip(1) {
+                for v in line.split(',').skip(2) {
+                    let x: f32 = v.parse().unwrap();
+                    assert!(x.is_finite(), "{to}: position {line}");
+                }
+            }
+        }
+        let runs = std::fs::read_to_string(out.join("runs.csv")).unwrap();
+        let mut lines = runs.lines();
+        let cols: Vec<&str> = lines.next().unwrap().split(',').collect();
+        for line in lines {
+            for (c, v) in cols.iter().zip(line.split(',')) {
+                if !matches!(*c, "kurtosis_entropy" | "skewness_entropy") {
+                    let x: f64 = v.parse().unwrap();
+                    assert!(x.is_finite(), "{to}: {c} = {v}");
+                }
+            }
+        }
+    }
 }
