@@ -6,9 +6,19 @@
 //! Conventions: zero-length bars contribute nothing (the limit of `p ln p` as p -> 0); a barcode
 //! without any positive length (no points, one point, or all points equal) has entropy 0. The
 //! result is never `-0.0`.
+//!
+//! Range: a cloud whose squared distances would overflow f64 (a coordinate difference >= 2^511,
+//! ~6.7e153) or underflow (a nonzero one < 2^-511, ~1.5e-154) is first multiplied by a power of
+//! two that brings every difference into that range; any other cloud is computed as is (bit for
+//! bit the paper's arithmetic). Power-of-two scaling is exact and the entropy depends only on the
+//! ratios of the lengths, so this changes nothing but the overflow/underflow:
+//! `entropy(cloud * 2^k)` is bit-identical to `entropy(cloud)` for every `k` that keeps the
+//! coordinates exact, and finite coordinates always give a finite entropy (see
+//! `docs/topology.md`).
 
 use crate::barcode::{Barcode, InfiniteBar};
 use crate::mst::{PrimScratch, prim_lengths_and_diameter};
+use crate::scale::{Rescale, rescale_for};
 use vocab::numpy;
 
 /// Options of [`persistent_entropy`] and [`barcode_entropy`]. `Default` is [`EntropyOptions::paper`].
@@ -46,7 +56,9 @@ impl Default for EntropyOptions {
 }
 
 /// Persistent entropy in nats of bar `lengths` given in gudhi's order (see the module doc).
-/// Non-positive lengths are skipped; 0 if none is left. Unrounded.
+/// Non-positive (and NaN) lengths are skipped; 0 if none is left. Unrounded. Finite lengths give a
+/// finite entropy, also when their sum exceeds f64::MAX; an infinite length gives NaN (an
+/// uncapped infinite bar has no entropy).
 ///
 /// ```
 /// // The paper's worked example: lengths 1, 1, 2, 2, 8 give ln 3.5 nats ("PE = 1.25").
@@ -67,7 +79,18 @@ fn entropy_in_place(lengths: &mut [f64]) -> f64 {
     if lengths.is_empty() {
         return 0.0;
     }
-    let total = numpy::sum(lengths);
+    let mut total = numpy::sum(lengths);
+    if total == f64::INFINITY && lengths.iter().all(|l| l.is_finite()) {
+        // Finite lengths whose sum overflows (lengths near f64::MAX, given to
+        // `entropy_of_lengths`; clouds are rescaled before they get here): the entropy depends
+        // only on the ratios, and multiplying by 2^-64 is exact for such lengths (it could only
+        // round those below 2^-958, which are then far below the last bit of the entropy).
+        const TWO_POW_MINUS_64: f64 = f64::from_bits((1023 - 64) << 52);
+        for l in lengths.iter_mut() {
+            *l *= TWO_POW_MINUS_64;
+        }
+        total = numpy::sum(lengths);
+    }
     for l in lengths.iter_mut() {
         let p = *l / total;
         *l = p * p.ln();
@@ -178,6 +201,8 @@ pub struct EntropyWorkspace {
     best: Vec<f64>,
     far: Vec<f64>,
     lengths: Vec<f64>,
+    /// The rescaled cloud, for the rare clouds out of f64's range (see the module doc).
+    scaled: Vec<[f64; 2]>,
 }
 
 impl EntropyWorkspace {
@@ -201,6 +226,14 @@ impl EntropyWorkspace {
         ] {
             buf.resize(n, 0.0);
         }
+        let points = match rescale_for(points, &mut self.best) {
+            None => points,
+            Some(rescale) => {
+                self.scaled.resize(n, [0.0; 2]);
+                rescale.apply(points, &mut self.scaled);
+                &self.scaled
+            }
+        };
         let scratch = PrimScratch {
             xs: &mut self.xs,
             ys: &mut self.ys,
@@ -212,8 +245,10 @@ impl EntropyWorkspace {
 }
 
 /// Persistent entropy in nats of the H0 Vietoris-Rips barcode of `points` (coordinates in any one
-/// length unit; the entropy does not depend on it). See the module doc for the exact arithmetic;
-/// fewer than two distinct points give 0. Equals [`barcode_entropy`] of [`crate::h0_barcode`],
+/// length unit; the entropy does not depend on it, down to the bit under scaling by a power of
+/// two, including coordinates like 1e160 or 1e-170 whose squared distances leave f64's range: see
+/// the module doc). See the module doc for the exact arithmetic; fewer than two distinct points
+/// give 0. Equals [`barcode_entropy`] of [`crate::h0_barcode`],
 /// without building the barcode.
 ///
 /// ```
@@ -244,13 +279,34 @@ pub fn persistent_entropy(points: &[[f64; 2]], opts: &EntropyOptions) -> f64 {
     let mut best = [0.0; STACK_POINTS];
     let mut far = [0.0; STACK_POINTS];
     let mut lengths = [0.0; STACK_POINTS];
+    let rescale = rescale_for(points, &mut best);
     let scratch = PrimScratch {
         xs: &mut xs,
         ys: &mut ys,
         best: &mut best,
         far: &mut far,
     };
-    h0_entropy_with(points, opts, scratch, &mut lengths)
+    match rescale {
+        None => h0_entropy_with(points, opts, scratch, &mut lengths),
+        Some(rescale) => rescaled_h0_entropy(points, rescale, opts, scratch, &mut lengths),
+    }
+}
+
+/// [`h0_entropy_with`] of `points` rescaled (at most [`STACK_POINTS`] of them); kept out of line,
+/// so the ordinary path does not set up the extra buffer.
+#[cold]
+#[inline(never)]
+fn rescaled_h0_entropy(
+    points: &[[f64; 2]],
+    rescale: Rescale,
+    opts: &EntropyOptions,
+    scratch: PrimScratch<'_>,
+    lengths: &mut [f64],
+) -> f64 {
+    let mut scaled = [[0.0; 2]; STACK_POINTS];
+    let scaled = &mut scaled[..points.len()];
+    rescale.apply(points, scaled);
+    h0_entropy_with(scaled, opts, scratch, lengths)
 }
 
 #[cfg(test)]

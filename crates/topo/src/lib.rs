@@ -5,7 +5,10 @@
 //! Units: coordinates and filtration values are in the input's length unit (metres for robot
 //! positions); filtration value of an edge = its Euclidean length (not half of it).
 //! Entropies use the natural logarithm (nats). A barcode without any positive bar length has
-//! entropy 0 (the 0/0 of `p = l / L` with `L = 0` is defined away, not NaN).
+//! entropy 0 (the 0/0 of `p = l / L` with `L = 0` is defined away, not NaN). Clouds whose squared
+//! distances would overflow or underflow f64 (coordinates like 1e160 or 1e-170) are computed
+//! rescaled by a power of two, which leaves the entropy unchanged bit for bit; all other clouds
+//! are computed exactly as the paper's pipeline does.
 //!
 //! - [`h0_barcode`]: H0 barcode of the Vietoris-Rips filtration (Euclidean MST edge lengths + one
 //!   infinite bar).
@@ -40,6 +43,7 @@ mod distance;
 mod entropy;
 mod mst;
 mod rips;
+mod scale;
 mod stats;
 
 pub use barcode::{Bar, Barcode, InfiniteBar};

@@ -3,13 +3,17 @@
 
 use crate::barcode::{Bar, Barcode};
 use crate::mst::{PrimScratch, prim_lengths_and_diameter};
+use crate::scale::rescale_for;
 
 /// H0 barcode of the Vietoris-Rips filtration of `points` (filtration value of an edge = its
 /// Euclidean length). The finite bars are `[0, l]` for the n-1 Euclidean MST edge lengths `l`,
 /// zero lengths (duplicate points) dropped, sorted by increasing `l`; one infinite bar `[0, inf)`
 /// for n >= 1; an empty barcode for no points. Equals gudhi 3.11's `RipsComplex` +
 /// `persistence()` + `persistence_intervals_in_dimension(0)`, bit for bit. Deaths and the
-/// diameter are in the unit of the coordinates.
+/// diameter are in the unit of the coordinates. A cloud whose squared distances would overflow or
+/// underflow f64 (coordinate differences beyond about 1e154 or nonzero ones below about 1e-154) is
+/// computed rescaled by a power of two and its values scaled back (see `docs/topology.md`); a
+/// value beyond f64::MAX is then infinite (a diameter of points at -1e308 and 1e308).
 ///
 /// ```
 /// use topo::{Bar, h0_barcode};
@@ -38,7 +42,20 @@ pub fn h0_barcode(points: &[[f64; 2]]) -> Barcode {
         best: &mut best,
         far: &mut far,
     };
-    let diameter = prim_lengths_and_diameter(points, scratch, &mut lengths);
+    let rescale = rescale_for(points, scratch.best);
+    let diameter = match rescale {
+        None => prim_lengths_and_diameter(points, scratch, &mut lengths),
+        Some(rescale) => {
+            // Computed on the rescaled cloud, reported in the unit of `points`.
+            let mut scaled = vec![[0.0f64; 2]; n];
+            rescale.apply(points, &mut scaled);
+            let diameter = prim_lengths_and_diameter(&scaled, scratch, &mut lengths);
+            for l in lengths.iter_mut() {
+                *l = rescale.unscale(*l);
+            }
+            rescale.unscale(diameter)
+        }
+    };
     lengths.retain(|&l| l > 0.0);
     lengths.sort_unstable_by(f64::total_cmp);
     let finite = lengths
