@@ -44,6 +44,14 @@ fn gib(b: u128) -> String {
 }
 
 /// Refuses a request needing more than the available memory (`what` names it in the message).
+///
+/// ```
+/// pipeline::limits::check_memory("a tiny sweep", 1 << 20).unwrap();
+/// if pipeline::limits::available_bytes().is_some() {
+///     let e = pipeline::limits::check_memory("a huge sweep", u128::MAX).unwrap_err();
+///     assert!(e.is_bad_input() && e.to_string().contains("a huge sweep"));
+/// }
+/// ```
 pub fn check_memory(what: &str, needed: u128) -> Result<()> {
     if let Some(avail) = available_bytes()
         && needed > avail
@@ -58,6 +66,12 @@ pub fn check_memory(what: &str, needed: u128) -> Result<()> {
 }
 
 /// Refuses a thread count above [`MAX_THREADS`] (0 means all cores and is accepted).
+///
+/// ```
+/// use pipeline::limits::{MAX_THREADS, check_threads};
+/// assert!(check_threads(0).is_ok() && check_threads(MAX_THREADS).is_ok());
+/// assert!(check_threads(MAX_THREADS + 1).unwrap_err().is_bad_input());
+/// ```
 pub fn check_threads(threads: usize) -> Result<()> {
     if threads > MAX_THREADS {
         return Err(Error::BadInput(format!(

@@ -194,6 +194,17 @@ pub enum PositionsFormat {
 }
 
 /// Writes `p` to `dir/positions/run_<seed>.csv|bin`, atomically.
+///
+/// ```
+/// use pipeline::runs::{PositionsFormat, simulate_one, write_positions};
+/// let mut cfg = navsim::ExperimentConfig::paper_collision();
+/// cfg.steps = 5;
+/// let (_, pos) = simulate_one(&cfg, 3, navsim::Semantics::default(), true);
+/// let dir = tempfile::tempdir().unwrap();
+/// write_positions(dir.path(), 3, PositionsFormat::Csv, &pos.unwrap()).unwrap();
+/// let text = std::fs::read_to_string(dir.path().join("positions/run_3.csv")).unwrap();
+/// assert!(text.starts_with("step,agent,x,y"));
+/// ```
 pub fn write_positions(dir: &Path, seed: u32, fmt: PositionsFormat, p: &Positions) -> Result<()> {
     let (ext, csv) = match fmt {
         PositionsFormat::Csv => ("csv", true),
@@ -221,7 +232,8 @@ pub struct SweepRequest<'a> {
     pub shard: ShardSpec,
     /// The run directory.
     pub out: &'a Path,
-    /// Replace an existing directory of another run.
+    /// Replace an existing run directory (of another run, or complete): the new run is built in
+    /// its staging folder and replaces it only once complete (see [`sweep::open_run_dir`]).
     pub force: bool,
     /// Also write per-run positions.
     pub positions: Option<PositionsFormat>,
@@ -261,7 +273,9 @@ pub const CHUNK_RUNS: usize = 64;
 /// Runs a sweep (or one shard of it) in a resumable run directory on the current rayon pool:
 /// `manifest.json` from the start, finished blocks of [`CHUNK_RUNS`] runs in `chunks/`, then
 /// `runs.csv` and `runs.parquet` written atomically. Rerunning an interrupted request continues
-/// where it stopped. Results do not depend on the thread count.
+/// where it stopped. With `force` on an existing directory the run is built beside it and swaps
+/// in only when complete. The directory is locked for the whole sweep (a second process on it is
+/// refused). Results do not depend on the thread count.
 pub fn run_sweep(req: &SweepRequest, progress: &dyn Progress) -> Result<SweepSummary> {
     let cfg = &req.experiment.config;
     let sem = req.semantics;
@@ -301,7 +315,15 @@ pub fn run_sweep(req: &SweepRequest, progress: &dyn Progress) -> Result<SweepSum
         cfg.steps
     ));
     let mut redo = Vec::new();
-    let mut done = sweep::open_run_dir(req.out, &manifest, req.force, &mut redo)?;
+    let (run, mut done) = sweep::open_run_dir(req.out, &manifest, req.force, &mut redo)?;
+    let dir = run.dir();
+    if run.resumed_staging() {
+        progress.note(&format!(
+            "{}: resuming the interrupted --force run; {} is replaced once it is complete",
+            dir.display(),
+            req.out.display()
+        ));
+    }
     for chunk in &redo {
         progress.note(&format!(
             "{chunk}: its checksum does not match (an interrupted write or an edit); its runs are simulated again"
@@ -316,7 +338,7 @@ pub fn run_sweep(req: &SweepRequest, progress: &dyn Progress) -> Result<SweepSum
         cfg.runs, cfg.run_index, cfg.steps
     );
     used.push_str(&req.experiment.yaml);
-    crate::output::write_atomic(&req.out.join("config.yaml"), used.as_bytes())?;
+    crate::output::write_atomic(&dir.join("config.yaml"), used.as_bytes())?;
     let todo: Vec<u32> = manifest
         .seeds()
         .filter(|s| !done.contains_key(s))
@@ -330,7 +352,7 @@ pub fn run_sweep(req: &SweepRequest, progress: &dyn Progress) -> Result<SweepSum
             .map(|&seed| -> Result<RunRow> {
                 let (row, pos) = simulate_one(cfg, seed, sem, req.positions.is_some());
                 if let (Some(fmt), Some(pos)) = (req.positions, pos) {
-                    write_positions(req.out, seed, fmt, &pos)?;
+                    write_positions(dir, seed, fmt, &pos)?;
                 }
                 progress.inc(1);
                 Ok(row)
@@ -340,10 +362,10 @@ pub fn run_sweep(req: &SweepRequest, progress: &dyn Progress) -> Result<SweepSum
             .iter()
             .map(|r| (r.outcome.seed as u64, r.csv_line()))
             .collect();
-        sweep::write_chunk(req.out, &lines)?;
+        sweep::write_chunk(dir, &lines)?;
         done.extend(lines);
     }
     progress.finish("ok");
-    sweep::finish_run_dir(req.out, &manifest, RUNS_HEADER, &done)?;
+    run.finish(&manifest, RUNS_HEADER, &done)?;
     Ok(SweepSummary { manifest, resumed })
 }

@@ -18,9 +18,20 @@ use std::sync::Arc;
 
 const INTEGER_COLUMNS: [&str; 4] = ["seed", "steps", "collisions", "deadlocks"];
 
-/// Writes `csv_text` (a runs table with a header line) to `path` as Parquet, atomically.
+/// Writes `csv_text` (a runs table with a header line) to `path` as Parquet, atomically. A value
+/// that does not parse is an error naming `path`, the line and the column.
+///
+/// ```
+/// use pipeline::runs_parquet::write_runs_parquet;
+/// let dir = tempfile::tempdir().unwrap();
+/// let path = dir.path().join("runs.parquet");
+/// write_runs_parquet("seed,mean_entropy\n0,2.5\n", &path).unwrap();
+/// assert!(path.is_file());
+/// let e = write_runs_parquet("seed,mean_entropy\n0,x\n", &path).unwrap_err().to_string();
+/// assert!(e.contains("runs.parquet") && e.contains("mean_entropy"), "{e}");
+/// ```
 pub fn write_runs_parquet(csv_text: &str, path: &Path) -> Result<()> {
-    let batch = runs_batch(csv_text)?;
+    let batch = runs_batch(csv_text).with_context(|| format!("writing {}", path.display()))?;
     crate::output::write_atomic_with(path, |w| {
         let props = WriterProperties::builder()
             .set_compression(Compression::ZSTD(ZstdLevel::default()))

@@ -9,6 +9,11 @@
 //! resumed: a rerun with the same manifest skips the seeds already in chunks. At the end `runs.csv`
 //! (header + rows sorted by seed) and `runs.parquet` are written atomically, the manifest is marked
 //! complete with the row count and the SHA-256 of `runs.csv`, and the chunks are removed.
+//!
+//! A directory is written under its lock (`.<name>.lock` beside it, [`crate::outdir::Lock`]), so a
+//! second process on it is refused. `--force` on an existing directory never removes it first: the
+//! new run is built, with the same chunks and resume, in its staging folder (`.<name>.staging`,
+//! [`crate::outdir::Staging`]), which replaces it only once complete ([`open_run_dir`]).
 
 use crate::bail;
 use crate::error::{Context, Error, Result};
@@ -18,6 +23,9 @@ use std::collections::BTreeMap;
 use std::fs;
 use std::ops::Range;
 use std::path::{Path, PathBuf};
+
+mod merge;
+pub use merge::merge_dirs;
 
 /// Top-level entries a run directory may hold (what `--force` may replace).
 pub const RUN_DIR_ENTRIES: [&str; 6] = [
@@ -48,6 +56,13 @@ impl ShardSpec {
     pub const WHOLE: ShardSpec = ShardSpec { index: 1, count: 1 };
 
     /// Parses `I/K` with 1 <= I <= K.
+    ///
+    /// ```
+    /// use pipeline::sweep::ShardSpec;
+    /// let shard = ShardSpec::parse("2/3").unwrap();
+    /// assert_eq!(shard.seeds(100, 10), 103..106);
+    /// assert!(ShardSpec::parse("4/3").is_err());
+    /// ```
     pub fn parse(text: &str) -> Result<Self, String> {
         let (i, k) = text
             .split_once('/')
@@ -134,6 +149,15 @@ impl Manifest {
     }
 
     /// Reads `dir/manifest.json`; `Ok(None)` when there is none.
+    ///
+    /// ```
+    /// use pipeline::sweep::{Manifest, ShardSpec};
+    /// let dir = tempfile::tempdir().unwrap();
+    /// assert!(Manifest::load(dir.path()).unwrap().is_none());
+    /// let m = Manifest::new("c0ffee".into(), 0, 10, ShardSpec::WHOLE);
+    /// m.save(dir.path()).unwrap();
+    /// assert_eq!(Manifest::load(dir.path()).unwrap(), Some(m));
+    /// ```
     pub fn load(dir: &Path) -> Result<Option<Self>> {
         let path = dir.join(MANIFEST);
         if !path.exists() {
@@ -204,54 +228,194 @@ pub fn sha256_hex(bytes: &[u8]) -> String {
         .collect()
 }
 
-/// Opens `dir` for a run described by `wanted`: creates it with an incomplete manifest, or resumes
-/// an incomplete run of the same sweep. Returns the rows already done, keyed by seed (each a CSV
-/// line without its newline). Refuses a directory of a different run, a complete one (unless
-/// `force`), and a non-empty directory without a manifest.
+/// A run directory opened for writing by [`open_run_dir`], with the lock of its `--out` (see
+/// [`crate::outdir::Lock`]): either `--out` itself (a new run, or an interrupted one resumed in
+/// place), or, for `--force` on an existing `--out`, its staging folder, which replaces it only
+/// when the run is complete ([`RunDir::finish`]); an interrupted `--force` leaves `--out` as it
+/// was, and the same request resumes the staging folder.
+#[derive(Debug)]
+pub struct RunDir {
+    dir: PathBuf,
+    hold: Hold,
+}
+
+#[derive(Debug)]
+enum Hold {
+    InPlace(crate::outdir::Lock),
+    Staged(crate::outdir::Staging),
+}
+
+impl RunDir {
+    /// Where the run is written (chunks, positions, `config.yaml`, then the tables).
+    pub fn dir(&self) -> &Path {
+        &self.dir
+    }
+
+    /// True when the run is built in the staging folder (`--force` on an existing `--out`).
+    pub fn staged(&self) -> bool {
+        matches!(self.hold, Hold::Staged(_))
+    }
+
+    /// True when the staging folder was left by an interrupted `--force` of the same request.
+    pub fn resumed_staging(&self) -> bool {
+        matches!(&self.hold, Hold::Staged(s) if s.resumed)
+    }
+
+    /// Writes the tables and completes the manifest ([`finish_run_dir`]); a staged run then
+    /// replaces `--out` as a whole. The lock is released.
+    pub fn finish(
+        self,
+        manifest: &Manifest,
+        header: &str,
+        rows: &BTreeMap<u64, String>,
+    ) -> Result<()> {
+        finish_run_dir(&self.dir, manifest, header, rows)?;
+        match self.hold {
+            Hold::InPlace(lock) => drop(lock),
+            Hold::Staged(staging) => staging.publish()?,
+        }
+        Ok(())
+    }
+}
+
+/// ```
+/// use pipeline::sweep::{Manifest, ShardSpec, open_run_dir, write_chunk};
+/// let tmp = tempfile::tempdir().unwrap();
+/// let out = tmp.path().join("runs");
+/// let wanted = Manifest::new("c0ffee".into(), 0, 3, ShardSpec::WHOLE);
+/// let (run, done) = open_run_dir(&out, &wanted, false, &mut Vec::new()).unwrap();
+/// assert!(done.is_empty() && !run.staged());
+/// write_chunk(run.dir(), &[(0, "0,0.5".into()), (1, "1,1.5".into())]).unwrap();
+/// // A second process on the same --out is refused while this one holds it.
+/// let busy = open_run_dir(&out, &wanted, false, &mut Vec::new()).unwrap_err();
+/// assert!(busy.to_string().contains("in use by pid"), "{busy}");
+/// drop(run); // interrupted
+/// let (run, done) = open_run_dir(&out, &wanted, false, &mut Vec::new()).unwrap();
+/// assert_eq!(done.keys().copied().collect::<Vec<_>>(), vec![0, 1]); // resumed
+/// let mut rows = done;
+/// rows.insert(2, "2,2.5".into());
+/// run.finish(&wanted, "seed,x", &rows).unwrap();
+/// assert_eq!(std::fs::read_to_string(out.join("runs.csv")).unwrap(), "seed,x\n0,0.5\n1,1.5\n2,2.5\n");
+/// // --force on the complete directory builds the new run beside it.
+/// let (run, _) = open_run_dir(&out, &wanted, true, &mut Vec::new()).unwrap();
+/// assert!(run.staged() && out.join("runs.csv").is_file());
+/// ```
+///
+/// Opens `out` for a run described by `wanted`, holding `out`'s lock (a second process is
+/// refused, "in use by pid N"). Without `force`: creates it with an incomplete manifest, or
+/// resumes an incomplete run of the same sweep in place; refuses a directory of a different run,
+/// a complete one, and a non-empty directory without a manifest. With `force` on a non-empty
+/// `out` (only a run directory's own entries; a foreign file is refused, naming it): the run is
+/// built in `out`'s staging folder, resumed there when an interrupted `--force` of the same
+/// request left it, and `out` is untouched until [`RunDir::finish`]. Returns the rows already
+/// done, keyed by seed (each a CSV line without its newline).
 ///
 /// A chunk whose checksum (written after its data) is missing or does not match is dropped and its
 /// runs are done again; its path is added to `redo`.
 pub fn open_run_dir(
-    dir: &Path,
+    out: &Path,
     wanted: &Manifest,
     force: bool,
     redo: &mut Vec<String>,
-) -> Result<BTreeMap<u64, String>> {
-    crate::outdir::check_out_path(dir)?;
-    if force && dir.exists() {
+) -> Result<(RunDir, BTreeMap<u64, String>)> {
+    crate::outdir::check_out_path(out)?;
+    let lock = crate::outdir::Lock::acquire(out)?;
+    let non_empty = is_non_empty(out)?;
+    if force && (non_empty || crate::outdir::staging_path(out).exists()) {
         // --force replaces only a run directory's own entries, never a user's file.
-        crate::outdir::check_replaceable(dir, true, &RUN_DIR_ENTRIES)?;
-        fs::remove_dir_all(dir).with_context(|| format!("removing {}", dir.display()))?;
+        crate::outdir::check_replaceable(out, true, &RUN_DIR_ENTRIES)?;
+        let request = format!(
+            "toposafe simulate --force\n{}",
+            serde_json::to_string(wanted)?
+        );
+        let staging = crate::outdir::Staging::open_with(lock, &request)?;
+        let dir = staging.dir().to_path_buf();
+        let rows = if staging.resumed {
+            resume_staged(&dir, wanted, redo)?
+        } else {
+            create_run_dir(&dir, wanted)?
+        };
+        let hold = Hold::Staged(staging);
+        return Ok((RunDir { dir, hold }, rows));
     }
-    match Manifest::load(dir)? {
+    let rows = match Manifest::load(out)? {
         Some(found) => {
             if let Some(diff) = found.difference(wanted) {
                 return Err(Error::BadInput(format!(
                     "{} holds a different run ({diff}); choose another --out or pass --force",
-                    dir.display()
+                    out.display()
                 )));
             }
             if found.complete {
                 return Err(Error::BadInput(format!(
                     "{} already holds this complete run; pass --force to redo it",
-                    dir.display()
+                    out.display()
                 )));
             }
-            read_chunks(dir, &wanted.seeds(), redo)
+            read_chunks(out, &wanted.seeds(), redo)?
         }
-        None => {
-            if dir.exists() && fs::read_dir(dir)?.next().is_some() {
-                return Err(Error::BadInput(format!(
-                    "{} exists and is not a toposafe run directory; choose another --out or pass --force",
-                    dir.display()
-                )));
-            }
-            fs::create_dir_all(dir.join(CHUNKS))
-                .with_context(|| format!("creating {}", dir.display()))?;
-            wanted.save(dir)?;
-            Ok(BTreeMap::new())
+        None if non_empty => {
+            return Err(Error::BadInput(format!(
+                "{} exists and is not a toposafe run directory; choose another --out or pass --force",
+                out.display()
+            )));
         }
+        None => create_run_dir(out, wanted)?,
+    };
+    let dir = out.to_path_buf();
+    Ok((
+        RunDir {
+            dir,
+            hold: Hold::InPlace(lock),
+        },
+        rows,
+    ))
+}
+
+fn is_non_empty(dir: &Path) -> Result<bool> {
+    match fs::read_dir(dir) {
+        Ok(mut d) => Ok(d.next().is_some()),
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => Ok(false),
+        Err(e) => Err(e).with_context(|| format!("reading {}", dir.display())),
     }
+}
+
+fn create_run_dir(dir: &Path, wanted: &Manifest) -> Result<BTreeMap<u64, String>> {
+    let chunks = dir.join(CHUNKS);
+    fs::create_dir_all(&chunks).with_context(|| format!("creating {}", chunks.display()))?;
+    wanted.save(dir)?;
+    Ok(BTreeMap::new())
+}
+
+/// The rows of a staging folder left by an interrupted `--force` of the same request: its chunks,
+/// or, when it was interrupted after completing but before replacing `--out`, its intact
+/// `runs.csv`. Anything else found there is started afresh.
+fn resume_staged(
+    dir: &Path,
+    wanted: &Manifest,
+    redo: &mut Vec<String>,
+) -> Result<BTreeMap<u64, String>> {
+    let found = Manifest::load(dir).ok().flatten();
+    let Some(found) = found.filter(|f| f.difference(wanted).is_none()) else {
+        return create_run_dir(dir, wanted);
+    };
+    if !found.complete {
+        return read_chunks(dir, &wanted.seeds(), redo);
+    }
+    let csv_path = dir.join("runs.csv");
+    let text = fs::read_to_string(&csv_path).unwrap_or_default();
+    if found.runs_csv_sha256.as_deref() != Some(sha256_hex(text.as_bytes()).as_str()) {
+        return create_run_dir(dir, wanted);
+    }
+    let mut rows = BTreeMap::new();
+    for line in text.lines().skip(1) {
+        let seed = line.split(',').next().and_then(|s| s.parse().ok());
+        match seed {
+            Some(seed) if wanted.seeds().contains(&seed) => rows.insert(seed, line.to_owned()),
+            _ => return create_run_dir(dir, wanted),
+        };
+    }
+    Ok(rows)
 }
 
 fn read_chunks(
@@ -261,9 +425,10 @@ fn read_chunks(
 ) -> Result<BTreeMap<u64, String>> {
     let mut rows = BTreeMap::new();
     let chunk_dir = dir.join(CHUNKS);
-    fs::create_dir_all(&chunk_dir)?;
-    for entry in fs::read_dir(&chunk_dir)? {
-        let path = entry?.path();
+    let reading = || format!("reading {}", chunk_dir.display());
+    fs::create_dir_all(&chunk_dir).with_context(|| format!("creating {}", chunk_dir.display()))?;
+    for entry in fs::read_dir(&chunk_dir).with_context(reading)? {
+        let path = entry.with_context(reading)?.path();
         let name = path
             .file_name()
             .and_then(|n| n.to_str())
@@ -328,6 +493,17 @@ pub fn write_chunk(dir: &Path, rows: &[(u64, String)]) -> Result<()> {
 }
 
 /// Writes the final `runs.csv` + `runs.parquet`, completes the manifest and drops the chunks.
+///
+/// ```
+/// use pipeline::sweep::{Manifest, ShardSpec, finish_run_dir};
+/// let dir = tempfile::tempdir().unwrap();
+/// let m = Manifest::new("c0ffee".into(), 5, 2, ShardSpec::WHOLE);
+/// let rows = [(5, "5,0.5".to_string()), (6, "6,1.5".to_string())].into();
+/// finish_run_dir(dir.path(), &m, "seed,x", &rows).unwrap();
+/// let done = Manifest::load(dir.path()).unwrap().unwrap();
+/// assert!(done.complete && done.rows == Some(2));
+/// assert!(dir.path().join("runs.parquet").is_file());
+/// ```
 pub fn finish_run_dir(
     dir: &Path,
     manifest: &Manifest,
@@ -361,140 +537,6 @@ fn runs_csv_text<'a>(header: &str, lines: impl Iterator<Item = &'a str>) -> Stri
     csv
 }
 
-/// Merges complete shard directories into `out` (runs.csv byte-identical to the unsharded run's,
-/// runs.parquet, and a complete manifest of the whole sweep). Checks that every shard belongs to the
-/// same sweep, is complete and intact (row count and checksum), and that together they cover the
-/// sweep's seeds with no gap and no overlap.
-pub fn merge_dirs(inputs: &[PathBuf], out: &Path, force: bool) -> Result<Manifest> {
-    crate::outdir::check_out_path(out)?;
-    if inputs.is_empty() {
-        return Err(Error::BadInput("merge: no input directories given".into()));
-    }
-    let mut shards = Vec::new();
-    for dir in inputs {
-        let manifest = Manifest::load(dir)?.ok_or_else(|| {
-            Error::BadInput(format!(
-                "{}: no {MANIFEST} (not a toposafe simulate output)",
-                dir.display()
-            ))
-        })?;
-        if !manifest.complete {
-            return Err(Error::BadInput(format!(
-                "{}: shard {}/{} is incomplete (rerun it to resume)",
-                dir.display(),
-                manifest.shard.index,
-                manifest.shard.count
-            )));
-        }
-        let csv_path = dir.join("runs.csv");
-        let csv = fs::read(&csv_path).with_context(|| format!("reading {}", csv_path.display()))?;
-        if manifest.runs_csv_sha256.as_deref() != Some(sha256_hex(&csv).as_str()) {
-            return Err(Error::BadInput(format!(
-                "{}: checksum does not match its manifest (file changed or damaged)",
-                csv_path.display()
-            )));
-        }
-        shards.push((dir.clone(), manifest, csv));
-    }
-    let first = shards[0].1.clone();
-    for (dir, m, _) in &shards[1..] {
-        if m.config_sha256 != first.config_sha256
-            || m.sweep_run_index != first.sweep_run_index
-            || m.sweep_runs != first.sweep_runs
-        {
-            return Err(Error::BadInput(format!(
-                "{}: belongs to another sweep than {} (config or seeds differ)",
-                dir.display(),
-                shards[0].0.display()
-            )));
-        }
-    }
-    shards.sort_by_key(|(_, m, _)| m.seed_start);
-    let mut next = first.sweep_run_index;
-    for (dir, m, _) in &shards {
-        if m.seed_start > next {
-            return Err(Error::BadInput(format!(
-                "merge: seeds {next}..{} are missing (no shard holds them)",
-                m.seed_start
-            )));
-        }
-        if m.seed_start < next {
-            return Err(Error::BadInput(format!(
-                "{}: seeds {}..{} overlap another shard",
-                dir.display(),
-                m.seed_start,
-                next.min(m.seed_end)
-            )));
-        }
-        next = m.seed_end;
-    }
-    let end = first.sweep_run_index + first.sweep_runs;
-    if next != end {
-        return Err(Error::BadInput(format!(
-            "merge: seeds {next}..{end} are missing (no shard holds them)"
-        )));
-    }
-    let mut header: Option<String> = None;
-    let mut lines: Vec<String> = Vec::new();
-    for (dir, _, csv) in &shards {
-        let text = std::str::from_utf8(csv)
-            .map_err(|_| Error::BadInput(format!("{}/runs.csv: not UTF-8", dir.display())))?;
-        let mut it = text.lines();
-        let h = it.next().unwrap_or_default().to_owned();
-        match &header {
-            None => header = Some(h),
-            Some(h0) if *h0 != h => {
-                return Err(Error::BadInput(format!(
-                    "{}/runs.csv: columns differ from the other shards",
-                    dir.display()
-                )));
-            }
-            Some(_) => {}
-        }
-        lines.extend(it.map(str::to_owned));
-    }
-    if out.exists() && fs::read_dir(out)?.next().is_some() {
-        if !force {
-            return Err(Error::BadInput(format!(
-                "{} exists and is not empty; choose another --out or pass --force",
-                out.display()
-            )));
-        }
-        crate::outdir::check_replaceable(out, true, &RUN_DIR_ENTRIES)?;
-    }
-    let mut merged = Manifest::new(
-        first.config_sha256.clone(),
-        first.sweep_run_index,
-        first.sweep_runs,
-        ShardSpec::WHOLE,
-    );
-    merged.outputs = first.outputs.clone();
-    let rows: BTreeMap<u64, String> = lines
-        .into_iter()
-        .map(|l| {
-            (
-                l.split(',')
-                    .next()
-                    .and_then(|s| s.parse().ok())
-                    .unwrap_or(u64::MAX),
-                l,
-            )
-        })
-        .collect();
-    // Built in the output's staging folder; the old directory (which --force allowed) is moved
-    // aside only once the new one is complete (see `outdir::Staging::publish`).
-    let staging = crate::outdir::Staging::open(out, "merge")?;
-    finish_run_dir(
-        staging.dir(),
-        &merged,
-        header.as_deref().unwrap_or_default(),
-        &rows,
-    )?;
-    staging.publish()?;
-    merged.complete = true;
-    Ok(merged)
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -507,6 +549,30 @@ mod tests {
             .collect();
         assert_eq!(blocks, vec![100..103, 103..106, 106..110]);
         assert_eq!(ShardSpec { index: 1, count: 1 }.seeds(5, 0), 5..5);
+    }
+
+    /// Killed after the staged run was complete but before it replaced `--out`: the rerun takes
+    /// its verified runs.csv instead of simulating again, and publishes it.
+    #[test]
+    fn a_complete_staging_folder_is_published_by_the_rerun() {
+        let tmp = tempfile::tempdir().unwrap();
+        let out = tmp.path().join("runs");
+        let wanted = Manifest::new("c0ffee".into(), 0, 2, ShardSpec::WHOLE);
+        let rows: BTreeMap<u64, String> = [(0, "0,0.5".into()), (1, "1,1.5".into())].into();
+        let (run, _) = open_run_dir(&out, &wanted, false, &mut Vec::new()).unwrap();
+        run.finish(&wanted, "seed,x", &rows).unwrap();
+        let before = fs::read(out.join("runs.csv")).unwrap();
+        let (run, done) = open_run_dir(&out, &wanted, true, &mut Vec::new()).unwrap();
+        assert!(run.staged() && done.is_empty());
+        finish_run_dir(run.dir(), &wanted, "seed,x", &rows).unwrap();
+        drop(run); // killed before publishing
+        assert_eq!(fs::read(out.join("runs.csv")).unwrap(), before);
+        let (run, done) = open_run_dir(&out, &wanted, true, &mut Vec::new()).unwrap();
+        assert!(run.resumed_staging());
+        assert_eq!(done, rows);
+        run.finish(&wanted, "seed,x", &done).unwrap();
+        assert_eq!(fs::read(out.join("runs.csv")).unwrap(), before);
+        assert!(!crate::outdir::staging_path(&out).exists());
     }
 
     #[test]

@@ -5,9 +5,11 @@
 //! The output directory is a resumable run directory (see `crate::sweep`): `manifest.json` from the
 //! start, finished blocks of runs as chunks, and `runs.csv` / `runs.parquet` written atomically only
 //! when every run is done. A killed command leaves no `runs.csv`; rerunning it continues where it
-//! stopped. Bad input is detected before the directory is created.
+//! stopped. `--force` on an existing directory builds the new run in `.DIR.staging` beside it and
+//! swaps it in only when complete (a killed `--force` leaves DIR as it was; rerunning it resumes).
+//! The directory is locked while the command runs (`.DIR.lock`: a second process is refused with
+//! the holder's pid). Bad input is detected before the directory is created.
 
-use crate::exit::bad_input_msg;
 use crate::progress::RunsBar;
 use anyhow::{Context, Result};
 use navsim::Semantics;
@@ -46,7 +48,8 @@ pub struct Args {
     /// and seeds is resumed; anything else is refused unless --force.
     #[arg(long)]
     pub out: PathBuf,
-    /// Replace an existing output directory (another run's, a complete one, or any non-empty one).
+    /// Replace an existing output directory (another run's or a complete one; only a run
+    /// directory's own entries): the new run is built beside it and replaces it when complete.
     #[arg(long)]
     pub force: bool,
     /// No progress bar.
@@ -139,12 +142,8 @@ pub fn run(args: Args) -> Result<()> {
         .semantics
         .or(experiment.config.semantics)
         .unwrap_or_default();
-    if args.out.is_file() {
-        return Err(bad_input_msg(format!(
-            "--out {}: is a file, expected a directory",
-            args.out.display()
-        )));
-    }
+    // Bad --out paths (a file, a path under a file, the working directory...) are refused by
+    // `run_sweep` before any simulation, as is an --out another process is writing.
     let shard = args.shard.unwrap_or(pipeline::sweep::ShardSpec::WHOLE);
     run_resumable(&args, &experiment, sem, shard)
 }
