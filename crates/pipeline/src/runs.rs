@@ -55,12 +55,13 @@ impl RunRow {
 /// Simulates one run and its entropy statistics; with `keep_positions` also returns its positions.
 /// Entropy per step: H0 Vietoris-Rips persistent entropy of the agents' (x, y), each f32
 /// coordinate converted exactly to f64, with the paper's options (capped infinite bar, rounded
-/// to 4 decimals).
+/// to 4 decimals). A position that overflows f32 (config values too large together) is bad input
+/// naming the run, step and agent.
 ///
 /// ```
 /// let mut cfg = navsim::ExperimentConfig::paper_collision();
 /// cfg.steps = 20;
-/// let (row, _) = pipeline::runs::simulate_one(&cfg, 0, navsim::Semantics::default(), false);
+/// let (row, _) = pipeline::runs::simulate_one(&cfg, 0, navsim::Semantics::default(), false).unwrap();
 /// assert_eq!(row.outcome.seed, 0);
 /// assert!(row.csv_line().starts_with("0,"));
 /// ```
@@ -69,24 +70,35 @@ pub fn simulate_one(
     seed: u32,
     sem: Semantics,
     keep_positions: bool,
-) -> (RunRow, Option<Positions>) {
+) -> Result<(RunRow, Option<Positions>)> {
     let n = cfg.agents();
     let opts = topo::EntropyOptions::paper();
     let mut ws = topo::EntropyWorkspace::new();
     let mut points = vec![[0.0f64; 2]; n];
     let mut series = Vec::with_capacity(cfg.steps as usize);
     let mut pos = keep_positions.then(|| Positions::new(n));
+    // (step, agent) of the first position that overflowed f32: values that each pass the
+    // config's checks can still overflow together (a huge radius times 20 agents).
+    let mut overflow: Option<(usize, usize)> = None;
     let outcome = navsim::run_with(cfg, seed, sem, |_, w| {
-        for (p, a) in points.iter_mut().zip(&w.agents) {
+        for (i, (p, a)) in points.iter_mut().zip(&w.agents).enumerate() {
             *p = [a.pos[0] as f64, a.pos[1] as f64];
+            if overflow.is_none() && !(p[0].is_finite() && p[1].is_finite()) {
+                overflow = Some((series.len(), i));
+            }
         }
         series.push(ws.persistent_entropy(&points, &opts));
         if let Some(pos) = pos.as_mut() {
             pos.push_step(w.agents.iter().map(|a| a.pos));
         }
     });
+    if let Some((step, agent)) = overflow {
+        return Err(Error::BadInput(format!(
+            "run {seed}: step {step}: agent {agent}'s position is not a finite 32-bit number; the config's sizes, speeds or time step are too large together (scale them down)"
+        )));
+    }
     let stats = topo::series_stats(&series);
-    (RunRow { outcome, stats }, pos)
+    Ok((RunRow { outcome, stats }, pos))
 }
 
 /// The paper's embedded experiments.
@@ -197,7 +209,7 @@ pub enum PositionsFormat {
 /// use pipeline::runs::{PositionsFormat, simulate_one, write_positions};
 /// let mut cfg = navsim::ExperimentConfig::paper_collision();
 /// cfg.steps = 5;
-/// let (_, pos) = simulate_one(&cfg, 3, navsim::Semantics::default(), true);
+/// let (_, pos) = simulate_one(&cfg, 3, navsim::Semantics::default(), true).unwrap();
 /// let dir = tempfile::tempdir().unwrap();
 /// write_positions(dir.path(), 3, PositionsFormat::Csv, &pos.unwrap()).unwrap();
 /// let text = std::fs::read_to_string(dir.path().join("positions/run_3.csv")).unwrap();
@@ -313,6 +325,7 @@ pub fn run_sweep(req: &SweepRequest, progress: &dyn Progress) -> Result<SweepSum
         cfg.steps
     ));
     let mut redo = Vec::new();
+    let fresh = !req.out.exists();
     let (run, mut done) = sweep::open_run_dir(req.out, &manifest, req.force, &mut redo)?;
     let dir = run.dir();
     if run.resumed_staging() {
@@ -343,26 +356,42 @@ pub fn run_sweep(req: &SweepRequest, progress: &dyn Progress) -> Result<SweepSum
         .map(|s| s as u32)
         .collect();
     progress.start("simulate", todo.len() as u64);
-    for block in todo.chunks(CHUNK_RUNS) {
-        progress::check(progress)?;
-        let rows: Vec<RunRow> = block
-            .par_iter()
-            .map(|&seed| -> Result<RunRow> {
-                let (row, pos) = simulate_one(cfg, seed, sem, req.positions.is_some());
-                if let (Some(fmt), Some(pos)) = (req.positions, pos) {
-                    write_positions(dir, seed, fmt, &pos)?;
-                }
-                progress.inc(1);
-                Ok(row)
-            })
-            .collect::<Result<_>>()?;
-        let lines: Vec<(u64, String)> = rows
-            .iter()
-            .map(|r| (r.outcome.seed as u64, r.csv_line()))
-            .collect();
-        sweep::write_chunk(dir, &lines)?;
-        done.extend(lines);
+    let simulated = (|| -> Result<()> {
+        for block in todo.chunks(CHUNK_RUNS) {
+            progress::check(progress)?;
+            // Collected in seed order first, so that the error reported is the lowest seed's
+            // whatever the thread count.
+            let rows: Vec<Result<RunRow>> = block
+                .par_iter()
+                .map(|&seed| -> Result<RunRow> {
+                    let (row, pos) = simulate_one(cfg, seed, sem, req.positions.is_some())?;
+                    if let (Some(fmt), Some(pos)) = (req.positions, pos) {
+                        write_positions(dir, seed, fmt, &pos)?;
+                    }
+                    progress.inc(1);
+                    Ok(row)
+                })
+                .collect();
+            let rows: Vec<RunRow> = rows.into_iter().collect::<Result<_>>()?;
+            let lines: Vec<(u64, String)> = rows
+                .iter()
+                .map(|r| (r.outcome.seed as u64, r.csv_line()))
+                .collect();
+            sweep::write_chunk(dir, &lines)?;
+            done.extend(lines);
+        }
+        Ok(())
+    })();
+    if let Err(Error::BadInput(msg)) = simulated {
+        // A config that cannot be simulated leaves no half-written output: a folder this call
+        // created holds only what it wrote, so it goes (an interrupted run's folder stays).
+        if fresh && !run.staged() {
+            drop(run);
+            let _ = std::fs::remove_dir_all(req.out);
+        }
+        return Err(Error::BadInput(msg));
     }
+    simulated?;
     progress.finish("ok");
     run.finish(&manifest, RUNS_HEADER, &done)?;
     Ok(SweepSummary { manifest, resumed })

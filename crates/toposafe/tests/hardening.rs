@@ -117,6 +117,20 @@ fn cases() -> Vec<Case> {
             "scenario.groups",
         ),
         // extreme but finite values: what f32 cannot compute is refused, naming key and range
+        // Each value alone is in range, but together they overflow f32 during the run: found
+        // at the first non-finite position (radius 3e38 m: the agents' margins overflow).
+        case(
+            "yaml radius that overflows in the run",
+            vec![("exp.yaml", yaml_with("radius: 0.08", "radius: 3e38"))],
+            sim,
+            "run 0: step 0: agent 0's position is not a finite 32-bit number",
+        ),
+        case(
+            "yaml time step that overflows in the run",
+            vec![("exp.yaml", yaml_with("time_step: 0.1", "time_step: 3e37"))],
+            sim,
+            "position is not a finite 32-bit number",
+        ),
         case(
             "yaml side 0",
             vec![("exp.yaml", yaml_with("side: 4", "side: 0"))],
