@@ -449,6 +449,36 @@ fn cases() -> Vec<Case> {
             ),
             "sigma",
         ),
+        // --- output paths: refused before the work (a fit would take seconds), naming the file ---
+        case(
+            "regions --out under a regular file",
+            vec![("afile", b"x".to_vec())],
+            &format!(
+                "regions --dataset {} --split-dir {} --label safe --out {{dir}}/afile/sub",
+                dataset.display(),
+                dataset.parent().unwrap().display()
+            ),
+            "afile",
+        ),
+        case(
+            "rules skope --out under a regular file",
+            vec![("afile", b"x".to_vec())],
+            &format!(
+                "rules skope --dataset {} --split-dir {} --label safe --out {{dir}}/afile/sub",
+                dataset.display(),
+                dataset.parent().unwrap().display()
+            ),
+            "afile",
+        ),
+        case(
+            "features --out is a regular file",
+            vec![
+                ("afile", b"x".to_vec()),
+                ("pos.csv", b"step,agent,x,y\n0,0,0,0\n0,1,1,1\n".to_vec()),
+            ],
+            "features --positions {dir}/pos.csv --out {dir}/afile",
+            "afile",
+        ),
         // --- merge ---
         case(
             "merge a non-run directory",
