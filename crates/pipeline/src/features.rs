@@ -177,6 +177,34 @@ pub fn entropy_series(steps: &[Vec<[f64; 2]>], opts: &EntropyOptions) -> Vec<f64
         .collect()
 }
 
+/// `toposafe features` on a positions file: its per-step entropy series with `opts` and its
+/// statistics, rendered as `summary.json` (pretty JSON of [`Summary`], newline-terminated) and
+/// `entropy.csv` (`step,entropy`, shortest round-trip numbers).
+///
+/// ```
+/// let dir = tempfile::tempdir().unwrap();
+/// let path = dir.path().join("pos.csv");
+/// // Two agents 1 m apart at step 0 and 2 m apart at step 1: two equal bars each step, entropy
+/// // ln 2 = 0.6931 (4 decimals) both times (hand calculation).
+/// std::fs::write(&path, "step,agent,x,y\n0,0,0,0\n0,1,1,0\n1,0,0,0\n1,1,2,0\n").unwrap();
+/// let (summary, csv) = pipeline::features::render_features(&path, &topo::EntropyOptions::paper()).unwrap();
+/// assert_eq!(csv, "step,entropy\n0,0.6931\n1,0.6931\n");
+/// assert!(summary.contains("\"steps\": 2"));
+/// ```
+pub fn render_features(path: &Path, opts: &EntropyOptions) -> Result<(String, String)> {
+    use std::fmt::Write as _;
+    let positions = load_positions(path)?;
+    let series = entropy_series(&positions, opts);
+    let mut summary = serde_json::to_string_pretty(&Summary::from(topo::series_stats(&series)))
+        .map_err(|e| Error::Internal(e.to_string()))?;
+    summary.push('\n');
+    let mut csv = String::from("step,entropy\n");
+    for (k, pe) in series.iter().enumerate() {
+        let _ = writeln!(csv, "{k},{pe}");
+    }
+    Ok((summary, csv))
+}
+
 /// The `cloud,n,entropy` table of named point clouds (in their order): each cloud's persistent
 /// entropy (nats) with `opts`, written in shortest round-trip form.
 ///

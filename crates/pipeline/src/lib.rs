@@ -25,3 +25,9 @@ pub mod sweep;
 
 pub use error::{Error, Result};
 pub use progress::{Progress, Silent};
+
+/// The lower crates' option types that front ends name in their flags, so that a front end
+/// depends on the pipeline alone.
+pub use navsim::Semantics;
+pub use safety::{Method, SolverOptions, SvmParams};
+pub use topo::{EntropyOptions, InfiniteBar};

@@ -118,11 +118,11 @@ pub enum InfiniteBarArg {
     Drop,
 }
 
-impl From<InfiniteBarArg> for topo::InfiniteBar {
+impl From<InfiniteBarArg> for pipeline::InfiniteBar {
     fn from(a: InfiniteBarArg) -> Self {
         match a {
-            InfiniteBarArg::Cap => topo::InfiniteBar::Cap,
-            InfiniteBarArg::Drop => topo::InfiniteBar::Drop,
+            InfiniteBarArg::Cap => pipeline::InfiniteBar::Cap,
+            InfiniteBarArg::Drop => pipeline::InfiniteBar::Drop,
         }
     }
 }

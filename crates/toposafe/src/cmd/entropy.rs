@@ -2,10 +2,10 @@
 //! `cloud,x,y`; prints `cloud,n,entropy` on stdout, one row per cloud in order of first appearance.
 
 use anyhow::Result;
+use pipeline::EntropyOptions;
 use pipeline::inputs::load_clouds;
 use std::io::Write;
 use std::path::PathBuf;
-use topo::EntropyOptions;
 
 use super::args::InfiniteBarArg;
 

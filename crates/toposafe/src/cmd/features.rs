@@ -3,11 +3,10 @@
 
 use super::args::InfiniteBarArg;
 use anyhow::Result;
-use pipeline::features::{Summary, entropy_series, load_positions};
+use pipeline::EntropyOptions;
+use pipeline::features::render_features;
 use pipeline::outdir::write_result;
-use std::fmt::Write as _;
 use std::path::PathBuf;
-use topo::{EntropyOptions, series_stats};
 
 /// Arguments of `toposafe features`.
 #[derive(clap::Args)]
@@ -35,25 +34,15 @@ pub struct Args {
 }
 
 pub fn run(args: Args) -> Result<()> {
-    let compute = || -> pipeline::Result<(String, String)> {
-        let positions = load_positions(&args.positions)?;
-        let opts = EntropyOptions {
-            infinite_bar: args.infinite_bar.into(),
-            round: if args.no_round {
-                None
-            } else {
-                Some(args.round.unwrap_or(4))
-            },
-        };
-        let series = entropy_series(&positions, &opts);
-        let mut summary = serde_json::to_string_pretty(&Summary::from(series_stats(&series)))?;
-        summary.push('\n');
-        let mut csv = String::from("step,entropy\n");
-        for (k, pe) in series.iter().enumerate() {
-            let _ = writeln!(csv, "{k},{pe}");
-        }
-        Ok((summary, csv))
+    let opts = EntropyOptions {
+        infinite_bar: args.infinite_bar.into(),
+        round: if args.no_round {
+            None
+        } else {
+            Some(args.round.unwrap_or(4))
+        },
     };
+    let compute = || render_features(&args.positions, &opts);
     match &args.out {
         None => print!("{}", compute()?.0),
         Some(dir) => write_result(dir, args.force, &["entropy.csv", "summary.json"], || {

@@ -6,7 +6,7 @@ use super::args::{CompatFlag, DataArgs};
 use anyhow::Result;
 use pipeline::outdir::write_result;
 use pipeline::regions::{ModelSource, RegionsRequest};
-use safety::{SolverOptions, SvmParams};
+use pipeline::{SolverOptions, SvmParams};
 use std::path::PathBuf;
 
 /// The files a regions result holds (what `--force` may replace).

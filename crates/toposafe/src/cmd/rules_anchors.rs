@@ -69,8 +69,8 @@ pub fn run(args: Args) -> Result<()> {
         data: args.data.selection(),
         anchor_seed: args.anchor_seed,
         region: match args.region {
-            RegionArg::Ps => safety::Method::Ps,
-            RegionArg::Cp => safety::Method::Cp,
+            RegionArg::Ps => pipeline::Method::Ps,
+            RegionArg::Cp => pipeline::Method::Cp,
         },
         epsilon: args.epsilon,
         delta: args.delta,

@@ -12,7 +12,7 @@
 
 use crate::progress::RunsBar;
 use anyhow::{Context, Result};
-use navsim::Semantics;
+use pipeline::Semantics;
 use pipeline::runs::{self, ConfigSource, Experiment, Overrides, SweepRequest};
 use std::path::PathBuf;
 
