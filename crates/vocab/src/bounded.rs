@@ -66,6 +66,19 @@ pub struct Bounded<R> {
 
 impl<R: Read> Bounded<R> {
     /// Text input: lines of at most `max_line` bytes, `max_total` bytes in all.
+    ///
+    /// ```
+    /// use std::io::Read;
+    /// use vocab::bounded::Bounded;
+    /// let table = &b"ab\ncd\n"[..]; // two lines of 2 bytes, 6 bytes in all
+    /// let mut text = String::new();
+    /// Bounded::text(table, 2, 6).read_to_string(&mut text).unwrap();
+    /// assert_eq!(text, "ab\ncd\n");
+    /// // A 1-byte line bound refuses line 1; a 5-byte total refuses the 6 bytes.
+    /// let err = Bounded::text(table, 1, 6).read_to_end(&mut Vec::new()).unwrap_err();
+    /// assert_eq!(err.to_string(), "line 1 is longer than 1 bytes: not a text table");
+    /// assert!(Bounded::text(table, 2, 5).read_to_end(&mut Vec::new()).is_err());
+    /// ```
     pub fn text(inner: R, max_line: u64, max_total: u64) -> Self {
         Bounded {
             inner,
@@ -78,11 +91,29 @@ impl<R: Read> Bounded<R> {
     }
 
     /// Text input with the default bounds: [`MAX_LINE_BYTES`] and [`input_budget`].
+    ///
+    /// ```
+    /// use std::io::Read;
+    /// use vocab::bounded::Bounded;
+    /// let mut text = String::new();
+    /// Bounded::text_default(&b"seed,eta\n1,0.5\n"[..]).read_to_string(&mut text).unwrap();
+    /// assert_eq!(text.lines().count(), 2);
+    /// ```
     pub fn text_default(inner: R) -> Self {
         Bounded::text(inner, MAX_LINE_BYTES, input_budget())
     }
 
     /// Binary (or one-line) input: `max_total` bytes in all.
+    ///
+    /// ```
+    /// use std::io::Read;
+    /// use vocab::bounded::Bounded;
+    /// // No line bound: 10 bytes without a newline pass a 10-byte bound, 11 do not.
+    /// let mut out = Vec::new();
+    /// Bounded::binary(&[b'x'; 10][..], 10).read_to_end(&mut out).unwrap();
+    /// assert_eq!(out.len(), 10);
+    /// assert!(Bounded::binary(&[b'x'; 11][..], 10).read_to_end(&mut Vec::new()).is_err());
+    /// ```
     pub fn binary(inner: R, max_total: u64) -> Self {
         Bounded {
             inner,
@@ -95,6 +126,14 @@ impl<R: Read> Bounded<R> {
     }
 
     /// Binary input with the default bound, [`input_budget`].
+    ///
+    /// ```
+    /// use std::io::Read;
+    /// use vocab::bounded::Bounded;
+    /// let mut out = Vec::new();
+    /// Bounded::binary_default(&[0u8, 1, 2][..]).read_to_end(&mut out).unwrap();
+    /// assert_eq!(out, [0, 1, 2]);
+    /// ```
     pub fn binary_default(inner: R) -> Self {
         Bounded::binary(inner, input_budget())
     }

@@ -63,6 +63,13 @@ impl Feature {
     ];
 
     /// Column name in toposafe's runs table (`runs.csv`).
+    ///
+    /// ```
+    /// use vocab::{Feature, schema::RUNS_COLUMNS};
+    /// assert_eq!(Feature::SafetyMargin.toposafe_name(), "safety_margin");
+    /// // Every feature is a column of the runs table.
+    /// assert!(Feature::ALL.iter().all(|f| RUNS_COLUMNS.contains(&f.toposafe_name())));
+    /// ```
     pub fn toposafe_name(self) -> &'static str {
         match self {
             Feature::SafetyMargin => "safety_margin",
@@ -84,6 +91,14 @@ impl Feature {
     }
 
     /// Column name in the paper's `dataset.csv` and split files, if the paper has this column.
+    ///
+    /// ```
+    /// use vocab::Feature;
+    /// assert_eq!(Feature::StdEntropy.paper_name(), Some("stdsEntropy"));
+    /// assert_eq!(Feature::RangeEntropy.paper_name(), None); // toposafe's extension
+    /// // The paper has the 3 behaviour parameters and 4 entropy statistics.
+    /// assert_eq!(Feature::ALL.iter().filter(|f| f.paper_name().is_some()).count(), 7);
+    /// ```
     pub fn paper_name(self) -> Option<&'static str> {
         Some(match self {
             Feature::SafetyMargin => "SafetyMargin",
@@ -98,6 +113,14 @@ impl Feature {
     }
 
     /// The feature whose toposafe or paper column name is `name`.
+    ///
+    /// ```
+    /// use vocab::Feature;
+    /// assert_eq!(Feature::from_column("iqr_entropy"), Some(Feature::IqrEntropy));
+    /// assert_eq!(Feature::from_column("iqrsEntropy"), Some(Feature::IqrEntropy));
+    /// assert_eq!(Feature::from_column("collisions"), None); // an outcome count, not a feature
+    /// assert!(Feature::ALL.iter().all(|&f| Feature::from_column(f.toposafe_name()) == Some(f)));
+    /// ```
     pub fn from_column(name: &str) -> Option<Feature> {
         Feature::ALL
             .into_iter()
@@ -124,6 +147,15 @@ pub enum FeatureSet {
 
 impl FeatureSet {
     /// The features of this set, in model input order.
+    ///
+    /// ```
+    /// use vocab::{Feature, FeatureSet};
+    /// use Feature::*;
+    /// assert_eq!(FeatureSet::Topological.features(), &[MeanEntropy, MedianEntropy, StdEntropy, IqrEntropy]);
+    /// // The extended set: the 4 statistics and 8 more, all 15 features but the 3 behaviour ones.
+    /// assert_eq!(FeatureSet::TopologicalExtended.features().len(), 12);
+    /// assert_eq!(FeatureSet::TopologicalExtended.features()[..4], FeatureSet::Topological.features()[..]);
+    /// ```
     pub fn features(self) -> &'static [Feature] {
         match self {
             FeatureSet::Topological => &Feature::ALL[3..7],
@@ -133,6 +165,11 @@ impl FeatureSet {
     }
 
     /// The CLI name (`topological`, `topological-extended`, `behavior`).
+    ///
+    /// ```
+    /// use vocab::FeatureSet;
+    /// assert_eq!(FeatureSet::TopologicalExtended.name(), "topological-extended");
+    /// ```
     pub fn name(self) -> &'static str {
         match self {
             FeatureSet::Topological => "topological",
@@ -144,6 +181,15 @@ impl FeatureSet {
 
 impl FeatureSet {
     /// The set whose CLI name is `name`.
+    ///
+    /// ```
+    /// use vocab::FeatureSet;
+    /// assert_eq!(FeatureSet::from_name("behavior"), Some(FeatureSet::Behavior));
+    /// assert_eq!(FeatureSet::from_name("behaviour"), None); // exact CLI names only
+    /// for s in [FeatureSet::Topological, FeatureSet::TopologicalExtended, FeatureSet::Behavior] {
+    ///     assert_eq!(FeatureSet::from_name(s.name()), Some(s));
+    /// }
+    /// ```
     pub fn from_name(name: &str) -> Option<FeatureSet> {
         [
             FeatureSet::Topological,

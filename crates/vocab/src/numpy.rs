@@ -12,6 +12,18 @@ const PAIRWISE_BLOCK: usize = 128;
 /// numpy's pairwise summation (`DOUBLE_pairwise_sum`): a plain loop below 8 elements, 8
 /// interleaved accumulators combined as `((r0+r1)+(r2+r3))+((r4+r5)+(r6+r7))` up to 128, else
 /// split at `n/2` rounded down to a multiple of 8 and recurse.
+///
+/// ```
+/// use vocab::numpy::pairwise_sum;
+/// assert_eq!(pairwise_sum(&[1.0, 2.0, 3.0]), 6.0);
+/// // 9 elements: r0..r7 = a[0..8] are combined first, a[8] is added last. In f64 the spacing at
+/// // 1e16 is 2, so 1e16 + 1 ties to 1e16: ((1e16+1) + 2) + 4 = 1e16 + 6, then + 1 ties to even
+/// // 1e16 + 8, while a left-to-right loop loses every 1 and gives 1e16.
+/// let mut a = [1.0; 9];
+/// a[0] = 1e16;
+/// assert_eq!(pairwise_sum(&a), 1e16 + 8.0);
+/// assert_eq!(a.iter().fold(0.0, |s, x| s + x), 1e16);
+/// ```
 pub fn pairwise_sum(a: &[f64]) -> f64 {
     let n = a.len();
     if n < 8 {
@@ -44,6 +56,14 @@ pub fn pairwise_sum(a: &[f64]) -> f64 {
 
 /// `np.sum(a)` for a contiguous float64 array: `0.0 + pairwise(chunk 0) + pairwise(chunk 1) + ...`
 /// over 8192-element chunks (checked against numpy 2.2.6 up to 10^5 elements).
+///
+/// ```
+/// use vocab::numpy::sum;
+/// assert_eq!(sum(&[]), 0.0);
+/// assert_eq!(sum(&[0.5, 0.25, 0.25]), 1.0);
+/// // Two 8192-chunks and a 1616-element one; integers this small add exactly.
+/// assert_eq!(sum(&[1.0; 18_000]), 18_000.0);
+/// ```
 pub fn sum(a: &[f64]) -> f64 {
     let mut acc = 0.0;
     for chunk in a.chunks(BUFFER_SIZE) {
@@ -53,6 +73,12 @@ pub fn sum(a: &[f64]) -> f64 {
 }
 
 /// `np.mean(a)` = `np.sum(a) / n` (NaN for an empty slice, as numpy).
+///
+/// ```
+/// use vocab::numpy::mean;
+/// assert_eq!(mean(&[1.0, 2.0, 3.0, 4.0]), 2.5); // 10 / 4
+/// assert!(mean(&[]).is_nan()); // 0/0, as numpy
+/// ```
 pub fn mean(a: &[f64]) -> f64 {
     sum(a) / a.len() as f64
 }
@@ -74,6 +100,15 @@ fn power_of_ten(decimals: u32) -> f64 {
 /// `np.round(x, decimals)` (also what Python's `round(np.float64, k)` does):
 /// `rint(x * 10^k) / 10^k`, ties to even on the binary product. Not the correctly rounded decimal
 /// rounding of Python floats: e.g. 2.67445 -> numpy 2.6744 vs Python `round(2.67445, 4)`.
+///
+/// ```
+/// use vocab::numpy::round;
+/// assert_eq!(round(1.25, 1), 1.2); // 1.25 * 10 = 12.5 exactly, ties to even: 12
+/// assert_eq!(round(-2.5, 0), -2.0);
+/// // 2.68745 is 2.68745000000000011.. in binary (Python's round gives 2.6875), but
+/// // 2.68745 * 1e4 rounds to exactly 26874.5 in f64, and ties to even give 26874.
+/// assert_eq!(round(2.68745, 4), 2.6874);
+/// ```
 pub fn round(x: f64, decimals: u32) -> f64 {
     let f = power_of_ten(decimals);
     (x * f).round_ties_even() / f
@@ -119,6 +154,12 @@ pub fn percentile_sorted(sorted: &[f64], percent: f64) -> f64 {
 
 /// `np.median` of `sorted` ascending, non-empty: the middle value, or `(a + b) / 2` of the two
 /// middle values (numpy takes their `mean`).
+///
+/// ```
+/// use vocab::numpy::median_sorted;
+/// assert_eq!(median_sorted(&[1.0, 2.0, 3.0, 4.0]), 2.5); // (2 + 3) / 2
+/// assert_eq!(median_sorted(&[1.0, 5.0, 9.0]), 5.0);
+/// ```
 pub fn median_sorted(sorted: &[f64]) -> f64 {
     let n = sorted.len();
     let mid = n / 2;

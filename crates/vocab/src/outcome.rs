@@ -23,6 +23,14 @@ impl Outcome {
     pub const ALL: [Outcome; 3] = [Outcome::Safe, Outcome::Efficient, Outcome::Compliant];
 
     /// The CLI name (`safe`, `efficient`, `compliant`).
+    ///
+    /// ```
+    /// use vocab::Outcome;
+    /// for o in Outcome::ALL {
+    ///     assert_eq!(Outcome::from_name(o.name()), Some(o));
+    /// }
+    /// assert_eq!(Outcome::Compliant.name(), "compliant");
+    /// ```
     pub fn name(self) -> &'static str {
         match self {
             Outcome::Safe => "safe",
@@ -32,11 +40,23 @@ impl Outcome {
     }
 
     /// The outcome whose CLI name is `name` (exact, lower case).
+    ///
+    /// ```
+    /// use vocab::Outcome;
+    /// assert_eq!(Outcome::from_name("safe"), Some(Outcome::Safe));
+    /// assert_eq!(Outcome::from_name("Safe"), None);
+    /// ```
     pub fn from_name(name: &str) -> Option<Outcome> {
         Outcome::ALL.into_iter().find(|o| o.name() == name)
     }
 
     /// What the -1 class means, for messages ("collision", ...).
+    ///
+    /// ```
+    /// use vocab::Outcome;
+    /// assert_eq!(Outcome::Efficient.bad_outcome(), "deadlock");
+    /// assert_eq!(Outcome::Compliant.bad_outcome(), "collision or deadlock");
+    /// ```
     pub fn bad_outcome(self) -> &'static str {
         match self {
             Outcome::Safe => "collision",
@@ -65,6 +85,13 @@ pub enum LabelMapping {
 
 impl LabelMapping {
     /// The ±1 label of one event count (number of collision records or deadlocked agents).
+    ///
+    /// ```
+    /// use vocab::LabelMapping::{Correct, Paper};
+    /// let counts = [0.0, 1.0, 2.0];
+    /// assert_eq!(counts.map(|c| Correct.label_from_count(c)), [1, -1, -1]);
+    /// assert_eq!(counts.map(|c| Paper.label_from_count(c)), [1, 1, -1]); // count 1 stays +1
+    /// ```
     pub fn label_from_count(self, count: f64) -> i8 {
         match self {
             LabelMapping::Correct => {
