@@ -12,6 +12,13 @@
 //!    OSQP solution (alpha, b), which cannot be refitted exactly.
 
 /// The paper's PS index r = ceil(eps * n_c * 0.5) (Python `math.ceil`), later used 0-based.
+///
+/// ```
+/// use safety::compat::paper_ps_index;
+/// // ceil(0.1 * 50 / 2) = ceil(2.5) = 3: the 4th largest bad-outcome score.
+/// assert_eq!(paper_ps_index(0.1, 50), 3);
+/// assert_eq!(paper_ps_index(0.05, 40), 1); // ceil(1.0)
+/// ```
 pub fn paper_ps_index(epsilon: f64, n_calib: usize) -> usize {
     (epsilon * n_calib as f64 * 0.5).ceil() as usize
 }

@@ -5,6 +5,14 @@ use std::path::PathBuf;
 /// Errors raised while loading data, fitting models or calibrating regions. `path` is the file (or,
 /// for the reader-based loaders, the name given for it); `line` is 1-based (the header is line 1);
 /// a `row` is a 0-based index into the slice or part named beside it.
+///
+/// ```
+/// use safety::{Dataset, Error};
+/// let err =
+///     Dataset::from_reader("runs.csv", "seed,safety_margin,eta,tau\n".as_bytes()).unwrap_err();
+/// assert!(matches!(err, Error::Empty { .. }));
+/// assert_eq!(err.to_string(), "runs.csv: no data rows");
+/// ```
 #[derive(Debug, thiserror::Error)]
 pub enum Error {
     /// A file could not be opened or read.

@@ -8,6 +8,17 @@ use std::path::{Path, PathBuf};
 use vocab::{Feature, FeatureSet, LabelMapping, Outcome};
 
 /// The layout a runs table was read from.
+///
+/// ```
+/// use safety::{Dataset, DatasetFormat, Feature};
+/// // The paper's header: no `seed` column, so row i is run i.
+/// let csv = "SafetyMargin,Eta,Tau,NumberOfCollisions,meanEntropy\n\
+///            0.1,0.5,0.5,2,2.7\n0.4,0.5,0.5,0,2.6\n";
+/// let dataset = Dataset::from_reader("dataset.csv", csv.as_bytes()).unwrap();
+/// assert_eq!(dataset.format, DatasetFormat::Paper);
+/// assert_eq!(dataset.run_ids, [0, 1]);
+/// assert_eq!(dataset.column(Feature::MeanEntropy), Some(&[2.7, 2.6][..]));
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum DatasetFormat {
     /// `toposafe simulate`: `seed,safety_margin,eta,tau,steps,collisions,deadlocks,mean_entropy,...`.
@@ -25,6 +36,16 @@ struct Column {
 }
 
 /// A runs table: one row per simulated run, with behaviour parameters, event counts and features.
+///
+/// ```
+/// use safety::{Dataset, Error};
+/// let runs = "seed,safety_margin,eta,tau,collisions\n10,0.1,0.5,0.5,2\n11,0.4,0.5,0.5,0\n";
+/// let dataset = Dataset::from_reader("runs.csv", runs.as_bytes()).unwrap();
+/// assert_eq!(dataset.run_ids, [10, 11]);
+/// // The behaviour parameters are required in every runs table.
+/// let err = Dataset::from_reader("runs.csv", "seed,eta,tau\n0,0.5,0.5\n".as_bytes()).unwrap_err();
+/// assert!(matches!(err, Error::MissingColumn { ref column, .. } if column == "safety_margin"));
+/// ```
 #[derive(Debug, Clone)]
 pub struct Dataset {
     /// The file it was read from.
@@ -49,6 +70,23 @@ impl Dataset {
     /// Reads a runs table; the format is recognised from the header (`seed` -> toposafe, else the
     /// paper's). Feature columns may be absent (they are checked when a feature set is requested);
     /// the behaviour parameters must be present.
+    ///
+    /// ```
+    /// use safety::Dataset;
+    /// let dir =
+    ///     std::env::temp_dir().join(format!("safety-doc-dataset-load-{}", std::process::id()));
+    /// std::fs::create_dir_all(&dir).unwrap();
+    /// let path = dir.join("runs.csv");
+    /// std::fs::write(
+    ///     &path,
+    ///     "seed,safety_margin,eta,tau\n0,0.1,0.5,0.5\n1,0.2,0.5,0.5\n",
+    /// )
+    /// .unwrap();
+    /// let dataset = Dataset::load(&path).unwrap();
+    /// assert_eq!((dataset.len(), dataset.path.as_path()), (2, path.as_path()));
+    /// assert!(Dataset::load(&dir.join("missing.csv")).is_err());
+    /// std::fs::remove_dir_all(&dir).unwrap();
+    /// ```
     pub fn load(path: &Path) -> Result<Dataset> {
         Dataset::from_table(RawTable::read(path)?)
     }
@@ -164,32 +202,89 @@ impl Dataset {
     }
 
     /// Number of runs.
+    ///
+    /// ```
+    /// let runs = "seed,safety_margin,eta,tau\n0,0.1,0.5,0.5\n1,0.2,0.5,0.5\n2,0.3,0.5,0.5\n";
+    /// let dataset = safety::Dataset::from_reader("runs.csv", runs.as_bytes()).unwrap();
+    /// assert_eq!(dataset.len(), 3);
+    /// ```
     pub fn len(&self) -> usize {
         self.run_ids.len()
     }
 
     /// True when there are no runs (never after a successful [`Dataset::load`]).
+    ///
+    /// ```
+    /// let runs = "seed,safety_margin,eta,tau\n0,0.1,0.5,0.5\n";
+    /// assert!(
+    ///     !safety::Dataset::from_reader("runs.csv", runs.as_bytes())
+    ///         .unwrap()
+    ///         .is_empty()
+    /// );
+    /// // A header without rows is refused on reading.
+    /// let header_only = "seed,safety_margin,eta,tau\n";
+    /// assert!(safety::Dataset::from_reader("runs.csv", header_only.as_bytes()).is_err());
+    /// ```
     pub fn is_empty(&self) -> bool {
         self.run_ids.is_empty()
     }
 
     /// The 1-based file line of dataset row `row`.
+    ///
+    /// ```
+    /// let runs = "seed,safety_margin,eta,tau\n0,0.1,0.5,0.5\n1,0.2,0.5,0.5\n";
+    /// let dataset = safety::Dataset::from_reader("runs.csv", runs.as_bytes()).unwrap();
+    /// // Line 1 is the header.
+    /// assert_eq!((dataset.line(0), dataset.line(1)), (2, 3));
+    /// ```
     pub fn line(&self, row: usize) -> u64 {
         self.lines[row]
     }
 
     /// Row of the run with index (seed) `run`.
+    ///
+    /// ```
+    /// let runs = "seed,safety_margin,eta,tau\n20,0.1,0.5,0.5\n10,0.2,0.5,0.5\n";
+    /// let dataset = safety::Dataset::from_reader("runs.csv", runs.as_bytes()).unwrap();
+    /// assert_eq!(dataset.row_of_run(10), Some(1));
+    /// assert_eq!(dataset.row_of_run(5), None);
+    /// ```
     pub fn row_of_run(&self, run: u64) -> Option<usize> {
         self.row_by_run.get(&run).copied()
     }
 
     /// The values of feature `f`, if the file has that column.
+    ///
+    /// ```
+    /// use safety::{Dataset, Feature};
+    /// let runs = "seed,safety_margin,eta,tau\n0,0.1,0.5,0.6\n1,0.2,0.5,0.7\n";
+    /// let dataset = Dataset::from_reader("runs.csv", runs.as_bytes()).unwrap();
+    /// assert_eq!(dataset.column(Feature::Tau), Some(&[0.6, 0.7][..])); // s
+    /// assert_eq!(dataset.column(Feature::MeanEntropy), None); // no such column in the file
+    /// ```
     pub fn column(&self, f: Feature) -> Option<&[f64]> {
         self.features.get(&f).map(|c| c.values.as_slice())
     }
 
     /// The header names of the features of `set`, as written in this file (paper names for the
     /// paper's CSVs, toposafe names otherwise). Errors if a column is missing.
+    ///
+    /// ```
+    /// use safety::{Dataset, FeatureSet};
+    /// let csv = "SafetyMargin,Eta,Tau,NumberOfCollisions\n0.1,0.5,0.5,2\n";
+    /// let dataset = Dataset::from_reader("dataset.csv", csv.as_bytes()).unwrap();
+    /// assert_eq!(
+    ///     dataset.feature_names(FeatureSet::Behavior).unwrap(),
+    ///     ["SafetyMargin", "Eta", "Tau"]
+    /// );
+    /// assert_eq!(
+    ///     dataset
+    ///         .feature_names(FeatureSet::Topological)
+    ///         .unwrap_err()
+    ///         .to_string(),
+    ///     "dataset.csv: missing column `meanEntropy` (feature set `topological`)"
+    /// );
+    /// ```
     pub fn feature_names(&self, set: FeatureSet) -> Result<Vec<String>> {
         set.features()
             .iter()
@@ -216,6 +311,25 @@ impl Dataset {
 
     /// Feature vectors of `rows` for `set`, in model input order. NaN or infinite values are errors
     /// naming file, line and column.
+    ///
+    /// ```
+    /// use safety::{Dataset, FeatureSet};
+    /// // Row 1 has an empty `eta` cell (read as NaN).
+    /// let runs = "seed,safety_margin,eta,tau\n0,0.1,0.5,0.6\n1,0.2,,0.6\n2,0.3,0.4,0.6\n";
+    /// let dataset = Dataset::from_reader("runs.csv", runs.as_bytes()).unwrap();
+    /// let x = dataset
+    ///     .feature_matrix(FeatureSet::Behavior, &[2, 0])
+    ///     .unwrap();
+    /// // (sigma in m, eta in s, tau in s), in `rows` order.
+    /// assert_eq!(x, [[0.3, 0.4, 0.6], [0.1, 0.5, 0.6]]);
+    /// assert_eq!(
+    ///     dataset
+    ///         .feature_matrix(FeatureSet::Behavior, &[1])
+    ///         .unwrap_err()
+    ///         .to_string(),
+    ///     "runs.csv:3: column `eta`: feature value `NaN` is not a finite number"
+    /// );
+    /// ```
     pub fn feature_matrix(&self, set: FeatureSet, rows: &[usize]) -> Result<Vec<Vec<f64>>> {
         let cols: Vec<&Column> = set
             .features()
@@ -248,6 +362,15 @@ impl Dataset {
     }
 
     /// True if the file has the count column(s) that `label` needs.
+    ///
+    /// ```
+    /// use safety::{Dataset, Outcome};
+    /// let runs = "seed,safety_margin,eta,tau,collisions\n0,0.1,0.5,0.5,2\n";
+    /// let dataset = Dataset::from_reader("runs.csv", runs.as_bytes()).unwrap();
+    /// assert!(dataset.has_counts_for(Outcome::Safe));
+    /// assert!(!dataset.has_counts_for(Outcome::Efficient)); // no `deadlocks` column
+    /// assert!(!dataset.has_counts_for(Outcome::Compliant)); // needs both
+    /// ```
     pub fn has_counts_for(&self, label: Outcome) -> bool {
         match label {
             Outcome::Safe => self.collisions.is_some(),
@@ -258,6 +381,15 @@ impl Dataset {
 
     /// The event count of `row` for `label` (collision records, deadlocked agents, or their sum for
     /// `Compliant`); `None` if the column is missing.
+    ///
+    /// ```
+    /// use safety::{Dataset, Outcome};
+    /// let runs = "seed,safety_margin,eta,tau,collisions,deadlocks\n0,0.1,0.5,0.5,2,1\n";
+    /// let dataset = Dataset::from_reader("runs.csv", runs.as_bytes()).unwrap();
+    /// assert_eq!(dataset.count(Outcome::Safe, 0), Some(2.0));
+    /// assert_eq!(dataset.count(Outcome::Efficient, 0), Some(1.0));
+    /// assert_eq!(dataset.count(Outcome::Compliant, 0), Some(3.0)); // 2 + 1
+    /// ```
     pub fn count(&self, label: Outcome, row: usize) -> Option<f64> {
         let c = self.collisions.as_ref().map(|c| c.values[row]);
         let d = self.deadlocks.as_ref().map(|c| c.values[row]);
@@ -270,6 +402,34 @@ impl Dataset {
 
     /// ±1 labels of `rows` (+1 = good outcome). `Compliant` always uses the correct mapping (the
     /// paper's compliant experiment mapped its labels correctly, spec §4.3).
+    ///
+    /// ```
+    /// use safety::{Dataset, LabelMapping, Outcome};
+    /// let runs = "seed,safety_margin,eta,tau,collisions,deadlocks\n\
+    ///             0,0.1,0.5,0.5,1,0\n1,0.2,0.5,0.5,2,0\n2,0.3,0.5,0.5,0,0\n";
+    /// let dataset = Dataset::from_reader("runs.csv", runs.as_bytes()).unwrap();
+    /// let rows = [0, 1, 2];
+    /// // Collision counts 1, 2, 0: correct labels -1, -1, +1; the paper's keep a count of 1 at +1.
+    /// assert_eq!(
+    ///     dataset
+    ///         .labels(Outcome::Safe, LabelMapping::Correct, &rows)
+    ///         .unwrap(),
+    ///     [-1, -1, 1]
+    /// );
+    /// assert_eq!(
+    ///     dataset
+    ///         .labels(Outcome::Safe, LabelMapping::Paper, &rows)
+    ///         .unwrap(),
+    ///     [1, -1, 1]
+    /// );
+    /// // Compliant (counts 1 + 0, 2 + 0, 0 + 0) ignores the paper's mapping.
+    /// assert_eq!(
+    ///     dataset
+    ///         .labels(Outcome::Compliant, LabelMapping::Paper, &rows)
+    ///         .unwrap(),
+    ///     [-1, -1, 1]
+    /// );
+    /// ```
     pub fn labels(&self, label: Outcome, mapping: LabelMapping, rows: &[usize]) -> Result<Vec<i8>> {
         if !self.has_counts_for(label) {
             return Err(self.missing_count(label));

@@ -11,6 +11,14 @@ const PARAMS_SUFFIX: &str = "_svm_params.json";
 const ALPHA_SUFFIX: &str = "_train_alpha.csv";
 
 /// The alpha file that belongs to a params file: `<exp>_svm_params.json` -> `<exp>_train_alpha.csv`.
+///
+/// ```
+/// use safety::paper_model::alpha_path;
+/// use std::path::Path;
+/// let alpha = alpha_path(Path::new("repo_csv/safe/safe_svm_params.json")).unwrap();
+/// assert_eq!(alpha, Path::new("repo_csv/safe/safe_train_alpha.csv"));
+/// assert!(alpha_path(Path::new("model.json")).is_err());
+/// ```
 pub fn alpha_path(params_path: &Path) -> Result<PathBuf> {
     let name = params_path
         .file_name()
@@ -28,6 +36,23 @@ pub fn alpha_path(params_path: &Path) -> Result<PathBuf> {
 /// The paper's exported SVM as stored: the kernel width, eta, the offset and, per training row, its
 /// features, the notebook's label and its dual variable. [`crate::load_paper_model`] turns it into
 /// a [`crate::KernelModel`].
+///
+/// ```
+/// use safety::paper_model::read_paper_svm_from_readers;
+/// let params =
+///     r#"{"sigma": 0.5, "eta": 0.3, "b": -0.05, "n_train": 2, "features": ["Eta", "Tau"]}"#;
+/// let alpha = "Eta,Tau,y,alpha\n0.1,0.5,-1,0.25\n0.9,0.5,1,0.5\n";
+/// let svm = read_paper_svm_from_readers(
+///     "m_svm_params.json",
+///     params.as_bytes(),
+///     "m_train_alpha.csv",
+///     alpha.as_bytes(),
+/// )
+/// .unwrap();
+/// assert_eq!((svm.sigma, svm.eta, svm.b), (0.5, 0.3, -0.05));
+/// assert_eq!(svm.x, [[0.1, 0.5], [0.9, 0.5]]);
+/// assert_eq!((svm.y, svm.alpha), (vec![-1, 1], vec![0.25, 0.5]));
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct PaperSvm {
     /// RBF width sigma, in feature units: K(x, x') = exp(-|x - x'|^2 / (2 sigma^2)).
@@ -52,6 +77,26 @@ pub struct PaperSvm {
 /// file holds exactly the declared features plus `y` and `alpha`, exactly `n_train` data rows
 /// ([`Error::CountMismatch`] otherwise), y = ±1, finite values, and a finite |b| + eta sum |alpha_i|
 /// (the bound of |rho_bar|).
+///
+/// ```
+/// use safety::paper_model::read_paper_svm;
+/// let dir =
+///     std::env::temp_dir().join(format!("safety-doc-read-paper-svm-{}", std::process::id()));
+/// std::fs::create_dir_all(&dir).unwrap();
+/// let params = dir.join("m_svm_params.json");
+/// std::fs::write(
+///     &params,
+///     r#"{"sigma": 1.0, "eta": 0.3, "b": 0.0, "n_train": 1, "features": ["Eta"]}"#,
+/// )
+/// .unwrap();
+/// std::fs::write(dir.join("m_train_alpha.csv"), "Eta,y,alpha\n0.5,1,0.2\n").unwrap();
+/// let svm = read_paper_svm(&params).unwrap();
+/// assert_eq!(
+///     (svm.features, svm.x, svm.y),
+///     (vec!["Eta".to_string()], vec![vec![0.5]], vec![1])
+/// );
+/// std::fs::remove_dir_all(&dir).unwrap();
+/// ```
 pub fn read_paper_svm(params_path: &Path) -> Result<PaperSvm> {
     let io_err = |source| Error::Io {
         path: params_path.to_path_buf(),
@@ -68,6 +113,28 @@ pub fn read_paper_svm(params_path: &Path) -> Result<PaperSvm> {
 
 /// [`read_paper_svm`] from readers: `params` holds the JSON, `alpha` the alpha CSV; the names stand
 /// for the two files in messages.
+///
+/// ```
+/// use safety::paper_model::read_paper_svm_from_readers;
+/// let alpha = "Eta,y,alpha\n0.5,1,0.2\n";
+/// let read = |params: &str| {
+///     read_paper_svm_from_readers(
+///         "m_svm_params.json",
+///         params.as_bytes(),
+///         "m_alpha.csv",
+///         alpha.as_bytes(),
+///     )
+/// };
+/// let ok = r#"{"sigma": 1.0, "eta": 0.3, "b": 0.0, "n_train": 1, "features": ["Eta"]}"#;
+/// assert_eq!(read(ok).unwrap().alpha, [0.2]);
+/// // gamma_equiv must be 1/(2 sigma^2) = 0.5.
+/// let bad = r#"{"sigma": 1.0, "gamma_equiv": 2.0, "eta": 0.3, "b": 0.0, "n_train": 1,
+///               "features": ["Eta"]}"#;
+/// assert_eq!(
+///     read(bad).unwrap_err().to_string(),
+///     "m_svm_params.json: key `gamma_equiv`: 2.0 but 1/(2 sigma^2) = 0.5"
+/// );
+/// ```
 pub fn read_paper_svm_from_readers(
     params_name: impl AsRef<Path>,
     mut params: impl Read,

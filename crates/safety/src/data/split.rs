@@ -20,6 +20,12 @@ pub const TEST_FRACTION: f64 = 0.1;
 pub const RUN_INDEX_FILE: &str = "split_run_indices.csv";
 
 /// One of the three parts of a split.
+///
+/// ```
+/// use safety::Part;
+/// let names: Vec<&str> = Part::ALL.iter().map(|p| p.name()).collect();
+/// assert_eq!(names, ["train", "test", "calib"]);
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum Part {
     /// Fits the SVM (40 % of the runs).
@@ -35,6 +41,10 @@ impl Part {
     pub const ALL: [Part; 3] = [Part::Train, Part::Test, Part::Calib];
 
     /// `train`, `test` or `calib` (also the `split` value in `split_run_indices.csv`).
+    ///
+    /// ```
+    /// assert_eq!(safety::Part::Calib.name(), "calib");
+    /// ```
     pub fn name(self) -> &'static str {
         match self {
             Part::Train => "train",
@@ -44,6 +54,10 @@ impl Part {
     }
 
     /// The paper's file name of this part (`train.csv`, ...).
+    ///
+    /// ```
+    /// assert_eq!(safety::Part::Train.file_name(), "train.csv");
+    /// ```
     pub fn file_name(self) -> String {
         format!("{}.csv", self.name())
     }
@@ -54,6 +68,18 @@ impl Part {
 }
 
 /// How a split was made.
+///
+/// ```
+/// use safety::{Split, SplitOrigin};
+/// let split = Split::random(100, 7, None).unwrap();
+/// assert_eq!(
+///     split.origin,
+///     SplitOrigin::Random {
+///         seed: 7,
+///         stratified: false
+///     }
+/// );
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub enum SplitOrigin {
     /// A seeded permutation (PCG64-MCG seeded with `seed`), per class if `stratified`.
@@ -87,6 +113,30 @@ struct SplitFile {
 
 /// The inputs of [`Split::from_readers`]: the contents of the three split files and of the optional
 /// `split_run_indices.csv`.
+///
+/// ```
+/// use safety::{Dataset, Split, SplitReaders};
+/// // Four runs with the same parameters: only split_run_indices.csv can tell them apart.
+/// let runs = "seed,safety_margin,eta,tau\n\
+///             10,0.1,0.5,0.5\n11,0.1,0.5,0.5\n12,0.1,0.5,0.5\n13,0.1,0.5,0.5\n";
+/// let dataset = Dataset::from_reader("runs.csv", runs.as_bytes()).unwrap();
+/// let readers = SplitReaders {
+///     dir: "mem".into(),
+///     train: "output\n0\n1\n".as_bytes(),
+///     test: "output\n0\n".as_bytes(),
+///     calib: "output\n0\n".as_bytes(),
+///     run_indices: Some(
+///         "split,row_in_split_csv,run_index\ntrain,0,12\ntrain,1,10\ntest,0,13\ncalib,0,11\n"
+///             .as_bytes(),
+///     ),
+/// };
+/// let split = Split::from_readers(readers, &dataset).unwrap();
+/// // Dataset rows of runs 12 and 10, in file order; then runs 13 and 11.
+/// assert_eq!(
+///     (split.train, split.test, split.calib),
+///     (vec![2, 0], vec![3], vec![1])
+/// );
+/// ```
 #[derive(Debug)]
 pub struct SplitReaders<R> {
     /// The folder the files stand for: messages name `<dir>/train.csv` etc., and the split's
@@ -103,6 +153,19 @@ pub struct SplitReaders<R> {
 }
 
 /// A split of a dataset's rows into train, test and calibration parts (dataset row numbers).
+///
+/// ```
+/// use safety::Split;
+/// let split = Split::random(50, 3, None).unwrap();
+/// // 40 / 10 / 50 % of 50 rows: 20, 5, 25; together the parts hold every row once.
+/// assert_eq!(
+///     (split.train.len(), split.test.len(), split.calib.len()),
+///     (20, 5, 25)
+/// );
+/// let mut all = [split.train, split.test, split.calib].concat();
+/// all.sort_unstable();
+/// assert_eq!(all, (0..50).collect::<Vec<usize>>());
+/// ```
 #[derive(Debug, Clone)]
 pub struct Split {
     /// Dataset rows of the training part.
@@ -118,6 +181,13 @@ pub struct Split {
 
 impl Split {
     /// Dataset rows of `part`.
+    ///
+    /// ```
+    /// use safety::{Part, Split};
+    /// let split = Split::random(20, 1, None).unwrap();
+    /// assert_eq!(split.rows(Part::Test), split.test.as_slice());
+    /// assert_eq!(split.rows(Part::Test).len(), 2); // floor(20 * 0.1)
+    /// ```
     pub fn rows(&self, part: Part) -> &[usize] {
         match part {
             Part::Train => &self.train,
@@ -196,6 +266,31 @@ impl Split {
     /// each row to a dataset row: through `split_run_indices.csv` when present, else by the
     /// (SafetyMargin, Eta, Tau) values, which are unique per run. Every value a split row shares
     /// with the dataset must agree (relative tolerance 1e-9); a run may appear only once.
+    ///
+    /// ```
+    /// use safety::{Dataset, Split, SplitOrigin};
+    /// let dir =
+    ///     std::env::temp_dir().join(format!("safety-doc-split-from-dir-{}", std::process::id()));
+    /// std::fs::create_dir_all(&dir).unwrap();
+    /// let runs = "seed,safety_margin,eta,tau\n\
+    ///             0,0.1,0.5,0.5\n1,0.2,0.5,0.5\n2,0.3,0.5,0.5\n3,0.4,0.5,0.5\n";
+    /// let dataset = Dataset::from_reader("runs.csv", runs.as_bytes()).unwrap();
+    /// for (file, margins) in [
+    ///     ("train.csv", "0.1,0.5,0.5\n0.3,0.5,0.5\n"),
+    ///     ("test.csv", "0.4,0.5,0.5\n"),
+    ///     ("calib.csv", "0.2,0.5,0.5\n"),
+    /// ] {
+    ///     std::fs::write(dir.join(file), format!("SafetyMargin,Eta,Tau\n{margins}")).unwrap();
+    /// }
+    /// // No split_run_indices.csv: rows are matched by (SafetyMargin, Eta, Tau).
+    /// let split = Split::from_dir(&dir, &dataset).unwrap();
+    /// assert_eq!(
+    ///     (split.train, split.test, split.calib),
+    ///     (vec![0, 2], vec![3], vec![1])
+    /// );
+    /// assert_eq!(split.origin, SplitOrigin::Files { dir: dir.clone() });
+    /// std::fs::remove_dir_all(&dir).unwrap();
+    /// ```
     pub fn from_dir(dir: &Path, dataset: &Dataset) -> Result<Split> {
         let map_path = dir.join(RUN_INDEX_FILE);
         let run_map = if map_path.exists() {
@@ -363,6 +458,32 @@ impl Split {
 
     /// The value of `f` in row `i` of `part`'s split file, if the split was read from files that
     /// have that column.
+    ///
+    /// ```
+    /// # use safety::{Dataset, Feature, Part, Split, SplitReaders};
+    /// # let runs = "seed,safety_margin,eta,tau\n\
+    /// #             0,0.1,0.5,0.5\n1,0.2,0.5,0.5\n2,0.3,0.5,0.5\n3,0.4,0.5,0.5\n";
+    /// # let dataset = Dataset::from_reader("runs.csv", runs.as_bytes()).unwrap();
+    /// let readers = SplitReaders {
+    ///     dir: "mem".into(),
+    ///     train: "SafetyMargin,Eta,Tau\n0.1,0.5,0.5\n0.3,0.5,0.5\n".as_bytes(),
+    ///     test: "SafetyMargin,Eta,Tau\n0.4,0.5,0.5\n".as_bytes(),
+    ///     calib: "SafetyMargin,Eta,Tau\n0.2,0.5,0.5\n".as_bytes(),
+    ///     run_indices: None,
+    /// };
+    /// let split = Split::from_readers(readers, &dataset).unwrap();
+    /// assert_eq!(
+    ///     split.file_value(Part::Train, 1, Feature::SafetyMargin),
+    ///     Some(0.3)
+    /// );
+    /// assert_eq!(split.file_value(Part::Train, 1, Feature::MeanEntropy), None); // no such column
+    /// assert_eq!(
+    ///     Split::random(20, 1, None)
+    ///         .unwrap()
+    ///         .file_value(Part::Train, 0, Feature::Eta),
+    ///     None
+    /// );
+    /// ```
     pub fn file_value(&self, part: Part, i: usize, f: Feature) -> Option<f64> {
         self.files.as_ref()?[part.index()].rows[i]
             .values
@@ -372,17 +493,75 @@ impl Split {
     }
 
     /// The `output` count of row `i` of `part`'s split file, if any.
+    ///
+    /// ```
+    /// # use safety::{Dataset, Part, Split, SplitReaders};
+    /// # let runs = "seed,safety_margin,eta,tau\n\
+    /// #             0,0.1,0.5,0.5\n1,0.2,0.5,0.5\n2,0.3,0.5,0.5\n3,0.4,0.5,0.5\n";
+    /// # let dataset = Dataset::from_reader("runs.csv", runs.as_bytes()).unwrap();
+    /// let readers = SplitReaders {
+    ///     dir: "mem".into(),
+    ///     train: "SafetyMargin,Eta,Tau,output\n0.1,0.5,0.5,2\n0.3,0.5,0.5,0\n".as_bytes(),
+    ///     test: "SafetyMargin,Eta,Tau,output\n0.4,0.5,0.5,0\n".as_bytes(),
+    ///     calib: "SafetyMargin,Eta,Tau\n0.2,0.5,0.5\n".as_bytes(),
+    ///     run_indices: None,
+    /// };
+    /// let split = Split::from_readers(readers, &dataset).unwrap();
+    /// assert_eq!(split.file_output(Part::Train, 0), Some(2.0));
+    /// assert_eq!(split.file_output(Part::Calib, 0), None); // calib.csv has no `output`
+    /// ```
     pub fn file_output(&self, part: Part, i: usize) -> Option<f64> {
         self.files.as_ref()?[part.index()].rows[i].output
     }
 
     /// The split file of `part` and the line of its row `i`, if the split was read from files.
+    ///
+    /// ```
+    /// # use safety::{Dataset, Part, Split, SplitReaders};
+    /// # use std::path::Path;
+    /// # let runs = "seed,safety_margin,eta,tau\n\
+    /// #             0,0.1,0.5,0.5\n1,0.2,0.5,0.5\n2,0.3,0.5,0.5\n3,0.4,0.5,0.5\n";
+    /// # let dataset = Dataset::from_reader("runs.csv", runs.as_bytes()).unwrap();
+    /// let readers = SplitReaders {
+    ///     dir: "mem".into(),
+    ///     train: "SafetyMargin,Eta,Tau\n0.1,0.5,0.5\n0.3,0.5,0.5\n".as_bytes(),
+    ///     test: "SafetyMargin,Eta,Tau\n0.4,0.5,0.5\n".as_bytes(),
+    ///     calib: "SafetyMargin,Eta,Tau\n0.2,0.5,0.5\n".as_bytes(),
+    ///     run_indices: None,
+    /// };
+    /// let split = Split::from_readers(readers, &dataset).unwrap();
+    /// // Row 1 of train.csv is on line 3 (the header is line 1).
+    /// assert_eq!(
+    ///     split.file_location(Part::Train, 1),
+    ///     Some((Path::new("mem/train.csv"), 3))
+    /// );
+    /// ```
     pub fn file_location(&self, part: Part, i: usize) -> Option<(&Path, u64)> {
         let file = &self.files.as_ref()?[part.index()];
         Some((file.path.as_path(), file.lines[i]))
     }
 
     /// True when every split file has an `output` column.
+    ///
+    /// ```
+    /// # use safety::{Dataset, Split, SplitReaders};
+    /// # let runs = "seed,safety_margin,eta,tau\n\
+    /// #             0,0.1,0.5,0.5\n1,0.2,0.5,0.5\n2,0.3,0.5,0.5\n3,0.4,0.5,0.5\n";
+    /// # let dataset = Dataset::from_reader("runs.csv", runs.as_bytes()).unwrap();
+    /// let readers = SplitReaders {
+    ///     dir: "mem".into(),
+    ///     train: "SafetyMargin,Eta,Tau,output\n0.1,0.5,0.5,2\n0.3,0.5,0.5,0\n".as_bytes(),
+    ///     test: "SafetyMargin,Eta,Tau,output\n0.4,0.5,0.5,0\n".as_bytes(),
+    ///     calib: "SafetyMargin,Eta,Tau,output\n0.2,0.5,0.5,1\n".as_bytes(),
+    ///     run_indices: None,
+    /// };
+    /// assert!(
+    ///     Split::from_readers(readers, &dataset)
+    ///         .unwrap()
+    ///         .has_file_output()
+    /// );
+    /// assert!(!Split::random(20, 1, None).unwrap().has_file_output()); // not read from files
+    /// ```
     pub fn has_file_output(&self) -> bool {
         self.files.as_ref().is_some_and(|f| {
             f.iter()

@@ -6,6 +6,17 @@ use crate::error::{Error, Result};
 use vocab::{Feature, FeatureSet, LabelMapping, Outcome};
 
 /// The rows of one part as model inputs.
+///
+/// ```
+/// use safety::PartData;
+/// let part = PartData {
+///     rows: vec![4, 7, 9],
+///     run_ids: vec![4, 7, 9],
+///     x: vec![vec![0.1], vec![0.2], vec![0.3]],
+///     y: vec![1, -1, 1],
+/// };
+/// assert_eq!((part.len(), part.n_positive()), (3, 2));
+/// ```
 #[derive(Debug, Clone)]
 pub struct PartData {
     /// Dataset row of each sample.
@@ -20,22 +31,74 @@ pub struct PartData {
 
 impl PartData {
     /// Number of samples.
+    ///
+    /// ```
+    /// let part = safety::PartData {
+    ///     rows: vec![0, 1],
+    ///     run_ids: vec![0, 1],
+    ///     x: vec![vec![0.1], vec![0.2]],
+    ///     y: vec![1, -1],
+    /// };
+    /// assert_eq!(part.len(), 2);
+    /// ```
     pub fn len(&self) -> usize {
         self.y.len()
     }
 
     /// True when the part has no samples.
+    ///
+    /// ```
+    /// let part = safety::PartData {
+    ///     rows: vec![],
+    ///     run_ids: vec![],
+    ///     x: vec![],
+    ///     y: vec![],
+    /// };
+    /// assert!(part.is_empty());
+    /// ```
     pub fn is_empty(&self) -> bool {
         self.y.is_empty()
     }
 
     /// Number of +1 (good outcome) samples.
+    ///
+    /// ```
+    /// let part = safety::PartData {
+    ///     rows: vec![0, 1, 2],
+    ///     run_ids: vec![0, 1, 2],
+    ///     x: vec![vec![0.0]; 3],
+    ///     y: vec![-1, 1, -1],
+    /// };
+    /// assert_eq!(part.n_positive(), 1); // one +1 (good outcome)
+    /// ```
     pub fn n_positive(&self) -> usize {
         self.y.iter().filter(|&&v| v > 0).count()
     }
 }
 
 /// Train / test / calibration data for one label and feature set.
+///
+/// ```
+/// use safety::{Dataset, FeatureSet, LabelMapping, Outcome, Split, SplitData};
+/// // 20 runs; runs 0..6 collide (-1), the other 14 are safe (+1).
+/// let mut runs = String::from("seed,safety_margin,eta,tau,collisions\n");
+/// for i in 0..20 {
+///     runs += &format!("{i},{},0.5,0.5,{}\n", i as f64 / 20.0, u8::from(i < 6));
+/// }
+/// let dataset = Dataset::from_reader("runs.csv", runs.as_bytes()).unwrap();
+/// let split = Split::random(dataset.len(), 5, None).unwrap();
+/// let data = SplitData::new(
+///     &dataset,
+///     &split,
+///     FeatureSet::Behavior,
+///     Outcome::Safe,
+///     LabelMapping::Correct,
+/// )
+/// .unwrap();
+/// let parts = [&data.train, &data.test, &data.calib];
+/// assert_eq!(parts.iter().map(|p| p.len()).sum::<usize>(), 20);
+/// assert_eq!(parts.iter().map(|p| p.n_positive()).sum::<usize>(), 14);
+/// ```
 #[derive(Debug, Clone)]
 pub struct SplitData {
     /// Model inputs, in order.
@@ -137,6 +200,35 @@ impl SplitData {
 
     /// Shorthand for the paper's experiment folders (`repo_csv/<exp>/`): loads `dir/dataset.csv`
     /// and the split files in `dir`, then [`SplitData::new`].
+    ///
+    /// ```
+    /// use safety::{FeatureSet, LabelMapping, Outcome, SplitData};
+    /// let dir =
+    ///     std::env::temp_dir().join(format!("safety-doc-from-paper-dir-{}", std::process::id()));
+    /// std::fs::create_dir_all(&dir).unwrap();
+    /// // The paper's layout: dataset.csv (row i = run i) and the three split files.
+    /// std::fs::write(
+    ///     dir.join("dataset.csv"),
+    ///     "SafetyMargin,Eta,Tau,NumberOfCollisions\n\
+    ///      0.1,0.5,0.5,2\n0.2,0.5,0.5,1\n0.3,0.5,0.5,0\n0.4,0.5,0.5,0\n",
+    /// )
+    /// .unwrap();
+    /// for (file, rows) in [
+    ///     ("train.csv", "0.1,0.5,0.5\n0.3,0.5,0.5\n"),
+    ///     ("test.csv", "0.4,0.5,0.5\n"),
+    ///     ("calib.csv", "0.2,0.5,0.5\n"),
+    /// ] {
+    ///     std::fs::write(dir.join(file), format!("SafetyMargin,Eta,Tau\n{rows}")).unwrap();
+    /// }
+    /// let load = |mapping| {
+    ///     SplitData::from_paper_dir(&dir, FeatureSet::Behavior, Outcome::Safe, mapping).unwrap()
+    /// };
+    /// // Train holds runs 0 (2 collisions) and 2 (none); calib holds run 1 (exactly 1 collision).
+    /// assert_eq!(load(LabelMapping::Correct).train.y, [-1, 1]);
+    /// assert_eq!(load(LabelMapping::Correct).calib.y, [-1]);
+    /// assert_eq!(load(LabelMapping::Paper).calib.y, [1]); // the paper's count-1 bug
+    /// std::fs::remove_dir_all(&dir).unwrap();
+    /// ```
     pub fn from_paper_dir(
         dir: &std::path::Path,
         set: FeatureSet,
@@ -149,6 +241,27 @@ impl SplitData {
     }
 
     /// The data of `part`.
+    ///
+    /// ```
+    /// # use safety::{Dataset, FeatureSet, LabelMapping, Outcome, Split, SplitData};
+    /// # let mut runs = String::from("seed,safety_margin,eta,tau,collisions\n");
+    /// # for i in 0..20 {
+    /// #     runs += &format!("{i},{},0.5,0.5,{}\n", i as f64 / 20.0, u8::from(i < 6));
+    /// # }
+    /// # let dataset = Dataset::from_reader("runs.csv", runs.as_bytes()).unwrap();
+    /// use safety::Part;
+    /// let split = Split::random(dataset.len(), 5, None).unwrap();
+    /// let data = SplitData::new(
+    ///     &dataset,
+    ///     &split,
+    ///     FeatureSet::Behavior,
+    ///     Outcome::Safe,
+    ///     LabelMapping::Correct,
+    /// )
+    /// .unwrap();
+    /// assert_eq!(data.part(Part::Calib).rows, split.calib);
+    /// assert_eq!(data.part(Part::Test).len(), 2); // floor(20 * 0.1)
+    /// ```
     pub fn part(&self, part: Part) -> &PartData {
         match part {
             Part::Train => &self.train,
@@ -158,6 +271,39 @@ impl SplitData {
     }
 
     /// Errors unless `part` has both classes.
+    ///
+    /// ```
+    /// use safety::{
+    ///     Dataset, FeatureSet, LabelMapping, Outcome, Part, Split, SplitData, SplitReaders,
+    /// };
+    /// let runs = "seed,safety_margin,eta,tau,collisions\n\
+    ///             0,0.1,0.5,0.5,1\n1,0.2,0.5,0.5,0\n2,0.3,0.5,0.5,0\n3,0.4,0.5,0.5,0\n";
+    /// let dataset = Dataset::from_reader("runs.csv", runs.as_bytes()).unwrap();
+    /// let readers = SplitReaders {
+    ///     dir: "mem".into(),
+    ///     train: "SafetyMargin,Eta,Tau\n0.1,0.5,0.5\n0.3,0.5,0.5\n".as_bytes(),
+    ///     test: "SafetyMargin,Eta,Tau\n0.4,0.5,0.5\n".as_bytes(),
+    ///     calib: "SafetyMargin,Eta,Tau\n0.2,0.5,0.5\n".as_bytes(),
+    ///     run_indices: None,
+    /// };
+    /// let split = Split::from_readers(readers, &dataset).unwrap();
+    /// let data = SplitData::new(
+    ///     &dataset,
+    ///     &split,
+    ///     FeatureSet::Behavior,
+    ///     Outcome::Safe,
+    ///     LabelMapping::Correct,
+    /// )
+    /// .unwrap();
+    /// // Train: run 0 collided (-1), run 2 did not (+1). Test: run 3 only, safe.
+    /// assert!(data.require_both_classes(Part::Train).is_ok());
+    /// assert_eq!(
+    ///     data.require_both_classes(Part::Test)
+    ///         .unwrap_err()
+    ///         .to_string(),
+    ///     "split part `test` has a single class (safe: all +1 (no collision)); need both classes"
+    /// );
+    /// ```
     pub fn require_both_classes(&self, part: Part) -> Result<()> {
         let d = self.part(part);
         let pos = d.n_positive();

@@ -7,6 +7,19 @@ use crate::error::{Error, Result};
 use serde::Serialize;
 
 /// Which quantile of the calibration scores is s_eps.
+///
+/// ```
+/// use safety::{QuantileRule, conformal};
+/// let scores = [0.9, 0.7, 0.4, -0.1, 0.2, -0.6, 0.8, -0.3, 0.5, 0.1];
+/// let y = [1, 1, 1, -1, 1, -1, 1, -1, 1, -1];
+/// // Sorted s = -y rho_bar: -0.9 -0.8 -0.7 -0.6 -0.5 -0.4 -0.3 -0.2 -0.1 0.1;
+/// // k = ceil(11 * 0.8) = 9.
+/// let exact = conformal(&scores, &y, 0.2, QuantileRule::OrderStatistic).unwrap();
+/// assert_eq!(exact.s_eps, -0.1); // the 9th smallest
+/// // numpy at level k/n = 0.9: index 9 * 0.9 = 8.1, so -0.1 + 0.1 * (0.1 - (-0.1)) = -0.08.
+/// let numpy = conformal(&scores, &y, 0.2, QuantileRule::NumpyLinear).unwrap();
+/// assert!((numpy.s_eps - -0.08).abs() < 1e-12);
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "snake_case")]
 pub enum QuantileRule {
@@ -17,6 +30,18 @@ pub enum QuantileRule {
 }
 
 /// The result of conformal calibration.
+///
+/// ```
+/// use safety::{QuantileRule, conformal};
+/// let scores = [0.9, 0.7, 0.4, -0.1, 0.2, -0.6, 0.8, -0.3, 0.5, 0.1];
+/// let y = [1, 1, 1, -1, 1, -1, 1, -1, 1, -1];
+/// let cp = conformal(&scores, &y, 0.2, QuantileRule::OrderStatistic).unwrap();
+/// // n = 10, k = ceil(11 * 0.8) = 9, level = 9 / 10.
+/// assert_eq!((cp.n_calib, cp.k, cp.level, cp.epsilon), (10, 9, 0.9, 0.2));
+/// assert_eq!(cp.rho_eps, cp.s_eps.abs());
+/// // Too few points: eps = 0.2 needs ceil(1 / 0.2 - 1) = 4.
+/// assert!(conformal(&scores[..3], &y[..3], 0.2, QuantileRule::OrderStatistic).is_err());
+/// ```
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct CpCalibration {
     /// Threshold of the region: |s_eps|.
@@ -36,6 +61,15 @@ pub struct CpCalibration {
 }
 
 /// s_i = -y_i rho_bar(x_i).
+///
+/// ```
+/// use safety::conformal::nonconformity_scores;
+/// // A +1 point scores -rho_bar, a -1 point +rho_bar: large when label and score disagree.
+/// assert_eq!(
+///     nonconformity_scores(&[0.5, -0.2, 0.3], &[1, -1, -1]),
+///     [-0.5, -0.2, 0.3]
+/// );
+/// ```
 pub fn nonconformity_scores(scores: &[f64], y: &[i8]) -> Vec<f64> {
     scores
         .iter()

@@ -17,6 +17,12 @@ use std::fmt;
 pub const EXCHANGEABILITY_LEVEL: f64 = 0.01;
 
 /// The class counts of one part.
+///
+/// ```
+/// use safety::ClassBalance;
+/// let b = ClassBalance::of(&[1, 1, -1, 1]);
+/// assert_eq!((b.n, b.n_good, b.good_rate), (4, 3, Some(0.75)));
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct ClassBalance {
     /// Number of points.
@@ -29,6 +35,12 @@ pub struct ClassBalance {
 
 impl ClassBalance {
     /// The counts of ±1 labels `y`.
+    ///
+    /// ```
+    /// use safety::ClassBalance;
+    /// assert_eq!(ClassBalance::of(&[-1, 1]).good_rate, Some(0.5));
+    /// assert_eq!(ClassBalance::of(&[]).good_rate, None); // no 0/0 rate for an empty part
+    /// ```
     pub fn of(y: &[i8]) -> ClassBalance {
         let n_good = y.iter().filter(|&&v| v > 0).count();
         ClassBalance {
@@ -39,12 +51,32 @@ impl ClassBalance {
     }
 
     /// Number of -1 (bad outcome) points.
+    ///
+    /// ```
+    /// assert_eq!(safety::ClassBalance::of(&[1, -1, -1, 1, 1]).n_bad(), 2);
+    /// ```
     pub fn n_bad(&self) -> usize {
         self.n - self.n_good
     }
 }
 
 /// Something about the calibration part that weakens the PS / CP guarantees.
+///
+/// ```
+/// use safety::{ExchangeabilityWarning, check_exchangeability};
+/// // Train 1 of 2 good, calib 3 of 3: pooled p = 4/5, se = sqrt(0.16 (1/2 + 1/3)) = 0.365,
+/// // z = -0.5 / se = -1.37, p-value 0.17 > 0.01: the rates may differ by chance, but the
+/// // calibration part has no -1 point.
+/// let check = check_exchangeability(&[1, -1], &[1, 1, 1], 0.01).unwrap();
+/// assert_eq!(
+///     check.warnings,
+///     [ExchangeabilityWarning::NoBadOutcomeInCalibration { n_calib: 3 }]
+/// );
+/// assert_eq!(
+///     check.warnings[0].to_string(),
+///     "the calibration part (3 points) has no bad outcome (-1): PS and CP give no guarantee"
+/// );
+/// ```
 #[derive(Debug, Clone, PartialEq, Serialize)]
 #[serde(tag = "kind", rename_all = "snake_case")]
 pub enum ExchangeabilityWarning {
@@ -96,6 +128,31 @@ impl fmt::Display for ExchangeabilityWarning {
 }
 
 /// The result of [`check_exchangeability`].
+///
+/// ```
+/// use safety::check_exchangeability;
+/// // 40 of 50 good in train (0.8), 30 of 50 in calib (0.6): pooled p = 0.7,
+/// // z = 0.2 / sqrt(0.7 * 0.3 * (1/50 + 1/50)) = 0.2 / sqrt(0.0084) = 2.1822,
+/// // p-value = erfc(z / sqrt 2) = 0.0291.
+/// let train: Vec<i8> = (0..50).map(|i| if i < 40 { 1 } else { -1 }).collect();
+/// let calib: Vec<i8> = (0..50).map(|i| if i < 30 { 1 } else { -1 }).collect();
+/// let at_1 = check_exchangeability(&train, &calib, 0.01).unwrap();
+/// assert!((at_1.z.unwrap() - 2.1822).abs() < 1e-4);
+/// assert!((at_1.p_value.unwrap() - 0.0291).abs() < 1e-4);
+/// assert!(at_1.warnings.is_empty()); // 0.0291 >= 0.01
+/// assert_eq!(
+///     check_exchangeability(&train, &calib, 0.05)
+///         .unwrap()
+///         .warnings
+///         .len(),
+///     1
+/// );
+/// // Both parts all +1: the standard error is 0 and no z is defined.
+/// assert_eq!(
+///     check_exchangeability(&[1, 1], &[1, 1, 1], 0.01).unwrap().z,
+///     None
+/// );
+/// ```
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct ExchangeabilityCheck {
     /// Class counts of the training part.

@@ -8,6 +8,19 @@ use std::io::Read;
 use std::path::Path;
 
 /// Anything that scores a feature vector. +1 (good outcome) is on the positive side.
+///
+/// ```
+/// use safety::ScoreModel;
+/// /// rho_bar(x) = x[0] - 0.5: +1 (good) when the first feature exceeds 0.5.
+/// struct Shifted;
+/// impl ScoreModel for Shifted {
+///     fn score(&self, x: &[f64]) -> f64 {
+///         x[0] - 0.5
+///     }
+/// }
+/// assert_eq!(Shifted.score(&[0.75]), 0.25);
+/// assert_eq!(Shifted.scores(&[vec![1.0], vec![0.0]]), [0.5, -0.5]); // input order
+/// ```
 pub trait ScoreModel {
     /// rho_bar(x) for one feature vector (in the model's feature order, one value per feature).
     fn score(&self, x: &[f64]) -> f64;
@@ -26,6 +39,22 @@ pub trait ScoreModel {
 /// An RBF kernel expansion: rho_bar(x) = b + scale * sum_i coef_i exp(-gamma |x - sv_i|^2).
 /// For a libsvm fit, scale = 1 and coef_i = y_i a_i; for the paper's exported model, scale = eta
 /// and coef_i = y_i alpha_i (spec §6.3).
+///
+/// ```
+/// use safety::{KernelModel, ScoreModel};
+/// // One support vector at 0 with coefficient 1: rho_bar(x) = -0.5 + exp(-x^2).
+/// let model = KernelModel {
+///     source: "hand".into(),
+///     feature_names: vec!["margin".into()],
+///     gamma: 1.0,
+///     b: -0.5,
+///     scale: 1.0,
+///     support: vec![vec![0.0]],
+///     coef: vec![1.0],
+/// };
+/// assert_eq!(model.score(&[0.0]), 0.5); // -0.5 + exp(0)
+/// assert_eq!(model.score(&[1.0]), -0.5 + (-1.0f64).exp()); // -0.13: outside S(0)
+/// ```
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
 pub struct KernelModel {
     /// Where the model came from (`libsvm` or `paper-osqp`).
@@ -61,6 +90,36 @@ impl KernelModel {
     /// is never 0 * inf), b, scale, coefficients and support vectors finite, one coefficient per
     /// support vector, one value per feature name in each support vector, and
     /// |b| + |scale| sum_i |coef_i| finite (each kernel value lies in [0, 1], so that bounds |rho_bar|).
+    ///
+    /// ```
+    /// use safety::KernelModel;
+    /// let model = KernelModel {
+    ///     source: "hand".into(),
+    ///     feature_names: vec!["margin".into()],
+    ///     gamma: 1.0,
+    ///     b: -0.5,
+    ///     scale: 1.0,
+    ///     support: vec![vec![0.0]],
+    ///     coef: vec![1.0],
+    /// };
+    /// assert!(model.validate().is_ok());
+    /// let flat = KernelModel {
+    ///     gamma: 0.0,
+    ///     ..model.clone()
+    /// };
+    /// assert_eq!(
+    ///     flat.validate().unwrap_err().to_string(),
+    ///     "gamma = 0: expected a finite number > 0"
+    /// );
+    /// let short = KernelModel {
+    ///     coef: vec![],
+    ///     ..model
+    /// };
+    /// assert_eq!(
+    ///     short.validate().unwrap_err().to_string(),
+    ///     "coef = 0 coefficients: expected one per support vector (1)"
+    /// );
+    /// ```
     pub fn validate(&self) -> Result<()> {
         let invalid = |name: String, value: String, expected: &str| {
             Err(Error::Parameter {
@@ -119,6 +178,25 @@ impl KernelModel {
 
     /// The paper's exported SVM as a kernel expansion: gamma = 1/(2 sigma^2), scale = eta,
     /// coef_i = alpha_i y_i.
+    ///
+    /// ```
+    /// use safety::KernelModel;
+    /// use safety::paper_model::PaperSvm;
+    /// let svm = PaperSvm {
+    ///     sigma: 0.5,
+    ///     eta: 0.3,
+    ///     b: 0.1,
+    ///     features: vec!["Eta".into()],
+    ///     x: vec![vec![0.2], vec![0.8]],
+    ///     y: vec![1, -1],
+    ///     alpha: vec![0.2, 0.4],
+    /// };
+    /// let model = KernelModel::from_paper(svm);
+    /// // gamma = 1 / (2 * 0.5^2) = 2; coef = alpha_i y_i.
+    /// assert_eq!((model.gamma, model.scale, model.b), (2.0, 0.3, 0.1));
+    /// assert_eq!(model.coef, [0.2, -0.4]);
+    /// assert_eq!(model.source, "paper-osqp");
+    /// ```
     pub fn from_paper(svm: PaperSvm) -> KernelModel {
         let coef = svm
             .alpha
@@ -141,6 +219,32 @@ impl KernelModel {
 /// Loads the paper's exported model from `<exp>_svm_params.json` and the `<exp>_train_alpha.csv`
 /// beside it ([`read_paper_svm`] lists the checks). The kernel uses the exported sigma
 /// (gamma = 1/(2 sigma^2)). See [`load_paper_model_from_readers`] for an example.
+///
+/// ```
+/// use safety::{ScoreModel, load_paper_model};
+/// let dir = std::env::temp_dir().join(format!(
+///     "safety-doc-load-paper-model-{}",
+///     std::process::id()
+/// ));
+/// std::fs::create_dir_all(&dir).unwrap();
+/// let params = dir.join("m_svm_params.json");
+/// std::fs::write(
+///     &params,
+///     r#"{"sigma": 0.5, "eta": 0.3, "b": -0.05, "n_train": 2, "features": ["Eta"]}"#,
+/// )
+/// .unwrap();
+/// std::fs::write(
+///     dir.join("m_train_alpha.csv"),
+///     "Eta,y,alpha\n0.1,-1,0.5\n0.9,1,0.5\n",
+/// )
+/// .unwrap();
+/// let model = load_paper_model(&params).unwrap();
+/// // rho_bar(0.9) = b + eta (-0.5 exp(-2 * 0.8^2) + 0.5 exp(0))
+/// //              = -0.05 + 0.3 (0.5 - 0.5 e^-1.28) = 0.058.
+/// let expected = -0.05 + 0.3 * (0.5 - 0.5 * (-1.28f64).exp());
+/// assert!((model.score(&[0.9]) - expected).abs() < 1e-12);
+/// std::fs::remove_dir_all(&dir).unwrap();
+/// ```
 pub fn load_paper_model(params_path: &Path) -> Result<KernelModel> {
     read_paper_svm(params_path).map(KernelModel::from_paper)
 }

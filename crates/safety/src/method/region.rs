@@ -11,6 +11,12 @@ use crate::error::{Error, Result};
 use serde::Serialize;
 
 /// How a region's threshold was chosen.
+///
+/// ```
+/// use safety::Method;
+/// let names: Vec<&str> = Method::ALL.iter().map(|m| m.name()).collect();
+/// assert_eq!(names, ["classic", "ps", "cp"]);
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Method {
@@ -27,6 +33,10 @@ impl Method {
     pub const ALL: [Method; 3] = [Method::Classic, Method::Ps, Method::Cp];
 
     /// `classic`, `ps`, `cp`.
+    ///
+    /// ```
+    /// assert_eq!(safety::Method::Cp.name(), "cp");
+    /// ```
     pub fn name(self) -> &'static str {
         match self {
             Method::Classic => "classic",
@@ -37,6 +47,16 @@ impl Method {
 }
 
 /// A safety region S(rho) = {x : rho_bar(x) > rho} (strict: a tie is outside).
+///
+/// ```
+/// use safety::{Method, Region};
+/// let region = Region {
+///     method: Method::Ps,
+///     rho: 0.3,
+/// };
+/// assert!(region.contains_score(0.4));
+/// assert!(!region.contains_score(0.3)); // strict: a tie is outside
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Region {
     /// How `rho` was chosen.
@@ -47,17 +67,55 @@ pub struct Region {
 
 impl Region {
     /// True when score rho_bar(x) is inside the region (predicted +1).
+    ///
+    /// ```
+    /// use safety::{Method, Region};
+    /// let classic = Region {
+    ///     method: Method::Classic,
+    ///     rho: 0.0,
+    /// };
+    /// assert_eq!(
+    ///     [-0.1, 0.0, 0.1].map(|s| classic.contains_score(s)),
+    ///     [false, false, true]
+    /// );
+    /// ```
     pub fn contains_score(&self, score: f64) -> bool {
         score > self.rho
     }
 
     /// True when x is inside the region of `model`.
+    ///
+    /// ```
+    /// use safety::{Method, Region, ScoreModel};
+    /// struct Shifted; // rho_bar(x) = x[0] - 0.5
+    /// impl ScoreModel for Shifted {
+    ///     fn score(&self, x: &[f64]) -> f64 {
+    ///         x[0] - 0.5
+    ///     }
+    /// }
+    /// let region = Region {
+    ///     method: Method::Cp,
+    ///     rho: 0.25,
+    /// };
+    /// assert!(region.contains(&Shifted, &[1.0])); // 0.5 > 0.25
+    /// assert!(!region.contains(&Shifted, &[0.6])); // 0.1 <= 0.25
+    /// ```
     pub fn contains(&self, model: &impl ScoreModel, x: &[f64]) -> bool {
         self.contains_score(model.score(x))
     }
 }
 
 /// Calibration settings.
+///
+/// ```
+/// use safety::{PsIndex, QuantileRule, RegionConfig};
+/// let config = RegionConfig {
+///     epsilon: 0.05,
+///     ps_index: PsIndex::Binomial { delta: 0.01 },
+///     cp_rule: QuantileRule::OrderStatistic,
+/// };
+/// assert_eq!(config, RegionConfig::correct(0.05, 0.01));
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct RegionConfig {
     /// Target rate eps of bad outcomes inside the region, 0 < eps < 1.
@@ -70,6 +128,13 @@ pub struct RegionConfig {
 
 impl RegionConfig {
     /// The correct rules: binomial PS index with confidence 1 - delta, exact CP order statistic.
+    ///
+    /// ```
+    /// use safety::{PsIndex, QuantileRule, RegionConfig};
+    /// let config = RegionConfig::correct(0.1, 0.05);
+    /// assert_eq!(config.ps_index, PsIndex::Binomial { delta: 0.05 });
+    /// assert_eq!(config.cp_rule, QuantileRule::OrderStatistic);
+    /// ```
     pub fn correct(epsilon: f64, delta: f64) -> Self {
         RegionConfig {
             epsilon,
@@ -79,6 +144,15 @@ impl RegionConfig {
     }
 
     /// The paper's rules (see [`crate::compat`]).
+    ///
+    /// ```
+    /// use safety::{PsIndex, QuantileRule, RegionConfig};
+    /// let config = RegionConfig::paper(0.1);
+    /// assert_eq!(
+    ///     (config.epsilon, config.ps_index, config.cp_rule),
+    ///     (0.1, PsIndex::Paper, QuantileRule::NumpyLinear)
+    /// );
+    /// ```
     pub fn paper(epsilon: f64) -> Self {
         RegionConfig {
             epsilon,
@@ -89,6 +163,46 @@ impl RegionConfig {
 }
 
 /// One region evaluated on the test part.
+///
+/// ```
+/// # use safety::{Outcome, PartData, ScoreModel, SplitData};
+/// # struct Identity; // rho_bar(x) = x[0]
+/// # impl ScoreModel for Identity {
+/// #     fn score(&self, x: &[f64]) -> f64 {
+/// #         x[0]
+/// #     }
+/// # }
+/// # let part = |x: Vec<f64>, y: Vec<i8>| PartData {
+/// #     rows: (0..x.len()).collect(),
+/// #     run_ids: (0..x.len() as u64).collect(),
+/// #     x: x.into_iter().map(|v| vec![v]).collect(),
+/// #     y,
+/// # };
+/// # let calib_x: Vec<f64> = (0..20).map(|i| (i as f64 - 10.0) / 10.0).collect();
+/// # let calib_y: Vec<i8> = (0..20)
+/// #     .map(|i| if [1, 5, 8, 13].contains(&i) { -1 } else { 1 })
+/// #     .collect();
+/// # let data = SplitData {
+/// #     features: vec![safety::Feature::SafetyMargin],
+/// #     feature_names: vec!["safety_margin".into()],
+/// #     label: Outcome::Safe,
+/// #     train: part(calib_x.clone(), calib_y.clone()),
+/// #     test: part(
+/// #         vec![-0.5, 0.0, 0.2, 0.4, 0.7, 0.9],
+/// #         vec![-1, 1, -1, 1, -1, 1],
+/// #     ),
+/// #     calib: part(calib_x, calib_y),
+/// # };
+/// use safety::{Method, RegionConfig, calibrate_and_evaluate};
+/// // The data of `RegionsResult`'s example: the classic region S(0) on test scores
+/// // -0.5 (-1), 0.0 (+1), 0.2 (-1), 0.4 (+1), 0.7 (-1), 0.9 (+1).
+/// let result =
+///     calibrate_and_evaluate(&Identity, &data, &RegionConfig::correct(0.2, 0.05)).unwrap();
+/// let classic = result.evaluation(Method::Classic);
+/// assert_eq!(classic.in_region, [false, false, true, true, true, true]); // 0.0 is a tie: outside
+/// let c = classic.confusion;
+/// assert_eq!((c.tp, c.fp, c.tn, c.fn_), (2, 2, 1, 1));
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct Evaluation {
     /// The region evaluated.
@@ -100,6 +214,55 @@ pub struct Evaluation {
 }
 
 /// Calibrated regions and their test evaluation.
+///
+/// ```
+/// use safety::{
+///     Method, Outcome, PartData, RegionConfig, ScoreModel, SplitData, calibrate_and_evaluate,
+/// };
+/// struct Identity; // rho_bar(x) = x[0]
+/// impl ScoreModel for Identity {
+///     fn score(&self, x: &[f64]) -> f64 {
+///         x[0]
+///     }
+/// }
+/// let part = |x: Vec<f64>, y: Vec<i8>| PartData {
+///     rows: (0..x.len()).collect(),
+///     run_ids: (0..x.len() as u64).collect(),
+///     x: x.into_iter().map(|v| vec![v]).collect(),
+///     y,
+/// };
+/// // 20 calibration scores -1.0, -0.9, ..., 0.9; the bad ones (-1) are -0.9, -0.5, -0.2 and 0.3.
+/// let calib_x: Vec<f64> = (0..20).map(|i| (i as f64 - 10.0) / 10.0).collect();
+/// let calib_y: Vec<i8> = (0..20)
+///     .map(|i| if [1, 5, 8, 13].contains(&i) { -1 } else { 1 })
+///     .collect();
+/// let data = SplitData {
+///     features: vec![safety::Feature::SafetyMargin],
+///     feature_names: vec!["safety_margin".into()],
+///     label: Outcome::Safe,
+///     train: part(calib_x.clone(), calib_y.clone()), // same class rates: no warning
+///     test: part(
+///         vec![-0.5, 0.0, 0.2, 0.4, 0.7, 0.9],
+///         vec![-1, 1, -1, 1, -1, 1],
+///     ),
+///     calib: part(calib_x, calib_y),
+/// };
+/// let result =
+///     calibrate_and_evaluate(&Identity, &data, &RegionConfig::correct(0.2, 0.05)).unwrap();
+/// // PS: BinomialCDF(0; 20, 0.2) = 0.8^20 = 0.0115 <= 0.05 < CDF(1) = 0.0692, so r = 1 and
+/// // rho_eps is the largest bad score, 0.3.
+/// assert_eq!((result.ps.r, result.ps.rho_eps), (1, 0.3));
+/// // CP: k = ceil(21 * 0.8) = 17; the 17th smallest of s = -y rho_bar is 0.6 (the +1 point at
+/// // -0.6).
+/// assert_eq!((result.cp.k, result.cp.rho_eps), (17, 0.6));
+/// // On the test scores: PS keeps 0.4, 0.7, 0.9 (one -1), CP keeps 0.7, 0.9 (one -1).
+/// let ps = result.evaluation(Method::Ps).confusion;
+/// assert_eq!((ps.tp, ps.fp, ps.tn, ps.fn_), (2, 1, 2, 1));
+/// let cp = result.evaluation(Method::Cp).confusion;
+/// assert_eq!((cp.tp, cp.fp, cp.tn, cp.fn_), (1, 1, 2, 2));
+/// assert_eq!(result.test_scores, [-0.5, 0.0, 0.2, 0.4, 0.7, 0.9]);
+/// assert!(result.exchangeability.warnings.is_empty());
+/// ```
 #[derive(Debug, Clone)]
 pub struct RegionsResult {
     /// The probabilistic-scaling calibration.
@@ -119,6 +282,45 @@ pub struct RegionsResult {
 
 impl RegionsResult {
     /// The evaluation of `method`.
+    ///
+    /// ```
+    /// # use safety::{Outcome, PartData, ScoreModel, SplitData};
+    /// # struct Identity;
+    /// # impl ScoreModel for Identity {
+    /// #     fn score(&self, x: &[f64]) -> f64 {
+    /// #         x[0]
+    /// #     }
+    /// # }
+    /// # let part = |x: Vec<f64>, y: Vec<i8>| PartData {
+    /// #     rows: (0..x.len()).collect(),
+    /// #     run_ids: (0..x.len() as u64).collect(),
+    /// #     x: x.into_iter().map(|v| vec![v]).collect(),
+    /// #     y,
+    /// # };
+    /// # let calib_x: Vec<f64> = (0..20).map(|i| (i as f64 - 10.0) / 10.0).collect();
+    /// # let calib_y: Vec<i8> = (0..20)
+    /// #     .map(|i| if [1, 5, 8, 13].contains(&i) { -1 } else { 1 })
+    /// #     .collect();
+    /// # let data = SplitData {
+    /// #     features: vec![safety::Feature::SafetyMargin],
+    /// #     feature_names: vec!["safety_margin".into()],
+    /// #     label: Outcome::Safe,
+    /// #     train: part(calib_x.clone(), calib_y.clone()),
+    /// #     test: part(
+    /// #         vec![-0.5, 0.0, 0.2, 0.4, 0.7, 0.9],
+    /// #         vec![-1, 1, -1, 1, -1, 1],
+    /// #     ),
+    /// #     calib: part(calib_x, calib_y),
+    /// # };
+    /// use safety::{Method, RegionConfig, calibrate_and_evaluate};
+    /// // The data of `RegionsResult`'s example.
+    /// let result =
+    ///     calibrate_and_evaluate(&Identity, &data, &RegionConfig::correct(0.2, 0.05)).unwrap();
+    /// for method in Method::ALL {
+    ///     assert_eq!(result.evaluation(method).region.method, method);
+    /// }
+    /// assert_eq!(result.evaluation(Method::Cp).region.rho, result.cp.rho_eps);
+    /// ```
     pub fn evaluation(&self, method: Method) -> &Evaluation {
         &self.evaluations[method as usize]
     }

@@ -10,6 +10,22 @@ use crate::error::{Error, Result};
 use serde::Serialize;
 
 /// How the order-statistic index is chosen.
+///
+/// ```
+/// use safety::{PsIndex, probabilistic_scaling};
+/// let scores: Vec<f64> = (0..20).map(|i| (i as f64 - 10.0) / 10.0).collect();
+/// // Bad (-1) scores, decreasing: 0.3, -0.2, -0.5, -0.9.
+/// let y: Vec<i8> = (0..20)
+///     .map(|i| if [1, 5, 8, 13].contains(&i) { -1 } else { 1 })
+///     .collect();
+/// // Binomial: r = 1 (0.8^20 = 0.0115 <= 0.05 < BinomialCDF(1; 20, 0.2) = 0.0692): the largest.
+/// let binomial =
+///     probabilistic_scaling(&scores, &y, 0.2, PsIndex::Binomial { delta: 0.05 }).unwrap();
+/// assert_eq!((binomial.rank, binomial.rho_eps), (1, 0.3));
+/// // The paper: r = ceil(0.2 * 20 / 2) = 2, used 0-based: the 3rd largest.
+/// let paper = probabilistic_scaling(&scores, &y, 0.2, PsIndex::Paper).unwrap();
+/// assert_eq!((paper.r, paper.rank, paper.rho_eps), (2, 3, -0.5));
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 #[serde(tag = "rule", rename_all = "snake_case")]
 pub enum PsIndex {
@@ -23,6 +39,18 @@ pub enum PsIndex {
 }
 
 /// The result of probabilistic scaling.
+///
+/// ```
+/// use safety::{PsIndex, probabilistic_scaling};
+/// let scores: Vec<f64> = (0..20).map(|i| (i as f64 - 10.0) / 10.0).collect();
+/// let y: Vec<i8> = (0..20)
+///     .map(|i| if [1, 5, 8, 13].contains(&i) { -1 } else { 1 })
+///     .collect();
+/// let ps = probabilistic_scaling(&scores, &y, 0.2, PsIndex::Binomial { delta: 0.1 }).unwrap();
+/// // BinomialCDF(1; 20, 0.2) = 0.0692 <= 0.1 < CDF(2) = 0.2061: r = 2, the 2nd largest bad score.
+/// assert_eq!((ps.r, ps.rank, ps.rho_eps), (2, 2, -0.2));
+/// assert_eq!((ps.n_calib, ps.n_bad, ps.delta), (20, 4, Some(0.1)));
+/// ```
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct PsCalibration {
     /// Threshold: S_eps = {x : rho_bar(x) > rho_eps}. -inf when fewer than `rank` bad points exist.
@@ -44,6 +72,16 @@ pub struct PsCalibration {
 }
 
 /// Checks 0 < eps < 1.
+///
+/// ```
+/// use safety::scaling::check_epsilon;
+/// assert!(check_epsilon(0.05).is_ok());
+/// assert_eq!(
+///     check_epsilon(1.0).unwrap_err().to_string(),
+///     "epsilon = 1: expected 0 < epsilon < 1"
+/// );
+/// assert!(check_epsilon(0.0).is_err() && check_epsilon(f64::NAN).is_err());
+/// ```
 pub fn check_epsilon(epsilon: f64) -> Result<()> {
     if epsilon > 0.0 && epsilon < 1.0 {
         Ok(())
@@ -85,6 +123,14 @@ pub(super) fn check_calibration_scores(scores: &[f64], y: &[i8]) -> Result<()> {
 }
 
 /// ln BinomialCDF(k; n, p), summed in log space (exact up to rounding for any n).
+///
+/// ```
+/// use safety::scaling::ln_binomial_cdf;
+/// // Binomial(3, 1/2): P(X <= 0) = 1/8, P(X <= 1) = 1/8 + 3/8 = 1/2, P(X <= 3) = 1.
+/// assert!((ln_binomial_cdf(0, 3, 0.5) - 0.125f64.ln()).abs() < 1e-12);
+/// assert!((ln_binomial_cdf(1, 3, 0.5) - 0.5f64.ln()).abs() < 1e-12);
+/// assert!(ln_binomial_cdf(3, 3, 0.5).abs() < 1e-12);
+/// ```
 pub fn ln_binomial_cdf(k: usize, n: usize, p: f64) -> f64 {
     let k = k.min(n);
     let ln_odds = p.ln() - (-p).ln_1p();
@@ -104,6 +150,19 @@ fn log_add(a: f64, b: f64) -> f64 {
 
 /// The largest r >= 1 with BinomialCDF(r - 1; n, eps) <= delta, or an error if even r = 1 fails
 /// ((1 - eps)^n > delta: too few calibration points).
+///
+/// ```
+/// use safety::scaling::binomial_index;
+/// // Binomial(20, 0.2): CDF(0) = 0.0115, CDF(1) = 0.0692, CDF(2) = 0.2061.
+/// assert_eq!(binomial_index(20, 0.2, 0.05).unwrap(), 1);
+/// assert_eq!(binomial_index(20, 0.2, 0.1).unwrap(), 2);
+/// // 0.8^10 = 0.107 > 0.05: even r = 1 fails; n >= ln 0.05 / ln 0.8 = 13.4 is needed.
+/// assert_eq!(
+///     binomial_index(10, 0.2, 0.05).unwrap_err().to_string(),
+///     "calibration set too small: probabilistic scaling with epsilon 0.2 and delta 0.05 needs at \
+///      least 14 calibration points, got 10"
+/// );
+/// ```
 pub fn binomial_index(n: usize, epsilon: f64, delta: f64) -> Result<usize> {
     check_epsilon(epsilon)?;
     if !(delta > 0.0 && delta < 1.0) {

@@ -10,6 +10,22 @@ use libsvm_rs::{KernelType, SvmNode, SvmParameterBuilder, SvmProblem, SvmType};
 use serde::{Deserialize, Serialize};
 
 /// SVM hyper-parameters.
+///
+/// ```
+/// use safety::SvmParams;
+/// // The paper's (sigma 0.5, eta 0.3, tau 0.5) is sklearn's SVC(C = 0.15, gamma = 2).
+/// let plain = SvmParams::Plain {
+///     c: 0.15,
+///     gamma: 2.0,
+///     weight_pos: 1.0,
+///     weight_neg: 1.0,
+/// };
+/// let paper = SvmParams::PAPER;
+/// assert_eq!(
+///     (paper.gamma(), paper.c_pos(), paper.c_neg()),
+///     (plain.gamma(), plain.c_pos(), plain.c_neg())
+/// );
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "kind", rename_all = "snake_case")]
 pub enum SvmParams {
@@ -44,6 +60,20 @@ impl SvmParams {
     };
 
     /// RBF gamma (1/m^2 in feature units).
+    ///
+    /// ```
+    /// use safety::SvmParams;
+    /// assert_eq!(SvmParams::PAPER.gamma(), 2.0); // 1 / (2 * 0.5^2)
+    /// assert_eq!(
+    ///     SvmParams::Adjustable {
+    ///         sigma: 1.0,
+    ///         eta: 0.3,
+    ///         tau: 0.5
+    ///     }
+    ///     .gamma(),
+    ///     0.5
+    /// );
+    /// ```
     pub fn gamma(&self) -> f64 {
         match *self {
             SvmParams::Adjustable { sigma, .. } => 1.0 / (2.0 * sigma * sigma),
@@ -52,6 +82,29 @@ impl SvmParams {
     }
 
     /// Box bound of the +1 (good outcome) class.
+    ///
+    /// ```
+    /// use safety::SvmParams;
+    /// assert_eq!(
+    ///     SvmParams::Adjustable {
+    ///         sigma: 0.5,
+    ///         eta: 1.0,
+    ///         tau: 0.25
+    ///     }
+    ///     .c_pos(),
+    ///     0.75
+    /// ); // eta (1 - tau)
+    /// assert_eq!(
+    ///     SvmParams::Plain {
+    ///         c: 2.0,
+    ///         gamma: 1.0,
+    ///         weight_pos: 0.5,
+    ///         weight_neg: 3.0
+    ///     }
+    ///     .c_pos(),
+    ///     1.0
+    /// );
+    /// ```
     pub fn c_pos(&self) -> f64 {
         match *self {
             SvmParams::Adjustable { eta, tau, .. } => eta * (1.0 - tau),
@@ -60,6 +113,29 @@ impl SvmParams {
     }
 
     /// Box bound of the -1 class.
+    ///
+    /// ```
+    /// use safety::SvmParams;
+    /// assert_eq!(
+    ///     SvmParams::Adjustable {
+    ///         sigma: 0.5,
+    ///         eta: 1.0,
+    ///         tau: 0.25
+    ///     }
+    ///     .c_neg(),
+    ///     0.25
+    /// ); // eta tau
+    /// assert_eq!(
+    ///     SvmParams::Plain {
+    ///         c: 2.0,
+    ///         gamma: 1.0,
+    ///         weight_pos: 0.5,
+    ///         weight_neg: 3.0
+    ///     }
+    ///     .c_neg(),
+    ///     6.0
+    /// );
+    /// ```
     pub fn c_neg(&self) -> f64 {
         match *self {
             SvmParams::Adjustable { eta, tau, .. } => eta * tau,
@@ -155,6 +231,37 @@ impl SvmParams {
 }
 
 /// Solver settings (libsvm's).
+///
+/// ```
+/// use safety::{ScoreModel, SolverOptions, SvmParams, fit_svm};
+/// let defaults = SolverOptions::default();
+/// assert_eq!(
+///     (defaults.tol, defaults.cache_mb, defaults.shrinking),
+///     (1e-3, 200.0, true)
+/// );
+/// // A tighter tolerance on two separated clusters (+1 at 1, -1 at 0).
+/// let x = vec![vec![0.0], vec![0.1], vec![0.9], vec![1.0]];
+/// let y = [-1, -1, 1, 1];
+/// let options = SolverOptions {
+///     tol: 1e-6,
+///     ..SolverOptions::default()
+/// };
+/// let model = fit_svm(&x, &y, &["x".to_string()], &SvmParams::PAPER, &options).unwrap();
+/// assert!(model.score(&[1.0]) > 0.0 && model.score(&[0.0]) < 0.0);
+/// assert!(
+///     fit_svm(
+///         &x,
+///         &y,
+///         &["x".to_string()],
+///         &SvmParams::PAPER,
+///         &SolverOptions {
+///             tol: 0.0,
+///             ..options
+///         }
+///     )
+///     .is_err()
+/// );
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct SolverOptions {
     /// Stopping tolerance of SMO (libsvm `-e`, sklearn `tol`; default 1e-3).
