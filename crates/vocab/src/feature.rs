@@ -149,12 +149,18 @@ impl FeatureSet {
     /// The features of this set, in model input order.
     ///
     /// ```
-    /// use vocab::{Feature, FeatureSet};
-    /// use Feature::*;
-    /// assert_eq!(FeatureSet::Topological.features(), &[MeanEntropy, MedianEntropy, StdEntropy, IqrEntropy]);
+    /// use vocab::Feature::*;
+    /// use vocab::FeatureSet;
+    /// assert_eq!(
+    ///     FeatureSet::Topological.features(),
+    ///     &[MeanEntropy, MedianEntropy, StdEntropy, IqrEntropy]
+    /// );
     /// // The extended set: the 4 statistics and 8 more, all 15 features but the 3 behaviour ones.
     /// assert_eq!(FeatureSet::TopologicalExtended.features().len(), 12);
-    /// assert_eq!(FeatureSet::TopologicalExtended.features()[..4], FeatureSet::Topological.features()[..]);
+    /// assert_eq!(
+    ///     FeatureSet::TopologicalExtended.features()[..4],
+    ///     FeatureSet::Topological.features()[..]
+    /// );
     /// ```
     pub fn features(self) -> &'static [Feature] {
         match self {

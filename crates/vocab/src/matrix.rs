@@ -30,7 +30,10 @@ impl FeatureMatrix {
     ///
     /// ```
     /// use vocab::{Feature, FeatureMatrix};
-    /// let m = FeatureMatrix::from_rows(vec![Feature::Eta, Feature::Tau], &[vec![1.0, 2.0], vec![3.0, 4.0]]);
+    /// let m = FeatureMatrix::from_rows(
+    ///     vec![Feature::Eta, Feature::Tau],
+    ///     &[vec![1.0, 2.0], vec![3.0, 4.0]],
+    /// );
     /// assert_eq!(m.values, [1.0, 2.0, 3.0, 4.0]); // row-major
     /// ```
     pub fn from_rows(columns: Vec<Feature>, rows: &[Vec<f64>]) -> FeatureMatrix {
@@ -47,7 +50,8 @@ impl FeatureMatrix {
     ///
     /// ```
     /// use vocab::{Feature, FeatureMatrix};
-    /// let m = FeatureMatrix::from_rows(vec![Feature::Eta, Feature::Tau, Feature::SafetyMargin], &[]);
+    /// let m =
+    ///     FeatureMatrix::from_rows(vec![Feature::Eta, Feature::Tau, Feature::SafetyMargin], &[]);
     /// assert_eq!((m.n_cols(), m.n_rows()), (3, 0));
     /// ```
     pub fn n_cols(&self) -> usize {
@@ -71,7 +75,10 @@ impl FeatureMatrix {
     ///
     /// ```
     /// use vocab::{Feature, FeatureMatrix};
-    /// let m = FeatureMatrix { columns: vec![Feature::Eta, Feature::Tau], values: vec![1.0, 2.0, 3.0, 4.0] };
+    /// let m = FeatureMatrix {
+    ///     columns: vec![Feature::Eta, Feature::Tau],
+    ///     values: vec![1.0, 2.0, 3.0, 4.0],
+    /// };
     /// assert_eq!(m.row(0), &[1.0, 2.0]);
     /// assert_eq!(m.row(1), &[3.0, 4.0]);
     /// ```
