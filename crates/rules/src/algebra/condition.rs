@@ -6,6 +6,12 @@ use std::fmt;
 
 /// Comparison of a condition: `Le` is `x <= t` (a CART left branch, an upper bound), `Gt` is
 /// `x > t` (a right branch, a lower bound).
+///
+/// ```
+/// use rules::Op;
+/// assert!(Op::Le.holds(1.0, 1.0) && !Op::Gt.holds(1.0, 1.0)); // a tie goes left (<=)
+/// assert!(!Op::Le.holds(f64::NAN, 1.0) && !Op::Gt.holds(f64::NAN, 1.0));
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize)]
 pub enum Op {
     /// `x <= threshold`; serialised as `"<="`.
@@ -18,6 +24,11 @@ pub enum Op {
 
 impl Op {
     /// The operator as printed in rules.
+    ///
+    /// ```
+    /// use rules::Op;
+    /// assert_eq!((Op::Le.symbol(), Op::Gt.symbol()), ("<=", ">"));
+    /// ```
     pub fn symbol(self) -> &'static str {
         match self {
             Op::Le => "<=",
@@ -26,6 +37,13 @@ impl Op {
     }
 
     /// Whether `value op threshold` holds (false for NaN).
+    ///
+    /// ```
+    /// use rules::Op;
+    /// assert!(Op::Le.holds(2.5, 2.68));
+    /// assert!(Op::Gt.holds(2.7, 2.68));
+    /// assert!(!Op::Gt.holds(2.68, 2.68)); // strict
+    /// ```
     #[inline]
     pub fn holds(self, value: f64, threshold: f64) -> bool {
         match self {
@@ -64,6 +82,12 @@ pub struct Condition {
 
 impl Condition {
     /// `x[feature] op threshold`, printed with `name`.
+    ///
+    /// ```
+    /// use rules::{Condition, Op};
+    /// let c = Condition::new(2, "tau", Op::Le, 0.5);
+    /// assert_eq!((c.feature, c.name.as_str(), c.op, c.threshold), (2, "tau", Op::Le, 0.5));
+    /// ```
     pub fn new(feature: usize, name: impl Into<String>, op: Op, threshold: f64) -> Self {
         Condition {
             feature,
@@ -74,6 +98,14 @@ impl Condition {
     }
 
     /// Whether the condition holds on `row` (false if the row is too short or the value is NaN).
+    ///
+    /// ```
+    /// use rules::{Condition, Op};
+    /// let c = Condition::new(1, "eta", Op::Le, 0.5);
+    /// assert!(c.holds(&[9.0, 0.5])); // x[1] = 0.5 <= 0.5
+    /// assert!(!c.holds(&[9.0, 0.6]));
+    /// assert!(!c.holds(&[0.1])); // no column 1
+    /// ```
     #[inline]
     pub fn holds(&self, row: &[f64]) -> bool {
         row.get(self.feature)
@@ -81,6 +113,16 @@ impl Condition {
     }
 
     /// The condition with the opposite operator (the complement, up to NaN).
+    ///
+    /// ```
+    /// use rules::{Condition, Op};
+    /// let c = Condition::new(0, "x", Op::Le, 1.0);
+    /// assert_eq!(c.negated(), Condition::new(0, "x", Op::Gt, 1.0));
+    /// // On non-NaN values exactly one of the two holds.
+    /// for v in [0.0, 1.0, 2.0] {
+    ///     assert!(c.holds(&[v]) != c.negated().holds(&[v]));
+    /// }
+    /// ```
     pub fn negated(&self) -> Condition {
         let op = match self.op {
             Op::Le => Op::Gt,
@@ -90,6 +132,17 @@ impl Condition {
     }
 
     /// Display with the threshold rounded to `decimals` (None = full Python-repr precision).
+    ///
+    /// ```
+    /// use rules::{Condition, Op};
+    /// let c = Condition::new(0, "meanEntropy", Op::Gt, 2.675175);
+    /// assert_eq!(c.display_with(None), "meanEntropy > 2.675175");
+    /// assert_eq!(c.display_with(Some(2)), "meanEntropy > 2.68");
+    /// assert_eq!(
+    ///     Condition::new(0, "x", Op::Le, 3.0).display_with(None),
+    ///     "x <= 3.0"
+    /// ); // Python repr
+    /// ```
     pub fn display_with(&self, decimals: Option<usize>) -> String {
         format!(
             "{} {} {}",

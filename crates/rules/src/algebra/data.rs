@@ -3,6 +3,16 @@
 use super::error::RuleError;
 
 /// Row access to a feature matrix (rows = samples, columns = features).
+///
+/// ```
+/// use rules::{RuleError, Rows};
+/// let rows = vec![vec![1.0, 2.0], vec![3.0, 4.0], vec![5.0, 6.0]];
+/// assert_eq!((rows.n_rows(), rows.row(2)), (3, &[5.0, 6.0][..]));
+/// assert_eq!(rows.width(), Ok(Some(2)));
+/// let ragged = vec![vec![1.0, 2.0], vec![3.0]];
+/// assert_eq!(ragged.width(), Err(RuleError::RaggedRows { row: 1, len: 1, expected: 2 }));
+/// assert_eq!(Vec::<Vec<f64>>::new().width(), Ok(None)); // no rows, no width
+/// ```
 pub trait Rows {
     /// Number of rows (samples).
     fn n_rows(&self) -> usize;
@@ -64,6 +74,17 @@ pub struct FlatRows<'a> {
 
 impl<'a> FlatRows<'a> {
     /// Errors if `data.len()` is not a multiple of `n_features` (or `n_features == 0` with data).
+    ///
+    /// ```
+    /// use rules::{FlatRows, Rows};
+    /// let m = FlatRows::new(&[1.0, 2.0, 3.0, 4.0], 2).unwrap();
+    /// assert_eq!((m.n_rows(), m.row(0), m.row(1)), (2, &[1.0, 2.0][..], &[3.0, 4.0][..]));
+    /// assert_eq!(FlatRows::new(&[], 0).unwrap().n_rows(), 0);
+    /// assert_eq!(
+    ///     FlatRows::new(&[1.0], 0).unwrap_err().to_string(),
+    ///     "flat matrix of 1 values is not a multiple of 0 features"
+    /// );
+    /// ```
     pub fn new(data: &'a [f64], n_features: usize) -> Result<Self, RuleError> {
         if (n_features == 0 && !data.is_empty())
             || (n_features > 0 && !data.len().is_multiple_of(n_features))
@@ -77,6 +98,11 @@ impl<'a> FlatRows<'a> {
     }
 
     /// Columns per row.
+    ///
+    /// ```
+    /// let m = rules::FlatRows::new(&[1.0, 2.0, 3.0, 4.0, 5.0, 6.0], 3).unwrap();
+    /// assert_eq!(m.n_features(), 3);
+    /// ```
     pub fn n_features(&self) -> usize {
         self.n_features
     }

@@ -1,6 +1,13 @@
 //! Errors of the rule algebra.
 
 /// What went wrong when building, parsing or evaluating rules.
+///
+/// ```
+/// use rules::{Rule, RuleError};
+/// let err = Rule::parse("z > 1", &["x", "y"]).unwrap_err();
+/// assert!(matches!(err, RuleError::UnknownFeature { .. }));
+/// assert_eq!(err.to_string(), "unknown feature `z` in rule `z > 1` (known features: x, y)");
+/// ```
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum RuleError {
     /// A rule names a feature that is not in the feature list.

@@ -2,6 +2,17 @@
 //! match the ones skope-rules prints (e.g. `2.658132314682007`, `2.0`, `1e-05`).
 
 /// Python's `repr` of a finite or non-finite `f64`.
+///
+/// ```
+/// use rules::algebra::python_float_repr;
+/// // What Python prints for repr(x).
+/// assert_eq!(python_float_repr(2.0), "2.0");
+/// assert_eq!(python_float_repr(0.1), "0.1");
+/// assert_eq!(python_float_repr(2.658132314682007), "2.658132314682007");
+/// assert_eq!(python_float_repr(1e-5), "1e-05");
+/// assert_eq!(python_float_repr(1e16), "1e+16");
+/// assert_eq!(python_float_repr(f64::NAN), "nan");
+/// ```
 pub fn python_float_repr(v: f64) -> String {
     if v.is_nan() {
         return "nan".into();

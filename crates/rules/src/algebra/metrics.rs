@@ -15,6 +15,17 @@ pub const Z: ZeroDivision = ZeroDivision::Zero;
 
 /// Counts from predicted flags (rule fires) and true flags (row is of the positive class); the two
 /// must have the same length.
+///
+/// ```
+/// use rules::confusion_from_flags;
+/// // (fires, positive): (T,T) TP, (F,T) FN, (T,F) FP.
+/// let c = confusion_from_flags(&[true, false, true], &[true, true, false]).unwrap();
+/// assert_eq!((c.tp, c.fp, c.tn, c.fn_), (1, 1, 0, 1));
+/// assert_eq!(
+///     confusion_from_flags(&[true, false], &[true, true, false]).unwrap_err().to_string(),
+///     "2 predictions but 3 labels"
+/// );
+/// ```
 pub fn confusion_from_flags(predicted: &[bool], actual: &[bool]) -> Result<Confusion, RuleError> {
     if predicted.len() != actual.len() {
         return Err(RuleError::LengthMismatch {
@@ -27,6 +38,17 @@ pub fn confusion_from_flags(predicted: &[bool], actual: &[bool]) -> Result<Confu
 
 /// Counts against ±1 labels, `positive` being +1 or −1 (the class the rule is meant to scope).
 /// Errors on any label other than ±1.
+///
+/// ```
+/// use rules::confusion_from_pm1;
+/// // A rule scoping the bad outcome: positive = -1.
+/// let fired = [true, true, true, false];
+/// let c = confusion_from_pm1(&fired, &[-1i8, -1, 1, 1], -1).unwrap();
+/// assert_eq!((c.tp, c.fp, c.tn, c.fn_), (2, 1, 1, 0));
+/// // Float labels work too; anything but +1 / -1 is an error.
+/// let err = confusion_from_pm1(&fired, &[1.0, 0.0, -1.0, 1.0], 1.0).unwrap_err();
+/// assert_eq!(err.to_string(), "label at row 1 is 0, expected +1 or -1");
+/// ```
 pub fn confusion_from_pm1<T: Copy + Into<f64>>(
     predicted: &[bool],
     labels: &[T],
@@ -80,6 +102,17 @@ pub fn rule_metrics(c: &Confusion) -> RuleMetrics {
 }
 
 /// The paper's rule metrics with their confusion counts.
+///
+/// ```
+/// use rules::{Confusion, rule_metrics};
+/// // TP 3, FP 1, TN 3, FN 1: C = 3/4, E = 1/4, relevance 3/4 * 3/4, precision 3/4, FDR 1/4.
+/// let m = rule_metrics(&Confusion { tp: 3, fp: 1, tn: 3, fn_: 1 });
+/// assert_eq!((m.coverage, m.error_fpr, m.relevance), (0.75, 0.25, 0.5625));
+/// assert_eq!((m.precision, m.error_fdr), (0.75, 0.25));
+/// // A rule that never fires on data without positives: every ratio is 0/0 = 0.
+/// let none = rule_metrics(&Confusion { tp: 0, fp: 0, tn: 5, fn_: 0 });
+/// assert_eq!((none.coverage, none.precision, none.error_fdr), (0.0, 0.0, 0.0));
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct RuleMetrics {
     /// The counts the ratios are computed from (positive = the class the rule scopes).

@@ -8,6 +8,20 @@ use super::rule::Rule;
 
 impl Rule {
     /// Parses `text` against the feature names (column i has name `names[i]`).
+    ///
+    /// ```
+    /// use rules::Rule;
+    /// let names = ["x", "y"];
+    /// // skope-rules' `IF ... THEN ...` and an interval term are accepted.
+    /// let rule = Rule::parse("IF 0.5 < x <= 1.5 and y <= 2 THEN safe", &names).unwrap();
+    /// assert_eq!(rule.to_string(), "x <= 1.5 and x > 0.5 and y <= 2.0");
+    /// assert!(Rule::parse("true", &names).unwrap().is_empty());
+    /// assert!(Rule::parse("x >= 1", &names).is_err()); // only <= and >
+    /// assert_eq!(
+    ///     Rule::parse("x > inf", &names).unwrap_err().to_string(),
+    ///     "threshold of `x` must be a finite number, got inf"
+    /// );
+    /// ```
     pub fn parse<S: AsRef<str>>(text: &str, names: &[S]) -> Result<Rule, RuleError> {
         let mut body = text.trim();
         if let Some(rest) = body.strip_prefix("IF ") {

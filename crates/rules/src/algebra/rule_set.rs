@@ -32,21 +32,49 @@ pub struct RuleSet {
 
 impl RuleSet {
     /// The OR of `rules`, kept as given (no de-duplication).
+    ///
+    /// ```
+    /// use rules::{Rule, RuleSet};
+    /// let r = Rule::parse("x > 1", &["x"]).unwrap();
+    /// let set = RuleSet::new(vec![r.clone(), r]);
+    /// assert_eq!(set.len(), 2); // duplicates are kept
+    /// ```
     pub fn new(rules: Vec<Rule>) -> Self {
         RuleSet { rules }
     }
 
     /// Number of rules.
+    ///
+    /// ```
+    /// use rules::{Rule, RuleSet};
+    /// assert_eq!(RuleSet::new(vec![Rule::always()]).len(), 1);
+    /// ```
     pub fn len(&self) -> usize {
         self.rules.len()
     }
 
     /// Whether the set has no rule (and so never fires).
+    ///
+    /// ```
+    /// use rules::RuleSet;
+    /// let empty = RuleSet::default();
+    /// assert!(empty.is_empty() && !empty.fires(&[1.0]));
+    /// assert_eq!(empty.to_string(), "false");
+    /// ```
     pub fn is_empty(&self) -> bool {
         self.rules.is_empty()
     }
 
     /// Adds a rule unless an equal (canonical) rule is already present; returns whether it was added.
+    ///
+    /// ```
+    /// use rules::{Rule, RuleSet};
+    /// let mut set = RuleSet::default();
+    /// assert!(set.insert_unique(Rule::parse("x > 1 and x <= 2", &["x"]).unwrap()));
+    /// // The same canonical rule written differently is not added again.
+    /// assert!(!set.insert_unique(Rule::parse("x <= 2 and x > 1", &["x"]).unwrap()));
+    /// assert_eq!(set.len(), 1);
+    /// ```
     pub fn insert_unique(&mut self, rule: Rule) -> bool {
         if self.rules.contains(&rule) {
             false
@@ -57,17 +85,50 @@ impl RuleSet {
     }
 
     /// Whether at least one rule fires on `row`.
+    ///
+    /// ```
+    /// use rules::{Rule, RuleSet};
+    /// let set = RuleSet::new(vec![
+    ///     Rule::parse("x > 1", &["x"]).unwrap(),
+    ///     Rule::parse("x <= -1", &["x"]).unwrap(),
+    /// ]);
+    /// assert_eq!(
+    ///     [-2.0, 0.0, 2.0].map(|v| set.fires(&[v])),
+    ///     [true, false, true]
+    /// );
+    /// ```
     #[inline]
     pub fn fires(&self, row: &[f64]) -> bool {
         self.rules.iter().any(|r| r.fires(row))
     }
 
     /// Number of rules firing on `row` (skope-rules' `rules_vote`).
+    ///
+    /// ```
+    /// use rules::{Rule, RuleSet};
+    /// let names = ["x"];
+    /// let set = RuleSet::new(vec![
+    ///     Rule::parse("x > 1", &names).unwrap(),
+    ///     Rule::parse("x > 2", &names).unwrap(),
+    ///     Rule::parse("x <= 0", &names).unwrap(),
+    /// ]);
+    /// assert_eq!([0.0, 1.5, 3.0].map(|v| set.votes(&[v])), [1, 1, 2]);
+    /// ```
     pub fn votes(&self, row: &[f64]) -> usize {
         self.rules.iter().filter(|r| r.fires(row)).count()
     }
 
     /// Checks every rule against a data width.
+    ///
+    /// ```
+    /// use rules::{Rule, RuleSet};
+    /// let set = RuleSet::new(vec![
+    ///     Rule::parse("x > 1", &["x", "y"]).unwrap(),
+    ///     Rule::parse("y > 1", &["x", "y"]).unwrap(),
+    /// ]);
+    /// assert!(set.check_width(2).is_ok());
+    /// assert!(set.check_width(1).is_err()); // the second rule uses column 1
+    /// ```
     pub fn check_width(&self, n_features: usize) -> Result<(), RuleError> {
         self.rules
             .iter()
@@ -75,6 +136,18 @@ impl RuleSet {
     }
 
     /// OR-prediction for every row of `data`.
+    ///
+    /// ```
+    /// use rules::{Rule, RuleSet};
+    /// let names = ["x", "y"];
+    /// let set = RuleSet::new(vec![
+    ///     Rule::parse("x > 1", &names).unwrap(),
+    ///     Rule::parse("y > 1", &names).unwrap(),
+    /// ]);
+    /// let rows = vec![vec![2.0, 0.0], vec![0.0, 2.0], vec![0.0, 0.0]];
+    /// assert_eq!(set.evaluate(&rows).unwrap(), [true, true, false]);
+    /// assert!(set.evaluate(&vec![vec![2.0]]).is_err()); // rows narrower than the rules
+    /// ```
     pub fn evaluate<R: Rows + ?Sized>(&self, data: &R) -> Result<Vec<bool>, RuleError> {
         if let Some(w) = data.width()? {
             self.check_width(w)?;

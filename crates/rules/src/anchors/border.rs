@@ -7,6 +7,20 @@ use super::error::AnchorError;
 /// `margins[i]` = score(x_i) − ρ_ε in the region's score units (> 0 inside the region; the paper's
 /// `decision_function` is its negative), `labels[i]` the region's label (+1 = inside). This is the
 /// paper's selection `(dec < 0) & (|dec| < d) & (y_region == +1)`. Errors when none qualifies.
+///
+/// ```
+/// use rules::anchors::AnchorError;
+/// use rules::anchors::border::border_points;
+/// // Margins (score - rho_eps) and region labels: point 1 is too far inside, point 2 outside,
+/// // point 3's label is -1; points 0 and 4 lie within 0.05 inside the border.
+/// let margins = [0.01, 0.06, -0.01, 0.04, 0.049];
+/// let labels = [1, 1, -1, -1, 1];
+/// assert_eq!(border_points(&margins, &labels, 0.05).unwrap(), [0, 4]);
+/// assert!(matches!(
+///     border_points(&margins, &labels, 0.001),
+///     Err(AnchorError::NoBorderPoints { n_positive: 3, n: 5, .. })
+/// ));
+/// ```
 pub fn border_points(margins: &[f64], labels: &[i8], d: f64) -> Result<Vec<usize>, AnchorError> {
     if labels.len() != margins.len() {
         return Err(AnchorError::LabelCount {

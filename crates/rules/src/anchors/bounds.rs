@@ -1,6 +1,15 @@
 //! KL confidence bounds of a Bernoulli mean and the KL-LUCB exploration rate (anchor-exp 0.0.2.0).
 
 /// KL(p‖q) of two Bernoulli means, both clipped to [1e−7, 1 − 1e−16].
+///
+/// ```
+/// use rules::anchors::kl_bernoulli;
+/// assert_eq!(kl_bernoulli(0.3, 0.3), 0.0);
+/// // 0.3 ln(0.3/0.5) + 0.7 ln(0.7/0.5) = -0.153248 + 0.235531 = 0.082283.
+/// assert!((kl_bernoulli(0.3, 0.5) - 0.082283).abs() < 1e-6);
+/// // p = 0 is clipped to 1e-7, so the divergence stays finite.
+/// assert!(kl_bernoulli(0.0, 0.5).is_finite());
+/// ```
 pub fn kl_bernoulli(p: f64, q: f64) -> f64 {
     let p = p.clamp(1e-7, 0.9999999999999999);
     let q = q.clamp(1e-7, 0.9999999999999999);
@@ -9,6 +18,15 @@ pub fn kl_bernoulli(p: f64, q: f64) -> f64 {
 
 /// Upper bound max{q ≥ p : KL(p‖q) ≤ level}: 16 bisections on [p, min(1, p + sqrt(level/2))],
 /// returning the upper end of the final bracket (slightly conservative).
+///
+/// ```
+/// use rules::anchors::{kl_bernoulli, upper_bound};
+/// // KL(0.6 || q) = 0.05 at q = 0.74473 (0.6 ln(0.6/q) + 0.4 ln(0.4/(1-q)), solved by hand);
+/// // 16 bisections of [0.6, 0.6 + sqrt(0.025)] leave a bracket 2.4e-6 wide.
+/// let ub = upper_bound(0.6, 0.05);
+/// assert!((ub - 0.74473).abs() < 1e-5);
+/// assert!(kl_bernoulli(0.6, ub) >= 0.05); // the conservative end
+/// ```
 pub fn upper_bound(p: f64, level: f64) -> f64 {
     let mut lo = p;
     let mut hi = (p + (level / 2.0).sqrt()).min(1.0);
@@ -25,6 +43,14 @@ pub fn upper_bound(p: f64, level: f64) -> f64 {
 
 /// Lower bound min{q ≤ p : KL(p‖q) ≤ level}: 16 bisections on [max(0, p − sqrt(level/2)), p],
 /// returning the lower end of the final bracket.
+///
+/// ```
+/// use rules::anchors::{kl_bernoulli, lower_bound};
+/// // KL(0.6 || q) = 0.05 at q = 0.44233 below 0.6 (solved by hand).
+/// let lb = lower_bound(0.6, 0.05);
+/// assert!((lb - 0.44233).abs() < 1e-5);
+/// assert!(kl_bernoulli(0.6, lb) >= 0.05);
+/// ```
 pub fn lower_bound(p: f64, level: f64) -> f64 {
     let mut hi = p;
     let mut lo = (p - (level / 2.0).sqrt()).clamp(0.0, 1.0);
@@ -40,6 +66,12 @@ pub fn lower_bound(p: f64, level: f64) -> f64 {
 }
 
 /// Exploration rate β(K, t, δ) = u + ln u with u = ln(405.5 · K · t^1.1 / δ).
+///
+/// ```
+/// use rules::anchors::beta;
+/// // u = ln(405.5 * 12 * 3^1.1 / 0.1) = ln(162931.6) = 12.00108; u + ln u = 14.48608.
+/// assert!((beta(12, 3, 0.1) - 14.48608).abs() < 1e-5);
+/// ```
 pub fn beta(n_arms: usize, t: usize, delta: f64) -> f64 {
     let u = (405.5 * n_arms as f64 * (t as f64).powf(1.1) / delta).ln();
     u + u.ln()

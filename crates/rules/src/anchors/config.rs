@@ -4,6 +4,20 @@ use super::error::AnchorError;
 use serde::{Deserialize, Serialize};
 
 /// Anchor search settings (names of anchor-exp 0.0.2.0's `explain_instance` / `anchor_beam`).
+///
+/// ```
+/// use rules::anchors::AnchorConfig;
+/// let c = AnchorConfig::default();
+/// assert_eq!(
+///     (c.threshold, c.delta, c.epsilon, c.batch_size, c.beam_size),
+///     (0.95, 0.1, 0.15, 100, 4)
+/// );
+/// let greedy = AnchorConfig {
+///     beam_size: 1,
+///     ..AnchorConfig::default()
+/// };
+/// assert!(greedy.validate().is_ok());
+/// ```
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct AnchorConfig {
     /// Precision threshold τ: an anchor must have precision ≥ τ with confidence 1 − δ (0.95).
@@ -49,6 +63,13 @@ impl Default for AnchorConfig {
 impl AnchorConfig {
     /// The paper's call: `explain_instance(x, predict, threshold=0.5)` of anchor-exp 0.0.2.0,
     /// whose search is effectively greedy (beam 1); everything else default.
+    ///
+    /// ```
+    /// use rules::anchors::AnchorConfig;
+    /// let p = AnchorConfig::paper();
+    /// assert_eq!((p.threshold, p.beam_size), (0.5, 1));
+    /// assert_eq!(AnchorConfig { threshold: 0.95, beam_size: 4, ..p }, AnchorConfig::default());
+    /// ```
     pub fn paper() -> Self {
         AnchorConfig {
             threshold: 0.5,
@@ -58,6 +79,17 @@ impl AnchorConfig {
     }
 
     /// Checks every value's range.
+    ///
+    /// ```
+    /// use rules::anchors::AnchorConfig;
+    /// assert!(AnchorConfig::paper().validate().is_ok());
+    /// let no_delta = AnchorConfig { delta: 0.0, ..AnchorConfig::default() };
+    /// assert_eq!(
+    ///     no_delta.validate().unwrap_err().to_string(),
+    ///     "anchors setting `delta` = 0 is invalid: a number in (0, 1)"
+    /// );
+    /// assert!(AnchorConfig { batch_size: 0, ..AnchorConfig::default() }.validate().is_err());
+    /// ```
     pub fn validate(&self) -> Result<(), AnchorError> {
         let unit = |name, v: f64, open: bool| {
             let ok = if open {

@@ -45,6 +45,13 @@ impl Quartiles {
 }
 
 /// A cut value as anchor-exp prints it (`%.2f`) and as the paper re-typed it.
+///
+/// ```
+/// use rules::anchors::two_decimals;
+/// assert_eq!(two_decimals(2.675175), 2.68); // '%.2f' % 2.675175
+/// assert_eq!(two_decimals(2.65495), 2.65);
+/// assert_eq!(two_decimals(0.4875), 0.49);
+/// ```
 pub fn two_decimals(v: f64) -> f64 {
     format!("{v:.2}").parse().expect("a formatted float parses")
 }

@@ -1,6 +1,13 @@
 //! Errors of the Anchors explainer and of the local-rule procedure.
 
 /// What went wrong when fitting the explainer, explaining a point or evaluating anchors.
+///
+/// ```
+/// use rules::anchors::{AnchorError, AnchorExplainer};
+/// let err = AnchorExplainer::new(vec!["x".into(), "y".into()], &[1.0, 2.0, 3.0]).unwrap_err();
+/// assert_eq!(err, AnchorError::BadShape { len: 3, n_features: 2 });
+/// assert_eq!(err.to_string(), "training data has 3 values, not a multiple of the 2 features");
+/// ```
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum AnchorError {
     /// No training rows: there is nothing to discretise or sample from.

@@ -44,6 +44,23 @@ pub struct AnchorExplainer {
 }
 
 /// The anchor of one point.
+///
+/// ```
+/// # use rules::anchors::{AnchorConfig, AnchorExplainer};
+/// # let names = vec!["x".to_string(), "noise".to_string()];
+/// # let train: Vec<f64> =
+/// #     (0..40).flat_map(|i| [i as f64 / 40.0, ((i * 7) % 10) as f64]).collect();
+/// # let explainer = AnchorExplainer::new(names, &train).unwrap();
+/// # let model = |row: &[f64]| if row[0] >= 0.5 { 1i8 } else { -1 };
+/// // The explainer and black box of `AnchorExplainer`'s example.
+/// let point = [0.9, 3.0];
+/// let e = explainer.explain(&point, &model, &AnchorConfig::paper(), 7, 0).unwrap();
+/// assert_eq!(e.label, model(&point));
+/// assert!(e.rule.fires(&point)); // an anchor holds on the point it explains
+/// assert_eq!(e.prefix_precision.last(), Some(&e.precision));
+/// assert_eq!(e.prefix_coverage.last(), Some(&e.coverage));
+/// assert_eq!(e.names.len(), e.rule.intervals().len()); // one display term per feature
+/// ```
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Explanation {
     /// The classifier's label of the point (the class the anchor explains).
@@ -70,6 +87,24 @@ pub struct Explanation {
 
 impl Explanation {
     /// The anchor's display as anchor-exp joins it (`a AND b`); empty string for the empty anchor.
+    ///
+    /// ```
+    /// use rules::Rule;
+    /// use rules::anchors::Explanation;
+    /// let e = Explanation {
+    ///     label: 1,
+    ///     rule: Rule::parse("x > 0.4875 and y <= 1", &["x", "y"]).unwrap(),
+    ///     names: vec!["x > 0.49".into(), "y <= 1.00".into()],
+    ///     precision: 1.0,
+    ///     coverage: 0.4,
+    ///     prefix_precision: vec![0.9, 1.0],
+    ///     prefix_coverage: vec![0.5, 0.4],
+    ///     valid: true,
+    ///     n_samples: 300,
+    /// };
+    /// assert_eq!(e.display(), "x > 0.49 AND y <= 1.00");
+    /// assert_eq!(Explanation { names: vec![], ..e }.display(), ""); // the empty anchor
+    /// ```
     pub fn display(&self) -> String {
         self.names.join(" AND ")
     }
@@ -77,6 +112,22 @@ impl Explanation {
 
 impl AnchorExplainer {
     /// Fits the quartile discretiser on `train` (row-major, `names.len()` features per row).
+    ///
+    /// ```
+    /// use rules::anchors::{AnchorError, AnchorExplainer};
+    /// // Column x = 1, 2, 3, 4: numpy's linear quartiles 1.75, 2.5, 3.25 (index 3q of the
+    /// // sorted column).
+    /// let explainer = AnchorExplainer::new(vec!["x".into()], &[1.0, 2.0, 3.0, 4.0]).unwrap();
+    /// assert_eq!(explainer.cuts(0), [1.75, 2.5, 3.25]);
+    /// assert_eq!(
+    ///     AnchorExplainer::new(vec!["x".into()], &[]).unwrap_err(),
+    ///     AnchorError::EmptyTrain
+    /// );
+    /// assert!(matches!(
+    ///     AnchorExplainer::new(vec!["x".into()], &[1.0, f64::NAN]),
+    ///     Err(AnchorError::NonFinite { row: 1, .. })
+    /// ));
+    /// ```
     pub fn new(names: Vec<String>, train: &[f64]) -> Result<Self, AnchorError> {
         let n_features = names.len();
         if n_features == 0 {
@@ -109,21 +160,73 @@ impl AnchorExplainer {
     }
 
     /// The feature names, one per column.
+    ///
+    /// ```
+    /// let explainer =
+    ///     rules::anchors::AnchorExplainer::new(vec!["x".into(), "y".into()], &[1.0, 2.0])
+    ///         .unwrap();
+    /// assert_eq!(explainer.feature_names(), ["x", "y"]);
+    /// ```
     pub fn feature_names(&self) -> &[String] {
         &self.names
     }
 
     /// Number of features (columns).
+    ///
+    /// ```
+    /// let explainer =
+    ///     rules::anchors::AnchorExplainer::new(vec!["x".into(), "y".into()], &[1.0, 2.0])
+    ///         .unwrap();
+    /// assert_eq!(explainer.n_features(), 2);
+    /// ```
     pub fn n_features(&self) -> usize {
         self.names.len()
     }
 
     /// The quartile cuts of feature `j`.
+    ///
+    /// ```
+    /// use rules::anchors::AnchorExplainer;
+    /// // Feature 0 = 1, 2, 3, 4; feature 1 constant: its three quartiles coincide, one cut
+    /// // remains.
+    /// let explainer = AnchorExplainer::new(
+    ///     vec!["x".into(), "c".into()],
+    ///     &[1.0, 5.0, 2.0, 5.0, 3.0, 5.0, 4.0, 5.0],
+    /// )
+    /// .unwrap();
+    /// assert_eq!(explainer.cuts(0), [1.75, 2.5, 3.25]);
+    /// assert_eq!(explainer.cuts(1), [5.0]);
+    /// ```
     pub fn cuts(&self, j: usize) -> &[f64] {
         self.disc.cuts(j)
     }
 
     /// Explains one point with the generator of (seed, `index`).
+    ///
+    /// ```
+    /// use rules::anchors::{AnchorConfig, AnchorError, AnchorExplainer};
+    /// let train: Vec<f64> = (0..20).map(|i| i as f64).collect();
+    /// let explainer = AnchorExplainer::new(vec!["x".into()], &train).unwrap();
+    /// // A black box that labels everything +1: the empty anchor already has precision 1.
+    /// let always_good = |_: &[f64]| 1i8;
+    /// let e = explainer
+    ///     .explain(&[3.0], &always_good, &AnchorConfig::default(), 1, 0)
+    ///     .unwrap();
+    /// assert!(e.rule.is_empty() && e.valid);
+    /// assert_eq!((e.label, e.precision, e.coverage), (1, 1.0, 1.0));
+    /// // The point must have one finite value per feature.
+    /// let err = explainer
+    ///     .explain(&[3.0, 1.0], &always_good, &AnchorConfig::default(), 1, 0)
+    ///     .unwrap_err();
+    /// assert_eq!(
+    ///     err,
+    ///     AnchorError::PointWidth {
+    ///         point: 0,
+    ///         len: 2,
+    ///         n_features: 1
+    ///     }
+    /// );
+    /// ```
     pub fn explain<C: Classifier>(
         &self,
         x: &[f64],
@@ -139,6 +242,28 @@ impl AnchorExplainer {
 
     /// Explains every point (row-major `points`); point i uses the generator of (seed, i). Runs in
     /// parallel (rayon); the result does not depend on the number of threads.
+    ///
+    /// ```
+    /// use rules::anchors::{AnchorConfig, AnchorExplainer};
+    /// let names = vec!["x".to_string(), "noise".to_string()];
+    /// let train: Vec<f64> = (0..40)
+    ///     .flat_map(|i| [i as f64 / 40.0, ((i * 7) % 10) as f64])
+    ///     .collect();
+    /// let explainer = AnchorExplainer::new(names, &train).unwrap();
+    /// let model = |row: &[f64]| if row[0] >= 0.5 { 1i8 } else { -1 };
+    /// let config = AnchorConfig::paper();
+    /// let points = [0.9, 3.0, 0.2, 1.0];
+    /// let many = explainer.explain_many(&points, &model, &config, 7).unwrap();
+    /// assert_eq!(many.len(), 2);
+    /// assert_eq!((many[0].label, many[1].label), (1, -1));
+    /// // Point i is explained with the stream (seed, i), as `explain` with index i.
+    /// assert_eq!(
+    ///     many[1],
+    ///     explainer
+    ///         .explain(&points[2..], &model, &config, 7, 1)
+    ///         .unwrap()
+    /// );
+    /// ```
     pub fn explain_many<C: Classifier>(
         &self,
         points: &[f64],

@@ -9,6 +9,27 @@ use crate::algebra::{Condition, Confusion, FlatRows, Rows, Rule, RuleSet};
 use serde::Serialize;
 
 /// Which thresholds the union uses.
+///
+/// ```
+/// use rules::Rule;
+/// use rules::anchors::Explanation;
+/// use rules::anchors::union::{Thresholds, distinct_anchors};
+/// let explanation = |rule: &str| Explanation {
+///     label: 1,
+///     rule: Rule::parse(rule, &["x"]).unwrap(),
+///     names: vec![],
+///     precision: 1.0,
+///     coverage: 0.5,
+///     prefix_precision: vec![1.0],
+///     prefix_coverage: vec![0.5],
+///     valid: true,
+///     n_samples: 100,
+/// };
+/// // Two anchors that differ only beyond the second decimal (0.4875 prints as 0.49).
+/// let explained = [(0, explanation("x > 0.4875")), (1, explanation("x > 0.49"))];
+/// assert_eq!(distinct_anchors(&explained, Thresholds::Exact).len(), 2);
+/// assert_eq!(distinct_anchors(&explained, Thresholds::TwoDecimals).len(), 1);
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Thresholds {
@@ -19,6 +40,13 @@ pub enum Thresholds {
 }
 
 /// The rule with every threshold rounded to 2 decimals (Python `float('%.2f' % t)`).
+///
+/// ```
+/// use rules::Rule;
+/// use rules::anchors::union::retype_two_decimals;
+/// let rule = Rule::parse("x > 0.4875 and y <= 2.675175", &["x", "y"]).unwrap();
+/// assert_eq!(retype_two_decimals(&rule).to_string(), "x > 0.49 and y <= 2.68");
+/// ```
 pub fn retype_two_decimals(rule: &Rule) -> Rule {
     Rule::new(
         rule.conditions()
@@ -28,6 +56,28 @@ pub fn retype_two_decimals(rule: &Rule) -> Rule {
 }
 
 /// One distinct anchor of the border points.
+///
+/// ```
+/// use rules::Rule;
+/// use rules::anchors::Explanation;
+/// use rules::anchors::union::{Thresholds, distinct_anchors};
+/// let explanation = |precision: f64, coverage: f64, valid: bool| Explanation {
+///     label: 1,
+///     rule: Rule::parse("x > 0.5", &["x"]).unwrap(),
+///     names: vec!["x > 0.50".into()],
+///     precision,
+///     coverage,
+///     prefix_precision: vec![precision],
+///     prefix_coverage: vec![coverage],
+///     valid,
+///     n_samples: 100,
+/// };
+/// let explained = [(3, explanation(1.0, 0.5, true)), (8, explanation(0.5, 0.25, false))];
+/// let d = &distinct_anchors(&explained, Thresholds::Exact)[0];
+/// assert_eq!((d.count, d.valid, d.points.clone()), (2, 1, vec![3, 8]));
+/// assert_eq!((d.precision, d.coverage), (0.75, 0.375)); // (1 + 0.5) / 2, (0.5 + 0.25) / 2
+/// assert_eq!(d.display, "x > 0.50");
+/// ```
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct DistinctAnchor {
     /// The anchor (canonical, with the chosen thresholds).
@@ -50,6 +100,32 @@ pub struct DistinctAnchor {
 /// appearance; two anchors are the same when their canonical rules (with the chosen thresholds)
 /// are equal, whatever the order of their predicates. `explained` pairs a point index with its
 /// explanation.
+///
+/// ```
+/// use rules::Rule;
+/// use rules::anchors::Explanation;
+/// use rules::anchors::union::{Thresholds, distinct_anchors};
+/// let explanation = |label: i8, rule: &str| Explanation {
+///     label,
+///     rule: Rule::parse(rule, &["x", "y"]).unwrap(),
+///     names: vec![],
+///     precision: 1.0,
+///     coverage: 0.5,
+///     prefix_precision: vec![],
+///     prefix_coverage: vec![],
+///     valid: true,
+///     n_samples: 100,
+/// };
+/// let explained = [
+///     (0, explanation(1, "x > 0.5 and y <= 1")),
+///     (1, explanation(1, "true")),      // the empty anchor: skipped
+///     (2, explanation(-1, "x <= 0.2")), // a -1 anchor: skipped
+///     (3, explanation(1, "y <= 1 and x > 0.5")), // the first one again
+/// ];
+/// let anchors = distinct_anchors(&explained, Thresholds::Exact);
+/// assert_eq!(anchors.len(), 1);
+/// assert_eq!(anchors[0].points, [0, 3]);
+/// ```
 pub fn distinct_anchors(
     explained: &[(usize, Explanation)],
     thresholds: Thresholds,
@@ -90,12 +166,45 @@ pub fn distinct_anchors(
 }
 
 /// The logical OR of the distinct anchors.
+///
+/// ```
+/// use rules::Rule;
+/// use rules::anchors::Explanation;
+/// use rules::anchors::union::{Thresholds, distinct_anchors, union_of};
+/// let explanation = |rule: &str| Explanation {
+///     label: 1,
+///     rule: Rule::parse(rule, &["x"]).unwrap(),
+///     names: vec![],
+///     precision: 1.0,
+///     coverage: 0.5,
+///     prefix_precision: vec![],
+///     prefix_coverage: vec![],
+///     valid: true,
+///     n_samples: 100,
+/// };
+/// let explained = [(0, explanation("x > 0.7")), (1, explanation("x <= 0.1"))];
+/// let union = union_of(&distinct_anchors(&explained, Thresholds::Exact));
+/// assert_eq!(union.to_string(), "(x > 0.7) or (x <= 0.1)");
+/// assert_eq!([0.0, 0.5, 0.9].map(|v| union.fires(&[v])), [true, false, true]);
+/// ```
 pub fn union_of(anchors: &[DistinctAnchor]) -> RuleSet {
     RuleSet::new(anchors.iter().map(|a| a.rule.clone()).collect())
 }
 
 /// Metrics of a rule (set) against ±1 labels, positive = +1 (safe / efficient / compliant):
 /// "the rule fires" is the prediction +1.
+///
+/// ```
+/// use rules::{Rule, RuleSet};
+/// use rules::anchors::union::evaluate;
+/// // x = 0.1, 0.6, 0.9, 0.4, 0.8 with labels +1, +1, -1, -1, +1; the union x > 0.5 fires on
+/// // rows 1, 2, 4: TP 2 (rows 1, 4), FP 1 (row 2), TN 1 (row 3), FN 1 (row 0).
+/// let set = RuleSet::new(vec![Rule::parse("x > 0.5", &["x"]).unwrap()]);
+/// let m = evaluate(&set, &[0.1, 0.6, 0.9, 0.4, 0.8], 1, &[1, 1, -1, -1, 1]).unwrap();
+/// let c = m.confusion;
+/// assert_eq!((c.tp, c.fp, c.tn, c.fn_), (2, 1, 1, 1));
+/// assert_eq!((m.coverage, m.error_fpr, m.error_fdr), (2.0 / 3.0, 0.5, 1.0 / 3.0));
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct UnionMetrics {
     /// TP, FP, TN, FN of "the rule fires" against the labels.
@@ -133,6 +242,17 @@ impl UnionMetrics {
 
 /// Evaluates `set` on the rows of `data` (row-major, `n_features` columns) against `labels`
 /// (+1 = positive; any other value, including a region's 0 on a tie, counts as negative).
+///
+/// ```
+/// use rules::{Rule, RuleSet};
+/// use rules::anchors::union::evaluate;
+/// // x = 0.1, 0.6, 0.9, 0.4 with labels +1, +1, -1, 0 (a tie of the region: negative);
+/// // x > 0.5 fires on rows 1 and 2: TP 1, FP 1, TN 1, FN 1.
+/// let set = RuleSet::new(vec![Rule::parse("x > 0.5", &["x"]).unwrap()]);
+/// let m = evaluate(&set, &[0.1, 0.6, 0.9, 0.4], 1, &[1, 1, -1, 0]).unwrap();
+/// assert_eq!((m.precision, m.error_fpr), (0.5, 0.5));
+/// assert!(evaluate(&set, &[0.1, 0.6], 1, &[1]).is_err()); // one label per row
+/// ```
 pub fn evaluate(
     set: &RuleSet,
     data: &[f64],
@@ -161,6 +281,26 @@ pub fn evaluate(
 /// every safe anchor with the upper bounds (`<=`) of every efficient anchor, the tightest bound
 /// per feature kept (the paper writes it `2.68 <= meanEntropy <= 2.75 and ...`; the anchors'
 /// lower bounds are strict, and so is this rule's).
+///
+/// ```
+/// use rules::Rule;
+/// use rules::anchors::union::compliant_rule;
+/// let names = ["meanEntropy", "medianEntropy"];
+/// let parse = |s: &str| Rule::parse(s, &names).unwrap();
+/// // The safe anchors give the lower bounds, the efficient ones the upper bounds.
+/// let safe = [
+///     parse("meanEntropy > 2.68"),
+///     parse("medianEntropy > 2.68 and medianEntropy <= 2.9"),
+/// ];
+/// let efficient = [
+///     parse("meanEntropy <= 2.75 and meanEntropy > 2.1"),
+///     parse("medianEntropy <= 2.75"),
+/// ];
+/// assert_eq!(
+///     compliant_rule(&safe, &efficient).display_interval(Some(2)),
+///     "2.68 < meanEntropy <= 2.75 and 2.68 < medianEntropy <= 2.75"
+/// );
+/// ```
 pub fn compliant_rule(safe: &[Rule], efficient: &[Rule]) -> Rule {
     use crate::algebra::Op;
     let lower = safe

@@ -18,6 +18,33 @@ const FEATURE_THRESHOLD: f64 = 1e-7;
 const EPSILON: f64 = f64::EPSILON;
 
 /// Split criterion.
+///
+/// ```
+/// use rules::skope::cart::{Criterion, Tree, TreeParams};
+/// use rules::skope::numpy_rng::RandR;
+/// // Regression on y = 1, 1, 3, 3: the split between x = 2 and 3 leaves two pure leaves,
+/// // means 1 and 3.
+/// let x: &[f32] = &[1.0, 2.0, 3.0, 4.0];
+/// let params = TreeParams {
+///     criterion: Criterion::SquaredError,
+///     max_depth: None,
+///     min_samples_split: 2,
+///     max_features: 1,
+/// };
+/// let tree = Tree::fit(
+///     &[x],
+///     &[1.0, 1.0, 3.0, 3.0],
+///     &[1.0; 4],
+///     params,
+///     RandR::new(1),
+/// );
+/// let root = &tree.nodes[0];
+/// assert_eq!(
+///     (root.split, root.value, root.impurity),
+///     (Some((0, 2.5)), 2.0, 1.0)
+/// ); // variance 1
+/// assert_eq!((tree.nodes[1].value, tree.nodes[2].value), (1.0, 3.0));
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Criterion {
     /// Gini impurity on two classes {0, 1} (classification tree).
@@ -27,6 +54,34 @@ pub enum Criterion {
 }
 
 /// Growth limits of one tree.
+///
+/// ```
+/// use rules::skope::cart::{Criterion, Tree, TreeParams};
+/// use rules::skope::numpy_rng::RandR;
+/// let x: &[f32] = &[1.0, 2.0, 3.0, 4.0];
+/// let y = [0.0, 1.0, 0.0, 1.0];
+/// let stump = TreeParams {
+///     criterion: Criterion::Gini,
+///     max_depth: Some(1),
+///     min_samples_split: 2,
+///     max_features: 1,
+/// };
+/// assert_eq!(
+///     Tree::fit(&[x], &y, &[1.0; 4], stump, RandR::new(1)).depth(),
+///     1
+/// );
+/// // Nodes with fewer than 5 rows are leaves: the root of 4 rows is not split.
+/// let no_split = TreeParams {
+///     min_samples_split: 5,
+///     ..stump
+/// };
+/// assert_eq!(
+///     Tree::fit(&[x], &y, &[1.0; 4], no_split, RandR::new(1))
+///         .nodes
+///         .len(),
+///     1
+/// );
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct TreeParams {
     /// Gini for a classification tree, squared error for a regression tree.
@@ -40,6 +95,36 @@ pub struct TreeParams {
 }
 
 /// One node; `split` is None for a leaf.
+///
+/// ```
+/// use rules::skope::cart::{Criterion, Tree, TreeParams};
+/// use rules::skope::numpy_rng::RandR;
+/// // Classes 0, 0, 1, 1 at x = 1, 2, 3, 4; the last row has weight 0 (out of the bag).
+/// let x: &[f32] = &[1.0, 2.0, 3.0, 4.0];
+/// let params = TreeParams {
+///     criterion: Criterion::Gini,
+///     max_depth: None,
+///     min_samples_split: 2,
+///     max_features: 1,
+/// };
+/// let tree = Tree::fit(
+///     &[x],
+///     &[0.0, 0.0, 1.0, 1.0],
+///     &[1.0, 1.0, 1.0, 0.0],
+///     params,
+///     RandR::new(1),
+/// );
+/// let root = &tree.nodes[0];
+/// // 3 rows reach the root: Gini 1 - (2/3)^2 - (1/3)^2 = 4/9; class-1 fraction 1/3.
+/// assert_eq!((root.n_samples, root.weighted_n_samples), (3, 3.0));
+/// assert!((root.impurity - 4.0 / 9.0).abs() < 1e-15 && (root.value - 1.0 / 3.0).abs() < 1e-15);
+/// assert_eq!(root.split, Some((0, 2.5)));
+/// let (left, right) = (&tree.nodes[root.left], &tree.nodes[root.right]);
+/// assert_eq!(
+///     (left.n_samples, left.value, right.n_samples, right.value),
+///     (2, 0.0, 1, 1.0)
+/// );
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct Node {
     /// (feature column, threshold): rows with `x <= threshold` go to `left`, others to `right`.
@@ -59,6 +144,28 @@ pub struct Node {
 }
 
 /// A fitted tree; node 0 is the root, nodes are numbered in depth-first (left first) order.
+///
+/// ```
+/// use rules::skope::cart::{Criterion, Tree, TreeParams};
+/// use rules::skope::numpy_rng::RandR;
+/// let x: &[f32] = &[1.0, 2.0, 3.0, 4.0];
+/// let params = TreeParams {
+///     criterion: Criterion::Gini,
+///     max_depth: None,
+///     min_samples_split: 2,
+///     max_features: 1,
+/// };
+/// let tree = Tree::fit(
+///     &[x],
+///     &[0.0, 0.0, 1.0, 1.0],
+///     &[1.0; 4],
+///     params,
+///     RandR::new(1),
+/// );
+/// // Root, then its left child, then its right child (depth-first, left first).
+/// assert_eq!(tree.nodes.len(), 3);
+/// assert_eq!((tree.nodes[0].left, tree.nodes[0].right), (1, 2));
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct Tree {
     /// The nodes, root first.
@@ -294,6 +401,29 @@ impl Tree {
     /// Fits a tree on the rows with positive weight. `x` is column-major float32 (`x[j][i]` =
     /// feature j of row i), `y` and `weights` have one entry per row, `rng` is the splitter's
     /// `rand_r` state (see [`RandR::for_tree_seed`]). Panics on NaN features (callers validate).
+    ///
+    /// ```
+    /// use rules::skope::cart::{Criterion, Tree, TreeParams};
+    /// use rules::skope::numpy_rng::RandR;
+    /// // Two columns; only the second separates the classes 0, 0, 1, 1.
+    /// let (a, b): (&[f32], &[f32]) = (&[5.0, 1.0, 4.0, 2.0], &[0.0, 0.25, 0.75, 1.0]);
+    /// let params = TreeParams {
+    ///     criterion: Criterion::Gini,
+    ///     max_depth: None,
+    ///     min_samples_split: 2,
+    ///     max_features: 2,
+    /// };
+    /// let tree = Tree::fit(
+    ///     &[a, b],
+    ///     &[0.0, 0.0, 1.0, 1.0],
+    ///     &[1.0; 4],
+    ///     params,
+    ///     RandR::new(1),
+    /// );
+    /// // Threshold = midpoint 0.25/2 + 0.75/2 of the two neighbouring values.
+    /// assert_eq!(tree.nodes[0].split, Some((1, 0.5)));
+    /// assert_eq!(tree.depth(), 1);
+    /// ```
     pub fn fit(x: &[&[f32]], y: &[f64], weights: &[f64], params: TreeParams, rng: RandR) -> Tree {
         let n_features = x.len();
         let samples: Vec<usize> = (0..y.len()).filter(|&i| weights[i] != 0.0).collect();
@@ -378,6 +508,30 @@ impl Tree {
     }
 
     /// Leaf reached by a float64 row compared as float32, as scikit-learn's `apply` does.
+    ///
+    /// ```
+    /// use rules::skope::cart::{Criterion, Tree, TreeParams};
+    /// use rules::skope::numpy_rng::RandR;
+    /// let x: &[f32] = &[1.0, 2.0, 3.0, 4.0];
+    /// let params = TreeParams {
+    ///     criterion: Criterion::Gini,
+    ///     max_depth: None,
+    ///     min_samples_split: 2,
+    ///     max_features: 1,
+    /// };
+    /// let tree = Tree::fit(
+    ///     &[x],
+    ///     &[0.0, 0.0, 1.0, 1.0],
+    ///     &[1.0; 4],
+    ///     params,
+    ///     RandR::new(1),
+    /// );
+    /// // Split x <= 2.5: node 1 on the left, node 2 on the right.
+    /// assert_eq!(
+    ///     [0.0, 2.5, 2.6, 10.0].map(|v| tree.apply(&[v])),
+    ///     [1, 1, 2, 2]
+    /// );
+    /// ```
     pub fn apply(&self, row: &[f64]) -> usize {
         let mut k = 0;
         while let Some((f, t)) = self.nodes[k].split {
@@ -391,6 +545,34 @@ impl Tree {
     }
 
     /// Maximum depth of a leaf (0 for a single leaf).
+    ///
+    /// ```
+    /// use rules::skope::cart::{Criterion, Tree, TreeParams};
+    /// use rules::skope::numpy_rng::RandR;
+    /// let x: &[f32] = &[1.0, 2.0, 3.0, 4.0];
+    /// let params = TreeParams {
+    ///     criterion: Criterion::Gini,
+    ///     max_depth: None,
+    ///     min_samples_split: 2,
+    ///     max_features: 1,
+    /// };
+    /// // Classes 0, 1, 0, 1 need more than one split; a pure node is a single leaf.
+    /// assert!(
+    ///     Tree::fit(
+    ///         &[x],
+    ///         &[0.0, 1.0, 0.0, 1.0],
+    ///         &[1.0; 4],
+    ///         params,
+    ///         RandR::new(1)
+    ///     )
+    ///     .depth()
+    ///         >= 2
+    /// );
+    /// assert_eq!(
+    ///     Tree::fit(&[x], &[1.0; 4], &[1.0; 4], params, RandR::new(1)).depth(),
+    ///     0
+    /// );
+    /// ```
     pub fn depth(&self) -> usize {
         fn rec(t: &Tree, k: usize) -> usize {
             match t.nodes[k].split {

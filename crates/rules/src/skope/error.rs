@@ -1,6 +1,29 @@
 //! Errors of SkopeRules fitting and search.
 
 /// Why SkopeRules could not be fitted.
+///
+/// ```
+/// use rules::skope::{SkopeError, SkopeParams, SkopeRules};
+/// let rows = vec![vec![0.0], vec![1.0], vec![2.0], vec![3.0]];
+/// let err = SkopeRules::fit(
+///     &rows,
+///     &[false; 4],
+///     &["x".to_string()],
+///     &SkopeParams::default(),
+/// )
+/// .unwrap_err();
+/// assert_eq!(
+///     err,
+///     SkopeError::OneClass {
+///         positives: 0,
+///         rows: 4
+///     }
+/// );
+/// assert_eq!(
+///     err.to_string(),
+///     "the target class must have both positive and negative rows (got 0 of 4)"
+/// );
+/// ```
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum SkopeError {
     /// The training data has no row.

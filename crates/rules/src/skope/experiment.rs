@@ -10,6 +10,11 @@ use crate::algebra::{Confusion, Rows};
 use serde::Serialize;
 
 /// Which class a model's rules scope (its positive class).
+///
+/// ```
+/// use rules::skope::Target;
+/// assert_eq!((Target::BadOutcome.label(), Target::GoodOutcome.label()), (-1, 1));
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Target {
@@ -21,6 +26,11 @@ pub enum Target {
 
 impl Target {
     /// Snake-case name, as serialised (`"bad_outcome"`, `"good_outcome"`).
+    ///
+    /// ```
+    /// use rules::skope::Target;
+    /// assert_eq!(Target::BadOutcome.name(), "bad_outcome");
+    /// ```
     pub fn name(self) -> &'static str {
         match self {
             Target::BadOutcome => "bad_outcome",
@@ -29,6 +39,14 @@ impl Target {
     }
 
     /// The ±1 label of the target class.
+    ///
+    /// ```
+    /// use rules::skope::Target;
+    /// // The model scoping collisions treats label -1 as its positive class.
+    /// let labels = [1i8, -1, -1, 1];
+    /// let flags: Vec<bool> = labels.iter().map(|&l| l == Target::BadOutcome.label()).collect();
+    /// assert_eq!(flags, [false, true, true, false]);
+    /// ```
     pub fn label(self) -> i8 {
         match self {
             Target::BadOutcome => -1,
@@ -38,6 +56,14 @@ impl Target {
 }
 
 /// Table 1 metrics of one model (positive = its target class) or of their average.
+///
+/// ```
+/// use rules::Confusion;
+/// use rules::skope::TableMetrics;
+/// let m = TableMetrics::from_confusion(3, &Confusion { tp: 6, fp: 2, tn: 9, fn_: 3 });
+/// // Rates of the positive class: TPR + FNR = 1 and FPR + TNR = 1.
+/// assert_eq!((m.tpr + m.fnr, m.fpr + m.tnr), (1.0, 1.0));
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct TableMetrics {
     /// Number of rules (summed for the average row).
@@ -59,6 +85,40 @@ pub struct TableMetrics {
 impl TableMetrics {
     /// The metrics of `c`, each 0 when its denominator is 0
     /// ([`RULE_ZERO_DIVISION`](crate::RULE_ZERO_DIVISION)).
+    ///
+    /// ```
+    /// use rules::Confusion;
+    /// use rules::skope::TableMetrics;
+    /// let m = TableMetrics::from_confusion(
+    ///     3,
+    ///     &Confusion {
+    ///         tp: 6,
+    ///         fp: 2,
+    ///         tn: 9,
+    ///         fn_: 3,
+    ///     },
+    /// );
+    /// // N = 20: ACC = 15/20, F1 = 12/17, TPR = 6/9, FPR = 2/11, FNR = 3/9, TNR = 9/11.
+    /// assert_eq!((m.n_rules, m.acc, m.f1), (3, 0.75, 12.0 / 17.0));
+    /// assert_eq!(
+    ///     (m.tpr, m.fpr, m.fnr, m.tnr),
+    ///     (2.0 / 3.0, 2.0 / 11.0, 1.0 / 3.0, 9.0 / 11.0)
+    /// );
+    /// // No positive row in the test set: TPR is 0/0 = 0.
+    /// assert_eq!(
+    ///     TableMetrics::from_confusion(
+    ///         0,
+    ///         &Confusion {
+    ///             tp: 0,
+    ///             fp: 1,
+    ///             tn: 4,
+    ///             fn_: 0
+    ///         }
+    ///     )
+    ///     .tpr,
+    ///     0.0
+    /// );
+    /// ```
     pub fn from_confusion(n_rules: usize, c: &Confusion) -> Self {
         TableMetrics {
             n_rules,
@@ -72,6 +132,31 @@ impl TableMetrics {
     }
 
     /// The paper's Table 1 row: metrics averaged, rule counts summed.
+    ///
+    /// ```
+    /// use rules::Confusion;
+    /// use rules::skope::TableMetrics;
+    /// let a = TableMetrics::from_confusion(
+    ///     2,
+    ///     &Confusion {
+    ///         tp: 3,
+    ///         fp: 1,
+    ///         tn: 3,
+    ///         fn_: 1,
+    ///     },
+    /// ); // ACC 6/8
+    /// let b = TableMetrics::from_confusion(
+    ///     5,
+    ///     &Confusion {
+    ///         tp: 1,
+    ///         fp: 3,
+    ///         tn: 1,
+    ///         fn_: 3,
+    ///     },
+    /// ); // ACC 2/8
+    /// let avg = TableMetrics::average(&a, &b);
+    /// assert_eq!((avg.n_rules, avg.acc), (7, 0.5)); // 2 + 5 rules, (0.75 + 0.25) / 2
+    /// ```
     pub fn average(a: &Self, b: &Self) -> Self {
         let m = |x: f64, y: f64| (x + y) / 2.0;
         TableMetrics {
@@ -87,6 +172,38 @@ impl TableMetrics {
 }
 
 /// One searched model and its test evaluation.
+///
+/// ```
+/// # use rules::skope::{SearchParams, SearchSpace, SkopeParams, run_experiment};
+/// # let names = vec!["x".to_string()];
+/// # let train: Vec<Vec<f64>> = (0..30).map(|i| vec![i as f64]).collect();
+/// # let train_y: Vec<i8> = (0..30).map(|i| if i >= 10 { 1 } else { -1 }).collect();
+/// # let test: Vec<Vec<f64>> = (0..10).map(|i| vec![i as f64 * 3.0 + 0.5]).collect();
+/// # let test_y: Vec<i8> = test
+/// #     .iter()
+/// #     .map(|r| if r[0] >= 10.0 { 1 } else { -1 })
+/// #     .collect();
+/// # let space = SearchSpace {
+/// #     n_estimators: vec![5],
+/// #     max_depth_duplication: vec![None],
+/// #     precision_min: vec![0.5],
+/// # };
+/// # let params = SearchParams {
+/// #     base: SkopeParams::default(),
+/// #     space,
+/// #     n_iter: 1,
+/// #     folds: 3,
+/// #     search_seed: 25,
+/// # };
+/// use rules::skope::Target;
+/// // The data of `run_experiment`'s example.
+/// let report = run_experiment(&train, &train_y, &test, &test_y, &names, &params).unwrap();
+/// let bad = &report.bad_outcome;
+/// assert_eq!(bad.target, Target::BadOutcome);
+/// // Its test counts have label -1 as positive: 4 test rows (x = 0.5, 3.5, 6.5, 9.5) are -1.
+/// assert_eq!(bad.test.tp + bad.test.fn_, 4);
+/// assert_eq!(bad.metrics.n_rules, bad.search.model.rules.len());
+/// ```
 #[derive(Debug, Clone, Serialize)]
 pub struct ModelReport {
     /// The class the model's rules scope (its positive class).
@@ -100,6 +217,35 @@ pub struct ModelReport {
 }
 
 /// Both models and the averaged row.
+///
+/// ```
+/// # use rules::skope::{SearchParams, SearchSpace, SkopeParams, run_experiment};
+/// # let names = vec!["x".to_string()];
+/// # let train: Vec<Vec<f64>> = (0..30).map(|i| vec![i as f64]).collect();
+/// # let train_y: Vec<i8> = (0..30).map(|i| if i >= 10 { 1 } else { -1 }).collect();
+/// # let test: Vec<Vec<f64>> = (0..10).map(|i| vec![i as f64 * 3.0 + 0.5]).collect();
+/// # let test_y: Vec<i8> = test
+/// #     .iter()
+/// #     .map(|r| if r[0] >= 10.0 { 1 } else { -1 })
+/// #     .collect();
+/// # let space = SearchSpace {
+/// #     n_estimators: vec![5],
+/// #     max_depth_duplication: vec![None],
+/// #     precision_min: vec![0.5],
+/// # };
+/// # let params = SearchParams {
+/// #     base: SkopeParams::default(),
+/// #     space,
+/// #     n_iter: 1,
+/// #     folds: 3,
+/// #     search_seed: 25,
+/// # };
+/// // The data of `run_experiment`'s example.
+/// let report = run_experiment(&train, &train_y, &test, &test_y, &names, &params).unwrap();
+/// let (bad, good) = (&report.bad_outcome.metrics, &report.good_outcome.metrics);
+/// assert_eq!(report.average.n_rules, bad.n_rules + good.n_rules);
+/// assert_eq!(report.average.acc, (bad.acc + good.acc) / 2.0);
+/// ```
 #[derive(Debug, Clone, Serialize)]
 pub struct ExperimentReport {
     /// The model scoping label −1.
@@ -111,6 +257,39 @@ pub struct ExperimentReport {
 }
 
 /// Runs the experiment on ±1 labels (+1 = good outcome).
+///
+/// ```
+/// use rules::skope::{SearchParams, SearchSpace, SkopeParams, run_experiment};
+/// // Training x = 0..29, +1 (good outcome) from x = 10; test x = 0.5, 3.5, ..., 27.5.
+/// let names = vec!["x".to_string()];
+/// let train: Vec<Vec<f64>> = (0..30).map(|i| vec![i as f64]).collect();
+/// let train_y: Vec<i8> = (0..30).map(|i| if i >= 10 { 1 } else { -1 }).collect();
+/// let test: Vec<Vec<f64>> = (0..10).map(|i| vec![i as f64 * 3.0 + 0.5]).collect();
+/// let test_y: Vec<i8> = test
+///     .iter()
+///     .map(|r| if r[0] >= 10.0 { 1 } else { -1 })
+///     .collect();
+/// // A one-configuration search with 3 folds keeps the example small.
+/// let space = SearchSpace {
+///     n_estimators: vec![5],
+///     max_depth_duplication: vec![None],
+///     precision_min: vec![0.5],
+/// };
+/// let params = SearchParams {
+///     base: SkopeParams::default(),
+///     space,
+///     n_iter: 1,
+///     folds: 3,
+///     search_seed: 25,
+/// };
+/// let report = run_experiment(&train, &train_y, &test, &test_y, &names, &params).unwrap();
+/// // Each model's test counts cover the 10 test rows; its positives are its target class
+/// // (4 rows are -1, 6 are +1).
+/// for (m, positives) in [(&report.bad_outcome, 4), (&report.good_outcome, 6)] {
+///     assert_eq!(m.test.n(), 10);
+///     assert_eq!(m.test.tp + m.test.fn_, positives);
+/// }
+/// ```
 pub fn run_experiment<R: Rows + Sync + ?Sized>(
     train_x: &R,
     train_y: &[i8],

@@ -64,6 +64,19 @@ fn validate(x: &Matrix, y: &[bool]) -> Result<(), SkopeError> {
 
 impl SkopeRules {
     /// Fits on rows `x` (named columns) with target flags `y` (`true` = the class the rules scope).
+    ///
+    /// ```
+    /// use rules::skope::{SkopeParams, SkopeRules};
+    /// let names = vec!["x".to_string(), "noise".to_string()];
+    /// let rows: Vec<Vec<f64>> = (0..40).map(|i| vec![i as f64, ((i * 7) % 10) as f64]).collect();
+    /// let y: Vec<bool> = rows.iter().map(|r| r[0] >= 20.0).collect();
+    /// let params = SkopeParams { precision_min: 0.8, recall_min: 0.3, ..SkopeParams::default() };
+    /// let model = SkopeRules::fit(&rows, &y, &names, &params).unwrap();
+    /// // Every kept rule passed both thresholds; the best F1 comes first.
+    /// assert!(model.rules.iter().all(|r| r.precision >= 0.8 && r.recall >= 0.3));
+    /// assert!(model.rules.windows(2).all(|w| w[0].f1() >= w[1].f1()));
+    /// assert!(SkopeRules::fit(&rows, &y[..10], &names, &params).is_err()); // one label per row
+    /// ```
     pub fn fit<R: Rows + ?Sized>(
         x: &R,
         y: &[bool],
@@ -131,16 +144,70 @@ impl SkopeRules {
     }
 
     /// The kept rules as an OR.
+    ///
+    /// ```
+    /// use rules::Rule;
+    /// use rules::skope::{ScoredRule, SkopeRules};
+    /// let scored = |rule: &str, precision: f64| ScoredRule {
+    ///     rule: Rule::parse(rule, &["x"]).unwrap(),
+    ///     precision,
+    ///     recall: 0.5,
+    ///     support: 1,
+    ///     always_col: None,
+    /// };
+    /// let model = SkopeRules {
+    ///     rules: vec![scored("x > 5", 0.9), scored("x <= 1", 0.6)],
+    ///     feature_names: vec!["x".into()],
+    /// };
+    /// assert_eq!(model.rule_set().to_string(), "(x > 5.0) or (x <= 1.0)");
+    /// ```
     pub fn rule_set(&self) -> RuleSet {
         RuleSet::new(self.rules.iter().map(|r| r.rule.clone()).collect())
     }
 
     /// `true` iff at least one kept rule fires (skope-rules `predict`).
+    ///
+    /// ```
+    /// use rules::Rule;
+    /// use rules::skope::{ScoredRule, SkopeRules};
+    /// let scored = |rule: &str, precision: f64| ScoredRule {
+    ///     rule: Rule::parse(rule, &["x"]).unwrap(),
+    ///     precision,
+    ///     recall: 0.5,
+    ///     support: 1,
+    ///     always_col: None,
+    /// };
+    /// let model = SkopeRules {
+    ///     rules: vec![scored("x > 5", 0.9), scored("x <= 1", 0.6)],
+    ///     feature_names: vec!["x".into()],
+    /// };
+    /// let rows = vec![vec![0.0], vec![3.0], vec![7.0]];
+    /// assert_eq!(model.predict(&rows).unwrap(), [true, false, true]);
+    /// ```
     pub fn predict<R: Rows + ?Sized>(&self, x: &R) -> Result<Vec<bool>, RuleError> {
         self.rule_set().evaluate(x)
     }
 
     /// Sum of the precisions of the firing rules (skope-rules `decision_function`).
+    ///
+    /// ```
+    /// use rules::Rule;
+    /// use rules::skope::{ScoredRule, SkopeRules};
+    /// let scored = |rule: &str, precision: f64| ScoredRule {
+    ///     rule: Rule::parse(rule, &["x"]).unwrap(),
+    ///     precision,
+    ///     recall: 0.5,
+    ///     support: 1,
+    ///     always_col: None,
+    /// };
+    /// let model = SkopeRules {
+    ///     rules: vec![scored("x > 5", 0.75), scored("x > 8", 0.5), scored("x <= 1", 0.25)],
+    ///     feature_names: vec!["x".into()],
+    /// };
+    /// // x = 0: only `x <= 1` fires; x = 3: none; x = 9: `x > 5` and `x > 8`, 0.75 + 0.5.
+    /// let rows = vec![vec![0.0], vec![3.0], vec![9.0]];
+    /// assert_eq!(model.decision_function(&rows).unwrap(), [0.25, 0.0, 1.25]);
+    /// ```
     pub fn decision_function<R: Rows + ?Sized>(&self, x: &R) -> Result<Vec<f64>, RuleError> {
         let set = self.rule_set();
         if let Some(w) = x.width()? {

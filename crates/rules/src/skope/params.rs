@@ -1,6 +1,29 @@
 //! SkopeRules hyper-parameters (skope-rules 1.0.1 names and defaults).
 
 /// How each tree's rules are scored.
+///
+/// ```
+/// use rules::skope::{OobMode, SkopeParams, SkopeRules};
+/// assert_eq!(SkopeParams::default().oob, OobMode::OutOfBag);
+/// let names = vec!["x".to_string(), "noise".to_string()];
+/// let rows: Vec<Vec<f64>> = (0..40)
+///     .map(|i| vec![i as f64, ((i * 7) % 10) as f64])
+///     .collect();
+/// let y: Vec<bool> = rows.iter().map(|r| r[0] >= 20.0).collect();
+/// // The paper's build scores each tree's rules on mirrored rows instead; the thresholds still
+/// // hold.
+/// let paper = SkopeParams {
+///     oob: OobMode::PaperMirror,
+///     ..SkopeParams::default()
+/// };
+/// let model = SkopeRules::fit(&rows, &y, &names, &paper).unwrap();
+/// assert!(
+///     model
+///         .rules
+///         .iter()
+///         .all(|r| r.precision >= 0.5 && r.recall >= 0.01)
+/// );
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum OobMode {
     /// On the tree's true out-of-bag rows (what the algorithm intends; skope-rules master).
@@ -13,6 +36,20 @@ pub enum OobMode {
 }
 
 /// Rows drawn per tree.
+///
+/// ```
+/// use rules::skope::{MaxSamples, SkopeError, SkopeParams, SkopeRules};
+/// let names = vec!["x".to_string()];
+/// let rows: Vec<Vec<f64>> = (0..20).map(|i| vec![i as f64]).collect();
+/// let y: Vec<bool> = (0..20).map(|i| i >= 10).collect();
+/// let counted = SkopeParams { max_samples: MaxSamples::Count(12), ..SkopeParams::default() };
+/// assert!(SkopeRules::fit(&rows, &y, &names, &counted).is_ok());
+/// let too_many = SkopeParams { max_samples: MaxSamples::Fraction(1.5), ..SkopeParams::default() };
+/// assert_eq!(
+///     SkopeRules::fit(&rows, &y, &names, &too_many).unwrap_err(),
+///     SkopeError::Param("max_samples must be in (0, 1], got 1.5".into())
+/// );
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum MaxSamples {
     /// `floor(fraction · n)`, fraction in (0, 1].
@@ -22,6 +59,19 @@ pub enum MaxSamples {
 }
 
 /// Hyper-parameters; `Default` gives skope-rules' defaults with `random_state = 12` (the paper's).
+///
+/// ```
+/// use rules::skope::{MaxSamples, OobMode, SkopeParams};
+/// let p = SkopeParams::default();
+/// assert_eq!(
+///     (p.precision_min, p.recall_min, p.n_estimators, p.seed),
+///     (0.5, 0.01, 10, 12)
+/// );
+/// assert_eq!(
+///     (p.max_samples, p.max_depths, p.oob),
+///     (MaxSamples::Fraction(0.8), vec![Some(3)], OobMode::OutOfBag)
+/// );
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct SkopeParams {
     /// Keep a rule only if its (averaged-per-tree) OOB precision ≥ this.

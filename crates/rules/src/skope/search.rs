@@ -14,6 +14,17 @@ use rayon::prelude::*;
 use serde::Serialize;
 
 /// Values tried for each searched parameter (a scikit-learn grid of lists).
+///
+/// ```
+/// use rules::skope::{SearchSpace, sample_configs};
+/// let space = SearchSpace {
+///     n_estimators: vec![10, 50],
+///     max_depth_duplication: vec![None],
+///     precision_min: vec![0.5, 0.9],
+/// };
+/// // 2 * 1 * 2 = 4 entries; asking for more gives each once.
+/// assert_eq!(sample_configs(&space, 10, 25).len(), 4);
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct SearchSpace {
     /// Values of [`SkopeParams::n_estimators`].
@@ -26,6 +37,15 @@ pub struct SearchSpace {
 
 impl SearchSpace {
     /// The paper's grid: {10, 50, 100} × {2, 3, 5, 7} × {0.5, …, 0.9}.
+    ///
+    /// ```
+    /// use rules::skope::{SearchSpace, sample_configs};
+    /// let space = SearchSpace::paper();
+    /// assert_eq!(space.n_estimators, [10, 50, 100]);
+    /// assert_eq!(space.precision_min, [0.5, 0.6, 0.7, 0.8, 0.9]);
+    /// // 3 * 4 * 5 = 60 entries in all.
+    /// assert_eq!(sample_configs(&space, 100, 25).len(), 60);
+    /// ```
     pub fn paper() -> Self {
         SearchSpace {
             n_estimators: vec![10, 50, 100],
@@ -51,6 +71,21 @@ impl SearchSpace {
 }
 
 /// One searched configuration.
+///
+/// ```
+/// use rules::skope::{Config, SearchSpace, sample_configs};
+/// let space = SearchSpace {
+///     n_estimators: vec![10],
+///     max_depth_duplication: vec![Some(2)],
+///     precision_min: vec![0.7],
+/// };
+/// let only = Config {
+///     n_estimators: 10,
+///     max_depth_duplication: Some(2),
+///     precision_min: 0.7,
+/// };
+/// assert_eq!(sample_configs(&space, 1, 0), [only]);
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Config {
     /// See [`SkopeParams::n_estimators`].
@@ -73,6 +108,13 @@ impl Config {
 }
 
 /// Search settings; `Default` is the paper's.
+///
+/// ```
+/// use rules::skope::{SearchParams, SearchSpace};
+/// let p = SearchParams::default();
+/// assert_eq!((p.n_iter, p.folds, p.search_seed), (10, 5, 25));
+/// assert_eq!(p.space, SearchSpace::paper());
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct SearchParams {
     /// Everything not searched (seed 12, max_depth 3, …).
@@ -101,6 +143,31 @@ impl Default for SearchParams {
 
 /// Result of a search: the sampled configurations with their mean fold F1 (NaN when a fold could
 /// not be fitted), the chosen one and the refitted model.
+///
+/// ```
+/// # use rules::skope::{SearchParams, SearchSpace, SkopeParams, search};
+/// # let names = vec!["x".to_string()];
+/// # let rows: Vec<Vec<f64>> = (0..30).map(|i| vec![i as f64]).collect();
+/// # let y: Vec<bool> = (0..30).map(|i| i >= 10).collect();
+/// # let space = SearchSpace {
+/// #     n_estimators: vec![5],
+/// #     max_depth_duplication: vec![None, Some(2)],
+/// #     precision_min: vec![0.5, 0.9],
+/// # };
+/// # let params = SearchParams {
+/// #     base: SkopeParams::default(),
+/// #     space,
+/// #     n_iter: 4,
+/// #     folds: 3,
+/// #     search_seed: 25,
+/// # };
+/// // The data of `search`'s example.
+/// let result = search(&rows, &y, &names, &params).unwrap();
+/// assert_eq!(result.cv_mean_f1.len(), result.configs.len());
+/// // The refitted model uses the chosen configuration.
+/// let best = result.configs[result.best];
+/// assert!(result.model.rules.iter().all(|r| r.precision >= best.precision_min));
+/// ```
 #[derive(Debug, Clone, Serialize)]
 pub struct SearchResult {
     /// The sampled configurations, in sampling order.
@@ -116,6 +183,23 @@ pub struct SearchResult {
 
 /// scikit-learn's `ParameterSampler` on a grid of lists: `n_iter` distinct grid entries drawn
 /// with `sample_without_replacement(grid size, n_iter, RandomState(seed))`.
+///
+/// ```
+/// use rules::skope::{SearchSpace, sample_configs};
+/// let space = SearchSpace {
+///     n_estimators: vec![10, 50],
+///     max_depth_duplication: vec![Some(2)],
+///     precision_min: vec![0.5, 0.9],
+/// };
+/// // Drawing all 4 entries is the identity sample, so the grid order shows: keys sorted by name
+/// // (max_depth_duplication, n_estimators, precision_min), the last cycling fastest.
+/// let configs = sample_configs(&space, 4, 25);
+/// let order: Vec<(usize, f64)> = configs
+///     .iter()
+///     .map(|c| (c.n_estimators, c.precision_min))
+///     .collect();
+/// assert_eq!(order, [(10, 0.5), (10, 0.9), (50, 0.5), (50, 0.9)]);
+/// ```
 pub fn sample_configs(space: &SearchSpace, n_iter: usize, seed: u32) -> Vec<Config> {
     let size = space.size();
     let mut rs = NumpyRandomState::new(seed);
@@ -126,6 +210,12 @@ pub fn sample_configs(space: &SearchSpace, n_iter: usize, seed: u32) -> Vec<Conf
 }
 
 /// Unshuffled K-fold test ranges (the first n mod k folds get one extra row).
+///
+/// ```
+/// use rules::skope::kfold;
+/// // 10 rows in 3 folds: 10 mod 3 = 1, so the first fold gets 4 rows.
+/// assert_eq!(kfold(10, 3), [0..4, 4..7, 7..10]);
+/// ```
 pub fn kfold(n: usize, k: usize) -> Vec<std::ops::Range<usize>> {
     let mut out = Vec::with_capacity(k);
     let mut start = 0;
@@ -167,6 +257,32 @@ fn f1(pred: &[bool], truth: &[bool]) -> f64 {
 }
 
 /// Runs the search on rows `x` with target flags `y` and refits the best configuration.
+///
+/// ```
+/// use rules::skope::{SearchParams, SearchSpace, SkopeParams, search};
+/// // x = 0..29, target x >= 10; a 2 x 2 grid (searched in full) and 3 folds keep it small.
+/// let names = vec!["x".to_string()];
+/// let rows: Vec<Vec<f64>> = (0..30).map(|i| vec![i as f64]).collect();
+/// let y: Vec<bool> = (0..30).map(|i| i >= 10).collect();
+/// let space = SearchSpace {
+///     n_estimators: vec![5],
+///     max_depth_duplication: vec![None, Some(2)],
+///     precision_min: vec![0.5, 0.9],
+/// };
+/// let params = SearchParams {
+///     base: SkopeParams::default(),
+///     space,
+///     n_iter: 4,
+///     folds: 3,
+///     search_seed: 25,
+/// };
+/// let result = search(&rows, &y, &names, &params).unwrap();
+/// assert_eq!(result.configs.len(), 4);
+/// // The chosen configuration has the largest mean fold F1.
+/// let best = result.cv_mean_f1[result.best];
+/// assert!(result.cv_mean_f1.iter().all(|&f| f.is_nan() || f <= best));
+/// assert!(search(&rows, &y, &names, &SearchParams { folds: 1, ..params }).is_err()); // >= 2 folds
+/// ```
 pub fn search<R: Rows + ?Sized>(
     x: &R,
     y: &[bool],
