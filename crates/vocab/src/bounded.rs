@@ -53,12 +53,13 @@ pub fn available_memory() -> Option<u64> {
 /// assert_eq!(err.to_string(), "line 1 is longer than 16 bytes: not a text table");
 /// // Any input stops at the size bound.
 /// let err = Bounded::binary(std::io::repeat(7), 100).read_to_end(&mut Vec::new()).unwrap_err();
-/// assert!(err.to_string().starts_with("more than 100 bytes"));
+/// assert_eq!(err.to_string(), "more than 100 bytes, the most one input may have here");
 /// ```
 pub struct Bounded<R> {
     inner: R,
     max_line: Option<u64>,
     max_total: u64,
+    default_total: bool,
     total: u64,
     line_len: u64,
     line: u64,
@@ -84,6 +85,7 @@ impl<R: Read> Bounded<R> {
             inner,
             max_line: Some(max_line),
             max_total,
+            default_total: false,
             total: 0,
             line_len: 0,
             line: 1,
@@ -100,7 +102,10 @@ impl<R: Read> Bounded<R> {
     /// assert_eq!(text.lines().count(), 2);
     /// ```
     pub fn text_default(inner: R) -> Self {
-        Bounded::text(inner, MAX_LINE_BYTES, input_budget())
+        Bounded {
+            default_total: true,
+            ..Bounded::text(inner, MAX_LINE_BYTES, input_budget())
+        }
     }
 
     /// Binary (or one-line) input: `max_total` bytes in all.
@@ -119,6 +124,7 @@ impl<R: Read> Bounded<R> {
             inner,
             max_line: None,
             max_total,
+            default_total: false,
             total: 0,
             line_len: 0,
             line: 1,
@@ -135,7 +141,10 @@ impl<R: Read> Bounded<R> {
     /// assert_eq!(out, [0, 1, 2]);
     /// ```
     pub fn binary_default(inner: R) -> Self {
-        Bounded::binary(inner, input_budget())
+        Bounded {
+            default_total: true,
+            ..Bounded::binary(inner, input_budget())
+        }
     }
 }
 
@@ -147,8 +156,13 @@ impl<R: Read> Read for Bounded<R> {
             return Err(io::Error::new(
                 io::ErrorKind::InvalidData,
                 format!(
-                    "more than {} bytes, the most one input may have here (a quarter of the available memory)",
-                    self.max_total
+                    "more than {} bytes, the most one input may have here{}",
+                    self.max_total,
+                    if self.default_total {
+                        " (a quarter of the available memory)"
+                    } else {
+                        ""
+                    }
                 ),
             ));
         }

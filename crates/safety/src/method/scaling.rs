@@ -122,10 +122,15 @@ pub(super) fn check_calibration_scores(scores: &[f64], y: &[i8]) -> Result<()> {
     Ok(())
 }
 
-/// ln BinomialCDF(k; n, p), summed in log space (exact up to rounding for any n).
+/// ln BinomialCDF(k; n, p), summed in log space (exact up to rounding for any n), for
+/// 0 <= p <= 1 (p = 0: CDF 1; p = 1: CDF 0 below n, 1 at n).
 ///
 /// ```
 /// use safety::scaling::ln_binomial_cdf;
+/// // The degenerate ends: X = 0 always for p = 0, X = n always for p = 1.
+/// assert_eq!(ln_binomial_cdf(0, 3, 0.0), 0.0);
+/// assert_eq!(ln_binomial_cdf(1, 3, 1.0), f64::NEG_INFINITY);
+/// assert_eq!(ln_binomial_cdf(3, 3, 1.0), 0.0);
 /// // Binomial(3, 1/2): P(X <= 0) = 1/8, P(X <= 1) = 1/8 + 3/8 = 1/2, P(X <= 3) = 1.
 /// assert!((ln_binomial_cdf(0, 3, 0.5) - 0.125f64.ln()).abs() < 1e-12);
 /// assert!((ln_binomial_cdf(1, 3, 0.5) - 0.5f64.ln()).abs() < 1e-12);
@@ -133,6 +138,12 @@ pub(super) fn check_calibration_scores(scores: &[f64], y: &[i8]) -> Result<()> {
 /// ```
 pub fn ln_binomial_cdf(k: usize, n: usize, p: f64) -> f64 {
     let k = k.min(n);
+    if p <= 0.0 {
+        return 0.0;
+    }
+    if p >= 1.0 {
+        return if k == n { 0.0 } else { f64::NEG_INFINITY };
+    }
     let ln_odds = p.ln() - (-p).ln_1p();
     let mut ln_pmf = n as f64 * (-p).ln_1p();
     let mut ln_cdf = ln_pmf;
