@@ -3,13 +3,33 @@
 //! Confusion counts are on the test part; positive = +1 = the good outcome unless a type says
 //! otherwise (SkopeRules: positive = the model's target class).
 
-/// A stage's output, or why it is missing.
-#[derive(Debug, Clone)]
+/// A stage's output, or why it is missing: not run by design, or failed.
+///
+/// *Not run by design* means the data cannot support the stage (too few calibration points for
+/// the PS / CP guarantee, a part with a single class, no border point to explain, ...) or a stage
+/// it needs was not run by design; a reproduction with such stages is complete (exit 0), and its
+/// summary lists them. *Failed* means an error (a corrupt input read late, an internal error) or
+/// a stage it needs failed; a reproduction with a failed stage is incomplete (the CLI exits 1 and
+/// does not publish the report). Both reasons are shown in the report as `not run: <reason>`,
+/// where a stage that failed itself starts its reason with `failed: `.
+///
+/// ```
+/// use pipeline::results::{Missing, Stage};
+/// let s: Stage<u32> = Stage::from_result(Err(Missing::NotRun("calibration set too small".into())));
+/// assert!(!s.is_failed());
+/// assert_eq!(s.reason(), "calibration set too small");
+/// let f: Stage<u32> = Missing::Failed("failed: bad file".into()).into_stage();
+/// assert!(f.is_failed() && f.as_done().is_none());
+/// ```
+#[derive(Debug, Clone, PartialEq)]
 pub enum Stage<T> {
     /// It ran and produced this.
     Done(T),
-    /// It did not run, for this reason.
+    /// It did not run, by design, for this reason (shown as "not run: <reason>").
     NotRun(String),
+    /// It failed, or a stage it needs failed; the reason as shown after "not run: " (a stage's
+    /// own failure reads "failed: <error>").
+    Failed(String),
 }
 
 impl<T> Stage<T> {
@@ -17,17 +37,94 @@ impl<T> Stage<T> {
     pub fn as_done(&self) -> Option<&T> {
         match self {
             Stage::Done(t) => Some(t),
-            Stage::NotRun(_) => None,
+            Stage::NotRun(_) | Stage::Failed(_) => None,
         }
     }
 
-    /// The reason it did not run, or "" when done.
+    /// The reason it did not run (either kind), or "" when done.
     pub fn reason(&self) -> &str {
         match self {
             Stage::Done(_) => "",
-            Stage::NotRun(r) => r,
+            Stage::NotRun(r) | Stage::Failed(r) => r,
         }
     }
+
+    /// True when it failed (an error, not a lack of data).
+    pub fn is_failed(&self) -> bool {
+        matches!(self, Stage::Failed(_))
+    }
+
+    /// Why it is missing, or `None` when done.
+    pub fn missing(&self) -> Option<Missing> {
+        match self {
+            Stage::Done(_) => None,
+            Stage::NotRun(r) => Some(Missing::NotRun(r.clone())),
+            Stage::Failed(r) => Some(Missing::Failed(r.clone())),
+        }
+    }
+
+    /// `Done` from `Ok`, else the kind and reason of the error.
+    pub fn from_result(r: std::result::Result<T, Missing>) -> Stage<T> {
+        match r {
+            Ok(t) => Stage::Done(t),
+            Err(m) => m.into_stage(),
+        }
+    }
+}
+
+/// Why a stage produced nothing: not run by design, or failed (see [`Stage`]).
+///
+/// ```
+/// use pipeline::results::Missing;
+/// let m = Missing::Failed("failed: bad file".into());
+/// assert_eq!(m.after("no SVM: "), Missing::Failed("no SVM: failed: bad file".into()));
+/// assert_eq!(m.reason(), "failed: bad file");
+/// ```
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum Missing {
+    /// Not run by design (the data cannot support it), with the reason as shown.
+    NotRun(String),
+    /// Failed, with the reason as shown.
+    Failed(String),
+}
+
+impl Missing {
+    /// The reason as shown after "not run: ".
+    pub fn reason(&self) -> &str {
+        match self {
+            Missing::NotRun(r) | Missing::Failed(r) => r,
+        }
+    }
+
+    /// True for [`Missing::Failed`].
+    pub fn is_failed(&self) -> bool {
+        matches!(self, Missing::Failed(_))
+    }
+
+    /// The same kind for a stage that needed this one: `prefix` followed by this reason.
+    pub fn after(&self, prefix: &str) -> Missing {
+        match self {
+            Missing::NotRun(r) => Missing::NotRun(format!("{prefix}{r}")),
+            Missing::Failed(r) => Missing::Failed(format!("{prefix}{r}")),
+        }
+    }
+
+    /// As a stage result of any type.
+    pub fn into_stage<T>(self) -> Stage<T> {
+        match self {
+            Missing::NotRun(r) => Stage::NotRun(r),
+            Missing::Failed(r) => Stage::Failed(r),
+        }
+    }
+}
+
+/// A stage that produced nothing, named for the end-of-run summary.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Unfinished {
+    /// Which stage, e.g. "SVM / PS / CP regions (safe / topological)".
+    pub stage: String,
+    /// Why, and whether it failed.
+    pub why: Missing,
 }
 
 /// The prediction target: +1 = safe (no collision), efficient (no deadlock), compliant (neither).
@@ -216,6 +313,40 @@ pub struct Results {
 }
 
 impl Results {
+    /// Every stage that produced nothing, in report order: per experiment SkopeRules, regions and
+    /// Anchors, then the compliant rule.
+    ///
+    /// ```
+    /// use pipeline::results::{Results, Stage};
+    /// let r = Results {
+    ///     source: "test".into(),
+    ///     compat_paper: false,
+    ///     experiments: vec![],
+    ///     compliant_rules: Stage::NotRun("needs the anchors".into()),
+    ///     gaps: vec![],
+    /// };
+    /// let u = r.unfinished();
+    /// assert_eq!(u.len(), 1);
+    /// assert_eq!(u[0].stage, "compliant rule");
+    /// assert!(!u[0].why.is_failed());
+    /// ```
+    pub fn unfinished(&self) -> Vec<Unfinished> {
+        let mut out = Vec::new();
+        let mut push = |stage: String, why: Option<Missing>| {
+            if let Some(why) = why {
+                out.push(Unfinished { stage, why });
+            }
+        };
+        for e in &self.experiments {
+            let what = format!("({} / {})", e.target.name(), e.features.name());
+            push(format!("SkopeRules {what}"), e.skope.missing());
+            push(format!("SVM / PS / CP regions {what}"), e.regions.missing());
+            push(format!("Anchors {what}"), e.anchors.missing());
+        }
+        push("compliant rule".into(), self.compliant_rules.missing());
+        out
+    }
+
     /// The experiment of (target, features).
     pub fn experiment(&self, target: Target, features: Features) -> Option<&Experiment> {
         self.experiments

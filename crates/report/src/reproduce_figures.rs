@@ -9,7 +9,7 @@ use pipeline::Progress;
 use pipeline::reproduce::anchors::AnchorsOut;
 use pipeline::reproduce::specs::SimSet;
 use pipeline::reproduce::{Fitted, Prepared};
-use pipeline::results::{Features, Stage, Target};
+use pipeline::results::{Features, Missing, Stage, Target};
 use safety::{Dataset, Feature, LabelMapping, Outcome, ScoreModel};
 
 const ENTROPY_NAMES: [&str; 4] = ["meanEntropy", "medianEntropy", "stdsEntropy", "iqrsEntropy"];
@@ -20,21 +20,28 @@ const ENTROPY_FEATURES: [Feature; 4] = [
     Feature::IqrEntropy,
 ];
 
-fn slot(title: &str, f: std::result::Result<Figure, String>) -> FigureSlot {
+fn slot(title: &str, f: std::result::Result<Figure, Missing>) -> FigureSlot {
     FigureSlot {
         title: title.to_string(),
-        figure: match f {
-            Ok(f) => Stage::Done(f),
-            Err(e) => Stage::NotRun(e),
-        },
+        figure: Stage::from_result(f),
     }
+}
+
+/// A figure that cannot be drawn for want of data.
+fn not_run(reason: &str) -> Missing {
+    Missing::NotRun(reason.to_string())
+}
+
+/// A figure whose data or drawing failed.
+fn failed(e: impl std::fmt::Display) -> Missing {
+    Missing::Failed(e.to_string())
 }
 
 /// Every figure of the report, in order.
 pub fn figures(
     prepared: &[Prepared],
-    fitted: &[std::result::Result<(Fitted, String), String>],
-    anchors: &[std::result::Result<Vec<AnchorsOut>, String>],
+    fitted: &[std::result::Result<(Fitted, String), Missing>],
+    anchors: &[std::result::Result<Vec<AnchorsOut>, Missing>],
     pb: &dyn Progress,
 ) -> Vec<FigureSlot> {
     let mut out = Vec::new();
@@ -44,7 +51,7 @@ pub fn figures(
         let f = prepared
             .iter()
             .find(|p| p.spec.target == target && p.spec.features == Features::Topological)
-            .ok_or_else(|| "no topological experiment for this target".to_string())
+            .ok_or_else(|| not_run("no topological experiment for this target"))
             .and_then(|p| pair_plot_of(p, &title));
         out.push(slot(&title, f));
         pb.inc(1);
@@ -66,7 +73,7 @@ pub fn figures(
         let title = format!("Safety regions, target {}", p.spec.target.name());
         let f = match fit {
             Ok((f, _)) => region_figure(p, f, anch.as_ref().ok(), &title),
-            Err(e) => Err(format!("no SVM: {e}")),
+            Err(e) => Err(e.after("no SVM: ")),
         };
         out.push(slot(&title, f));
     }
@@ -85,7 +92,7 @@ pub fn figures(
         let f = prepared
             .iter()
             .find(|p| p.spec.sim == which)
-            .ok_or_else(|| "no dataset".to_string())
+            .ok_or_else(|| not_run("no dataset"))
             .and_then(|p| rates_figure(&p.dataset, which, title));
         out.push(slot(title, f));
     }
@@ -93,19 +100,19 @@ pub fn figures(
     out
 }
 
-fn pair_plot_of(p: &Prepared, title: &str) -> std::result::Result<Figure, String> {
+fn pair_plot_of(p: &Prepared, title: &str) -> std::result::Result<Figure, Missing> {
     let ds = &p.dataset;
     let rows: Vec<usize> = (0..ds.len()).collect();
     let y = ds
         .labels(p.spec.label(), LabelMapping::Correct, &rows)
-        .map_err(|e| e.to_string())?;
+        .map_err(failed)?;
     let good: Vec<bool> = y.iter().map(|&v| v > 0).collect();
     let mut cols: Vec<(&str, &[f64])> = Vec::new();
     for (name, f) in ENTROPY_NAMES.iter().zip(ENTROPY_FEATURES) {
         cols.push((
             name,
             ds.column(f)
-                .ok_or_else(|| format!("dataset has no {name}"))?,
+                .ok_or_else(|| failed(format!("dataset has no {name}")))?,
         ));
     }
     let bad = p.spec.target.bad_outcome();
@@ -129,7 +136,7 @@ fn pair_plot_of(p: &Prepared, title: &str) -> std::result::Result<Figure, String
             max_points_per_class: 1500,
         },
     )
-    .map_err(|e| e.to_string())
+    .map_err(failed)
 }
 
 /// Re-simulates three example runs (first collision-free and first collision run of the collision
@@ -137,8 +144,8 @@ fn pair_plot_of(p: &Prepared, title: &str) -> std::result::Result<Figure, String
 fn example_runs(
     prepared: &[Prepared],
 ) -> (
-    std::result::Result<Figure, String>,
-    std::result::Result<Figure, String>,
+    std::result::Result<Figure, Missing>,
+    std::result::Result<Figure, Missing>,
 ) {
     let find = |sim: SimSet, label: Outcome, good: bool| -> Option<u32> {
         let p = prepared.iter().find(|p| {
@@ -209,7 +216,7 @@ fn example_runs(
         });
     }
     let series_fig = if series.is_empty() {
-        Err("no example run found in the datasets".to_string())
+        Err(not_run("no example run found in the datasets"))
     } else {
         plots::entropy_series(
             "entropy_series",
@@ -218,10 +225,10 @@ fn example_runs(
             "persistent entropy (nats)",
             &series,
         )
-        .map_err(|e| e.to_string())
+        .map_err(failed)
     };
     let cloud_fig = match cloud {
-        None => Err("no example run found in the datasets".to_string()),
+        None => Err(not_run("no example run found in the datasets")),
         Some((pts, seed)) => {
             let bc = topo::h0_barcode(&pts);
             let deaths: Vec<f64> = bc.finite.iter().map(|b| b.death).collect();
@@ -235,7 +242,7 @@ fn example_runs(
                 bc.diameter,
                 pe,
             )
-            .map_err(|e| e.to_string())
+            .map_err(failed)
         }
     };
     (series_fig, cloud_fig)
@@ -258,10 +265,10 @@ fn region_figure(
     f: &Fitted,
     anchors: Option<&Vec<AnchorsOut>>,
     title: &str,
-) -> std::result::Result<Figure, String> {
+) -> std::result::Result<Figure, Missing> {
     let test = &p.data.test;
     if test.x.is_empty() || test.x[0].len() != 4 {
-        return Err("expects the four entropy statistics".into());
+        return Err(failed("expects the four entropy statistics"));
     }
     let col = |j: usize| -> Vec<f64> { test.x.iter().map(|r| r[j]).collect() };
     let (xs, ys) = (col(0), col(1));
@@ -394,21 +401,24 @@ fn region_figure(
             max_points: 1000,
         },
     )
-    .map_err(|e| e.to_string())
+    .map_err(failed)
 }
 
-fn rates_figure(ds: &Dataset, which: SimSet, title: &str) -> std::result::Result<Figure, String> {
-    let col = |f: Feature| ds.column(f).ok_or_else(|| format!("dataset has no {f:?}"));
+fn rates_figure(ds: &Dataset, which: SimSet, title: &str) -> std::result::Result<Figure, Missing> {
+    let col = |f: Feature| {
+        ds.column(f)
+            .ok_or_else(|| failed(format!("dataset has no {f:?}")))
+    };
     let (sigma, eta, tau) = (
         col(Feature::SafetyMargin)?,
         col(Feature::Eta)?,
         col(Feature::Tau)?,
     );
     let rows: Vec<usize> = (0..ds.len()).collect();
-    let flags = |label: Outcome| -> std::result::Result<Vec<bool>, String> {
+    let flags = |label: Outcome| -> std::result::Result<Vec<bool>, Missing> {
         Ok(ds
             .labels(label, LabelMapping::Correct, &rows)
-            .map_err(|e| e.to_string())?
+            .map_err(failed)?
             .iter()
             .map(|&v| v < 0)
             .collect())
@@ -449,5 +459,5 @@ fn rates_figure(ds: &Dataset, which: SimSet, title: &str) -> std::result::Result
         &outcomes,
         10,
     )
-    .map_err(|e| e.to_string())
+    .map_err(failed)
 }

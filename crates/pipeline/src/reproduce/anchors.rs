@@ -1,12 +1,11 @@
 //! The reproduction's Anchors stage: border anchors of the PS and CP regions, their unions, and the
 //! paper's compliant rule.
 
+use super::missing::classify;
 use super::{Fitted, Prepared};
-use crate::error::Result;
-use crate::results::{self as res, Counts, Features, Stage, Target};
+use crate::results::{self as res, Counts, Features, Missing, Stage, Target};
 use vocab::Compat;
 
-/// Flattens rows into one row-major buffer.
 /// Anchors of one region: the report's summary plus the distinct rules (for the compliant rule and
 /// the region figure).
 pub struct AnchorsOut {
@@ -28,14 +27,19 @@ fn counts_of(c: &rules::Confusion) -> Counts {
 /// Border points (inside the region, margin < 0.05 in score units), their anchors (the paper's
 /// anchor-exp settings under --compat paper, else the intended beam search with threshold 0.95),
 /// the distinct +1 anchors and their union, evaluated on test against the region's labels and the
-/// ground truth; for the PS and CP regions.
-pub fn anchors_experiment(p: &Prepared, f: &Fitted, compat: Compat) -> Result<Vec<AnchorsOut>> {
+/// ground truth; for the PS and CP regions. Not run by design when no border point (or no +1
+/// anchor) is found or there is no training row; any other error is a failure.
+pub fn anchors_experiment(
+    p: &Prepared,
+    f: &Fitted,
+    compat: Compat,
+) -> Result<Vec<AnchorsOut>, Missing> {
     use rules::anchors::border::border_points;
     use rules::anchors::union::{Thresholds, distinct_anchors, evaluate, union_of};
     use rules::anchors::{AnchorConfig, AnchorExplainer};
     let names = p.data.feature_names.clone();
     let nf = names.len();
-    let explainer = AnchorExplainer::new(names, &flat(&p.data.train.x))?;
+    let explainer = AnchorExplainer::new(names, &flat(&p.data.train.x)).map_err(classify)?;
     let config = if compat.is_paper() {
         AnchorConfig::paper()
     } else {
@@ -70,18 +74,20 @@ pub fn anchors_experiment(p: &Prepared, f: &Fitted, compat: Compat) -> Result<Ve
             .iter()
             .map(|&s| clf.label_of_score(s))
             .collect();
-        let border = border_points(&margins, &labels, 0.05)?;
+        let border = border_points(&margins, &labels, 0.05).map_err(classify)?;
         let points: Vec<f64> = border
             .iter()
             .flat_map(|&i| p.data.test.x[i].iter().copied())
             .collect();
-        let exps = explainer.explain_many(&points, &clf, &config, 0)?;
+        let exps = explainer
+            .explain_many(&points, &clf, &config, 0)
+            .map_err(classify)?;
         let explained: Vec<_> = border.iter().copied().zip(exps).collect();
         let distinct = distinct_anchors(&explained, thresholds);
         let union = union_of(&distinct);
         let decimals = if compat.is_paper() { Some(2) } else { Some(5) };
-        let vs_method = evaluate(&union, &test_flat, nf, &labels)?;
-        let vs_truth = evaluate(&union, &test_flat, nf, &p.data.test.y)?;
+        let vs_method = evaluate(&union, &test_flat, nf, &labels).map_err(classify)?;
+        let vs_truth = evaluate(&union, &test_flat, nf, &p.data.test.y).map_err(classify)?;
         let rules: Vec<rules::Rule> = distinct.iter().map(|d| d.rule.clone()).collect();
         out.push(AnchorsOut {
             result: res::AnchorsResult {
@@ -111,9 +117,11 @@ pub fn anchors_experiment(p: &Prepared, f: &Fitted, compat: Compat) -> Result<Ve
 
 /// The paper's compliant rule per method: the lower bounds of the safe (collision) anchors and the
 /// upper bounds of the efficient (deadlock) anchors, ANDed; evaluated on the compliant test part.
+/// Not run (of the same kind) when the anchors it combines are missing; failed when evaluating it
+/// errs.
 pub fn compliant_rules(
     prepared: &[Prepared],
-    anchors: &[std::result::Result<Vec<AnchorsOut>, String>],
+    anchors: &[Result<Vec<AnchorsOut>, Missing>],
 ) -> Stage<Vec<res::CompliantRule>> {
     let find = |t: Target| {
         prepared
@@ -131,7 +139,7 @@ pub fn compliant_rules(
     };
     let (safe, eff) = match (&anchors[is], &anchors[ie]) {
         (Ok(a), Ok(b)) => (a, b),
-        (Err(e), _) | (_, Err(e)) => return Stage::NotRun(format!("anchors missing: {e}")),
+        (Err(e), _) | (_, Err(e)) => return e.after("anchors missing: ").into_stage(),
     };
     let comp = &prepared[ic].data.test;
     let nf = prepared[ic].data.feature_names.len();
@@ -152,7 +160,7 @@ pub fn compliant_rules(
                 rule: rule.display_interval(Some(2)),
                 vs_truth: counts_of(&m.confusion),
             }),
-            Err(e) => return Stage::NotRun(format!("evaluating the compliant rule: {e}")),
+            Err(e) => return Stage::Failed(format!("evaluating the compliant rule: {e}")),
         }
     }
     Stage::Done(out)

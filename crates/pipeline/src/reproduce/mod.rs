@@ -8,6 +8,7 @@
 pub mod anchors;
 pub mod data;
 pub mod gaps;
+mod missing;
 pub mod regions;
 pub mod skope;
 pub mod specs;
@@ -15,7 +16,9 @@ pub mod specs;
 use crate::error::Result;
 use crate::progress::Progress;
 use crate::published::Published;
-use crate::results::{CompliantRule, Experiment, Results, SkopeResult, Stage, StageTiming};
+use crate::results::{
+    CompliantRule, Experiment, Missing, Results, SkopeResult, Stage, StageTiming,
+};
 use anchors::AnchorsOut;
 use navsim::Semantics;
 use rayon::prelude::*;
@@ -109,13 +112,18 @@ pub struct Analysis {
     /// The experiments' data.
     pub prepared: Vec<Prepared>,
     /// Their fitted regions (with the model's description), or why not.
-    pub fitted: Vec<std::result::Result<(Fitted, String), String>>,
+    pub fitted: Vec<std::result::Result<(Fitted, String), Missing>>,
     /// Their anchors, or why not.
-    pub anchors: Vec<std::result::Result<Vec<AnchorsOut>, String>>,
+    pub anchors: Vec<std::result::Result<Vec<AnchorsOut>, Missing>>,
 }
 
 /// Runs the reproduction's analysis stages (data, SkopeRules, regions, Anchors, compliant rule)
 /// on the current rayon pool; stage timings go to `st`.
+///
+/// An error that stops the whole run (bad input data, an I/O error, cancellation) is returned;
+/// a per-experiment stage that cannot run is recorded in the results instead, as not run by
+/// design (the data cannot support it) or failed ([`Stage`], [`Results::unfinished`]), so that the
+/// report can still be written.
 ///
 /// ```no_run
 /// use pipeline::published::{Published, Source};
@@ -172,22 +180,18 @@ pub fn analyse(req: &Request, st: &mut Stages) -> Result<Analysis> {
     let skope: Vec<Stage<SkopeResult>> = st.run("SkopeRules", prepared.len() as u64 * 2, |pb| {
         Ok(prepared
             .par_iter()
-            .map(|p| match skope::skope_experiment(p, compat, pb) {
-                Ok(r) => Stage::Done(r),
-                Err(e) => Stage::NotRun(format!("failed: {e}")),
-            })
+            .map(|p| Stage::from_result(skope::skope_experiment(p, compat, pb)))
             .collect())
     })?;
 
     // 3. SVM, PS and CP regions.
     let published_models = req.published.map(|d| d.models().to_path_buf());
-    let fitted: Vec<std::result::Result<(Fitted, String), String>> =
+    let fitted: Vec<std::result::Result<(Fitted, String), Missing>> =
         st.run("SVM / PS / CP regions", prepared.len() as u64, |pb| {
             Ok(prepared
                 .par_iter()
                 .map(|p| {
-                    let r = regions::fit_regions(p, compat, published_models.as_deref())
-                        .map_err(|e| format!("failed: {e}"));
+                    let r = regions::fit_regions(p, compat, published_models.as_deref());
                     pb.inc(1);
                     r
                 })
@@ -195,16 +199,15 @@ pub fn analyse(req: &Request, st: &mut Stages) -> Result<Analysis> {
         })?;
 
     // 4. Anchors of the border points of each PS / CP region, their unions, the compliant rule.
-    let anchors: Vec<std::result::Result<Vec<AnchorsOut>, String>> =
+    let anchors: Vec<std::result::Result<Vec<AnchorsOut>, Missing>> =
         st.run("Anchors", prepared.len() as u64, |pb| {
             Ok(prepared
                 .iter()
                 .zip(&fitted)
                 .map(|(p, fit)| {
                     let r = match fit {
-                        Ok((f, _)) => anchors::anchors_experiment(p, f, compat)
-                            .map_err(|e| format!("failed: {e}")),
-                        Err(e) => Err(format!("no SVM: {e}")),
+                        Ok((f, _)) => anchors::anchors_experiment(p, f, compat),
+                        Err(e) => Err(e.after("no SVM: ")),
                     };
                     pb.inc(1);
                     r
@@ -225,11 +228,11 @@ pub fn analyse(req: &Request, st: &mut Stages) -> Result<Analysis> {
             skope,
             regions: match fit {
                 Ok((f, model_desc)) => Stage::Done(regions::regions_result(&f.regions, model_desc)),
-                Err(e) => Stage::NotRun(e.clone()),
+                Err(e) => e.clone().into_stage(),
             },
             anchors: match anch {
                 Ok(list) => Stage::Done(list.iter().map(|a| a.result.clone()).collect()),
-                Err(e) => Stage::NotRun(e.clone()),
+                Err(e) => e.clone().into_stage(),
             },
         })
         .collect();

@@ -1,20 +1,23 @@
 //! The reproduction's SVM / PS / CP stage.
 
+use super::missing::{classify, failed};
 use super::specs::{DELTA, EPSILON};
 use super::{Fitted, Prepared};
-use crate::error::{Error, Result};
-use crate::results as res;
+use crate::error::Error;
+use crate::results::{self as res, Missing};
 use safety::{SolverOptions, SvmParams};
 use std::path::Path;
 use vocab::Compat;
 
 /// The region model of one experiment (the paper's exported SVM under `--compat paper` where it
-/// has one, else a libsvm fit with the paper's hyper-parameters) and its calibrated regions.
+/// has one, else a libsvm fit with the paper's hyper-parameters) and its calibrated regions. Not
+/// run by design when a part has a single class or the calibration set is too small for the
+/// guarantee; an exported model that does not load or fit the data is a failure.
 pub fn fit_regions(
     p: &Prepared,
     compat: Compat,
     published_models: Option<&Path>,
-) -> Result<(Fitted, String)> {
+) -> Result<(Fitted, String), Missing> {
     let exported = match (compat.is_paper(), published_models, p.spec.svm) {
         (true, Some(dir), Some(prefix)) => {
             let path = dir.join(format!("{prefix}_svm_params.json"));
@@ -24,26 +27,29 @@ pub fn fit_regions(
     };
     let (model, desc) = match exported {
         Some(path) => {
-            let m = safety::load_paper_model(&path).map_err(Error::bad_input)?;
+            let m = safety::load_paper_model(&path).map_err(|e| failed(Error::bad_input(e)))?;
             if m.feature_names != p.data.feature_names {
-                return Err(Error::BadInput(format!(
+                return Err(failed(Error::BadInput(format!(
                     "{}: model features {:?} differ from the data's {:?}",
                     path.display(),
                     m.feature_names,
                     p.data.feature_names
-                )));
+                ))));
             }
             (m, format!("the paper's exported SVM ({})", path.display()))
         }
         None => {
-            p.data.require_both_classes(safety::Part::Train)?;
+            p.data
+                .require_both_classes(safety::Part::Train)
+                .map_err(classify)?;
             let m = safety::fit_svm(
                 &p.data.train.x,
                 &p.data.train.y,
                 &p.data.feature_names,
                 &SvmParams::PAPER,
                 &SolverOptions::default(),
-            )?;
+            )
+            .map_err(classify)?;
             (
                 m,
                 "libsvm fit on the train part: C = 0.15 (η 0.3, τ 0.5), γ = 2 (σ 0.5)".to_string(),
@@ -51,7 +57,7 @@ pub fn fit_regions(
         }
     };
     let config = crate::regions::region_config(compat, EPSILON, DELTA);
-    let regions = safety::calibrate_and_evaluate(&model, &p.data, &config)?;
+    let regions = safety::calibrate_and_evaluate(&model, &p.data, &config).map_err(classify)?;
     Ok((Fitted { model, regions }, desc))
 }
 

@@ -1,19 +1,25 @@
 //! The reproduction's SkopeRules stage.
 
 use super::Prepared;
-use crate::error::Result;
+use super::missing::{classify, failed};
 use crate::progress::Progress;
-use crate::results::{Counts, SkopeModel, SkopeResult};
+use crate::results::{Counts, Missing, SkopeModel, SkopeResult};
 use rules::skope::{SearchParams, SkopeParams, run_experiment};
 use safety::LabelMapping;
 use vocab::Compat;
 
-/// SkopeRules for one experiment: the paper's search, two models (bad / good outcome).
-pub fn skope_experiment(p: &Prepared, compat: Compat, pb: &dyn Progress) -> Result<SkopeResult> {
+/// SkopeRules for one experiment: the paper's search, two models (bad / good outcome). Not run
+/// by design when the target class lacks positive or negative rows; any other error is a failure.
+pub fn skope_experiment(
+    p: &Prepared,
+    compat: Compat,
+    pb: &dyn Progress,
+) -> Result<SkopeResult, Missing> {
     // SkopeRules used correct labels in the paper (count > 0 = bad), whatever the SVM mapping.
-    let truth = |part: &safety::PartData| -> Result<Vec<i8>> {
-        Ok(p.dataset
-            .labels(p.spec.label(), LabelMapping::Correct, &part.rows)?)
+    let truth = |part: &safety::PartData| -> Result<Vec<i8>, Missing> {
+        p.dataset
+            .labels(p.spec.label(), LabelMapping::Correct, &part.rows)
+            .map_err(failed)
     };
     let y_train = truth(&p.data.train)?;
     let y_test = truth(&p.data.test)?;
@@ -31,7 +37,8 @@ pub fn skope_experiment(p: &Prepared, compat: Compat, pb: &dyn Progress) -> Resu
         &y_test,
         &p.data.feature_names,
         &params,
-    )?;
+    )
+    .map_err(classify)?;
     pb.inc(2);
     let bad = p.spec.target.bad_outcome();
     let model = |m: &rules::skope::ModelReport, name: String| -> SkopeModel {

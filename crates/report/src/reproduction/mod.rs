@@ -4,7 +4,7 @@
 use crate::document::{Report, Section};
 use crate::figure::Figure;
 use crate::provenance::Provenance;
-use crate::results::{Features, Results, Stage, Target};
+use crate::results::{Features, Results, Stage, Target, Unfinished};
 
 mod sections;
 mod tables;
@@ -20,14 +20,48 @@ pub struct FigureSlot {
 const T: Features = Features::Topological;
 const B: Features = Features::Behaviour;
 
-/// Assembles the report.
+/// Every stage and figure that produced nothing (not run by design, or failed), in report order.
+pub fn unfinished(results: &Results, figures: &[FigureSlot]) -> Vec<Unfinished> {
+    let mut out = results.unfinished();
+    for slot in figures {
+        if let Some(why) = slot.figure.missing() {
+            out.push(Unfinished {
+                stage: format!("figure \"{}\"", slot.title),
+                why,
+            });
+        }
+    }
+    out
+}
+
+/// The line that opens an incomplete report (one with a failed stage), or `None`.
+fn incomplete_note(unfinished: &[Unfinished]) -> Option<String> {
+    let failed: Vec<&str> = unfinished
+        .iter()
+        .filter(|u| u.why.is_failed())
+        .map(|u| u.stage.as_str())
+        .collect();
+    (!failed.is_empty()).then(|| {
+        format!(
+            "INCOMPLETE REPORT: {} stage(s) failed ({}); their cells read \"not run: …\" with the \
+             error. This is the partial report of a failed run, left unpublished in the staging \
+             folder.",
+            failed.len(),
+            failed.join("; ")
+        )
+    })
+}
+
+/// Assembles the report. When a stage failed (see [`unfinished`]) its first line says it is
+/// incomplete.
 pub fn build(
     title: &str,
     results: &Results,
     figures: Vec<FigureSlot>,
     provenance: Provenance,
 ) -> Report {
-    let summary = vec![
+    let incomplete = incomplete_note(&unfinished(results, &figures));
+    let mut summary = vec![
         format!(
             "Data: {}. Mode: {}. Percentages are in %, on the test part (1000 rows at the paper's scale) unless stated; \
              +1 (positive) = the good outcome (safe / efficient / compliant) except in SkopeRules \
@@ -44,6 +78,9 @@ pub fn build(
          this run − paper. \"not run: …\" means the stage did not produce a value, and why."
             .to_string(),
     ];
+    if let Some(note) = incomplete {
+        summary.insert(0, note);
+    }
     let mut sections = vec![
         table1(results),
         table2(results),
@@ -58,7 +95,7 @@ pub fn build(
             Stage::Done(f) => {
                 figs.figure(f);
             }
-            Stage::NotRun(reason) => {
+            Stage::NotRun(reason) | Stage::Failed(reason) => {
                 figs.not_run(slot.title, reason);
             }
         }

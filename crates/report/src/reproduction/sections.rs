@@ -124,7 +124,7 @@ pub(super) fn compliant(results: &Results) -> Section {
                 .iter()
                 .find(|r| r.method.eq_ignore_ascii_case(method))
                 .ok_or_else(|| format!("no {method} rule")),
-            Stage::NotRun(r) => Err(r.clone()),
+            other => Err(other.reason().to_string()),
         };
         let row = match ours {
             Ok(r) => vec![
@@ -171,8 +171,8 @@ pub(super) fn compliant(results: &Results) -> Section {
                         );
                     }
                 }
-                Stage::NotRun(r) => {
-                    s.not_run("compliant SkopeRules", r.clone());
+                other => {
+                    s.not_run("compliant SkopeRules", other.reason().to_string());
                 }
             }
             match &e.regions {
@@ -186,8 +186,8 @@ pub(super) fn compliant(results: &Results) -> Section {
                         );
                     }
                 }
-                Stage::NotRun(r) => {
-                    s.not_run("compliant SVM / PS / CP", r.clone());
+                other => {
+                    s.not_run("compliant SVM / PS / CP", other.reason().to_string());
                 }
             }
             match &e.anchors {
@@ -196,8 +196,8 @@ pub(super) fn compliant(results: &Results) -> Section {
                         push_counts(&mut t, "anchors' union", &a.method, &a.vs_truth);
                     }
                 }
-                Stage::NotRun(r) => {
-                    s.not_run("compliant anchors", r.clone());
+                other => {
+                    s.not_run("compliant anchors", other.reason().to_string());
                 }
             }
             t.note(format!("Ours: {}. Positive = compliant (+1) except SkopeRules rows (positive = the model's target class).", e.data));
@@ -225,8 +225,8 @@ pub(super) fn rules_found(results: &Results) -> Section {
                     );
                 }
             }
-            Stage::NotRun(r) => {
-                s.not_run(format!("SkopeRules, {what}"), r.clone());
+            other => {
+                s.not_run(format!("SkopeRules, {what}"), other.reason().to_string());
             }
         }
         match &e.anchors {
@@ -244,8 +244,8 @@ pub(super) fn rules_found(results: &Results) -> Section {
                     );
                 }
             }
-            Stage::NotRun(r) => {
-                s.not_run(format!("Anchors, {what}"), r.clone());
+            other => {
+                s.not_run(format!("Anchors, {what}"), other.reason().to_string());
             }
         }
     }

@@ -126,18 +126,46 @@ pub fn run(args: Args) -> Result<()> {
         )
     });
     match result {
-        Ok(timings) => {
-            staging.publish()?;
+        Ok((timings, unfinished)) => {
             eprintln!("stage timings (wall, s):");
             for t in &timings {
                 eprintln!("  {:<34} {:>8.2}  {}", t.stage, t.seconds, t.status);
             }
-            eprintln!(
-                "  {:<34} {:>8.2}\nreport: {}",
-                "total",
-                t_start.elapsed().as_secs_f64(),
-                args.out.join("report.html").display()
-            );
+            eprintln!("  {:<34} {:>8.2}", "total", t_start.elapsed().as_secs_f64());
+            let (failed, by_design): (Vec<_>, Vec<_>) =
+                unfinished.iter().partition(|u| u.why.is_failed());
+            if !by_design.is_empty() {
+                eprintln!(
+                    "not run (by design): {} stage(s), for want of data:",
+                    by_design.len()
+                );
+                for u in &by_design {
+                    eprintln!("  {}: {}", u.stage, u.why.reason());
+                }
+            }
+            if !failed.is_empty() {
+                eprintln!("failed: {} stage(s):", failed.len());
+                for u in &failed {
+                    eprintln!("  {}: {}", u.stage, u.why.reason());
+                }
+                let partial = staging.dir().join("report.html");
+                eprintln!(
+                    "reproduce: the partial report (marked incomplete) is in {}; it was not published to {}",
+                    partial.display(),
+                    args.out.display()
+                );
+                anyhow::bail!(
+                    "{} stage(s) failed: {}",
+                    failed.len(),
+                    failed
+                        .iter()
+                        .map(|u| u.stage.as_str())
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                );
+            }
+            staging.publish()?;
+            eprintln!("report: {}", args.out.join("report.html").display());
             Ok(())
         }
         Err(e) => {
@@ -161,7 +189,7 @@ fn build(
     staging: &Path,
     t_start: Instant,
     started_unix: u64,
-) -> Result<Vec<StageTiming>> {
+) -> Result<(Vec<StageTiming>, Vec<pipeline::results::Unfinished>)> {
     let bars = StageBars::new();
     let mut st = Stages::new(&bars);
     let req = Request {
@@ -184,6 +212,7 @@ fn build(
         ))
     })?;
     let results = analysis.results;
+    let unfinished = reproduction::unfinished(&results, &figures);
 
     // 6. The report (written last; report.html is the last file).
     let mut timings: Vec<StageTiming> = st.timings.clone();
@@ -217,7 +246,7 @@ fn build(
     if let Some(last) = timings.last_mut() {
         last.seconds = t_report.elapsed().as_secs_f64();
     }
-    Ok(timings)
+    Ok((timings, unfinished))
 }
 
 fn git_commit() -> String {
