@@ -36,6 +36,9 @@ pub enum Error {
     /// Serialising provenance.json failed.
     #[error("serialising provenance: {0}")]
     Json(#[from] serde_json::Error),
+    /// Writing a report file failed (the pipeline's crash-safe writer).
+    #[error("writing the report: {0}")]
+    Write(#[from] pipeline::Error),
     /// Two tables or figures share an id (their file names would collide).
     #[error("duplicate {kind} id `{id}` (file names must be unique)")]
     DuplicateId {

@@ -33,7 +33,7 @@ pub use document::{Block, Report, Section};
 pub use error::Error;
 pub use figure::Figure;
 pub use output::OutputFile;
-pub use provenance::{Provenance, StageTiming};
+pub use provenance::{Provenance, RunInfo, StageTiming, git_commit};
 pub use table::{Cell, Table};
 /// The figures of a reproduction, drawn from the pipeline's analysis.
 #[allow(missing_docs)]

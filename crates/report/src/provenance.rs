@@ -1,6 +1,7 @@
 //! Where a report came from: tool version, git commit, configuration, seeds, threads, timings.
 
 use serde::Serialize;
+use std::path::Path;
 
 pub use pipeline::results::StageTiming;
 
@@ -30,8 +31,97 @@ pub struct Provenance {
 }
 
 impl Provenance {
+    /// The provenance of a run of toposafe (this crate's version, which is the workspace's, and
+    /// [`git_commit`]) with its `stages` so far and the wall time since `run.started`.
+    ///
+    /// ```
+    /// let run = report::RunInfo::now("toposafe reproduce".into(), serde_json::json!({}), "seed 0".into(), 2);
+    /// let p = report::Provenance::toposafe(&run, vec![]);
+    /// assert_eq!(p.tool, "toposafe");
+    /// assert_eq!(p.version, env!("CARGO_PKG_VERSION"));
+    /// assert!(p.wall_time_s >= 0.0);
+    /// ```
+    pub fn toposafe(run: &RunInfo, stages: Vec<StageTiming>) -> Provenance {
+        Provenance {
+            tool: "toposafe".into(),
+            version: env!("CARGO_PKG_VERSION").into(),
+            git_commit: git_commit(),
+            command: run.command.clone(),
+            config: run.config.clone(),
+            seeds: run.seeds.clone(),
+            threads: run.threads,
+            started_unix: run.started_unix,
+            stages,
+            wall_time_s: run.started.elapsed().as_secs_f64(),
+        }
+    }
+
     /// Pretty JSON.
     pub fn to_json(&self) -> Result<String, serde_json::Error> {
         serde_json::to_string_pretty(self)
     }
+}
+
+/// How a run was started, for its [`Provenance`].
+#[derive(Debug, Clone)]
+pub struct RunInfo {
+    /// The command line as invoked.
+    pub command: String,
+    /// The run's effective configuration, as JSON.
+    pub config: serde_json::Value,
+    /// How the seeds were chosen.
+    pub seeds: String,
+    /// Worker threads.
+    pub threads: usize,
+    /// Seconds since the Unix epoch at the start.
+    pub started_unix: u64,
+    /// The start, for the wall time.
+    pub started: std::time::Instant,
+}
+
+impl RunInfo {
+    /// A run starting now.
+    ///
+    /// ```
+    /// let run = report::RunInfo::now("toposafe reproduce".into(), serde_json::Value::Null, String::new(), 1);
+    /// assert!(run.started_unix > 0);
+    /// ```
+    pub fn now(command: String, config: serde_json::Value, seeds: String, threads: usize) -> Self {
+        RunInfo {
+            command,
+            config,
+            seeds,
+            threads,
+            started_unix: std::time::SystemTime::now()
+                .duration_since(std::time::UNIX_EPOCH)
+                .map(|d| d.as_secs())
+                .unwrap_or(0),
+            started: std::time::Instant::now(),
+        }
+    }
+}
+
+/// `git rev-parse HEAD` of the source tree this crate was built from, else of the working
+/// directory, else "unknown" (an installed binary outside a checkout).
+///
+/// ```
+/// let c = report::git_commit();
+/// assert!(c == "unknown" || c.len() == 40, "{c}");
+/// ```
+pub fn git_commit() -> String {
+    let try_dir = |dir: &Path| -> Option<String> {
+        let out = std::process::Command::new("git")
+            .arg("-C")
+            .arg(dir)
+            .args(["rev-parse", "HEAD"])
+            .output()
+            .ok()?;
+        out.status
+            .success()
+            .then(|| String::from_utf8_lossy(&out.stdout).trim().to_string())
+            .filter(|s| !s.is_empty())
+    };
+    try_dir(Path::new(env!("CARGO_MANIFEST_DIR")))
+        .or_else(|| try_dir(Path::new(".")))
+        .unwrap_or_else(|| "unknown".into())
 }

@@ -251,6 +251,47 @@ pub fn analyse(req: &Request, st: &mut Stages) -> Result<Analysis> {
     })
 }
 
+/// The smallest `--runs` a reproduction accepts: a 40/10/50 split needs both classes in every
+/// part.
+pub const MIN_RUNS: u32 = 20;
+
+/// Checks the number of runs per experiment (at least [`MIN_RUNS`]).
+///
+/// ```
+/// assert!(pipeline::reproduce::check_runs(20).is_ok());
+/// assert!(pipeline::reproduce::check_runs(5).unwrap_err().is_bad_input());
+/// ```
+pub fn check_runs(runs: u32) -> Result<()> {
+    if runs < MIN_RUNS {
+        return Err(crate::Error::BadInput(format!(
+            "--runs {runs}: expected at least {MIN_RUNS} (a 40/10/50 split needs both classes in every part)"
+        )));
+    }
+    Ok(())
+}
+
+/// What identifies a reproduction request for resuming it from its staging folder (see
+/// [`crate::outdir::Staging::open`]): the version and every setting that changes the result.
+///
+/// ```
+/// let a = pipeline::reproduce::fingerprint(vocab::Compat::Paper, 300, None, 0);
+/// assert!(a.contains("runs 300") && a.contains("compat paper"));
+/// assert_ne!(a, pipeline::reproduce::fingerprint(vocab::Compat::Paper, 300, None, 1));
+/// ```
+pub fn fingerprint(
+    compat: vocab::Compat,
+    runs: u32,
+    published: Option<&Published>,
+    split_seed: u64,
+) -> String {
+    format!(
+        "toposafe {} reproduce: runs {runs}, compat {}, from_published {:?}, split_seed {split_seed}",
+        env!("CARGO_PKG_VERSION"),
+        compat.name(),
+        published.map(|p| p.origin.clone()),
+    )
+}
+
 impl Request<'_> {
     /// The effective settings, as recorded in the report's provenance.
     pub fn config_json(&self) -> serde_json::Value {

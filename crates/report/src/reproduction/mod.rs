@@ -8,8 +8,10 @@ use crate::results::{Features, Results, Stage, Target, Unfinished};
 
 mod sections;
 mod tables;
+mod write;
 use sections::*;
 use tables::*;
+pub use write::{TITLE, Written, write};
 
 /// A figure slot: its title and the figure, or why it was not drawn.
 pub struct FigureSlot {
