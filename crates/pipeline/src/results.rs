@@ -149,6 +149,33 @@ impl Features {
     }
 }
 
+/// A region's method: classic SVM, probabilistic scaling (PS) or conformal prediction (CP).
+/// `name()` is the id of `regions.json` ("classic", "ps", "cp"); the report prints
+/// [`MethodLabel::label`] ("classic", "PS", "CP").
+pub use safety::Method;
+
+/// The names the reproduction's report prints for the region methods.
+pub trait MethodLabel {
+    /// "classic", "PS" or "CP".
+    ///
+    /// ```
+    /// use pipeline::results::{Method, MethodLabel};
+    /// assert_eq!(Method::Ps.label(), "PS");
+    /// assert_eq!(Method::Classic.label(), "classic");
+    /// ```
+    fn label(self) -> &'static str;
+}
+
+impl MethodLabel for Method {
+    fn label(self) -> &'static str {
+        match self {
+            Method::Classic => "classic",
+            Method::Ps => "PS",
+            Method::Cp => "CP",
+        }
+    }
+}
+
 /// TP, FP, TN, FN: the shared confusion counts. The report's rates treat 0/0 as NaN, shown as
 /// "n/a" (see `report::Cell::num`).
 pub use vocab::Confusion as Counts;
@@ -226,8 +253,8 @@ impl SkopeResult {
 /// One safety region evaluated on the test part.
 #[derive(Debug, Clone)]
 pub struct RegionResult {
-    /// "classic", "PS" or "CP".
-    pub method: String,
+    /// Classic, PS or CP.
+    pub method: Method,
     /// Its threshold ρ (S = {x : ρ̄(x) > ρ}).
     pub rho: f64,
     /// On the test part, positive = +1.
@@ -244,19 +271,17 @@ pub struct RegionsResult {
 }
 
 impl RegionsResult {
-    /// The region named `name`.
-    pub fn method(&self, name: &str) -> Option<&RegionResult> {
-        self.regions
-            .iter()
-            .find(|r| r.method.eq_ignore_ascii_case(name))
+    /// The region of `method`.
+    pub fn method(&self, method: Method) -> Option<&RegionResult> {
+        self.regions.iter().find(|r| r.method == method)
     }
 }
 
 /// Anchors of the border points of one region, their union and its metrics (positive = +1).
 #[derive(Debug, Clone)]
 pub struct AnchorsResult {
-    /// "PS" or "CP".
-    pub method: String,
+    /// The region explained: PS or CP.
+    pub method: Method,
     /// Test points explained (inside the region, within the border band).
     pub border_points: usize,
     /// Distinct anchors with output +1 (readable), with how many border points gave each.
@@ -289,8 +314,8 @@ pub struct Experiment {
 /// The compliant rule from the safe and efficient anchors, evaluated on the compliant test part.
 #[derive(Debug, Clone)]
 pub struct CompliantRule {
-    /// "PS" or "CP" anchors it combines.
-    pub method: String,
+    /// Whose anchors it combines: PS or CP.
+    pub method: Method,
     /// The rule, readable.
     pub rule: String,
     /// Against the compliant ground truth (positive = compliant).

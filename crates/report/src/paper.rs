@@ -3,6 +3,9 @@
 //! paper's LaTeX computes a value (Table 1 averages two models with `\pgfmathparse`), the same
 //! formula is written here. Confusion counts are the notebook outputs recorded in
 //! `specs/paper-pipeline.md` (§5.4, §9, §10.3), which the paper's percentages are derived from.
+//! Region methods are typed ([`Method`]); the report prints their [`MethodLabel::label`].
+
+pub use crate::results::{Method, MethodLabel};
 
 /// ACC, F1, TPR, FPR, FNR, TNR in %, positive = the model's target class.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -83,8 +86,8 @@ pub const DEADLOCK_SKOPE: [(&str, f64); 4] =
 pub struct RegionRow {
     /// Feature set ("behaviour parameters" or "topological").
     pub features: &'static str,
-    /// "PS" (probabilistic scaling), "CP" (conformal prediction) or "classic" (plain SVM).
-    pub method: &'static str,
+    /// PS (probabilistic scaling), CP (conformal prediction) or classic (plain SVM).
+    pub method: Method,
     /// The region's score offset ρ_ε, as printed (0 for the classic SVM).
     pub rho: f64,
     /// Rates in %, positive = +1 (no collision).
@@ -95,7 +98,7 @@ pub struct RegionRow {
 pub const TABLE2: [RegionRow; 4] = [
     RegionRow {
         features: "behaviour parameters",
-        method: "PS",
+        method: Method::Ps,
         rho: 0.48,
         rates: Rates {
             acc: 77.9,
@@ -108,7 +111,7 @@ pub const TABLE2: [RegionRow; 4] = [
     },
     RegionRow {
         features: "behaviour parameters",
-        method: "CP",
+        method: Method::Cp,
         rho: 0.44,
         rates: Rates {
             acc: 78.5,
@@ -121,7 +124,7 @@ pub const TABLE2: [RegionRow; 4] = [
     },
     RegionRow {
         features: "topological",
-        method: "PS",
+        method: Method::Ps,
         rho: 0.42,
         rates: Rates {
             acc: 79.8,
@@ -134,7 +137,7 @@ pub const TABLE2: [RegionRow; 4] = [
     },
     RegionRow {
         features: "topological",
-        method: "CP",
+        method: Method::Cp,
         rho: 0.21,
         rates: Rates {
             acc: 83.7,
@@ -151,7 +154,7 @@ pub const TABLE2: [RegionRow; 4] = [
 pub const CLASSIC_SVM: [RegionRow; 2] = [
     RegionRow {
         features: "behaviour parameters",
-        method: "classic",
+        method: Method::Classic,
         rho: 0.0,
         rates: Rates {
             acc: 78.2,
@@ -164,7 +167,7 @@ pub const CLASSIC_SVM: [RegionRow; 2] = [
     },
     RegionRow {
         features: "topological",
-        method: "classic",
+        method: Method::Classic,
         rho: 0.0,
         rates: Rates {
             acc: 85.0,
@@ -179,24 +182,24 @@ pub const CLASSIC_SVM: [RegionRow; 2] = [
 
 /// Deadlock safety regions, in the text after Table 3: (method, ρ_ε, ACC, F1, TPR, TNR); the
 /// classic row has no ρ_ε printed (it is 0 by construction).
-pub const DEADLOCK_REGIONS: [(&str, f64, f64, f64, f64, f64); 3] = [
-    ("classic", 0.0, 86.0, 82.3, 74.7, 94.7),
-    ("PS", -0.12, 87.2, 84.6, 80.1, 92.7),
-    ("CP", 0.17, 83.6, 77.9, 66.0, 97.3),
+pub const DEADLOCK_REGIONS: [(Method, f64, f64, f64, f64, f64); 3] = [
+    (Method::Classic, 0.0, 86.0, 82.3, 74.7, 94.7),
+    (Method::Ps, -0.12, 87.2, 84.6, 80.1, 92.7),
+    (Method::Cp, 0.17, 83.6, 77.9, 66.0, 97.3),
 ];
 
 /// Confusion counts on the 1000 test rows (positive = +1 = safe), from the notebooks
 /// (spec §9): (experiment, method, ρ_ε, TP, FP, TN, FN).
-pub const REGION_COUNTS: [(&str, &str, f64, u32, u32, u32, u32); 9] = [
-    ("behaviour", "classic", 0.0, 452, 124, 330, 94),
-    ("behaviour", "PS", 0.478549, 370, 45, 409, 176),
-    ("behaviour", "CP", 0.440986, 377, 46, 408, 169),
-    ("collision", "classic", 0.0, 553, 99, 297, 51),
-    ("collision", "PS", 0.423407, 449, 47, 349, 155),
-    ("collision", "CP", 0.213132, 508, 67, 329, 96),
-    ("deadlock", "classic", 0.0, 327, 30, 532, 111),
-    ("deadlock", "PS", -0.119008, 351, 41, 521, 87),
-    ("deadlock", "CP", 0.168900, 289, 15, 547, 149),
+pub const REGION_COUNTS: [(&str, Method, f64, u32, u32, u32, u32); 9] = [
+    ("behaviour", Method::Classic, 0.0, 452, 124, 330, 94),
+    ("behaviour", Method::Ps, 0.478549, 370, 45, 409, 176),
+    ("behaviour", Method::Cp, 0.440986, 377, 46, 408, 169),
+    ("collision", Method::Classic, 0.0, 553, 99, 297, 51),
+    ("collision", Method::Ps, 0.423407, 449, 47, 349, 155),
+    ("collision", Method::Cp, 0.213132, 508, 67, 329, 96),
+    ("deadlock", Method::Classic, 0.0, 327, 30, 532, 111),
+    ("deadlock", Method::Ps, -0.119008, 351, 41, 521, 87),
+    ("deadlock", Method::Cp, 0.168900, 289, 15, 547, 149),
 ];
 
 /// SkopeRules confusion counts per model on test (spec §5.4): (experiment, target class,
@@ -216,8 +219,8 @@ pub const SKOPE_COUNTS: [(&str, &str, usize, u32, u32, u32, u32); 6] = [
 pub struct AnchorRow {
     /// Feature set ("behaviour parameters" or "topological").
     pub features: &'static str,
-    /// The region whose border points were explained ("PS" or "CP").
-    pub method: &'static str,
+    /// The region whose border points were explained (PS or CP).
+    pub method: Method,
     /// Distinct anchors in the union.
     pub anchors: usize,
     /// Covering against the region's labels, in %.
@@ -234,7 +237,7 @@ pub struct AnchorRow {
 pub const TABLE3: [AnchorRow; 4] = [
     AnchorRow {
         features: "behaviour parameters",
-        method: "PS",
+        method: Method::Ps,
         anchors: 5,
         method_coverage: 86.0,
         method_error: 36.0,
@@ -243,7 +246,7 @@ pub const TABLE3: [AnchorRow; 4] = [
     },
     AnchorRow {
         features: "behaviour parameters",
-        method: "CP",
+        method: Method::Cp,
         anchors: 5,
         method_coverage: 85.0,
         method_error: 35.0,
@@ -252,7 +255,7 @@ pub const TABLE3: [AnchorRow; 4] = [
     },
     AnchorRow {
         features: "topological",
-        method: "PS",
+        method: Method::Ps,
         anchors: 2,
         method_coverage: 79.0,
         method_error: 0.0,
@@ -261,7 +264,7 @@ pub const TABLE3: [AnchorRow; 4] = [
     },
     AnchorRow {
         features: "topological",
-        method: "CP",
+        method: Method::Cp,
         anchors: 2,
         method_coverage: 100.0,
         method_error: 30.0,
@@ -275,7 +278,7 @@ pub const TABLE3: [AnchorRow; 4] = [
 pub const DEADLOCK_ANCHORS: [AnchorRow; 2] = [
     AnchorRow {
         features: "topological",
-        method: "PS",
+        method: Method::Ps,
         anchors: 2,
         method_coverage: 100.0,
         method_error: 22.5,
@@ -284,7 +287,7 @@ pub const DEADLOCK_ANCHORS: [AnchorRow; 2] = [
     },
     AnchorRow {
         features: "topological",
-        method: "CP",
+        method: Method::Cp,
         anchors: 2,
         method_coverage: 100.0,
         method_error: 40.0,
@@ -294,47 +297,47 @@ pub const DEADLOCK_ANCHORS: [AnchorRow; 2] = [
 ];
 
 /// The anchors the paper prints (text after Table 3 and after the deadlock regions).
-pub const ANCHORS_PRINTED: [(&str, &str, &str); 6] = [
+pub const ANCHORS_PRINTED: [(&str, Method, &str); 6] = [
     (
         "collision",
-        "PS",
+        Method::Ps,
         "meanEntropy > 2.68 OR medianEntropy > 2.68",
     ),
     (
         "collision",
-        "CP",
+        Method::Cp,
         "meanEntropy > 2.66 OR medianEntropy > 2.65",
     ),
     (
         "behaviour",
-        "PS",
+        Method::Ps,
         "Eta > 0.75, Tau <= 0.5, Tau <= 0.25, Tau <= 0.76, SafetyMargin > 0.08",
     ),
     (
         "behaviour",
-        "CP",
+        Method::Cp,
         "Eta > 0.75, Tau <= 0.5, Tau <= 0.25, Tau <= 0.76, SafetyMargin > 0.08",
     ),
     (
         "deadlock",
-        "PS",
+        Method::Ps,
         "meanEntropy <= 2.75 OR medianEntropy <= 2.75",
     ),
     (
         "deadlock",
-        "CP",
+        Method::Cp,
         "meanEntropy <= 2.75 OR medianEntropy <= 2.75",
     ),
 ];
 
 /// The compliant rules, the paper's last paragraph of §5.3 (no metrics are given for them).
-pub const COMPLIANT_RULES: [(&str, &str); 2] = [
+pub const COMPLIANT_RULES: [(Method, &str); 2] = [
     (
-        "PS",
+        Method::Ps,
         "2.68 <= meanEntropy <= 2.75 AND 2.68 <= medianEntropy <= 2.75",
     ),
     (
-        "CP",
+        Method::Cp,
         "2.66 <= meanEntropy <= 2.75 AND 2.65 <= medianEntropy <= 2.75",
     ),
 ];

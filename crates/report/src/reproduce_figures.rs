@@ -9,7 +9,7 @@ use pipeline::Progress;
 use pipeline::reproduce::anchors::AnchorsOut;
 use pipeline::reproduce::specs::SimSet;
 use pipeline::reproduce::{Fitted, Prepared};
-use pipeline::results::{Features, Missing, Stage, Target};
+use pipeline::results::{Features, Method, MethodLabel, Missing, Stage, Target};
 use safety::{Dataset, Feature, LabelMapping, Outcome, ScoreModel};
 
 const ENTROPY_NAMES: [&str; 4] = ["meanEntropy", "medianEntropy", "stdsEntropy", "iqrsEntropy"];
@@ -299,9 +299,8 @@ fn region_figure(
         .iter()
         .map(|e| Boundary {
             label: match e.region.method {
-                safety::Method::Classic => "classic SVM boundary".to_string(),
-                safety::Method::Ps => "PS boundary".to_string(),
-                safety::Method::Cp => "CP boundary".to_string(),
+                Method::Classic => "classic SVM boundary".to_string(),
+                m => format!("{} boundary", m.label()),
             },
             level: e.region.rho,
         })
@@ -309,7 +308,7 @@ fn region_figure(
     // Anchors projected on the plane; anchors with the same projection (differing only in their
     // stdsEntropy / iqrsEntropy bounds) share one rectangle.
     type Bounds = (Option<f64>, Option<f64>);
-    let mut groups: Vec<(String, Bounds, Bounds, usize, bool)> = Vec::new();
+    let mut groups: Vec<(Method, Bounds, Bounds, usize, bool)> = Vec::new();
     let mut other_features = false;
     for a in anchors.into_iter().flatten() {
         for r in &a.rules {
@@ -330,7 +329,7 @@ fn region_figure(
                     g.3 += 1;
                     g.4 |= extra;
                 }
-                None => groups.push((a.result.method.clone(), x, y, 1, extra)),
+                None => groups.push((a.result.method, x, y, 1, extra)),
             }
         }
     }
@@ -360,7 +359,8 @@ fn region_figure(
             };
             Rect {
                 label: format!(
-                    "{method}: {n} anchor{}: {proj}{}",
+                    "{}: {n} anchor{}: {proj}{}",
+                    method.label(),
                     if *n == 1 { "" } else { "s" },
                     if *extra { " (+ std/IQR bounds)" } else { "" }
                 ),

@@ -3,7 +3,7 @@
 
 use super::missing::classify;
 use super::{Fitted, Prepared};
-use crate::results::{self as res, Counts, Features, Missing, Stage, Target};
+use crate::results::{self as res, Counts, Features, Method, Missing, Stage, Target};
 use vocab::Compat;
 
 /// Anchors of one region: the report's summary plus the distinct rules (for the compliant rule and
@@ -53,11 +53,10 @@ pub fn anchors_experiment(
     let test_flat = flat(&p.data.test.x);
     let mut out = Vec::new();
     for e in &f.regions.evaluations {
-        let method = match e.region.method {
-            safety::Method::Classic => continue,
-            safety::Method::Ps => "PS",
-            safety::Method::Cp => "CP",
-        };
+        let method = e.region.method;
+        if method == Method::Classic {
+            continue;
+        }
         let rho = e.region.rho;
         let margins: Vec<f64> = f.regions.test_scores.iter().map(|s| s - rho).collect();
         // The same classifier as `rules anchors` (exact, with the fast path; a tie is 0 under
@@ -91,7 +90,7 @@ pub fn anchors_experiment(
         let rules: Vec<rules::Rule> = distinct.iter().map(|d| d.rule.clone()).collect();
         out.push(AnchorsOut {
             result: res::AnchorsResult {
-                method: method.to_string(),
+                method,
                 border_points: border.len(),
                 anchors: distinct
                     .iter()
@@ -145,7 +144,7 @@ pub fn compliant_rules(
     let nf = prepared[ic].data.feature_names.len();
     let test_flat = flat(&comp.x);
     let mut out = Vec::new();
-    for method in ["PS", "CP"] {
+    for method in [Method::Ps, Method::Cp] {
         let (Some(a), Some(b)) = (
             safe.iter().find(|a| a.result.method == method),
             eff.iter().find(|a| a.result.method == method),
@@ -156,7 +155,7 @@ pub fn compliant_rules(
         let set = rules::RuleSet::new(vec![rule.clone()]);
         match rules::anchors::union::evaluate(&set, &test_flat, nf, &comp.y) {
             Ok(m) => out.push(res::CompliantRule {
-                method: method.to_string(),
+                method,
                 rule: rule.display_interval(Some(2)),
                 vs_truth: counts_of(&m.confusion),
             }),

@@ -69,12 +69,7 @@ pub fn regions_result(r: &safety::RegionsResult, model: &str) -> res::RegionsRes
             .evaluations
             .iter()
             .map(|e| res::RegionResult {
-                method: match e.region.method {
-                    safety::Method::Classic => "classic",
-                    safety::Method::Ps => "PS",
-                    safety::Method::Cp => "CP",
-                }
-                .to_string(),
+                method: e.region.method,
                 rho: e.region.rho,
                 counts: e.confusion,
             })

@@ -167,7 +167,7 @@ mod tests {
         let regions = RegionsResult {
             model: "test".into(),
             regions: vec![RegionResult {
-                method: "PS".into(),
+                method: Method::Ps,
                 rho: 0.423407,
                 counts: Counts {
                     tp: 449,

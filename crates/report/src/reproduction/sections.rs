@@ -4,7 +4,7 @@ use super::*;
 use crate::compare::{ComparisonTable, Measured};
 use crate::document::Section;
 use crate::paper::{self, RATE_NAMES};
-use crate::results::{self as res, Counts, Results, Stage, Target};
+use crate::results::{self as res, Counts, Method, MethodLabel, Results, Stage, Target};
 use crate::table::{Cell, Table};
 
 pub(super) fn deadlock(results: &Results) -> Section {
@@ -47,8 +47,8 @@ pub(super) fn deadlock(results: &Results) -> Section {
     }
     for (method, rho, acc, f1, tpr, tnr) in paper::DEADLOCK_REGIONS {
         let ours = region_of(results, Target::Efficient, T, method);
-        let stage = format!("SVM {method}");
-        if method != "classic" {
+        let stage = format!("SVM {}", method.label());
+        if method != Method::Classic {
             let v = ours.as_ref().map(|r| r.rho).map_err(|e| e.clone());
             c.row(&[&stage, "ρ_ε"], Some(rho), meas(&v), 2);
         }
@@ -122,13 +122,13 @@ pub(super) fn compliant(results: &Results) -> Section {
         let ours = match &results.compliant_rules {
             Stage::Done(list) => list
                 .iter()
-                .find(|r| r.method.eq_ignore_ascii_case(method))
-                .ok_or_else(|| format!("no {method} rule")),
+                .find(|r| r.method == method)
+                .ok_or_else(|| format!("no {} rule", method.label())),
             other => Err(other.reason().to_string()),
         };
         let row = match ours {
             Ok(r) => vec![
-                Cell::text(method),
+                Cell::text(method.label()),
                 Cell::text(paper_rule),
                 Cell::text(r.rule.clone()),
                 Cell::num(100.0 * res::covering(&r.vs_truth), 1),
@@ -136,7 +136,7 @@ pub(super) fn compliant(results: &Results) -> Section {
                 Cell::num(100.0 * res::accuracy(&r.vs_truth), 1),
             ],
             Err(e) => vec![
-                Cell::text(method),
+                Cell::text(method.label()),
                 Cell::text(paper_rule),
                 Cell::NotRun(e.clone()),
                 Cell::Empty,
@@ -181,7 +181,7 @@ pub(super) fn compliant(results: &Results) -> Section {
                         push_counts(
                             &mut t,
                             "SVM",
-                            &format!("{} (ρ_ε = {:.4})", reg.method, reg.rho),
+                            &format!("{} (ρ_ε = {:.4})", reg.method.label(), reg.rho),
                             &reg.counts,
                         );
                     }
@@ -193,7 +193,7 @@ pub(super) fn compliant(results: &Results) -> Section {
             match &e.anchors {
                 Stage::Done(list) => {
                     for a in list {
-                        push_counts(&mut t, "anchors' union", &a.method, &a.vs_truth);
+                        push_counts(&mut t, "anchors' union", a.method.label(), &a.vs_truth);
                     }
                 }
                 other => {
@@ -239,7 +239,7 @@ pub(super) fn rules_found(results: &Results) -> Section {
                         .collect();
                     lines.push(format!("union: {}", a.union));
                     s.rules(
-                        format!("Anchors, {what}, {} region: {} border points, {} distinct anchors with output +1", a.method, a.border_points, a.anchors.len()),
+                        format!("Anchors, {what}, {} region: {} border points, {} distinct anchors with output +1", a.method.label(), a.border_points, a.anchors.len()),
                         lines,
                     );
                 }
@@ -268,7 +268,7 @@ pub(super) fn rules_found(results: &Results) -> Section {
                     let _ = found.push(vec![
                         Cell::text(e.target.name()),
                         Cell::text(e.features.name()),
-                        Cell::text(a.method.clone()),
+                        Cell::text(a.method.label()),
                         Cell::Int(a.border_points as i64),
                         Cell::text(rule.clone()),
                         Cell::Int(*n as i64),
@@ -284,7 +284,11 @@ pub(super) fn rules_found(results: &Results) -> Section {
         &["experiment", "method", "anchors"],
     );
     for (exp, method, text) in paper::ANCHORS_PRINTED {
-        let _ = printed.push(vec![Cell::text(exp), Cell::text(method), Cell::text(text)]);
+        let _ = printed.push(vec![
+            Cell::text(exp),
+            Cell::text(method.label()),
+            Cell::text(text),
+        ]);
     }
     printed.note("Paper: §5.3 text after Table 3 and after the deadlock regions.");
     s.table(printed);

@@ -4,7 +4,7 @@ use super::*;
 use crate::compare::{ComparisonTable, Measured};
 use crate::document::Section;
 use crate::paper::{self, RATE_NAMES};
-use crate::results::{self as res, Features, Results, Stage, Target};
+use crate::results::{self as res, Features, Method, MethodLabel, Results, Stage, Target};
 use crate::table::Table;
 
 pub(super) fn table1(results: &Results) -> Section {
@@ -90,16 +90,16 @@ pub(super) fn exp_key(exp: &str) -> (Target, Features) {
     }
 }
 
-pub(super) fn region_of<'a>(
-    results: &'a Results,
+pub(super) fn region_of(
+    results: &Results,
     target: Target,
     f: Features,
-    method: &str,
-) -> Result<&'a crate::results::RegionResult, String> {
+    method: Method,
+) -> Result<&crate::results::RegionResult, String> {
     match results.experiment(target, f).map(|e| &e.regions) {
         Some(Stage::Done(r)) => r
             .method(method)
-            .ok_or_else(|| format!("no {method} region")),
+            .ok_or_else(|| format!("no {} region", method.label())),
         Some(st) => Err(stage_reason(st)),
         None => Err(missing(results, target, f)),
     }
@@ -118,19 +118,24 @@ pub(super) fn table2(results: &Results) -> Section {
     for row in paper::CLASSIC_SVM.iter().chain(paper::TABLE2.iter()) {
         let f = if row.features == "topological" { T } else { B };
         let ours = region_of(results, Target::Safe, f, row.method);
-        if row.method != "classic" {
+        if row.method != Method::Classic {
             let m = match &ours {
                 Ok(r) => Measured::Value(r.rho),
                 Err(e) => Measured::NotRun(e.clone()),
             };
-            c.row(&[row.features, row.method, "ρ_ε"], Some(row.rho), m, 2);
+            c.row(
+                &[row.features, row.method.label(), "ρ_ε"],
+                Some(row.rho),
+                m,
+                2,
+            );
         }
         for (k, (name, p)) in RATE_NAMES.iter().zip(row.rates.values()).enumerate() {
             let m = match &ours {
                 Ok(r) => Measured::Value(res::rates_pct(&r.counts)[k]),
                 Err(e) => Measured::NotRun(e.clone()),
             };
-            c.row(&[row.features, row.method, name], Some(p), m, 1);
+            c.row(&[row.features, row.method.label(), name], Some(p), m, 1);
         }
     }
     c.note("Paper: Table 2 (tab:safetyregionsComparison) for PS and CP; the classic rows are the text before Table 2 (\"78.2% accuracy, ...\"). ρ_ε is printed with 2 decimals.");
@@ -160,30 +165,30 @@ pub(super) fn region_counts(results: &Results) -> Table {
             ),
             Err(e) => Measured::NotRun(e.clone()),
         };
-        k.row(&[exp, method, "ρ_ε"], Some(rho), get(0), 6);
+        k.row(&[exp, method.label(), "ρ_ε"], Some(rho), get(0), 6);
         for (i, (name, p)) in ["TP", "FP", "TN", "FN"]
             .iter()
             .zip([tp, fp, tn, fn_])
             .enumerate()
         {
-            k.row(&[exp, method, name], Some(p as f64), get(i + 1), 0);
+            k.row(&[exp, method.label(), name], Some(p as f64), get(i + 1), 0);
         }
     }
     k.note("Paper: the SVM notebooks' outputs as recorded in specs/paper-pipeline.md §9 (the paper's Table 2 and in-text percentages are computed from these counts). With --from-published --compat paper and the exported SVMs the differences must all be 0.");
     k.finish()
 }
 
-pub(super) fn anchors_of<'a>(
-    results: &'a Results,
+pub(super) fn anchors_of(
+    results: &Results,
     target: Target,
     f: Features,
-    method: &str,
-) -> Result<&'a crate::results::AnchorsResult, String> {
+    method: Method,
+) -> Result<&crate::results::AnchorsResult, String> {
     match results.experiment(target, f).map(|e| &e.anchors) {
         Some(Stage::Done(list)) => list
             .iter()
-            .find(|a| a.method.eq_ignore_ascii_case(method))
-            .ok_or_else(|| format!("no {method} anchors")),
+            .find(|a| a.method == method)
+            .ok_or_else(|| format!("no {} anchors", method.label())),
         Some(st) => Err(stage_reason(st)),
         None => Err(missing(results, target, f)),
     }
@@ -227,7 +232,7 @@ pub(super) fn anchor_rows(
                 Err(e) => Measured::NotRun(e.to_string()),
             };
             c.row(
-                &[row.features, row.method, name],
+                &[row.features, row.method.label(), name],
                 Some(p),
                 m,
                 if i == 0 { 0 } else { 1 },
