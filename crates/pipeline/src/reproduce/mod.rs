@@ -7,6 +7,7 @@
 
 pub mod anchors;
 pub mod data;
+pub mod figure_data;
 pub mod gaps;
 mod missing;
 pub mod regions;

@@ -140,12 +140,8 @@ fn analyse_and_write(req: &Request, run: &RunInfo) -> Result<Written> {
     let mut st = Stages::new(&bars);
     let analysis = pipeline::reproduce::analyse(req, &mut st)?;
     let figures = st.run("figures", 9, |pb| {
-        Ok(report::reproduce_figures::figures(
-            &analysis.prepared,
-            &analysis.fitted,
-            &analysis.anchors,
-            pb,
-        ))
+        let data = pipeline::reproduce::figure_data::figure_data(&analysis, pb);
+        Ok(report::reproduce_figures::figures(&data))
     })?;
     let timings = st.timings.clone();
     Ok(reproduction::write(
