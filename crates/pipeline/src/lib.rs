@@ -7,6 +7,7 @@
 pub mod anchors;
 pub mod data;
 pub mod error;
+pub mod exact;
 pub mod features;
 pub mod inputs;
 pub mod limits;

@@ -2,6 +2,11 @@
 //! `report::reproduction::build`). Every stage result is a [`Stage`]: done, or not run with a reason.
 //! Confusion counts are on the test part; positive = +1 = the good outcome unless a type says
 //! otherwise (SkopeRules: positive = the model's target class).
+//!
+//! Every type here is serde-serialisable; [`Results::to_json`] / [`Results::from_json`] write and
+//! read `results.json` exactly (numbers bit for bit, NaN as a string, see [`crate::exact`]).
+
+use serde::{Deserialize, Serialize};
 
 /// A stage's output, or why it is missing: not run by design, or failed.
 ///
@@ -21,7 +26,8 @@
 /// let f: Stage<u32> = Missing::Failed("failed: bad file".into()).into_stage();
 /// assert!(f.is_failed() && f.as_done().is_none());
 /// ```
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
 pub enum Stage<T> {
     /// It ran and produced this.
     Done(T),
@@ -130,8 +136,27 @@ pub struct Unfinished {
 /// The prediction target: +1 = safe (no collision), efficient (no deadlock), compliant (neither).
 pub use vocab::Outcome as Target;
 
+/// serde for [`Target`] (`vocab::Outcome` has none): its CLI name, e.g. `"safe"`.
+#[derive(Serialize, Deserialize)]
+#[serde(remote = "vocab::Outcome", rename_all = "snake_case")]
+pub(crate) enum TargetDef {
+    Safe,
+    Efficient,
+    Compliant,
+}
+
+/// serde for [`Method`] (`safety::Method` serialises only): its `regions.json` id, e.g. `"ps"`.
+#[derive(Serialize, Deserialize)]
+#[serde(remote = "safety::Method", rename_all = "snake_case")]
+pub(crate) enum MethodDef {
+    Classic,
+    Ps,
+    Cp,
+}
+
 /// Model inputs.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
 pub enum Features {
     /// mean, median, population std and IQR of the per-step persistent entropy.
     Topological,
@@ -211,7 +236,7 @@ pub fn accuracy(c: &Counts) -> f64 {
 }
 
 /// One SkopeRules model (one target class).
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct SkopeModel {
     /// e.g. "collision" (target = the bad class) or "no collision".
     pub target_class: String,
@@ -224,7 +249,7 @@ pub struct SkopeModel {
 }
 
 /// The two SkopeRules models of one experiment (bad class first, then good class).
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct SkopeResult {
     /// Bad-outcome model, then good-outcome model.
     pub models: Vec<SkopeModel>,
@@ -251,18 +276,20 @@ impl SkopeResult {
 }
 
 /// One safety region evaluated on the test part.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct RegionResult {
     /// Classic, PS or CP.
+    #[serde(with = "MethodDef")]
     pub method: Method,
     /// Its threshold ρ (S = {x : ρ̄(x) > ρ}).
+    #[serde(with = "crate::exact")]
     pub rho: f64,
     /// On the test part, positive = +1.
     pub counts: Counts,
 }
 
 /// The classic / PS / CP regions of one experiment.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct RegionsResult {
     /// Where the SVM came from ("the paper's exported SVM", "libsvm fit, C = 0.15, γ = 2").
     pub model: String,
@@ -278,9 +305,10 @@ impl RegionsResult {
 }
 
 /// Anchors of the border points of one region, their union and its metrics (positive = +1).
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct AnchorsResult {
     /// The region explained: PS or CP.
+    #[serde(with = "MethodDef")]
     pub method: Method,
     /// Test points explained (inside the region, within the border band).
     pub border_points: usize,
@@ -295,9 +323,10 @@ pub struct AnchorsResult {
 }
 
 /// Everything computed for one (target, features) pair.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Experiment {
     /// What +1 means.
+    #[serde(with = "TargetDef")]
     pub target: Target,
     /// The inputs.
     pub features: Features,
@@ -312,9 +341,10 @@ pub struct Experiment {
 }
 
 /// The compliant rule from the safe and efficient anchors, evaluated on the compliant test part.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct CompliantRule {
     /// Whose anchors it combines: PS or CP.
+    #[serde(with = "MethodDef")]
     pub method: Method,
     /// The rule, readable.
     pub rule: String,
@@ -323,7 +353,7 @@ pub struct CompliantRule {
 }
 
 /// All results of a reproduction.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Results {
     /// "published data" or "simulated".
     pub source: String,
@@ -337,7 +367,64 @@ pub struct Results {
     pub gaps: Vec<String>,
 }
 
+/// What `results.json` and `figure_data.json` say about their numbers (their `format` field).
+pub const JSON_FORMAT: &str = "toposafe reproduce 1: numbers are exact (the shortest decimal that reads back as the same binary64 value); \
+a number that is not finite is the string \"NaN\", \"inf\" or \"-inf\" (JSON has none), so no NaN appears unless written so; \
++1 = the good outcome (safe / efficient / compliant); a stage is {\"done\": ...}, {\"not_run\": reason} (by design: the data cannot support it) or {\"failed\": reason}";
+
+#[derive(Serialize)]
+struct SavedRef<'a> {
+    format: &'a str,
+    results: &'a Results,
+}
+
+#[derive(Deserialize)]
+struct Saved {
+    format: String,
+    results: Results,
+}
+
+/// Checks the `format` field of a saved file.
+pub(crate) fn check_format(format: &str, what: &str) -> crate::Result<()> {
+    if format != JSON_FORMAT {
+        return Err(crate::Error::BadInput(format!(
+            "{what}: format `{format}` is not this toposafe's (`{}`)",
+            JSON_FORMAT.split(':').next().unwrap_or(JSON_FORMAT)
+        )));
+    }
+    Ok(())
+}
+
 impl Results {
+    /// `results.json`: pretty JSON with a `format` field ([`JSON_FORMAT`]); numbers exact.
+    ///
+    /// ```
+    /// use pipeline::results::{Results, Stage};
+    /// let r = Results {
+    ///     source: "test".into(),
+    ///     compat_paper: true,
+    ///     experiments: vec![],
+    ///     compliant_rules: Stage::NotRun("no anchors".into()),
+    ///     gaps: vec!["a gap".into()],
+    /// };
+    /// let text = r.to_json().unwrap();
+    /// assert!(text.contains("\"not_run\": \"no anchors\""));
+    /// assert_eq!(Results::from_json(&text).unwrap(), r);
+    /// ```
+    pub fn to_json(&self) -> crate::Result<String> {
+        Ok(serde_json::to_string_pretty(&SavedRef {
+            format: JSON_FORMAT,
+            results: self,
+        })?)
+    }
+
+    /// Reads what [`Results::to_json`] wrote (bad input when it is not that).
+    pub fn from_json(text: &str) -> crate::Result<Results> {
+        let saved: Saved = serde_json::from_str(text).map_err(crate::Error::bad_input)?;
+        check_format(&saved.format, "results")?;
+        Ok(saved.results)
+    }
+
     /// Every stage that produced nothing, in report order: per experiment SkopeRules, regions and
     /// Anchors, then the compliant rule.
     ///
@@ -402,6 +489,56 @@ mod tests {
         assert!((error_fdr(&c) - 67.0 / 575.0).abs() < 1e-15);
     }
 
+    // results.json round trip: every variant of Stage, a NaN threshold (written "NaN", read back
+    // NaN) and a 17-digit one (bit for bit); the re-written text equals the first.
+    #[test]
+    fn results_json_round_trip_is_exact() {
+        let region = |method, rho| RegionResult {
+            method,
+            rho,
+            counts: Counts {
+                tp: 1,
+                fp: 2,
+                tn: 3,
+                fn_: 4,
+            },
+        };
+        let r = Results {
+            source: "test".into(),
+            compat_paper: false,
+            experiments: vec![Experiment {
+                target: Target::Efficient,
+                features: Features::Behaviour,
+                data: "d".into(),
+                skope: Stage::Failed("failed: x".into()),
+                regions: Stage::Done(RegionsResult {
+                    model: "m".into(),
+                    regions: vec![
+                        region(Method::Ps, f64::NAN),
+                        region(Method::Cp, -0.15650505492974953),
+                    ],
+                }),
+                anchors: Stage::NotRun("no SVM: y".into()),
+            }],
+            compliant_rules: Stage::Done(vec![]),
+            gaps: vec![],
+        };
+        let text = r.to_json().unwrap();
+        assert!(text.contains("\"rho\": \"NaN\""), "{text}");
+        assert!(text.contains("\"method\": \"cp\""), "{text}");
+        let back = Results::from_json(&text).unwrap();
+        assert_eq!(back.to_json().unwrap(), text);
+        let regions = back.experiments[0].regions.as_done().unwrap();
+        assert!(regions.method(Method::Ps).unwrap().rho.is_nan());
+        assert_eq!(
+            regions.method(Method::Cp).unwrap().rho.to_bits(),
+            (-0.15650505492974953f64).to_bits()
+        );
+        assert!(back.experiments[0].skope.is_failed());
+        let other = text.replace("toposafe reproduce 1:", "toposafe reproduce 0:");
+        assert!(Results::from_json(&other).unwrap_err().is_bad_input());
+    }
+
     // Spec §5.4: topological collision average ACC (0.837 + 0.855) / 2 = 0.846.
     #[test]
     fn skope_average_is_unweighted_mean() {
@@ -420,11 +557,12 @@ mod tests {
 }
 
 /// Wall time and status of one pipeline stage.
-#[derive(Debug, Clone, serde::Serialize, PartialEq)]
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
 pub struct StageTiming {
     /// The stage's name.
     pub stage: String,
     /// Wall time in seconds (0 for a stage that did not run).
+    #[serde(with = "crate::exact")]
     pub seconds: f64,
     /// "ok", or "not run: <reason>", or "failed: <reason>".
     pub status: String,

@@ -39,6 +39,14 @@ pub enum Error {
     /// Writing a report file failed (the pipeline's crash-safe writer).
     #[error("writing the report: {0}")]
     Write(#[from] pipeline::Error),
+    /// A saved file of a reproduction (results, figure data, provenance) cannot be read.
+    #[error("{}: {message}", path.display())]
+    Saved {
+        /// The file.
+        path: std::path::PathBuf,
+        /// What is wrong.
+        message: String,
+    },
     /// Two tables or figures share an id (their file names would collide).
     #[error("duplicate {kind} id `{id}` (file names must be unique)")]
     DuplicateId {

@@ -1,12 +1,13 @@
 //! Where a report came from: tool version, git commit, configuration, seeds, threads, timings.
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use std::path::Path;
 
 pub use pipeline::results::StageTiming;
 
-/// The provenance block of a report (also written as `provenance.json`).
-#[derive(Debug, Clone, Serialize)]
+/// The provenance block of a report (also written as `provenance.json`, and read back by
+/// [`crate::reproduction::rebuild`]; its numbers are exact, see `pipeline::exact`).
+#[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct Provenance {
     /// Program name.
     pub tool: String,
@@ -27,6 +28,7 @@ pub struct Provenance {
     /// Every stage, in run order.
     pub stages: Vec<StageTiming>,
     /// Whole run, seconds.
+    #[serde(with = "pipeline::exact")]
     pub wall_time_s: f64,
 }
 

@@ -8,6 +8,8 @@
 use std::path::Path;
 use std::process::Command;
 
+mod rebuild_check;
+
 /// Rows of a CSV written by the report (header + rows, no quoted commas in the checked columns).
 fn csv_rows(path: &Path) -> Vec<std::collections::HashMap<String, String>> {
     let mut r = csv::Reader::from_path(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
@@ -131,6 +133,10 @@ fn published_compat_paper_reproduces_the_paper() {
             "7".into()
         )
     );
+
+    // The report rebuilt from the saved results.json, figure_data.json and provenance.json is
+    // byte-identical to the one written (every figure is drawn here).
+    rebuild_check::assert_rebuilds(&out);
 
     // Nothing is left behind next to the output.
     let leftovers: Vec<_> = std::fs::read_dir(&dir)

@@ -24,7 +24,8 @@ pub struct Spec {
 }
 
 /// Which simulated runs table an experiment uses.
-#[derive(Clone, Copy, PartialEq, Eq, Debug)]
+#[derive(Clone, Copy, PartialEq, Eq, Debug, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
 pub enum SimSet {
     /// σ_max 0.1.
     Collision,

@@ -11,7 +11,10 @@ mod tables;
 mod write;
 use sections::*;
 use tables::*;
-pub use write::{TITLE, Written, write};
+pub use write::{
+    FIGURE_DATA_JSON, PROVENANCE_JSON, RESULTS_JSON, Rendered, TITLE, Written, rebuild, render,
+    write,
+};
 
 /// A figure slot: its title and the figure, or why it was not drawn.
 pub struct FigureSlot {

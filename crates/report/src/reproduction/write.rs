@@ -1,12 +1,23 @@
-//! Writing a reproduction's report into a folder (the CLI's staging folder): the files of
-//! [`build`]'s report, `report.html` last, with the "report" stage timed.
+//! Writing a reproduction's report into a folder (the CLI's staging folder): the saved results
+//! and figure data, then the files of [`build`]'s report, `report.html` last, with the "report"
+//! stage timed; and rebuilding the same files from the saved ones.
 
 use super::{FigureSlot, build, unfinished};
 use crate::error::Error;
+use crate::output::OutputFile;
 use crate::provenance::{Provenance, RunInfo, StageTiming};
+use crate::reproduce_figures::figures as draw_figures;
 use crate::results::{Results, Unfinished};
-use std::path::Path;
+use pipeline::reproduce::figure_data::FigureData;
+use std::path::{Path, PathBuf};
 use std::time::Instant;
+
+/// The saved results of a reproduction ([`Results::to_json`]), next to its report.
+pub const RESULTS_JSON: &str = "results.json";
+/// The saved data of its figures ([`FigureData::to_json`]).
+pub const FIGURE_DATA_JSON: &str = "figure_data.json";
+/// Its provenance.
+pub const PROVENANCE_JSON: &str = "provenance.json";
 
 /// The title of every reproduction report.
 pub const TITLE: &str = "toposafe reproduce: Toscano-Duran et al. (XAI 2025), paper vs this run";
@@ -83,10 +94,21 @@ impl Written {
     }
 }
 
-/// Builds the report of `results` and `figures` (provenance: `run` and `timings`, plus a
-/// "report" stage) and writes its files into `dir`, each atomically, `report.html` last.
+/// A reproduction's report as files, with what it did not produce.
+#[derive(Debug, Clone)]
+pub struct Rendered {
+    /// `results.json`, `figure_data.json`, `tables/*.csv`, `figures/*.png|svg`,
+    /// `provenance.json`, `report.md` and, last, `report.html`.
+    pub files: Vec<OutputFile>,
+    /// See [`unfinished`].
+    pub unfinished: Vec<Unfinished>,
+}
+
+/// Every file of the report of `results` with `figures` (drawn from `data`), `results` and
+/// `data` saved as JSON first.
 ///
 /// ```
+/// use pipeline::reproduce::figure_data::FigureData;
 /// use report::results::{Results, Stage};
 /// let results = Results {
 ///     source: "nothing".into(),
@@ -95,16 +117,79 @@ impl Written {
 ///     compliant_rules: Stage::NotRun("no experiment".into()),
 ///     gaps: vec![],
 /// };
+/// let data = FigureData {
+///     pair_plots: vec![],
+///     example_runs: Stage::NotRun("no example run found in the datasets".into()),
+///     middle_step: Stage::NotRun("no example run found in the datasets".into()),
+///     regions: vec![],
+///     rates: vec![],
+/// };
+/// let run = report::RunInfo::now("example".into(), serde_json::Value::Null, String::new(), 1);
+/// let provenance = report::Provenance::toposafe(&run, vec![]);
+/// let figures = report::reproduce_figures::figures(&data);
+/// let r = report::reproduction::render(&results, &data, figures, provenance).unwrap();
+/// assert_eq!(r.files[0].path.to_str(), Some("results.json"));
+/// assert_eq!(r.files.last().unwrap().path.to_str(), Some("report.html"));
+/// assert_eq!(r.unfinished.len(), 3);
+/// ```
+pub fn render(
+    results: &Results,
+    data: &FigureData,
+    figures: Vec<FigureSlot>,
+    provenance: Provenance,
+) -> Result<Rendered, Error> {
+    let missing = unfinished(results, &figures);
+    let mut files = vec![
+        OutputFile {
+            path: PathBuf::from(RESULTS_JSON),
+            bytes: results.to_json()?.into_bytes(),
+        },
+        OutputFile {
+            path: PathBuf::from(FIGURE_DATA_JSON),
+            bytes: data.to_json()?.into_bytes(),
+        },
+    ];
+    files.extend(build(TITLE, results, figures, provenance).files()?);
+    Ok(Rendered {
+        files,
+        unfinished: missing,
+    })
+}
+
+/// Builds the report of `results` and `figures` (drawn from `data`; provenance: `run` and
+/// `timings`, plus a "report" stage) and writes its files ([`render`]) into `dir`, each
+/// atomically, `report.html` last.
+///
+/// ```
+/// use pipeline::reproduce::figure_data::FigureData;
+/// use report::results::{Results, Stage};
+/// let results = Results {
+///     source: "nothing".into(),
+///     compat_paper: false,
+///     experiments: vec![],
+///     compliant_rules: Stage::NotRun("no experiment".into()),
+///     gaps: vec![],
+/// };
+/// let data = FigureData {
+///     pair_plots: vec![],
+///     example_runs: Stage::NotRun("no example run found in the datasets".into()),
+///     middle_step: Stage::NotRun("no example run found in the datasets".into()),
+///     regions: vec![],
+///     rates: vec![],
+/// };
 /// let run = report::RunInfo::now("example".into(), serde_json::Value::Null, String::new(), 1);
 /// let dir = tempfile::tempdir().unwrap();
-/// let w = report::reproduction::write(dir.path(), &results, vec![], &run, vec![]).unwrap();
+/// let figures = report::reproduce_figures::figures(&data);
+/// let w = report::reproduction::write(dir.path(), &results, &data, figures, &run, vec![]).unwrap();
 /// assert!(dir.path().join("report.html").is_file());
+/// assert!(dir.path().join("results.json").is_file());
 /// assert!(!w.failed());
 /// assert_eq!(w.timings.last().unwrap().stage, "report");
 /// ```
 pub fn write(
     dir: &Path,
     results: &Results,
+    data: &FigureData,
     figures: Vec<FigureSlot>,
     run: &RunInfo,
     mut timings: Vec<StageTiming>,
@@ -116,9 +201,8 @@ pub fn write(
     });
     let provenance = Provenance::toposafe(run, timings.clone());
     let t_report = Instant::now();
-    let missing = unfinished(results, &figures);
-    let report = build(TITLE, results, figures, provenance);
-    for f in report.files()? {
+    let rendered = render(results, data, figures, provenance)?;
+    for f in &rendered.files {
         pipeline::output::write_atomic(&dir.join(&f.path), &f.bytes)?;
     }
     if let Some(last) = timings.last_mut() {
@@ -126,6 +210,42 @@ pub fn write(
     }
     Ok(Written {
         timings,
-        unfinished: missing,
+        unfinished: rendered.unfinished,
     })
+}
+
+/// The report of a reproduction rebuilt from the files it saved in `dir` ([`RESULTS_JSON`],
+/// [`FIGURE_DATA_JSON`], [`PROVENANCE_JSON`]): the same files as [`write`] wrote, byte for byte
+/// (`crates/toposafe/tests/reproduce_rebuild.rs`). Write them where you like, e.g. with
+/// `pipeline::outdir::write_result`.
+///
+/// ```no_run
+/// // A folder written by `toposafe reproduce --out results`.
+/// let r = report::reproduction::rebuild(std::path::Path::new("results")).unwrap();
+/// for f in &r.files {
+///     assert_eq!(std::fs::read(std::path::Path::new("results").join(&f.path)).unwrap(), f.bytes);
+/// }
+/// ```
+pub fn rebuild(dir: &Path) -> Result<Rendered, Error> {
+    let read = |name: &str| -> Result<String, Error> {
+        let path = dir.join(name);
+        std::fs::read_to_string(&path).map_err(|e| Error::Saved {
+            path: path.clone(),
+            message: e.to_string(),
+        })
+    };
+    let saved = |name: &str, e: pipeline::Error| Error::Saved {
+        path: dir.join(name),
+        message: e.to_string(),
+    };
+    let results = Results::from_json(&read(RESULTS_JSON)?).map_err(|e| saved(RESULTS_JSON, e))?;
+    let data =
+        FigureData::from_json(&read(FIGURE_DATA_JSON)?).map_err(|e| saved(FIGURE_DATA_JSON, e))?;
+    let provenance: Provenance =
+        serde_json::from_str(&read(PROVENANCE_JSON)?).map_err(|e| Error::Saved {
+            path: dir.join(PROVENANCE_JSON),
+            message: e.to_string(),
+        })?;
+    let figures = draw_figures(&data);
+    render(&results, &data, figures, provenance)
 }

@@ -1,7 +1,8 @@
 //! `toposafe reproduce`: the paper end to end (simulation or the published datasets, features,
 //! SkopeRules, SVM / PS / CP safety regions, Anchors), with a report: `DIR/report.html`
 //! (self-contained), `DIR/report.md`, `DIR/tables/*.csv`, `DIR/figures/*.png|svg`,
-//! `DIR/provenance.json` (and, for simulated data, `DIR/data/<experiment>/runs.csv`).
+//! `DIR/provenance.json`, `DIR/results.json`, `DIR/figure_data.json` (the saved results the report
+//! can be rebuilt from) and, for simulated data, `DIR/data/<experiment>/runs.csv`.
 //! The method is `pipeline::reproduce`, the report and its provenance `report::reproduction`;
 //! this file holds the flags, the output folder, the bars, the summary and the exit codes.
 //!
@@ -22,10 +23,12 @@ use report::reproduction::{self, Written};
 use std::path::PathBuf;
 
 /// Top-level entries of a complete reproduction (what `--force` may replace).
-const OWNED: [&str; 6] = [
+const OWNED: [&str; 8] = [
     "report.html",
     "report.md",
     "provenance.json",
+    "results.json",
+    "figure_data.json",
     "tables",
     "figures",
     "data",
@@ -139,14 +142,16 @@ fn analyse_and_write(req: &Request, run: &RunInfo) -> Result<Written> {
     let bars = StageBars::new();
     let mut st = Stages::new(&bars);
     let analysis = pipeline::reproduce::analyse(req, &mut st)?;
-    let figures = st.run("figures", 9, |pb| {
+    let (data, figures) = st.run("figures", 9, |pb| {
         let data = pipeline::reproduce::figure_data::figure_data(&analysis, pb);
-        Ok(report::reproduce_figures::figures(&data))
+        let figures = report::reproduce_figures::figures(&data);
+        Ok((data, figures))
     })?;
-    let timings = st.timings.clone();
+    let (results, timings) = (&analysis.results, st.timings.clone());
     Ok(reproduction::write(
         req.staging,
-        &analysis.results,
+        results,
+        &data,
         figures,
         run,
         timings,
