@@ -31,10 +31,10 @@ use serde::{Deserialize, Serialize};
 pub enum Stage<T> {
     /// It ran and produced this.
     Done(T),
-    /// It did not run, by design, for this reason (shown as "not run: <reason>").
+    /// It did not run, by design, for this reason (shown as `not run: <reason>`).
     NotRun(String),
     /// It failed, or a stage it needs failed; the reason as shown after "not run: " (a stage's
-    /// own failure reads "failed: <error>").
+    /// own failure reads `failed: <error>`).
     Failed(String),
 }
 
@@ -564,6 +564,6 @@ pub struct StageTiming {
     /// Wall time in seconds (0 for a stage that did not run).
     #[serde(with = "crate::exact")]
     pub seconds: f64,
-    /// "ok", or "not run: <reason>", or "failed: <reason>".
+    /// `ok`, or `not run: <reason>`, or `failed: <reason>`.
     pub status: String,
 }

@@ -35,10 +35,6 @@ pub use figure::Figure;
 pub use output::OutputFile;
 pub use provenance::{Provenance, RunInfo, StageTiming, git_commit};
 pub use table::{Cell, Table};
-/// The figures of a reproduction, drawn from the pipeline's analysis.
-#[allow(missing_docs)]
 pub mod reproduce_figures;
-// `reproduction.rs` still has undocumented items (it is 725 lines and due to be split).
-#[allow(missing_docs)]
 pub mod reproduction;
 pub use pipeline::results;

@@ -1,7 +1,8 @@
 //! The figures of a reproduction, drawn from their data
 //! ([`pipeline::reproduce::figure_data::FigureData`], computed by the pipeline): pair plots,
 //! example runs, the safety regions with their anchors, and event rates against the behaviour
-//! parameters. This module only chooses titles, captions and labels and draws.
+//! parameters. This module only chooses titles, captions and labels and draws; [`figures`] is
+//! its entry point.
 
 use crate::Figure;
 use crate::plots::{self, Boundary, Outcome as PlotOutcome, PairPlot, Rect, RegionPlane, Series};

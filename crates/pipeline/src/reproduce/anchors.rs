@@ -29,6 +29,19 @@ fn counts_of(c: &rules::Confusion) -> Counts {
 /// the distinct +1 anchors and their union, evaluated on test against the region's labels and the
 /// ground truth; for the PS and CP regions. Not run by design when no border point (or no +1
 /// anchor) is found or there is no training row; any other error is a failure.
+///
+/// ```
+/// use pipeline::published::{Published, Source};
+/// use pipeline::reproduce::{anchors::anchors_experiment, data::load_published, regions::fit_regions};
+/// use pipeline::results::Method;
+/// use vocab::Compat;
+/// let published = Published::resolve(&Source::Embedded).unwrap();
+/// let prepared = load_published(&published, Compat::Paper, 10_000, false, &pipeline::Silent).unwrap();
+/// let (fitted, _) = fit_regions(&prepared[0], Compat::Paper, Some(published.models())).unwrap();
+/// let out = anchors_experiment(&prepared[0], &fitted, Compat::Paper).unwrap();
+/// assert_eq!(out[0].result.method, Method::Ps);
+/// assert_eq!(out[0].result.border_points, 22); // the paper's collision PS border points
+/// ```
 pub fn anchors_experiment(
     p: &Prepared,
     f: &Fitted,
@@ -118,6 +131,28 @@ pub fn anchors_experiment(
 /// upper bounds of the efficient (deadlock) anchors, ANDed; evaluated on the compliant test part.
 /// Not run (of the same kind) when the anchors it combines are missing; failed when evaluating it
 /// errs.
+///
+/// ```
+/// use pipeline::published::{Published, Source};
+/// use pipeline::reproduce::anchors::{anchors_experiment, compliant_rules};
+/// use pipeline::reproduce::{data::load_published, regions::fit_regions};
+/// use pipeline::results::{Method, Missing, Stage};
+/// use vocab::Compat;
+/// let published = Published::resolve(&Source::Embedded).unwrap();
+/// let prepared = load_published(&published, Compat::Paper, 10_000, false, &pipeline::Silent).unwrap();
+/// let anchors: Vec<_> = prepared
+///     .iter()
+///     .map(|p| {
+///         let (f, _) = fit_regions(p, Compat::Paper, Some(published.models()))?;
+///         anchors_experiment(p, &f, Compat::Paper)
+///     })
+///     .collect();
+/// let Stage::Done(rules) = compliant_rules(&prepared, &anchors) else { panic!() };
+/// assert_eq!(rules[0].method, Method::Ps);
+/// // Without the anchors it needs, it is not run, of their kind.
+/// let none: Vec<Result<_, Missing>> = prepared.iter().map(|_| Err(Missing::NotRun("x".into()))).collect();
+/// assert_eq!(compliant_rules(&prepared, &none), Stage::NotRun("anchors missing: x".into()));
+/// ```
 pub fn compliant_rules(
     prepared: &[Prepared],
     anchors: &[Result<Vec<AnchorsOut>, Missing>],

@@ -13,6 +13,22 @@ use vocab::Compat;
 /// has one, else a libsvm fit with the paper's hyper-parameters) and its calibrated regions. Not
 /// run by design when a part has a single class or the calibration set is too small for the
 /// guarantee; an exported model that does not load or fit the data is a failure.
+///
+/// ```
+/// use pipeline::published::{Published, Source};
+/// use pipeline::reproduce::{data::load_published, regions::fit_regions};
+/// use vocab::Compat;
+/// let published = Published::resolve(&Source::Embedded).unwrap();
+/// let prepared = load_published(&published, Compat::Paper, 300, true, &pipeline::Silent).unwrap();
+/// let (fitted, model) = fit_regions(&prepared[0], Compat::Paper, Some(published.models())).unwrap();
+/// assert!(model.starts_with("the paper's exported SVM"));
+/// assert_eq!(fitted.regions.evaluations.len(), 3); // classic, PS, CP
+/// // The correct PS index needs 132 calibration points; runs 0..39 have about 20: not run by design.
+/// let few = load_published(&published, Compat::Correct, 40, true, &pipeline::Silent).unwrap();
+/// let why = fit_regions(&few[0], Compat::Correct, None).err().unwrap();
+/// assert!(!why.is_failed());
+/// assert!(why.reason().starts_with("failed: calibration set too small"));
+/// ```
 pub fn fit_regions(
     p: &Prepared,
     compat: Compat,
@@ -61,7 +77,19 @@ pub fn fit_regions(
     Ok((Fitted { model, regions }, desc))
 }
 
-/// The report's view of a regions result.
+/// The report's view of a regions result: each method with its threshold and test counts.
+///
+/// ```
+/// use pipeline::published::{Published, Source};
+/// use pipeline::reproduce::{data::load_published, regions::{fit_regions, regions_result}};
+/// use pipeline::results::Method;
+/// use vocab::Compat;
+/// let published = Published::resolve(&Source::Embedded).unwrap();
+/// let prepared = load_published(&published, Compat::Paper, 300, true, &pipeline::Silent).unwrap();
+/// let (fitted, model) = fit_regions(&prepared[0], Compat::Paper, Some(published.models())).unwrap();
+/// let r = regions_result(&fitted.regions, &model);
+/// assert_eq!(r.method(Method::Classic).unwrap().rho, 0.0);
+/// ```
 pub fn regions_result(r: &safety::RegionsResult, model: &str) -> res::RegionsResult {
     res::RegionsResult {
         model: model.to_string(),

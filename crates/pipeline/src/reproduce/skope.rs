@@ -10,6 +10,18 @@ use vocab::Compat;
 
 /// SkopeRules for one experiment: the paper's search, two models (bad / good outcome). Not run
 /// by design when the target class lacks positive or negative rows; any other error is a failure.
+///
+/// ```
+/// use pipeline::published::{Published, Source};
+/// use pipeline::reproduce::{data::load_published, skope::skope_experiment};
+/// use vocab::Compat;
+/// let published = Published::resolve(&Source::Embedded).unwrap();
+/// // Runs 0..299 of the published collision experiment (a quick look).
+/// let prepared = load_published(&published, Compat::Paper, 300, true, &pipeline::Silent).unwrap();
+/// let r = skope_experiment(&prepared[0], Compat::Paper, &pipeline::Silent).unwrap();
+/// assert_eq!(r.models[0].target_class, "collision");
+/// assert_eq!(r.models[1].target_class, "no collision");
+/// ```
 pub fn skope_experiment(
     p: &Prepared,
     compat: Compat,

@@ -1,5 +1,7 @@
 //! The reproduction report: the paper's Tables 1-3 and in-text numbers side by side with this
 //! run's ([`crate::results::Results`]), the rules found, the figures and the provenance.
+//! [`build`] assembles it, [`write()`] writes it with the saved results into a folder, [`rebuild`]
+//! makes the same files again from those saved results.
 
 use crate::document::{Report, Section};
 use crate::figure::Figure;
@@ -16,16 +18,36 @@ pub use write::{
     write,
 };
 
-/// A figure slot: its title and the figure, or why it was not drawn.
+/// A figure slot: its title and the figure, or why it was not drawn (not run by design, e.g. no
+/// SVM for want of calibration points, or failed, e.g. a drawing error).
 pub struct FigureSlot {
+    /// The figure's title, also shown when it was not drawn.
     pub title: String,
+    /// The figure, or why there is none.
     pub figure: Stage<Figure>,
 }
 
 const T: Features = Features::Topological;
 const B: Features = Features::Behaviour;
 
-/// Every stage and figure that produced nothing (not run by design, or failed), in report order.
+/// Every stage and figure that produced nothing (not run by design, or failed), in report order:
+/// [`Results::unfinished`], then the figures, named `figure "<title>"`.
+///
+/// ```
+/// use report::reproduction::{FigureSlot, unfinished};
+/// use report::results::{Results, Stage};
+/// let results = Results {
+///     source: "test".into(),
+///     compat_paper: false,
+///     experiments: vec![],
+///     compliant_rules: Stage::Done(vec![]),
+///     gaps: vec![],
+/// };
+/// let slot = FigureSlot { title: "pair plot".into(), figure: Stage::Failed("drawing failed".into()) };
+/// let u = unfinished(&results, &[slot]);
+/// assert_eq!(u[0].stage, "figure \"pair plot\"");
+/// assert!(u[0].why.is_failed());
+/// ```
 pub fn unfinished(results: &Results, figures: &[FigureSlot]) -> Vec<Unfinished> {
     let mut out = results.unfinished();
     for slot in figures {
@@ -59,6 +81,22 @@ fn incomplete_note(unfinished: &[Unfinished]) -> Option<String> {
 
 /// Assembles the report. When a stage failed (see [`unfinished`]) its first line says it is
 /// incomplete.
+///
+/// ```
+/// use report::reproduction::{FigureSlot, TITLE, build};
+/// use report::results::{Results, Stage};
+/// let results = Results {
+///     source: "test".into(),
+///     compat_paper: false,
+///     experiments: vec![],
+///     compliant_rules: Stage::Failed("failed: evaluating the compliant rule".into()),
+///     gaps: vec![],
+/// };
+/// let run = report::RunInfo::now("test".into(), serde_json::Value::Null, String::new(), 1);
+/// let report = build(TITLE, &results, vec![], report::Provenance::toposafe(&run, vec![]));
+/// assert!(report.summary[0].starts_with("INCOMPLETE REPORT: 1 stage(s) failed (compliant rule)"));
+/// assert!(report.to_markdown().unwrap().contains("not run: failed: evaluating the compliant rule"));
+/// ```
 pub fn build(
     title: &str,
     results: &Results,

@@ -22,7 +22,7 @@ pub const PROVENANCE_JSON: &str = "provenance.json";
 /// The title of every reproduction report.
 pub const TITLE: &str = "toposafe reproduce: Toscano-Duran et al. (XAI 2025), paper vs this run";
 
-/// What [`write`] did.
+/// What [`write()`] did.
 #[derive(Debug, Clone)]
 pub struct Written {
     /// The stage timings with the "report" stage appended (its real wall time; the provenance
@@ -60,6 +60,7 @@ impl Written {
     ///         why: Missing::NotRun("needs the anchors".into()),
     ///     }],
     /// };
+    /// assert!(!w.failed() && w.failed_stages().is_empty());
     /// let lines = w.summary_lines(1.5);
     /// assert!(lines.contains(&"not run (by design): 1 stage(s), for want of data:".to_string()));
     /// assert!(lines.contains(&"  compliant rule: needs the anchors".to_string()));
@@ -215,15 +216,34 @@ pub fn write(
 }
 
 /// The report of a reproduction rebuilt from the files it saved in `dir` ([`RESULTS_JSON`],
-/// [`FIGURE_DATA_JSON`], [`PROVENANCE_JSON`]): the same files as [`write`] wrote, byte for byte
+/// [`FIGURE_DATA_JSON`], [`PROVENANCE_JSON`]): the same files as [`write()`] wrote, byte for byte
 /// (`crates/toposafe/tests/reproduce_rebuild.rs`). Write them where you like, e.g. with
 /// `pipeline::outdir::write_result`.
 ///
-/// ```no_run
-/// // A folder written by `toposafe reproduce --out results`.
-/// let r = report::reproduction::rebuild(std::path::Path::new("results")).unwrap();
-/// for f in &r.files {
-///     assert_eq!(std::fs::read(std::path::Path::new("results").join(&f.path)).unwrap(), f.bytes);
+/// ```
+/// use pipeline::reproduce::figure_data::FigureData;
+/// use report::results::{Results, Stage};
+/// let results = Results {
+///     source: "nothing".into(),
+///     compat_paper: false,
+///     experiments: vec![],
+///     compliant_rules: Stage::NotRun("no experiment".into()),
+///     gaps: vec!["a gap".into()],
+/// };
+/// let data = FigureData {
+///     pair_plots: vec![],
+///     example_runs: Stage::NotRun("no example run found in the datasets".into()),
+///     middle_step: Stage::NotRun("no example run found in the datasets".into()),
+///     regions: vec![],
+///     rates: vec![],
+/// };
+/// let run = report::RunInfo::now("example".into(), serde_json::json!({"epsilon": 0.1}), String::new(), 1);
+/// let dir = tempfile::tempdir().unwrap();
+/// let figures = report::reproduce_figures::figures(&data);
+/// report::reproduction::write(dir.path(), &results, &data, figures, &run, vec![]).unwrap();
+/// let rebuilt = report::reproduction::rebuild(dir.path()).unwrap();
+/// for f in &rebuilt.files {
+///     assert_eq!(std::fs::read(dir.path().join(&f.path)).unwrap(), f.bytes, "{}", f.path.display());
 /// }
 /// ```
 pub fn rebuild(dir: &Path) -> Result<Rendered, Error> {

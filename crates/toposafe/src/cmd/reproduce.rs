@@ -49,9 +49,14 @@ pub struct Args {
     #[arg(long, value_name = "DIR", default_value = "reproduce-out")]
     pub out: PathBuf,
     /// Skip simulation: analyse the paper's published datasets and splits. Without DIR: the copy
-    /// embedded in toposafe. DIR: a folder in the paper-data layout (repo_csv/<experiment>/ and
-    /// svm_models/) or a checkout of the paper's repository (<experiment>/[simulationVictor/]).
-    #[arg(long, value_name = "DIR", num_args = 0..=1)]
+    /// embedded in toposafe. DIR: a folder in the paper-data layout (`repo_csv/<experiment>/` and
+    /// `svm_models/`) or a checkout of the paper's repository (`<experiment>/[simulationVictor/]`).
+    #[arg(
+        long,
+        value_name = "DIR",
+        num_args = 0..=1,
+        help = "Skip simulation: analyse the paper's published datasets and splits. Without DIR: the copy embedded in toposafe. DIR: a folder in the paper-data layout (repo_csv/<experiment>/ and svm_models/) or a checkout of the paper's repository (<experiment>/[simulationVictor/])"
+    )]
     pub from_published: Option<Option<PathBuf>>,
     /// `--compat paper`: the paper's label mapping, PS index, CP quantile, SkopeRules build, its
     /// exported SVMs (with --from-published) and the 3000-step behaviour baseline.
@@ -65,6 +70,8 @@ pub struct Args {
     pub split_seed: u64,
 }
 
+/// Runs `toposafe reproduce`: exit 0 when the report was published (stages not run by design are
+/// listed on stderr), an error (exit 1) when a stage failed, exit 2 on bad input.
 pub fn run(args: Args) -> Result<()> {
     let compat = args.compat.profile();
     let runs = args.runs.unwrap_or(10_000);

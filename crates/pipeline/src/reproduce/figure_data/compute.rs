@@ -28,7 +28,7 @@ fn failed(e: impl std::fmt::Display) -> Missing {
 
 /// The data of every figure (re-simulating three example runs), reporting 7 steps to `pb`.
 ///
-/// ```no_run
+/// ```
 /// use pipeline::published::{Published, Source};
 /// use pipeline::reproduce::{Request, Stages, analyse, figure_data::figure_data};
 /// let published = Published::resolve(&Source::Embedded).unwrap();
@@ -44,6 +44,10 @@ fn failed(e: impl std::fmt::Display) -> Missing {
 /// let analysis = analyse(&req, &mut Stages::new(&pipeline::Silent)).unwrap();
 /// let data = figure_data(&analysis, &pipeline::Silent);
 /// assert_eq!(data.pair_plots.len(), 3);
+/// assert_eq!(data.example_runs.as_done().unwrap().len(), 3); // re-simulated with positions
+/// let m = data.middle_step.as_done().unwrap();
+/// assert_eq!((m.points.len(), m.deaths.len()), (20, 19)); // 20 robots, 19 MST edges
+/// assert_eq!(data.regions.len(), 3);
 /// ```
 pub fn figure_data(a: &Analysis, pb: &dyn Progress) -> FigureData {
     let prepared = &a.prepared;
