@@ -2,14 +2,40 @@
 //! `report::reproduction::build`). Every stage result is a [`Stage`]: done, or not run with a reason.
 //! Confusion counts are on the test part; positive = +1 = the good outcome unless a type says
 //! otherwise (SkopeRules: positive = the model's target class).
+//!
+//! Every type here is serde-serialisable; [`Results::to_json`] / [`Results::from_json`] write and
+//! read `results.json` exactly (numbers bit for bit, NaN as a string, see [`crate::exact`]).
 
-/// A stage's output, or why it is missing.
-#[derive(Debug, Clone)]
+use serde::{Deserialize, Serialize};
+
+/// A stage's output, or why it is missing: not run by design, or failed.
+///
+/// *Not run by design* means the data cannot support the stage (too few calibration points for
+/// the PS / CP guarantee, a part with a single class, no border point to explain, ...) or a stage
+/// it needs was not run by design; a reproduction with such stages is complete (exit 0), and its
+/// summary lists them. *Failed* means an error (a corrupt input read late, an internal error) or
+/// a stage it needs failed; a reproduction with a failed stage is incomplete (the CLI exits 1 and
+/// does not publish the report). Both reasons are shown in the report as `not run: <reason>`,
+/// where a stage that failed itself starts its reason with `failed: `.
+///
+/// ```
+/// use pipeline::results::{Missing, Stage};
+/// let s: Stage<u32> = Stage::from_result(Err(Missing::NotRun("calibration set too small".into())));
+/// assert!(!s.is_failed());
+/// assert_eq!(s.reason(), "calibration set too small");
+/// let f: Stage<u32> = Missing::Failed("failed: bad file".into()).into_stage();
+/// assert!(f.is_failed() && f.as_done().is_none());
+/// ```
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
 pub enum Stage<T> {
     /// It ran and produced this.
     Done(T),
-    /// It did not run, for this reason.
+    /// It did not run, by design, for this reason (shown as `not run: <reason>`).
     NotRun(String),
+    /// It failed, or a stage it needs failed; the reason as shown after "not run: " (a stage's
+    /// own failure reads `failed: <error>`).
+    Failed(String),
 }
 
 impl<T> Stage<T> {
@@ -17,24 +43,120 @@ impl<T> Stage<T> {
     pub fn as_done(&self) -> Option<&T> {
         match self {
             Stage::Done(t) => Some(t),
-            Stage::NotRun(_) => None,
+            Stage::NotRun(_) | Stage::Failed(_) => None,
         }
     }
 
-    /// The reason it did not run, or "" when done.
+    /// The reason it did not run (either kind), or "" when done.
     pub fn reason(&self) -> &str {
         match self {
             Stage::Done(_) => "",
-            Stage::NotRun(r) => r,
+            Stage::NotRun(r) | Stage::Failed(r) => r,
         }
     }
+
+    /// True when it failed (an error, not a lack of data).
+    pub fn is_failed(&self) -> bool {
+        matches!(self, Stage::Failed(_))
+    }
+
+    /// Why it is missing, or `None` when done.
+    pub fn missing(&self) -> Option<Missing> {
+        match self {
+            Stage::Done(_) => None,
+            Stage::NotRun(r) => Some(Missing::NotRun(r.clone())),
+            Stage::Failed(r) => Some(Missing::Failed(r.clone())),
+        }
+    }
+
+    /// `Done` from `Ok`, else the kind and reason of the error.
+    pub fn from_result(r: std::result::Result<T, Missing>) -> Stage<T> {
+        match r {
+            Ok(t) => Stage::Done(t),
+            Err(m) => m.into_stage(),
+        }
+    }
+}
+
+/// Why a stage produced nothing: not run by design, or failed (see [`Stage`]).
+///
+/// ```
+/// use pipeline::results::Missing;
+/// let m = Missing::Failed("failed: bad file".into());
+/// assert_eq!(m.after("no SVM: "), Missing::Failed("no SVM: failed: bad file".into()));
+/// assert_eq!(m.reason(), "failed: bad file");
+/// ```
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum Missing {
+    /// Not run by design (the data cannot support it), with the reason as shown.
+    NotRun(String),
+    /// Failed, with the reason as shown.
+    Failed(String),
+}
+
+impl Missing {
+    /// The reason as shown after "not run: ".
+    pub fn reason(&self) -> &str {
+        match self {
+            Missing::NotRun(r) | Missing::Failed(r) => r,
+        }
+    }
+
+    /// True for [`Missing::Failed`].
+    pub fn is_failed(&self) -> bool {
+        matches!(self, Missing::Failed(_))
+    }
+
+    /// The same kind for a stage that needed this one: `prefix` followed by this reason.
+    pub fn after(&self, prefix: &str) -> Missing {
+        match self {
+            Missing::NotRun(r) => Missing::NotRun(format!("{prefix}{r}")),
+            Missing::Failed(r) => Missing::Failed(format!("{prefix}{r}")),
+        }
+    }
+
+    /// As a stage result of any type.
+    pub fn into_stage<T>(self) -> Stage<T> {
+        match self {
+            Missing::NotRun(r) => Stage::NotRun(r),
+            Missing::Failed(r) => Stage::Failed(r),
+        }
+    }
+}
+
+/// A stage that produced nothing, named for the end-of-run summary.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Unfinished {
+    /// Which stage, e.g. "SVM / PS / CP regions (safe / topological)".
+    pub stage: String,
+    /// Why, and whether it failed.
+    pub why: Missing,
 }
 
 /// The prediction target: +1 = safe (no collision), efficient (no deadlock), compliant (neither).
 pub use vocab::Outcome as Target;
 
+/// serde for [`Target`] (`vocab::Outcome` has none): its CLI name, e.g. `"safe"`.
+#[derive(Serialize, Deserialize)]
+#[serde(remote = "vocab::Outcome", rename_all = "snake_case")]
+pub(crate) enum TargetDef {
+    Safe,
+    Efficient,
+    Compliant,
+}
+
+/// serde for [`Method`] (`safety::Method` serialises only): its `regions.json` id, e.g. `"ps"`.
+#[derive(Serialize, Deserialize)]
+#[serde(remote = "safety::Method", rename_all = "snake_case")]
+pub(crate) enum MethodDef {
+    Classic,
+    Ps,
+    Cp,
+}
+
 /// Model inputs.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
 pub enum Features {
     /// mean, median, population std and IQR of the per-step persistent entropy.
     Topological,
@@ -48,6 +170,33 @@ impl Features {
         match self {
             Features::Topological => "topological",
             Features::Behaviour => "behaviour parameters",
+        }
+    }
+}
+
+/// A region's method: classic SVM, probabilistic scaling (PS) or conformal prediction (CP).
+/// `name()` is the id of `regions.json` ("classic", "ps", "cp"); the report prints
+/// [`MethodLabel::label`] ("classic", "PS", "CP").
+pub use safety::Method;
+
+/// The names the reproduction's report prints for the region methods.
+pub trait MethodLabel {
+    /// "classic", "PS" or "CP".
+    ///
+    /// ```
+    /// use pipeline::results::{Method, MethodLabel};
+    /// assert_eq!(Method::Ps.label(), "PS");
+    /// assert_eq!(Method::Classic.label(), "classic");
+    /// ```
+    fn label(self) -> &'static str;
+}
+
+impl MethodLabel for Method {
+    fn label(self) -> &'static str {
+        match self {
+            Method::Classic => "classic",
+            Method::Ps => "PS",
+            Method::Cp => "CP",
         }
     }
 }
@@ -87,7 +236,7 @@ pub fn accuracy(c: &Counts) -> f64 {
 }
 
 /// One SkopeRules model (one target class).
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct SkopeModel {
     /// e.g. "collision" (target = the bad class) or "no collision".
     pub target_class: String,
@@ -100,7 +249,7 @@ pub struct SkopeModel {
 }
 
 /// The two SkopeRules models of one experiment (bad class first, then good class).
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct SkopeResult {
     /// Bad-outcome model, then good-outcome model.
     pub models: Vec<SkopeModel>,
@@ -127,18 +276,20 @@ impl SkopeResult {
 }
 
 /// One safety region evaluated on the test part.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct RegionResult {
-    /// "classic", "PS" or "CP".
-    pub method: String,
+    /// Classic, PS or CP.
+    #[serde(with = "MethodDef")]
+    pub method: Method,
     /// Its threshold ρ (S = {x : ρ̄(x) > ρ}).
+    #[serde(with = "crate::exact")]
     pub rho: f64,
     /// On the test part, positive = +1.
     pub counts: Counts,
 }
 
 /// The classic / PS / CP regions of one experiment.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct RegionsResult {
     /// Where the SVM came from ("the paper's exported SVM", "libsvm fit, C = 0.15, γ = 2").
     pub model: String,
@@ -147,19 +298,18 @@ pub struct RegionsResult {
 }
 
 impl RegionsResult {
-    /// The region named `name`.
-    pub fn method(&self, name: &str) -> Option<&RegionResult> {
-        self.regions
-            .iter()
-            .find(|r| r.method.eq_ignore_ascii_case(name))
+    /// The region of `method`.
+    pub fn method(&self, method: Method) -> Option<&RegionResult> {
+        self.regions.iter().find(|r| r.method == method)
     }
 }
 
 /// Anchors of the border points of one region, their union and its metrics (positive = +1).
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct AnchorsResult {
-    /// "PS" or "CP".
-    pub method: String,
+    /// The region explained: PS or CP.
+    #[serde(with = "MethodDef")]
+    pub method: Method,
     /// Test points explained (inside the region, within the border band).
     pub border_points: usize,
     /// Distinct anchors with output +1 (readable), with how many border points gave each.
@@ -173,9 +323,10 @@ pub struct AnchorsResult {
 }
 
 /// Everything computed for one (target, features) pair.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Experiment {
     /// What +1 means.
+    #[serde(with = "TargetDef")]
     pub target: Target,
     /// The inputs.
     pub features: Features,
@@ -190,10 +341,11 @@ pub struct Experiment {
 }
 
 /// The compliant rule from the safe and efficient anchors, evaluated on the compliant test part.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct CompliantRule {
-    /// "PS" or "CP" anchors it combines.
-    pub method: String,
+    /// Whose anchors it combines: PS or CP.
+    #[serde(with = "MethodDef")]
+    pub method: Method,
     /// The rule, readable.
     pub rule: String,
     /// Against the compliant ground truth (positive = compliant).
@@ -201,7 +353,7 @@ pub struct CompliantRule {
 }
 
 /// All results of a reproduction.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Results {
     /// "published data" or "simulated".
     pub source: String,
@@ -215,7 +367,98 @@ pub struct Results {
     pub gaps: Vec<String>,
 }
 
+/// What `results.json` and `figure_data.json` say about their numbers (their `format` field).
+pub const JSON_FORMAT: &str = "toposafe reproduce 1: numbers are exact (the shortest decimal that reads back as the same binary64 value); \
+a number that is not finite is the string \"NaN\", \"inf\" or \"-inf\" (JSON has none), so no NaN appears unless written so; \
++1 = the good outcome (safe / efficient / compliant); a stage is {\"done\": ...}, {\"not_run\": reason} (by design: the data cannot support it) or {\"failed\": reason}";
+
+#[derive(Serialize)]
+struct SavedRef<'a> {
+    format: &'a str,
+    results: &'a Results,
+}
+
+#[derive(Deserialize)]
+struct Saved {
+    format: String,
+    results: Results,
+}
+
+/// Checks the `format` field of a saved file.
+pub(crate) fn check_format(format: &str, what: &str) -> crate::Result<()> {
+    if format != JSON_FORMAT {
+        return Err(crate::Error::BadInput(format!(
+            "{what}: format `{format}` is not this toposafe's (`{}`)",
+            JSON_FORMAT.split(':').next().unwrap_or(JSON_FORMAT)
+        )));
+    }
+    Ok(())
+}
+
 impl Results {
+    /// `results.json`: pretty JSON with a `format` field ([`JSON_FORMAT`]); numbers exact.
+    ///
+    /// ```
+    /// use pipeline::results::{Results, Stage};
+    /// let r = Results {
+    ///     source: "test".into(),
+    ///     compat_paper: true,
+    ///     experiments: vec![],
+    ///     compliant_rules: Stage::NotRun("no anchors".into()),
+    ///     gaps: vec!["a gap".into()],
+    /// };
+    /// let text = r.to_json().unwrap();
+    /// assert!(text.contains("\"not_run\": \"no anchors\""));
+    /// assert_eq!(Results::from_json(&text).unwrap(), r);
+    /// ```
+    pub fn to_json(&self) -> crate::Result<String> {
+        Ok(serde_json::to_string_pretty(&SavedRef {
+            format: JSON_FORMAT,
+            results: self,
+        })?)
+    }
+
+    /// Reads what [`Results::to_json`] wrote (bad input when it is not that).
+    pub fn from_json(text: &str) -> crate::Result<Results> {
+        let saved: Saved = serde_json::from_str(text).map_err(crate::Error::bad_input)?;
+        check_format(&saved.format, "results")?;
+        Ok(saved.results)
+    }
+
+    /// Every stage that produced nothing, in report order: per experiment SkopeRules, regions and
+    /// Anchors, then the compliant rule.
+    ///
+    /// ```
+    /// use pipeline::results::{Results, Stage};
+    /// let r = Results {
+    ///     source: "test".into(),
+    ///     compat_paper: false,
+    ///     experiments: vec![],
+    ///     compliant_rules: Stage::NotRun("needs the anchors".into()),
+    ///     gaps: vec![],
+    /// };
+    /// let u = r.unfinished();
+    /// assert_eq!(u.len(), 1);
+    /// assert_eq!(u[0].stage, "compliant rule");
+    /// assert!(!u[0].why.is_failed());
+    /// ```
+    pub fn unfinished(&self) -> Vec<Unfinished> {
+        let mut out = Vec::new();
+        let mut push = |stage: String, why: Option<Missing>| {
+            if let Some(why) = why {
+                out.push(Unfinished { stage, why });
+            }
+        };
+        for e in &self.experiments {
+            let what = format!("({} / {})", e.target.name(), e.features.name());
+            push(format!("SkopeRules {what}"), e.skope.missing());
+            push(format!("SVM / PS / CP regions {what}"), e.regions.missing());
+            push(format!("Anchors {what}"), e.anchors.missing());
+        }
+        push("compliant rule".into(), self.compliant_rules.missing());
+        out
+    }
+
     /// The experiment of (target, features).
     pub fn experiment(&self, target: Target, features: Features) -> Option<&Experiment> {
         self.experiments
@@ -246,6 +489,56 @@ mod tests {
         assert!((error_fdr(&c) - 67.0 / 575.0).abs() < 1e-15);
     }
 
+    // results.json round trip: every variant of Stage, a NaN threshold (written "NaN", read back
+    // NaN) and a 17-digit one (bit for bit); the re-written text equals the first.
+    #[test]
+    fn results_json_round_trip_is_exact() {
+        let region = |method, rho| RegionResult {
+            method,
+            rho,
+            counts: Counts {
+                tp: 1,
+                fp: 2,
+                tn: 3,
+                fn_: 4,
+            },
+        };
+        let r = Results {
+            source: "test".into(),
+            compat_paper: false,
+            experiments: vec![Experiment {
+                target: Target::Efficient,
+                features: Features::Behaviour,
+                data: "d".into(),
+                skope: Stage::Failed("failed: x".into()),
+                regions: Stage::Done(RegionsResult {
+                    model: "m".into(),
+                    regions: vec![
+                        region(Method::Ps, f64::NAN),
+                        region(Method::Cp, -0.15650505492974953),
+                    ],
+                }),
+                anchors: Stage::NotRun("no SVM: y".into()),
+            }],
+            compliant_rules: Stage::Done(vec![]),
+            gaps: vec![],
+        };
+        let text = r.to_json().unwrap();
+        assert!(text.contains("\"rho\": \"NaN\""), "{text}");
+        assert!(text.contains("\"method\": \"cp\""), "{text}");
+        let back = Results::from_json(&text).unwrap();
+        assert_eq!(back.to_json().unwrap(), text);
+        let regions = back.experiments[0].regions.as_done().unwrap();
+        assert!(regions.method(Method::Ps).unwrap().rho.is_nan());
+        assert_eq!(
+            regions.method(Method::Cp).unwrap().rho.to_bits(),
+            (-0.15650505492974953f64).to_bits()
+        );
+        assert!(back.experiments[0].skope.is_failed());
+        let other = text.replace("toposafe reproduce 1:", "toposafe reproduce 0:");
+        assert!(Results::from_json(&other).unwrap_err().is_bad_input());
+    }
+
     // Spec §5.4: topological collision average ACC (0.837 + 0.855) / 2 = 0.846.
     #[test]
     fn skope_average_is_unweighted_mean() {
@@ -264,12 +557,13 @@ mod tests {
 }
 
 /// Wall time and status of one pipeline stage.
-#[derive(Debug, Clone, serde::Serialize, PartialEq)]
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
 pub struct StageTiming {
     /// The stage's name.
     pub stage: String,
     /// Wall time in seconds (0 for a stage that did not run).
+    #[serde(with = "crate::exact")]
     pub seconds: f64,
-    /// "ok", or "not run: <reason>", or "failed: <reason>".
+    /// `ok`, or `not run: <reason>`, or `failed: <reason>`.
     pub status: String,
 }

@@ -1,33 +1,110 @@
 //! The reproduction report: the paper's Tables 1-3 and in-text numbers side by side with this
 //! run's ([`crate::results::Results`]), the rules found, the figures and the provenance.
+//! [`build`] assembles it, [`write()`] writes it with the saved results into a folder, [`rebuild`]
+//! makes the same files again from those saved results.
 
 use crate::document::{Report, Section};
 use crate::figure::Figure;
 use crate::provenance::Provenance;
-use crate::results::{Features, Results, Stage, Target};
+use crate::results::{Features, Results, Stage, Target, Unfinished};
 
 mod sections;
 mod tables;
+mod write;
 use sections::*;
 use tables::*;
+pub use write::{
+    FIGURE_DATA_JSON, PROVENANCE_JSON, RESULTS_JSON, Rendered, TITLE, Written, rebuild, render,
+    write,
+};
 
-/// A figure slot: its title and the figure, or why it was not drawn.
+/// A figure slot: its title and the figure, or why it was not drawn (not run by design, e.g. no
+/// SVM for want of calibration points, or failed, e.g. a drawing error).
 pub struct FigureSlot {
+    /// The figure's title, also shown when it was not drawn.
     pub title: String,
+    /// The figure, or why there is none.
     pub figure: Stage<Figure>,
 }
 
 const T: Features = Features::Topological;
 const B: Features = Features::Behaviour;
 
-/// Assembles the report.
+/// Every stage and figure that produced nothing (not run by design, or failed), in report order:
+/// [`Results::unfinished`], then the figures, named `figure "<title>"`.
+///
+/// ```
+/// use report::reproduction::{FigureSlot, unfinished};
+/// use report::results::{Results, Stage};
+/// let results = Results {
+///     source: "test".into(),
+///     compat_paper: false,
+///     experiments: vec![],
+///     compliant_rules: Stage::Done(vec![]),
+///     gaps: vec![],
+/// };
+/// let slot = FigureSlot { title: "pair plot".into(), figure: Stage::Failed("drawing failed".into()) };
+/// let u = unfinished(&results, &[slot]);
+/// assert_eq!(u[0].stage, "figure \"pair plot\"");
+/// assert!(u[0].why.is_failed());
+/// ```
+pub fn unfinished(results: &Results, figures: &[FigureSlot]) -> Vec<Unfinished> {
+    let mut out = results.unfinished();
+    for slot in figures {
+        if let Some(why) = slot.figure.missing() {
+            out.push(Unfinished {
+                stage: format!("figure \"{}\"", slot.title),
+                why,
+            });
+        }
+    }
+    out
+}
+
+/// The line that opens an incomplete report (one with a failed stage), or `None`.
+fn incomplete_note(unfinished: &[Unfinished]) -> Option<String> {
+    let failed: Vec<&str> = unfinished
+        .iter()
+        .filter(|u| u.why.is_failed())
+        .map(|u| u.stage.as_str())
+        .collect();
+    (!failed.is_empty()).then(|| {
+        format!(
+            "INCOMPLETE REPORT: {} stage(s) failed ({}); their cells read \"not run: …\" with the \
+             error. This is the partial report of a failed run, left unpublished in the staging \
+             folder.",
+            failed.len(),
+            failed.join("; ")
+        )
+    })
+}
+
+/// Assembles the report. When a stage failed (see [`unfinished`]) its first line says it is
+/// incomplete.
+///
+/// ```
+/// use report::reproduction::{FigureSlot, TITLE, build};
+/// use report::results::{Results, Stage};
+/// let results = Results {
+///     source: "test".into(),
+///     compat_paper: false,
+///     experiments: vec![],
+///     compliant_rules: Stage::Failed("failed: evaluating the compliant rule".into()),
+///     gaps: vec![],
+/// };
+/// let run = report::RunInfo::now("test".into(), serde_json::Value::Null, String::new(), 1);
+/// let report = build(TITLE, &results, vec![], report::Provenance::toposafe(&run, vec![]));
+/// assert!(report.summary[0].starts_with("INCOMPLETE REPORT: 1 stage(s) failed (compliant rule)"));
+/// assert!(report.to_markdown().unwrap().contains("not run: failed: evaluating the compliant rule"));
+/// ```
 pub fn build(
     title: &str,
     results: &Results,
     figures: Vec<FigureSlot>,
     provenance: Provenance,
 ) -> Report {
-    let summary = vec![
+    let incomplete = incomplete_note(&unfinished(results, &figures));
+    let mut summary = vec![
         format!(
             "Data: {}. Mode: {}. Percentages are in %, on the test part (1000 rows at the paper's scale) unless stated; \
              +1 (positive) = the good outcome (safe / efficient / compliant) except in SkopeRules \
@@ -44,6 +121,9 @@ pub fn build(
          this run − paper. \"not run: …\" means the stage did not produce a value, and why."
             .to_string(),
     ];
+    if let Some(note) = incomplete {
+        summary.insert(0, note);
+    }
     let mut sections = vec![
         table1(results),
         table2(results),
@@ -58,7 +138,7 @@ pub fn build(
             Stage::Done(f) => {
                 figs.figure(f);
             }
-            Stage::NotRun(reason) => {
+            Stage::NotRun(reason) | Stage::Failed(reason) => {
                 figs.not_run(slot.title, reason);
             }
         }
@@ -128,7 +208,7 @@ mod tests {
         let regions = RegionsResult {
             model: "test".into(),
             regions: vec![RegionResult {
-                method: "PS".into(),
+                method: Method::Ps,
                 rho: 0.423407,
                 counts: Counts {
                     tp: 449,
