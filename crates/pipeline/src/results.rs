@@ -176,30 +176,8 @@ impl Features {
 
 /// A region's method: classic SVM, probabilistic scaling (PS) or conformal prediction (CP).
 /// `name()` is the id of `regions.json` ("classic", "ps", "cp"); the report prints
-/// [`MethodLabel::label`] ("classic", "PS", "CP").
+/// [`Method::label`] ("classic", "PS", "CP").
 pub use safety::Method;
-
-/// The names the reproduction's report prints for the region methods.
-pub trait MethodLabel {
-    /// "classic", "PS" or "CP".
-    ///
-    /// ```
-    /// use pipeline::results::{Method, MethodLabel};
-    /// assert_eq!(Method::Ps.label(), "PS");
-    /// assert_eq!(Method::Classic.label(), "classic");
-    /// ```
-    fn label(self) -> &'static str;
-}
-
-impl MethodLabel for Method {
-    fn label(self) -> &'static str {
-        match self {
-            Method::Classic => "classic",
-            Method::Ps => "PS",
-            Method::Cp => "CP",
-        }
-    }
-}
 
 /// TP, FP, TN, FN: the shared confusion counts. The report's rates treat 0/0 as NaN, shown as
 /// "n/a" (see `report::Cell::num`).

@@ -3,9 +3,9 @@
 //! paper's LaTeX computes a value (Table 1 averages two models with `\pgfmathparse`), the same
 //! formula is written here. Confusion counts are the notebook outputs recorded in
 //! `specs/paper-pipeline.md` (§5.4, §9, §10.3), which the paper's percentages are derived from.
-//! Region methods are typed ([`Method`]); the report prints their [`MethodLabel::label`].
+//! Region methods are typed ([`Method`]); the report prints their [`Method::label`].
 
-pub use crate::results::{Method, MethodLabel};
+pub use crate::results::Method;
 
 /// ACC, F1, TPR, FPR, FNR, TNR in %, positive = the model's target class.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -7,7 +7,7 @@
 use crate::Figure;
 use crate::plots::{self, Boundary, Outcome as PlotOutcome, PairPlot, Rect, RegionPlane, Series};
 use crate::reproduction::FigureSlot;
-use crate::results::{Method, MethodLabel, Stage, Target};
+use crate::results::{Method, Stage, Target};
 use pipeline::reproduce::figure_data::{
     Bounds, ExampleRun, FigureData, MiddleStep, PairPlotData, RatesData, RegionPlaneData,
 };

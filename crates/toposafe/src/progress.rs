@@ -42,6 +42,14 @@ impl pipeline::Progress for StageBars {
             pb.finish();
         }
     }
+    fn resumed(&self, done: u64, of: u64) {
+        let _ = self
+            .multi
+            .suspend(|| eprintln!("resuming: {done} of {of} runs already done"));
+    }
+    fn note(&self, message: &str) {
+        self.multi.suspend(|| eprintln!("{message}"));
+    }
 }
 
 impl StageBars {

@@ -81,6 +81,14 @@ fn killed_then_rerun_gives_the_uninterrupted_tables() {
 
     let err = run_to_end(&out);
     assert!(err.contains("resuming"), "{err}");
+    // The simulations continue from their verified chunks (killed during the collision runs) or
+    // reuse the complete, verified collision runs (killed later) instead of starting over.
+    assert!(
+        err.lines().any(|l| (l.starts_with("resuming: ")
+            && l.ends_with(" of 200 runs already done"))
+            || l.ends_with("collision/runs.csv: complete and verified; reused")),
+        "{err}"
+    );
     assert!(!staging.exists(), "the staging folder became the output");
     let (a, b) = (tables(&whole), tables(&out));
     assert!(!a.is_empty());

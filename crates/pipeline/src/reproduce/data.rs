@@ -111,15 +111,35 @@ pub fn simulate_all(st: &mut Stages, compat: Compat, runs: u32, staging: &Path) 
             },
         )?;
         st.run(&format!("simulate {name}"), u64::from(runs), |pb| {
-            let req = SweepRequest {
-                experiment: &experiment,
-                semantics: sem,
-                shard: ShardSpec::WHOLE,
-                out: &dir,
-                force: true,
-                positions: None,
-            };
-            run_sweep(&req, &Forward(pb))?;
+            // A resumed reproduction reuses a complete run directory whose runs.csv still has
+            // its recorded checksum, continues an incomplete one from its verified chunks, and
+            // redoes (beside it) a complete one that fails the check.
+            let runs_csv = dir.join("runs.csv");
+            let complete = crate::sweep::Manifest::load(&dir)
+                .ok()
+                .flatten()
+                .filter(|m| m.complete);
+            let verified = complete.as_ref().is_some_and(|m| {
+                std::fs::read(&runs_csv).ok().is_some_and(|b| {
+                    m.runs_csv_sha256.as_deref() == Some(crate::sweep::sha256_hex(&b).as_str())
+                })
+            });
+            if verified {
+                pb.note(&format!(
+                    "{}: complete and verified; reused",
+                    runs_csv.display()
+                ));
+            } else {
+                let req = SweepRequest {
+                    experiment: &experiment,
+                    semantics: sem,
+                    shard: ShardSpec::WHOLE,
+                    out: &dir,
+                    force: complete.is_some(),
+                    positions: None,
+                };
+                run_sweep(&req, &Forward(pb))?;
+            }
             Ok(std::sync::Arc::new(
                 Dataset::load(&dir.join("runs.csv")).context("reading back the runs table")?,
             ))
@@ -143,7 +163,8 @@ pub fn simulate_all(st: &mut Stages, compat: Compat, runs: u32, staging: &Path) 
     })
 }
 
-/// Forwards only the step counts of a nested unit of work to the stage's progress.
+/// Forwards the step counts and messages of a nested unit of work to the stage's progress (not
+/// its start and finish: the stage is the unit the user sees).
 struct Forward<'a>(&'a dyn Progress);
 
 impl Progress for Forward<'_> {
@@ -152,6 +173,12 @@ impl Progress for Forward<'_> {
         self.0.inc(n);
     }
     fn finish(&self, _: &str) {}
+    fn resumed(&self, done: u64, of: u64) {
+        self.0.resumed(done, of);
+    }
+    fn note(&self, message: &str) {
+        self.0.note(message);
+    }
     fn cancelled(&self) -> bool {
         self.0.cancelled()
     }

@@ -4,7 +4,7 @@ use super::*;
 use crate::compare::{ComparisonTable, Measured};
 use crate::document::Section;
 use crate::paper::{self, RATE_NAMES};
-use crate::results::{self as res, Counts, Method, MethodLabel, Results, Stage, Target};
+use crate::results::{self as res, Counts, Method, Results, Stage, Target};
 use crate::table::{Cell, Table};
 
 pub(super) fn deadlock(results: &Results) -> Section {

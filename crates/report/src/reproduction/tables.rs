@@ -4,7 +4,7 @@ use super::*;
 use crate::compare::{ComparisonTable, Measured};
 use crate::document::Section;
 use crate::paper::{self, RATE_NAMES};
-use crate::results::{self as res, Features, Method, MethodLabel, Results, Stage, Target};
+use crate::results::{self as res, Features, Method, Results, Stage, Target};
 use crate::table::Table;
 
 pub(super) fn table1(results: &Results) -> Section {

@@ -44,6 +44,20 @@ impl Method {
             Method::Cp => "cp",
         }
     }
+
+    /// The name reports print: "classic", "PS" or "CP".
+    ///
+    /// ```
+    /// assert_eq!(safety::Method::Ps.label(), "PS");
+    /// assert_eq!(safety::Method::Classic.label(), "classic");
+    /// ```
+    pub fn label(self) -> &'static str {
+        match self {
+            Method::Classic => "classic",
+            Method::Ps => "PS",
+            Method::Cp => "CP",
+        }
+    }
 }
 
 /// A safety region S(rho) = {x : rho_bar(x) > rho} (strict: a tie is outside).
