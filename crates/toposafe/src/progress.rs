@@ -43,8 +43,7 @@ impl pipeline::Progress for StageBars {
         }
     }
     fn resumed(&self, done: u64, of: u64) {
-        let _ = self
-            .multi
+        self.multi
             .suspend(|| eprintln!("resuming: {done} of {of} runs already done"));
     }
     fn note(&self, message: &str) {
