@@ -22,6 +22,17 @@ use crate::scale::{Rescale, rescale_for};
 use vocab::numpy;
 
 /// Options of [`persistent_entropy`] and [`barcode_entropy`]. `Default` is [`EntropyOptions::paper`].
+///
+/// ```
+/// use topo::{EntropyOptions, InfiniteBar, persistent_entropy};
+///
+/// assert_eq!(EntropyOptions::default(), EntropyOptions::paper());
+/// // Unit square: capped lengths 1, 1, 1, sqrt 2 (L = 3 + sqrt 2); without the infinite bar,
+/// // three equal lengths give ln 3 nats.
+/// let square = [[0.0, 0.0], [1.0, 0.0], [0.0, 1.0], [1.0, 1.0]];
+/// let drop = EntropyOptions { infinite_bar: InfiniteBar::Drop, round: Some(4) };
+/// assert_eq!(persistent_entropy(&square, &drop), 1.0986); // ln 3 = 1.098612...
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct EntropyOptions {
     /// Whether the infinite H0 bar enters the entropy capped at the diameter, or not at all.
@@ -33,6 +44,15 @@ pub struct EntropyOptions {
 
 impl EntropyOptions {
     /// The paper's mode: infinite bar capped at the diameter, entropy rounded to 4 decimals.
+    ///
+    /// ```
+    /// use topo::{EntropyOptions, InfiniteBar, persistent_entropy};
+    ///
+    /// let opts = EntropyOptions::paper();
+    /// assert_eq!((opts.infinite_bar, opts.round), (InfiniteBar::Cap, Some(4)));
+    /// // Two points: capped lengths [d, d], PE = ln 2 = 0.693147... nats, rounded to 0.6931.
+    /// assert_eq!(persistent_entropy(&[[0.0, 0.0], [1.0, 0.0]], &opts), 0.6931);
+    /// ```
     pub fn paper() -> Self {
         Self {
             infinite_bar: InfiniteBar::Cap,
@@ -41,6 +61,16 @@ impl EntropyOptions {
     }
 
     /// Capped infinite bar, no rounding.
+    ///
+    /// ```
+    /// use topo::{EntropyOptions, InfiniteBar, persistent_entropy};
+    ///
+    /// let opts = EntropyOptions::unrounded();
+    /// assert_eq!((opts.infinite_bar, opts.round), (InfiniteBar::Cap, None));
+    /// // Two points: capped lengths [d, d], PE = ln 2 nats at full precision.
+    /// let pe = persistent_entropy(&[[0.0, 0.0], [1.0, 0.0]], &opts);
+    /// assert!((pe - 2f64.ln()).abs() < 1e-15);
+    /// ```
     pub fn unrounded() -> Self {
         Self {
             infinite_bar: InfiniteBar::Cap,
@@ -207,11 +237,34 @@ pub struct EntropyWorkspace {
 
 impl EntropyWorkspace {
     /// An empty workspace; its buffers grow to the largest cloud seen.
+    ///
+    /// ```
+    /// use topo::{EntropyOptions, EntropyWorkspace};
+    ///
+    /// let mut ws = EntropyWorkspace::new();
+    /// // No point: entropy 0 (no positive bar length).
+    /// assert_eq!(ws.persistent_entropy(&[], &EntropyOptions::paper()), 0.0);
+    /// ```
     pub fn new() -> Self {
         Self::default()
     }
 
-    /// Same as [`persistent_entropy`], reusing this workspace's buffers.
+    /// Same as [`persistent_entropy`], reusing this workspace's buffers; in nats.
+    ///
+    /// ```
+    /// use topo::{EntropyOptions, EntropyWorkspace};
+    ///
+    /// // 33 points 1 m apart on a line: 32 MST edges of 1 m, diameter 32 m, so L = 64 and
+    /// // PE = 32 (1/64) ln 64 + (1/2) ln 2 = (1/2) ln 128 nats.
+    /// let opts = EntropyOptions::unrounded();
+    /// let mut ws = EntropyWorkspace::new();
+    /// let line: Vec<[f64; 2]> = (0..33).map(|i| [i as f64, 0.0]).collect();
+    /// let pe = ws.persistent_entropy(&line, &opts);
+    /// assert!((pe - 0.5 * 128f64.ln()).abs() < 1e-12);
+    /// // Scaling by a power of two leaves it unchanged to the bit.
+    /// let doubled: Vec<[f64; 2]> = line.iter().map(|p| [p[0] * 2.0, p[1] * 2.0]).collect();
+    /// assert_eq!(ws.persistent_entropy(&doubled, &opts).to_bits(), pe.to_bits());
+    /// ```
     pub fn persistent_entropy(&mut self, points: &[[f64; 2]], opts: &EntropyOptions) -> f64 {
         let n = points.len();
         if n <= STACK_POINTS {

@@ -10,6 +10,16 @@ use vocab::numpy;
 /// For an empty series every field but `steps` is NaN. `kurtosis` and `skewness` are NaN when
 /// scipy's would be (variance `m2 <= (eps * mean)^2`, e.g. a constant series) and `acf1` when the
 /// variance is 0 (statsmodels then gives NaN too).
+///
+/// ```
+/// let s = topo::series_stats(&[1.0, 3.0]);
+/// // mean 2, population std sqrt((1 + 1) / 2) = 1, range 2.
+/// assert_eq!((s.steps, s.mean, s.median, s.std, s.range), (2, 2.0, 2.0, 1.0, 2.0));
+/// // Linear percentiles at ranks 0.25 and 0.75 of 0..=1: 1.5 and 2.5, so the IQR is 1.
+/// assert_eq!((s.p25, s.p75, s.iqr), (1.5, 2.5, 1.0));
+/// // d = -1, 1: m2 = m4 = 1, so kurtosis = 1 - 3 = -2; skewness 0; acf1 = -1 / 2.
+/// assert_eq!((s.kurtosis, s.skewness, s.acf1), (-2.0, 0.0, -0.5));
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct SeriesStats {
     /// Number of values.
