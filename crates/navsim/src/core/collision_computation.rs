@@ -13,6 +13,22 @@ pub const LANES: usize = 4;
 
 /// [`LANES`] neighbours in structure-of-arrays form; unused lanes hold a neighbour that never
 /// constrains (`δ = 0`, so `B = 0`, and `C = 1 > 0`).
+///
+/// ```
+/// use navsim::core::collision_computation::{LANES, Neighbour, Neighbours};
+///
+/// let mut ns = Neighbours::default();
+/// for k in 0..5 {
+///     let dx = 1.0 + k as f32;
+///     ns.push(Neighbour { dx, dy: 0.0, vx: 0.0, vy: 0.0, c: dx * dx - 0.25 });
+/// }
+/// ns.pack();
+/// // 5 neighbours fill ceil(5 / 4) = 2 lanes; the 3 unused slots never constrain (δ = 0, C = 1).
+/// assert_eq!((LANES, ns.lanes.len()), (4, 2));
+/// assert_eq!(ns.lanes[1].dx.to_array(), [5.0, 0.0, 0.0, 0.0]);
+/// assert_eq!(ns.lanes[1].c.to_array(), [24.75, 1.0, 1.0, 1.0]);
+/// assert_eq!(ns.lanes[0].nd.to_array(), [1.0, 2.0, 3.0, 4.0]);
+/// ```
 #[derive(Debug, Clone, Copy)]
 pub struct Lanes {
     /// [`Neighbour::dx`] per lane.
@@ -30,6 +46,20 @@ pub struct Lanes {
 }
 
 /// The perceived neighbours of one agent: a list (static free distance) and lanes (dynamic).
+///
+/// ```
+/// use navsim::core::collision_computation::{Neighbour, Neighbours, static_free_distance};
+/// use navsim::Semantics;
+///
+/// // One still neighbour 2 m ahead on x, inflated radius m = 0.5 m: C = 2² - 0.5² = 3.75 m².
+/// let mut ns = Neighbours::default();
+/// ns.push(Neighbour { dx: 2.0, dy: 0.0, vx: 0.0, vy: 0.0, c: 3.75 });
+/// ns.pack();
+/// assert_eq!((ns.list.len(), ns.lanes.len()), (1, 1));
+/// // Along +x, contact after 2 - 0.5 = 1.5 m.
+/// let sd = static_free_distance(&ns.list, Semantics::V022, 5.0, 1.57, 0.0, 1.0, 0.0);
+/// assert_eq!(sd, 1.5);
+/// ```
 #[derive(Debug, Clone, Default)]
 pub struct Neighbours {
     /// In sensing order.
@@ -40,17 +70,54 @@ pub struct Neighbours {
 
 impl Neighbours {
     /// Empties the list and the lanes.
+    ///
+    /// ```
+    /// use navsim::core::collision_computation::{Neighbour, Neighbours};
+    ///
+    /// let mut ns = Neighbours::default();
+    /// ns.push(Neighbour { dx: 1.0, dy: 0.0, vx: 0.0, vy: 0.0, c: 0.75 });
+    /// ns.pack();
+    /// ns.clear();
+    /// assert!(ns.list.is_empty() && ns.lanes.is_empty());
+    /// ```
     pub fn clear(&mut self) {
         self.list.clear();
         self.lanes.clear();
     }
 
     /// Adds a neighbour to the list; call [`Neighbours::pack`] when the list is complete.
+    ///
+    /// ```
+    /// use navsim::core::collision_computation::{Neighbour, Neighbours};
+    ///
+    /// let mut ns = Neighbours::default();
+    /// ns.push(Neighbour { dx: 1.0, dy: 0.0, vx: 0.0, vy: 0.0, c: 0.75 });
+    /// // Listed at once, in the lanes only after `pack`.
+    /// assert_eq!((ns.list.len(), ns.lanes.len()), (1, 0));
+    /// ns.pack();
+    /// assert_eq!(ns.lanes.len(), 1);
+    /// ```
     pub fn push(&mut self, n: Neighbour) {
         self.list.push(n);
     }
 
     /// Rebuilds the lanes from the list.
+    ///
+    /// ```
+    /// use navsim::core::collision_computation::{Neighbour, Neighbours};
+    ///
+    /// let mut ns = Neighbours::default();
+    /// for k in 0..9 {
+    ///     ns.push(Neighbour { dx: k as f32, dy: 0.0, vx: 0.0, vy: 0.0, c: 1.0 });
+    /// }
+    /// ns.pack();
+    /// // 9 neighbours: ceil(9 / 4) = 3 lanes, the last one holding neighbour 8 and 3 empty slots.
+    /// assert_eq!(ns.lanes.len(), 3);
+    /// assert_eq!(ns.lanes[2].dx.to_array(), [8.0, 0.0, 0.0, 0.0]);
+    /// // Packing again rebuilds rather than appends.
+    /// ns.pack();
+    /// assert_eq!(ns.lanes.len(), 3);
+    /// ```
     pub fn pack(&mut self) {
         self.lanes.clear();
         for chunk in self.list.chunks(LANES) {
@@ -80,6 +147,16 @@ impl Neighbours {
 const ZERO: f32x4 = f32x4::ZERO;
 
 /// A perceived neighbour relative to the agent (HL cache).
+///
+/// ```
+/// use navsim::core::collision_computation::Neighbour;
+///
+/// // Discs of radius 0.25 m (no safety margin), centres 0.3 m apart: m = 0.5 m, so
+/// // C = 0.3² - 0.5² = -0.16 m² < 0, they overlap.
+/// let (dx, m) = (0.3f32, 0.5f32);
+/// let n = Neighbour { dx, dy: 0.0, vx: 0.0, vy: 0.0, c: dx * dx - m * m };
+/// assert!(n.c < 0.0 && (n.c + 0.16).abs() < 1e-6);
+/// ```
 #[derive(Debug, Clone, Copy)]
 pub struct Neighbour {
     /// x of `δ = p_j - p` (m), pushed out to `m + ε` when closer than `ε` beyond contact.
@@ -100,6 +177,31 @@ pub struct Neighbour {
 /// velocity within the barrier angle of `δ`, given by its cosine `cos_barrier`).
 /// Element-wise f32 operations per lane (IEEE exact, as navground's scalar loop); the minimum
 /// does not depend on the order.
+///
+/// ```
+/// use navsim::core::collision_computation::{Neighbour, Neighbours, dynamic_free_distance};
+///
+/// // A neighbour 2 m ahead on x, m = 0.5 m (C = 3.75 m²); we move at 1 m/s, horizon 5 m,
+/// // barrier angle π/2 (cosine 0).
+/// let still = Neighbour { dx: 2.0, dy: 0.0, vx: 0.0, vy: 0.0, c: 3.75 };
+/// let mut ns = Neighbours::default();
+/// ns.push(still);
+/// ns.pack();
+/// // Still neighbour: contact after 2 - 0.5 = 1.5 m; sideways there is no contact (horizon).
+/// assert_eq!(dynamic_free_distance(&ns.lanes, 1.0, 5.0, 0.0, 1.0, 0.0), 1.5);
+/// assert_eq!(dynamic_free_distance(&ns.lanes, 1.0, 5.0, 0.0, 0.0, 1.0), 5.0);
+/// // Coming at us at 1 m/s: the 1.5 m gap closes at 2 m/s, after 0.75 s, i.e. 0.75 m travelled.
+/// ns.clear();
+/// ns.push(Neighbour { vx: -1.0, ..still });
+/// ns.pack();
+/// assert_eq!(dynamic_free_distance(&ns.lanes, 1.0, 5.0, 0.0, 1.0, 0.0), 0.75);
+/// // Overlapping (0.25 m away, C = 0.0625 - 0.25 < 0): moving into it is blocked, away is free.
+/// ns.clear();
+/// ns.push(Neighbour { dx: 0.25, c: -0.1875, ..still });
+/// ns.pack();
+/// assert_eq!(dynamic_free_distance(&ns.lanes, 1.0, 5.0, 0.0, 1.0, 0.0), 0.0);
+/// assert_eq!(dynamic_free_distance(&ns.lanes, 1.0, 5.0, 0.0, -1.0, 0.0), 5.0);
+/// ```
 #[inline]
 pub fn dynamic_free_distance(
     ns: &[Lanes],
@@ -145,6 +247,24 @@ pub fn dynamic_free_distance(
 /// Static free distance (m) along absolute direction `a` (rad, world frame; unit vector
 /// `(ex, ey)`), treating the neighbours as still: the distance to the first contact, at most
 /// `horizon` (m), or 0 if an overlapping neighbour lies within `barrier_angle` (rad) of `a`.
+///
+/// ```
+/// use navsim::Semantics;
+/// use navsim::core::collision_computation::{Neighbour, static_free_distance};
+/// use navsim::core::f32math::{HALF_PI_F, PI_F};
+///
+/// let sem = Semantics::V022;
+/// // A neighbour 2 m ahead on x, m = 0.5 m (C = 3.75 m²): contact after 1.5 m along +x, none
+/// // along +y or -x (then the horizon, 5 m).
+/// let ahead = [Neighbour { dx: 2.0, dy: 0.0, vx: 0.0, vy: 0.0, c: 3.75 }];
+/// assert_eq!(static_free_distance(&ahead, sem, 5.0, HALF_PI_F, 0.0, 1.0, 0.0), 1.5);
+/// assert_eq!(static_free_distance(&ahead, sem, 5.0, HALF_PI_F, HALF_PI_F, 0.0, 1.0), 5.0);
+/// assert_eq!(static_free_distance(&ahead, sem, 5.0, HALF_PI_F, PI_F, -1.0, 0.0), 5.0);
+/// // Overlapping at bearing 0: blocked within π/2 of it, free straight away from it.
+/// let touching = [Neighbour { dx: 0.25, c: -0.1875, ..ahead[0] }];
+/// assert_eq!(static_free_distance(&touching, sem, 5.0, HALF_PI_F, 0.5, 0.5f32.cos(), 0.5f32.sin()), 0.0);
+/// assert_eq!(static_free_distance(&touching, sem, 5.0, HALF_PI_F, PI_F, -1.0, 0.0), 5.0);
+/// ```
 #[inline]
 pub fn static_free_distance(
     ns: &[Neighbour],

@@ -8,6 +8,56 @@ use crate::core::kinematics::TwoWheels;
 use crate::semantics::{Semantics, StillTolerance};
 
 /// State of the controller's move action (towards the current waypoint).
+///
+/// ```
+/// # use navsim::core::behaviors::Hl;
+/// # use navsim::core::kinematics::TwoWheels;
+/// # use navsim::semantics::StillTolerance;
+/// # use navsim::sim::agents::{Action, AgentParams, AgentState};
+/// # use navsim::yaml::KinematicsConfig;
+/// # use navsim::{Semantics, World};
+/// # use std::f32::consts::{FRAC_PI_2, PI};
+/// #
+/// # // A 0.25 m disc looping between (10, 0) and (-10, 0) m at 1 m/s: HL with horizon 5 m,
+/// # // no safety margin, no relaxation (τ = 0), η 0.5 s, aperture π, 101 directions.
+/// # let kinematics = TwoWheels::new(&KinematicsConfig {
+/// #     wheel_axis: 0.5,
+/// #     max_speed: 1.0,
+/// #     max_forward_speed: 1.0,
+/// #     max_backward_speed: 0.0,
+/// #     max_angular_speed: 4.0,
+/// # });
+/// # let hl = Hl::new(1.0, 4.0, 5.0, 0.0, 0.0, 0.5, PI, 101.0, FRAC_PI_2, 0.0, 0.5);
+/// # let params = AgentParams {
+/// #     radius: 0.25,
+/// #     control_period: 0.0,
+/// #     still: StillTolerance { speed: 0.01, angular: 0.01 },
+/// #     kinematics,
+/// #     hl,
+/// #     range: 1.0,
+/// #     waypoints: [[10.0, 0.0], [-10.0, 0.0]],
+/// #     tolerance: 0.25,
+/// # };
+/// # // At the origin facing +x, at rest, before its first waypoint.
+/// # let start = AgentState {
+/// #     pos: [0.0, 0.0],
+/// #     theta: 0.0,
+/// #     vel: [0.0; 2],
+/// #     w: 0.0,
+/// #     cmd: [0.0; 3],
+/// #     cmd_abs: false,
+/// #     wp_index: -1,
+/// #     action: Action::None,
+/// #     target: None,
+/// #     stuck_since: -1.0,
+/// #     deadline: 0.0,
+/// # };
+/// let mut world = World::new(Semantics::V022, 0.1, vec![params], vec![start]);
+/// assert_eq!(world.agents[0].action, Action::None);
+/// // The first update's task assigns the first waypoint, 10 m away: the move action runs.
+/// world.update();
+/// assert_eq!(world.agents[0].action, Action::Running);
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Action {
     /// No action: the task assigns the next waypoint.
@@ -19,6 +69,19 @@ pub enum Action {
 }
 
 /// Constant per-agent parameters.
+///
+/// ```
+/// use navsim::{ExperimentConfig, Semantics, init_world};
+///
+/// // The Cross scenario (side 4 m) gives agent k the k % 4-th of (2, 0), (-2, 0), (0, 2), (0, -2)
+/// // and its opposite as waypoints, and the scenario's tolerance (0.5 m in the paper's config).
+/// let cfg = ExperimentConfig::paper_collision();
+/// let (world, _) = init_world(&cfg, 0, Semantics::V022);
+/// let p = &world.params[6];
+/// assert_eq!(p.waypoints, [[0.0, 2.0], [0.0, -2.0]]);
+/// assert_eq!((p.radius, p.tolerance, p.control_period), (0.08, 0.5, 0.1));
+/// assert_eq!(p.range, 5.0); // `range_of_view: 5.0`
+/// ```
 #[derive(Debug, Clone)]
 pub struct AgentParams {
     /// Disc radius (m).
@@ -40,6 +103,59 @@ pub struct AgentParams {
 }
 
 /// Per-agent state.
+///
+/// ```
+/// # use navsim::core::behaviors::Hl;
+/// # use navsim::core::kinematics::TwoWheels;
+/// # use navsim::semantics::StillTolerance;
+/// # use navsim::sim::agents::{Action, AgentParams, AgentState};
+/// # use navsim::yaml::KinematicsConfig;
+/// # use navsim::{Semantics, World};
+/// # use std::f32::consts::{FRAC_PI_2, PI};
+/// #
+/// # // A 0.25 m disc looping between (10, 0) and (-10, 0) m at 1 m/s: HL with horizon 5 m,
+/// # // no safety margin, no relaxation (τ = 0), η 0.5 s, aperture π, 101 directions.
+/// # let kinematics = TwoWheels::new(&KinematicsConfig {
+/// #     wheel_axis: 0.5,
+/// #     max_speed: 1.0,
+/// #     max_forward_speed: 1.0,
+/// #     max_backward_speed: 0.0,
+/// #     max_angular_speed: 4.0,
+/// # });
+/// # let hl = Hl::new(1.0, 4.0, 5.0, 0.0, 0.0, 0.5, PI, 101.0, FRAC_PI_2, 0.0, 0.5);
+/// # let params = AgentParams {
+/// #     radius: 0.25,
+/// #     control_period: 0.0,
+/// #     still: StillTolerance { speed: 0.01, angular: 0.01 },
+/// #     kinematics,
+/// #     hl,
+/// #     range: 1.0,
+/// #     waypoints: [[10.0, 0.0], [-10.0, 0.0]],
+/// #     tolerance: 0.25,
+/// # };
+/// # // At the origin facing +x, at rest, before its first waypoint.
+/// # let start = AgentState {
+/// #     pos: [0.0, 0.0],
+/// #     theta: 0.0,
+/// #     vel: [0.0; 2],
+/// #     w: 0.0,
+/// #     cmd: [0.0; 3],
+/// #     cmd_abs: false,
+/// #     wp_index: -1,
+/// #     action: Action::None,
+/// #     target: None,
+/// #     stuck_since: -1.0,
+/// #     deadline: 0.0,
+/// # };
+/// let mut world = World::new(Semantics::V022, 0.1, vec![params], vec![start]);
+/// world.update();
+/// let a = &world.agents[0];
+/// // Heading to waypoint 0 at 1 m/s: 0.1 s later it is 0.1 m along x (explicit Euler, 0.2.2).
+/// assert_eq!((a.wp_index, a.target), (0, Some([10.0, 0.0])));
+/// assert_eq!((a.pos, a.vel, a.theta), ([0.1, 0.0], [1.0, 0.0], 0.0));
+/// assert_eq!((a.cmd, a.cmd_abs), ([1.0, 0.0, 0.0], false));
+/// assert_eq!(a.stuck_since, -1.0);
+/// ```
 #[derive(Debug, Clone)]
 pub struct AgentState {
     /// Position (m, world frame).

@@ -8,6 +8,20 @@ use crate::sim::world::World;
 use crate::yaml::ExperimentConfig;
 
 /// One collision record: navground's 1-based step counter after the update, and the pair `i < j`.
+///
+/// ```
+/// use navsim::CollisionRecord;
+///
+/// // Records order by step, then by pair.
+/// let mut records = vec![
+///     CollisionRecord { step: 2, i: 0, j: 3 },
+///     CollisionRecord { step: 1, i: 4, j: 5 },
+///     CollisionRecord { step: 2, i: 0, j: 1 },
+/// ];
+/// records.sort();
+/// let keys: Vec<_> = records.iter().map(|c| (c.step, c.i, c.j)).collect();
+/// assert_eq!(keys, [(1, 4, 5), (2, 0, 1), (2, 0, 3)]);
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
 pub struct CollisionRecord {
     /// Number of world updates done when the pair overlapped (1 = the first update).
@@ -19,6 +33,20 @@ pub struct CollisionRecord {
 }
 
 /// What a run produced.
+///
+/// ```
+/// use navsim::{ExperimentConfig, Semantics, init_world, run};
+///
+/// let mut cfg = ExperimentConfig::paper_deadlock();
+/// cfg.steps = 20;
+/// let out = run(&cfg, 7, Semantics::V022);
+/// assert_eq!((out.seed, out.stuck_since.len()), (7, 20));
+/// assert!(out.steps <= 20);
+/// // The sampled parameters are the ones the world was built with.
+/// assert_eq!(out.params, init_world(&cfg, 7, Semantics::V022).1);
+/// // T_max = 20 * 0.1 s = 2 s: no agent can be stuck since a time in (0, T_max - 5 s).
+/// assert_eq!(out.deadlocks, 0);
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct RunOutcome {
     /// The run index, which seeds the world.

@@ -9,6 +9,18 @@ use crate::sim::rng::WorldRng;
 use crate::yaml::{GroupConfig, Param};
 
 /// The parameters a run drew for its first agent (the paper samples them `once`).
+///
+/// ```
+/// use navsim::{ExperimentConfig, Semantics, init_world};
+///
+/// // The paper's collision config draws τ, η in [0, 1] s and σ in [0, 0.1] m `once` per run:
+/// // every agent shares the first agent's values.
+/// let cfg = ExperimentConfig::paper_collision();
+/// let (world, sp) = init_world(&cfg, 3, Semantics::V022);
+/// assert!((0.0..=0.1).contains(&sp.safety_margin));
+/// assert!((0.0..=1.0).contains(&sp.eta) && (0.0..=1.0).contains(&sp.tau));
+/// assert!(world.params.iter().all(|p| (p.hl.safety_margin, p.hl.eta, p.hl.tau) == (sp.safety_margin, sp.eta, sp.tau)));
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SampledParams {
     /// HL safety margin σ (m).

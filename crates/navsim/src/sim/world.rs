@@ -48,6 +48,61 @@ struct Scratch {
 impl World {
     /// A world at time 0 with the given agents (already placed; `params[k]` belongs to
     /// `agents[k]`) and time step `dt` (s).
+    ///
+    /// ```
+    /// use navsim::core::behaviors::Hl;
+    /// use navsim::core::kinematics::TwoWheels;
+    /// use navsim::semantics::StillTolerance;
+    /// use navsim::sim::agents::{Action, AgentParams, AgentState};
+    /// use navsim::yaml::KinematicsConfig;
+    /// use navsim::{Semantics, World};
+    /// use std::f32::consts::{FRAC_PI_2, PI};
+    ///
+    /// // A 0.25 m disc looping between (10, 0) and (-10, 0) m at 1 m/s: HL with horizon 5 m,
+    /// // no safety margin, no relaxation (τ = 0), η 0.5 s, aperture π, 101 directions.
+    /// let kinematics = TwoWheels::new(&KinematicsConfig {
+    ///     wheel_axis: 0.5,
+    ///     max_speed: 1.0,
+    ///     max_forward_speed: 1.0,
+    ///     max_backward_speed: 0.0,
+    ///     max_angular_speed: 4.0,
+    /// });
+    /// let hl = Hl::new(1.0, 4.0, 5.0, 0.0, 0.0, 0.5, PI, 101.0, FRAC_PI_2, 0.0, 0.5);
+    /// let params = AgentParams {
+    ///     radius: 0.25,
+    ///     control_period: 0.0,
+    ///     still: StillTolerance { speed: 0.01, angular: 0.01 },
+    ///     kinematics,
+    ///     hl,
+    ///     range: 1.0,
+    ///     waypoints: [[10.0, 0.0], [-10.0, 0.0]],
+    ///     tolerance: 0.25,
+    /// };
+    /// // At the origin facing +x, at rest, before its first waypoint.
+    /// let start = AgentState {
+    ///     pos: [0.0, 0.0],
+    ///     theta: 0.0,
+    ///     vel: [0.0; 2],
+    ///     w: 0.0,
+    ///     cmd: [0.0; 3],
+    ///     cmd_abs: false,
+    ///     wp_index: -1,
+    ///     action: Action::None,
+    ///     target: None,
+    ///     stuck_since: -1.0,
+    ///     deadline: 0.0,
+    /// };
+    /// let mut world = World::new(Semantics::V022, 0.1, vec![params], vec![start]);
+    /// assert_eq!((world.time, world.step), (0.0, 0));
+    /// // Each update moves it 1 m/s * 0.1 s = 0.1 m towards (10, 0).
+    /// world.update();
+    /// assert_eq!(world.agents[0].pos, [0.1, 0.0]);
+    /// for _ in 0..9 {
+    ///     world.update();
+    /// }
+    /// assert!((world.agents[0].pos[0] - 1.0).abs() < 1e-5);
+    /// assert_eq!(world.step, 10);
+    /// ```
     pub fn new(
         semantics: Semantics,
         dt: f32,
@@ -89,6 +144,59 @@ impl World {
 
     /// One `World::update(dt)`: control of every agent on the state at the start of the step,
     /// actuation, collision resolution and recording, time and step increment.
+    ///
+    /// ```
+    /// # use navsim::core::behaviors::Hl;
+    /// # use navsim::core::kinematics::TwoWheels;
+    /// # use navsim::semantics::StillTolerance;
+    /// # use navsim::sim::agents::{Action, AgentParams, AgentState};
+    /// # use navsim::yaml::KinematicsConfig;
+    /// # use navsim::{Semantics, World};
+    /// # use std::f32::consts::{FRAC_PI_2, PI};
+    /// #
+    /// # // As in `World::new`, but with HL speed 0 m/s: the agent never moves.
+    /// # let kinematics = TwoWheels::new(&KinematicsConfig {
+    /// #     wheel_axis: 0.5,
+    /// #     max_speed: 1.0,
+    /// #     max_forward_speed: 1.0,
+    /// #     max_backward_speed: 0.0,
+    /// #     max_angular_speed: 4.0,
+    /// # });
+    /// # let hl = Hl::new(0.0, 4.0, 5.0, 0.0, 0.0, 0.5, PI, 101.0, FRAC_PI_2, 0.0, 0.5);
+    /// # let params = AgentParams {
+    /// #     radius: 0.25,
+    /// #     control_period: 0.0,
+    /// #     still: StillTolerance { speed: 0.01, angular: 0.01 },
+    /// #     kinematics,
+    /// #     hl,
+    /// #     range: 1.0,
+    /// #     waypoints: [[10.0, 0.0], [-10.0, 0.0]],
+    /// #     tolerance: 0.25,
+    /// # };
+    /// # // At the origin facing +x, at rest, before its first waypoint.
+    /// # let start = AgentState {
+    /// #     pos: [0.0, 0.0],
+    /// #     theta: 0.0,
+    /// #     vel: [0.0; 2],
+    /// #     w: 0.0,
+    /// #     cmd: [0.0; 3],
+    /// #     cmd_abs: false,
+    /// #     wp_index: -1,
+    /// #     action: Action::None,
+    /// #     target: None,
+    /// #     stuck_since: -1.0,
+    /// #     deadline: 0.0,
+    /// # };
+    /// // Two agents that do not move (HL speed 0), discs of 0.25 m with centres 0.3 m apart: they
+    /// // overlap by 0.2 m, and each is pushed 0.2 / 2 + 0.001 = 0.101 m away from the other.
+    /// let other = AgentState { pos: [0.3, 0.0], ..start.clone() };
+    /// let mut world = World::new(Semantics::V022, 0.1, vec![params.clone(), params], vec![start, other]);
+    /// world.update();
+    /// assert_eq!(world.step_collisions, [(0, 1)]);
+    /// assert!((world.agents[0].pos[0] + 0.101).abs() < 1e-6);
+    /// assert!((world.agents[1].pos[0] - 0.401).abs() < 1e-6);
+    /// assert_eq!((world.step, world.time), (1, 0.1));
+    /// ```
     pub fn update(&mut self) {
         let sem = self.semantics;
         let n = self.agents.len();
@@ -222,6 +330,63 @@ impl World {
 
     /// navground's early termination: every agent stuck since more than 1 s (at the time after
     /// the last update's increment). Agents with looping waypoints are never idle.
+    ///
+    /// ```
+    /// # use navsim::core::behaviors::Hl;
+    /// # use navsim::core::kinematics::TwoWheels;
+    /// # use navsim::semantics::StillTolerance;
+    /// # use navsim::sim::agents::{Action, AgentParams, AgentState};
+    /// # use navsim::yaml::KinematicsConfig;
+    /// # use navsim::{Semantics, World};
+    /// # use std::f32::consts::{FRAC_PI_2, PI};
+    /// #
+    /// # // As in `World::new`, but with HL aperture 0 rad: the agent never moves.
+    /// # let kinematics = TwoWheels::new(&KinematicsConfig {
+    /// #     wheel_axis: 0.5,
+    /// #     max_speed: 1.0,
+    /// #     max_forward_speed: 1.0,
+    /// #     max_backward_speed: 0.0,
+    /// #     max_angular_speed: 4.0,
+    /// # });
+    /// # let hl = Hl::new(1.0, 4.0, 5.0, 0.0, 0.0, 0.5, 0.0, 101.0, FRAC_PI_2, 0.0, 0.5);
+    /// # let params = AgentParams {
+    /// #     radius: 0.25,
+    /// #     control_period: 0.0,
+    /// #     still: StillTolerance { speed: 0.01, angular: 0.01 },
+    /// #     kinematics,
+    /// #     hl,
+    /// #     range: 1.0,
+    /// #     waypoints: [[10.0, 0.0], [-10.0, 0.0]],
+    /// #     tolerance: 0.25,
+    /// # };
+    /// # // At the origin facing +x, at rest, before its first waypoint.
+    /// # let start = AgentState {
+    /// #     pos: [0.0, 0.0],
+    /// #     theta: 0.0,
+    /// #     vel: [0.0; 2],
+    /// #     w: 0.0,
+    /// #     cmd: [0.0; 3],
+    /// #     cmd_abs: false,
+    /// #     wp_index: -1,
+    /// #     action: Action::None,
+    /// #     target: None,
+    /// #     stuck_since: -1.0,
+    /// #     deadline: 0.0,
+    /// # };
+    /// // An agent with aperture 0 searches no direction: it has a target but never moves. Under
+    /// // 0.2.2 the stuck test of update 2 (at t = 0.1 s, on update 1's zero twist and command) marks
+    /// // it stuck since 0.1 s; "stuck for more than 1 s" then needs t > 1.1 s.
+    /// let mut world = World::new(Semantics::V022, 0.1, vec![params], vec![start]);
+    /// for _ in 0..10 {
+    ///     world.update();
+    /// }
+    /// assert_eq!(world.agents[0].stuck_since, 0.1);
+    /// assert!(!world.all_stuck()); // t = 1.0 s
+    /// for _ in 0..5 {
+    ///     world.update();
+    /// }
+    /// assert!(world.all_stuck()); // t = 1.5 s
+    /// ```
     pub fn all_stuck(&self) -> bool {
         let lim = self.time - 1.0;
         self.agents

@@ -20,6 +20,16 @@ impl ExperimentConfig {
     }
 
     /// The embedded paper deadlock config (σ_max 0.5).
+    ///
+    /// ```
+    /// use navsim::config::Param;
+    ///
+    /// // Same as the collision experiment but σ up to 0.5 m, and deadlocks recorded.
+    /// let cfg = navsim::ExperimentConfig::paper_deadlock();
+    /// assert_eq!((cfg.agents(), cfg.steps, cfg.record_deadlocks), (20, 2000, true));
+    /// let sigma = cfg.scenario.groups[0].behavior.safety_margin;
+    /// assert_eq!(sigma, Param::Uniform { from: 0.0, to: 0.5, once: true });
+    /// ```
     pub fn paper_deadlock() -> Self {
         parse(DEADLOCK_YAML).expect("embedded config parses").0
     }

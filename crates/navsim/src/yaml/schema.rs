@@ -5,6 +5,16 @@
 use crate::semantics::Semantics;
 
 /// A parameter: a constant, or navground's `{sampler: uniform, from, to, once}`.
+///
+/// ```
+/// use navsim::config::Param;
+///
+/// let hl = &navsim::ExperimentConfig::paper_collision().scenario.groups[0].behavior;
+/// assert_eq!(hl.horizon, Param::Const(5.0));
+/// assert_eq!(hl.optimal_speed, Some(Param::Const(0.12)));
+/// // `{sampler: uniform, from: 0.0, to: 1.0, once: true}`
+/// assert_eq!(hl.tau, Param::Uniform { from: 0.0, to: 1.0, once: true });
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Param {
     /// A plain number.
@@ -21,6 +31,19 @@ pub enum Param {
 }
 
 /// HL behaviour parameters (navground defaults in [`HlConfig::default`]).
+///
+/// ```
+/// use navsim::config::{HlConfig, Param};
+/// use navsim::core::f32math::{HALF_PI_F, PI_F};
+///
+/// let d = HlConfig::default();
+/// assert_eq!((d.horizon, d.eta, d.tau), (Param::Const(5.0), Param::Const(0.5), Param::Const(0.125)));
+/// assert_eq!((d.aperture, d.barrier_angle), (Param::Const(PI_F), Param::Const(HALF_PI_F)));
+/// assert_eq!((d.resolution, d.optimal_speed), (Param::Const(101.0), None));
+/// // The paper keeps the defaults except speed, horizon and the three sampled parameters.
+/// let paper = navsim::ExperimentConfig::paper_collision().scenario.groups[0].behavior.clone();
+/// assert_eq!((paper.aperture, paper.resolution), (d.aperture, d.resolution));
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct HlConfig {
     /// m/s; `None` = the kinematics' max speed.
@@ -68,6 +91,18 @@ impl Default for HlConfig {
 
 /// 2WDiff kinematics (see [`TwoWheels`](crate::core::kinematics::TwoWheels) for the derived
 /// limits).
+///
+/// ```
+/// use navsim::config::KinematicsConfig;
+///
+/// let paper = &navsim::ExperimentConfig::paper_collision().scenario.groups[0].kinematics;
+/// assert_eq!((paper.wheel_axis, paper.max_speed), (0.094, 0.166));
+/// // Keys it leaves out keep navground's defaults: no forward or angular limit, no reversing.
+/// let d = KinematicsConfig::default();
+/// assert_eq!(d.wheel_axis, 1.0);
+/// assert_eq!((paper.max_forward_speed, paper.max_backward_speed), (f32::INFINITY, 0.0));
+/// assert_eq!(paper.max_angular_speed, d.max_angular_speed);
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct KinematicsConfig {
     /// Distance between the wheels (m, positive).
@@ -95,6 +130,17 @@ impl Default for KinematicsConfig {
 }
 
 /// One agent group.
+///
+/// ```
+/// use navsim::Semantics;
+///
+/// let g = &navsim::ExperimentConfig::paper_collision().scenario.groups[0];
+/// assert_eq!((g.number, g.radius, g.control_period, g.range), (20, 0.08, 0.1, 5.0));
+/// // `speed_tolerance: 0.02` is read, but only 0.7.0 applies it.
+/// assert_eq!(g.speed_tolerance, Some(0.02));
+/// assert_eq!(Semantics::V022.speed_tolerance(g.speed_tolerance), 0.01);
+/// assert_eq!(g.angular_speed_tolerance, 0.01); // navground's default
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct GroupConfig {
     /// Number of agents in the group.
@@ -131,6 +177,17 @@ impl Default for GroupConfig {
 }
 
 /// The Cross scenario.
+///
+/// ```
+/// use navsim::config::CrossConfig;
+///
+/// let d = CrossConfig::default();
+/// assert_eq!((d.side, d.tolerance, d.agent_margin, d.target_margin), (2.0, 0.25, 0.1, 0.5));
+/// // The paper: a 4 m square, waypoints reached within 0.5 m, starts at least 0.1 m inside.
+/// let c = navsim::ExperimentConfig::paper_collision().scenario;
+/// assert_eq!((c.side, c.tolerance, c.target_margin), (4.0, 0.5, 0.1));
+/// assert!(c.add_safety_to_agent_margin);
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct CrossConfig {
     /// m (the waypoints are the midpoints of a square of this side, centred at the origin)
@@ -161,6 +218,14 @@ impl Default for CrossConfig {
 }
 
 /// A whole experiment.
+///
+/// ```
+/// let cfg = navsim::ExperimentConfig::paper_collision();
+/// assert_eq!((cfg.steps, cfg.time_step, cfg.runs, cfg.run_index), (2000, 0.1, 10_000, 0));
+/// // Runs end early once every agent is stuck (the default); no `semantics` key.
+/// assert!(cfg.terminate_when_all_idle_or_stuck);
+/// assert_eq!(cfg.semantics, None);
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct ExperimentConfig {
     /// Max world updates per run.
@@ -189,6 +254,16 @@ pub struct ExperimentConfig {
 
 impl ExperimentConfig {
     /// Total number of agents.
+    ///
+    /// ```
+    /// let mut cfg = navsim::ExperimentConfig::paper_collision();
+    /// assert_eq!(cfg.agents(), 20);
+    /// // A second group of 3: agents 20, 21, 22.
+    /// let mut extra = cfg.scenario.groups[0].clone();
+    /// extra.number = 3;
+    /// cfg.scenario.groups.push(extra);
+    /// assert_eq!(cfg.agents(), 23);
+    /// ```
     pub fn agents(&self) -> usize {
         self.scenario.groups.iter().map(|g| g.number).sum()
     }

@@ -9,6 +9,19 @@ use crate::core::kinematics::TwoWheels;
 use crate::semantics::Semantics;
 
 /// Per-agent HL constants (derived once per run).
+///
+/// ```
+/// use navsim::core::behaviors::Hl;
+/// use std::f32::consts::{FRAC_PI_2, PI};
+///
+/// // 0.5 m/s, 4 rad/s, horizon 5 m, σ = -0.1 m (clamped to 0), τ 0.125 s, η 0.5 s, aperture π,
+/// // 101 directions, barrier angle π/2, ε 0, rotation τ 0.5 s.
+/// let hl = Hl::new(0.5, 4.0, 5.0, -0.1, 0.125, 0.5, PI, 101.0, FRAC_PI_2, 0.0, 0.5);
+/// assert_eq!(hl.safety_margin, 0.0);
+/// assert_eq!(hl.cos_barrier, FRAC_PI_2.cos());
+/// // Search steps of 2π / 101 rad, from 0 while below 1.6 rad: 0, da, ..., 25 da (25 da = 1.555).
+/// assert_eq!(hl.angs.len(), 26);
+/// ```
 #[derive(Debug, Clone)]
 pub struct Hl {
     /// Target speed (m/s), `clamp(optimal_speed, ±V)` with `V` the kinematics' max speed.
@@ -41,6 +54,21 @@ pub struct Hl {
 /// One search angle magnitude and a lower bound of every distance-to-virtual-target of the
 /// candidates at this or a larger angle (used to stop the search early without changing its
 /// result).
+///
+/// ```
+/// use navsim::core::behaviors::Hl;
+/// use std::f32::consts::FRAC_PI_2;
+///
+/// // Aperture 1 rad, 4 directions: da = 2 * 1 / 4 = 0.5 rad, angles 0, 0.5, 1, 1.5 (< 1.6).
+/// let hl = Hl::new(0.5, 4.0, 5.0, 0.0, 0.0, 0.5, 1.0, 4.0, FRAC_PI_2, 0.0, 0.5);
+/// let angs: Vec<f32> = hl.angs.iter().map(|a| a.ang).collect();
+/// assert_eq!(angs, [0.0, 0.5, 1.0, 1.5]);
+/// let a = hl.angs[2];
+/// assert_eq!((a.cos, a.sin), (1.0f32.cos(), 1.0f32.sin()));
+/// // The first angle bounds nothing; the others stay below horizon * sin(ang).
+/// assert_eq!(hl.angs[0].lower_bound, f64::NEG_INFINITY);
+/// assert!(hl.angs[1..].iter().all(|a| a.lower_bound <= 5.0 * a.sin as f64));
+/// ```
 #[derive(Debug, Clone, Copy)]
 pub struct Angle {
     /// Offset from the direction to the target (rad, non-negative; searched as `±ang`).
@@ -57,6 +85,21 @@ impl Hl {
     /// HL with the given parameters (units as the fields), building the angle table for
     /// `aperture` and `resolution` (the number of directions in `[-aperture, aperture]`,
     /// truncated to an integer and clamped to [1, 361]).
+    ///
+    /// ```
+    /// use navsim::core::behaviors::Hl;
+    /// use std::f32::consts::FRAC_PI_2;
+    ///
+    /// let with = |aperture: f32, resolution: f32| {
+    ///     Hl::new(0.5, 4.0, 5.0, 0.0, 0.0, 0.5, aperture, resolution, FRAC_PI_2, 0.0, 0.5)
+    /// };
+    /// // da = 2 * aperture / resolution = 0.5 rad: angles 0, 0.5, 1, 1.5.
+    /// assert_eq!(with(1.0, 4.0).angs.len(), 4);
+    /// // Resolution 0 is clamped to 1: da = 2 rad, only the angle 0 is below 1.6.
+    /// assert_eq!(with(1.0, 0.0).angs.len(), 1);
+    /// // -7 wraps as unsigned, then clamps to 361: da = 2 / 361 rad, 288 da = 1.5956 < 1.6, so 289.
+    /// assert_eq!(with(1.0, -7.0).angs.len(), 289);
+    /// ```
     #[allow(clippy::too_many_arguments)]
     pub fn new(
         speed: f32,
@@ -122,6 +165,23 @@ impl Hl {
 
     /// Neighbour cache entry for own position `p` (m, world frame), own radius `r` (m), neighbour
     /// at `pj` with radius `rj` and absolute velocity `vj` (m/s).
+    ///
+    /// ```
+    /// use navsim::core::behaviors::Hl;
+    /// use std::f32::consts::{FRAC_PI_2, PI};
+    ///
+    /// // Own radius 0.25 m, σ = 0.125 m, neighbour radius 0.125 m: m = 0.5 m.
+    /// let hl = Hl::new(0.5, 4.0, 5.0, 0.125, 0.0, 0.5, PI, 101.0, FRAC_PI_2, 0.0, 0.5);
+    /// let n = hl.neighbour([1.0, 1.0], 0.25, [2.0, 1.0], 0.125, [0.0, -0.5]);
+    /// // δ = (1, 0) m, C = 1 - 0.25 = 0.75 m², the neighbour's absolute velocity kept.
+    /// assert_eq!((n.dx, n.dy, n.c, n.vx, n.vy), (1.0, 0.0, 0.75, 0.0, -0.5));
+    ///
+    /// // With ε = 0.25 m a neighbour just touching (|δ| = m = 0.5 m) is pushed out to m + ε = 0.75 m:
+    /// // C = 0.5625 - 0.25 = 0.3125 m².
+    /// let hl = Hl::new(0.5, 4.0, 5.0, 0.125, 0.0, 0.5, PI, 101.0, FRAC_PI_2, 0.25, 0.5);
+    /// let n = hl.neighbour([0.0, 0.0], 0.25, [0.5, 0.0], 0.125, [0.0, 0.0]);
+    /// assert_eq!((n.dx, n.dy, n.c), (0.75, 0.0, 0.3125));
+    /// ```
     #[inline]
     pub fn neighbour(&self, p: [f32; 2], r: f32, pj: [f32; 2], rj: f32, vj: [f32; 2]) -> Neighbour {
         let mut dx = pj[0] - p[0];
@@ -154,6 +214,37 @@ impl Hl {
     /// (m, rad) among the neighbours `ns` (navground's `desired_velocity_towards_point`).
     /// Candidates are visited in navground's order (offset 0, then +da, -da, +2da, ...); ties
     /// keep the earlier one. Zero when no direction lies within the aperture.
+    ///
+    /// ```
+    /// use navsim::Semantics;
+    /// use navsim::core::behaviors::Hl;
+    /// use navsim::core::collision_computation::Neighbours;
+    /// use std::f32::consts::{FRAC_PI_2, PI};
+    ///
+    /// let sem = Semantics::V022;
+    /// // 0.5 m/s, horizon 5 m, η 0.5 s, aperture π, 101 directions (da = 2π / 101 rad).
+    /// let hl = Hl::new(0.5, 4.0, 5.0, 0.0, 0.0, 0.5, PI, 101.0, FRAC_PI_2, 0.0, 0.5);
+    /// let free = Neighbours::default();
+    /// // Nothing around: straight to the target at the target speed (5 m / η = 10 m/s is no limit).
+    /// assert_eq!(hl.desired_velocity(sem, [0.0, 0.0], 0.0, [2.0, 0.0], &free), [0.5, 0.0]);
+    /// // A short horizon limits the speed to horizon / η = 1 m / 4 s = 0.25 m/s.
+    /// let cautious = Hl::new(0.5, 4.0, 1.0, 0.0, 0.0, 4.0, PI, 101.0, FRAC_PI_2, 0.0, 0.5);
+    /// assert_eq!(cautious.desired_velocity(sem, [0.0, 0.0], 0.0, [2.0, 0.0], &free), [0.25, 0.0]);
+    ///
+    /// // A still neighbour 1 m ahead with m = 0.5 m: rays miss it only above asin(0.5) = π/6; the
+    /// // first searched angle above is 9 da = 0.5599 rad (8 da = 0.4977 rad hits it). Between +9 da
+    /// // and -9 da (a tie by symmetry) the earlier, +9 da, is kept: the agent veers left.
+    /// let mut ns = Neighbours::default();
+    /// ns.push(hl.neighbour([0.0, 0.0], 0.25, [1.0, 0.0], 0.25, [0.0, 0.0]));
+    /// ns.pack();
+    /// let v = hl.desired_velocity(sem, [0.0, 0.0], 0.0, [2.0, 0.0], &ns);
+    /// assert!((v[1].atan2(v[0]) - 9.0 * 2.0 * PI / 101.0).abs() < 1e-5);
+    /// assert!((v[0].hypot(v[1]) - 0.5).abs() < 1e-6);
+    ///
+    /// // A target behind, outside a 0.1 rad aperture: no direction to search, zero velocity.
+    /// let narrow = Hl::new(0.5, 4.0, 5.0, 0.0, 0.0, 0.5, 0.1, 101.0, FRAC_PI_2, 0.0, 0.5);
+    /// assert_eq!(narrow.desired_velocity(sem, [0.0, 0.0], 0.0, [-2.0, 0.0], &free), [0.0, 0.0]);
+    /// ```
     pub fn desired_velocity(
         &self,
         sem: Semantics,
@@ -221,6 +312,40 @@ impl Hl {
     ///
     /// Returns the command in the same convention and whether it is in the world frame (only
     /// for a stop under [`Semantics::satisfied_cmd_is_absolute`]).
+    ///
+    /// ```
+    /// use navsim::Semantics;
+    /// use navsim::core::behaviors::Hl;
+    /// use navsim::core::collision_computation::Neighbours;
+    /// use navsim::core::kinematics::TwoWheels;
+    /// use navsim::yaml::KinematicsConfig;
+    /// use std::f32::consts::{FRAC_PI_2, PI};
+    ///
+    /// let kin = TwoWheels::new(&KinematicsConfig {
+    ///     wheel_axis: 0.5,
+    ///     max_speed: 1.0,
+    ///     max_forward_speed: 1.0,
+    ///     max_backward_speed: 0.0,
+    ///     max_angular_speed: 4.0,
+    /// });
+    /// let free = Neighbours::default();
+    /// let (pos, theta, target) = ([0.0, 0.0], 0.0, Some([2.0, 0.0]));
+    /// // τ = 0: no relaxation. Target straight ahead: 0.5 m/s forward, no turn, body frame.
+    /// let hl = Hl::new(0.5, 4.0, 5.0, 0.0, 0.0, 0.5, PI, 101.0, FRAC_PI_2, 0.0, 0.5);
+    /// let cmd = |hl: &Hl, sem, target| {
+    ///     hl.compute_cmd(sem, &kin, 0.1, 0.1, pos, theta, target, &free, [0.0; 3], false)
+    /// };
+    /// assert_eq!(cmd(&hl, Semantics::V022, target), ([0.5, 0.0, 0.0], false));
+    /// // No target: a stop, in the world frame under 0.2.2 and the body frame under 0.7.0.
+    /// assert_eq!(cmd(&hl, Semantics::V022, None), ([0.0; 3], true));
+    /// assert_eq!(cmd(&hl, Semantics::V070, None), ([0.0; 3], false));
+    /// // τ = 0.5 s over a 0.1 s control period, from a standstill: both wheels reach
+    /// // (1 - e^(-0.1 / 0.5)) of 0.5 m/s = 0.0906 m/s.
+    /// let relaxed = Hl::new(0.5, 4.0, 5.0, 0.0, 0.5, 0.5, PI, 101.0, FRAC_PI_2, 0.0, 0.5);
+    /// let (c, abs) = cmd(&relaxed, Semantics::V022, target);
+    /// assert!(!abs && (c[0] - 0.5 * (1.0 - (-0.2f32).exp())).abs() < 1e-6);
+    /// assert_eq!((c[1], c[2]), (0.0, 0.0));
+    /// ```
     #[allow(clippy::too_many_arguments)]
     pub fn compute_cmd(
         &self,

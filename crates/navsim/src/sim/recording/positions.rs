@@ -16,6 +16,17 @@ use std::io::{self, Read, Write};
 pub const MAGIC: &[u8; 8] = b"NAVPOS1\0";
 
 /// Positions of one run: `steps` rows of `agents` (x, y) pairs (m, world frame).
+///
+/// ```
+/// use navsim::positions::Positions;
+///
+/// let mut p = Positions::new(2);
+/// p.push_step([[0.0, 0.0], [1.0, 0.0]]);
+/// p.push_step([[0.1, 0.0], [0.9, 0.0]]);
+/// assert_eq!(p.steps(), 2);
+/// assert_eq!(p.step(1), &[[0.1, 0.0], [0.9, 0.0]]);
+/// assert_eq!(p.xy[2], [0.1, 0.0]); // row-major: step 1, agent 0
+/// ```
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct Positions {
     /// Agents per step.
@@ -26,6 +37,13 @@ pub struct Positions {
 
 impl Positions {
     /// No steps yet, `agents` per step.
+    ///
+    /// ```
+    /// use navsim::positions::Positions;
+    ///
+    /// let p = Positions::new(20);
+    /// assert_eq!((p.agents, p.steps()), (20, 0));
+    /// ```
     pub fn new(agents: usize) -> Self {
         Self {
             agents,
@@ -33,14 +51,46 @@ impl Positions {
         }
     }
     /// Number of complete steps (0 when `agents` is 0).
+    ///
+    /// ```
+    /// use navsim::positions::Positions;
+    ///
+    /// let mut p = Positions::new(3);
+    /// p.push_step([[0.0; 2]; 3]);
+    /// p.push_step([[1.0; 2]; 3]);
+    /// assert_eq!(p.steps(), 2); // 6 pairs / 3 agents
+    /// // No agents, no steps (rather than a division by zero).
+    /// assert_eq!(Positions::new(0).steps(), 0);
+    /// ```
     pub fn steps(&self) -> usize {
         self.xy.len().checked_div(self.agents).unwrap_or(0)
     }
     /// Positions of step `k`, agents in order; panics if `k >= steps()`.
+    ///
+    /// ```
+    /// use navsim::positions::Positions;
+    ///
+    /// let mut p = Positions::new(2);
+    /// p.push_step([[0.0, 1.0], [2.0, 3.0]]);
+    /// p.push_step([[4.0, 5.0], [6.0, 7.0]]);
+    /// assert_eq!(p.step(0), &[[0.0, 1.0], [2.0, 3.0]]);
+    /// assert_eq!(p.step(1)[1], [6.0, 7.0]);
+    /// ```
     pub fn step(&self, k: usize) -> &[[f32; 2]] {
         &self.xy[k * self.agents..(k + 1) * self.agents]
     }
     /// Appends one step; `xy` should hold `agents` pairs.
+    ///
+    /// ```
+    /// use navsim::{ExperimentConfig, Semantics, positions::Positions, run_with};
+    ///
+    /// // Recording a short run: one row of 20 agents per recorded step.
+    /// let mut cfg = ExperimentConfig::paper_collision();
+    /// cfg.steps = 5;
+    /// let mut p = Positions::new(cfg.agents());
+    /// let out = run_with(&cfg, 0, Semantics::V022, |_, w| p.push_step(w.agents.iter().map(|a| a.pos)));
+    /// assert_eq!((p.steps(), p.xy.len()), (out.steps as usize, 20 * out.steps as usize));
+    /// ```
     pub fn push_step(&mut self, xy: impl IntoIterator<Item = [f32; 2]>) {
         self.xy.extend(xy);
     }
@@ -91,6 +141,23 @@ pub fn write_compact<W: Write>(w: &mut W, p: &Positions) -> io::Result<()> {
 }
 
 /// Why [`read_compact`] rejected its input.
+///
+/// ```
+/// use navsim::positions::{ReadError, read_compact};
+///
+/// assert!(matches!(read_compact(&mut &b"NAVPOS"[..]), Err(ReadError::TruncatedHeader)));
+/// let foreign = *b"PK\x03\x04 not positions";
+/// assert!(matches!(read_compact(&mut &foreign[..]), Err(ReadError::BadMagic)));
+/// // Header: 1 agent, 1 step, so 8 data bytes are due; 4 are there.
+/// let mut short = b"NAVPOS1\0".to_vec();
+/// short.extend(1u32.to_le_bytes());
+/// short.extend(1u32.to_le_bytes());
+/// short.extend([0u8; 4]);
+/// let e = read_compact(&mut short.as_slice()).unwrap_err();
+/// assert!(matches!(e, ReadError::TruncatedData));
+/// // As an io::Error it is invalid data.
+/// assert_eq!(std::io::Error::from(e).kind(), std::io::ErrorKind::InvalidData);
+/// ```
 #[derive(Debug, thiserror::Error)]
 pub enum ReadError {
     /// Fewer than the 16 header bytes (magic, agents, steps).
