@@ -22,6 +22,40 @@ use std::path::{Path, PathBuf};
 use vocab::Compat;
 
 /// What `toposafe rules anchors` computes (its flags, parsed).
+///
+/// ```
+/// use pipeline::anchors::{AnchorsRequest, run};
+/// use pipeline::data::DataSelection;
+///
+/// let data = DataSelection {
+///     dataset: "runs.csv".into(),
+///     split_dir: None,
+///     seed: None,
+///     stratify: false,
+///     label: vocab::Outcome::Safe,
+///     features: vocab::FeatureSet::Behavior,
+/// };
+/// let mut req = AnchorsRequest {
+///     data,
+///     anchor_seed: None,
+///     region: safety::Method::Ps,
+///     epsilon: 0.1,
+///     delta: 1e-6,
+///     border: -1.0,
+///     threshold: None,
+///     beam_size: None,
+///     compat: vocab::Compat::Correct,
+///     model_from: None,
+///     safe_anchors: None,
+///     efficient_anchors: None,
+/// };
+/// // Checked before any file is read: the border band is in score units and positive...
+/// assert_eq!(run(&req).unwrap_err().to_string(), "--border -1: expected a positive number (score units)");
+/// // ...and combining safe and efficient anchors is for the compliant label only.
+/// req.border = 0.5;
+/// req.safe_anchors = Some("safe/anchors.json".into());
+/// assert!(run(&req).unwrap_err().to_string().contains("--label compliant only"));
+/// ```
 #[derive(Clone, Debug)]
 pub struct AnchorsRequest {
     /// The data (its seed is also the anchors' default seed).

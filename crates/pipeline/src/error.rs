@@ -33,16 +33,41 @@ pub enum Error {
 
 impl Error {
     /// A bad-input error from any displayable error, flattening its source chain into one line.
+    ///
+    /// ```
+    /// use pipeline::Error;
+    ///
+    /// // A parse error of the user's value.
+    /// let e = Error::bad_input("0,5".parse::<f64>().unwrap_err());
+    /// assert!(e.is_bad_input());
+    /// assert_eq!(e.to_string(), "invalid float literal");
+    /// ```
     pub fn bad_input<E: Into<Flat>>(err: E) -> Error {
         Error::BadInput(err.into().0)
     }
 
     /// An internal error from a message.
+    ///
+    /// ```
+    /// use pipeline::Error;
+    ///
+    /// let e = Error::internal("cache corrupted");
+    /// assert!(!e.is_bad_input() && matches!(e, Error::Internal(_)));
+    /// assert_eq!(e.to_string(), "cache corrupted");
+    /// ```
     pub fn internal(msg: impl Into<String>) -> Error {
         Error::Internal(msg.into())
     }
 
     /// True for [`Error::BadInput`].
+    ///
+    /// ```
+    /// use pipeline::Error;
+    ///
+    /// assert!(Error::BadInput("--runs 0".into()).is_bad_input());
+    /// assert!(!Error::internal("disk full").is_bad_input());
+    /// assert!(!Error::Cancelled.is_bad_input());
+    /// ```
     pub fn is_bad_input(&self) -> bool {
         matches!(self, Error::BadInput(_))
     }
@@ -67,6 +92,24 @@ fn join(ctx: &str, msg: &str) -> String {
 
 /// An error flattened to one line: its display and those of its sources, joined by `: `, each
 /// part dropped when an earlier one already contains it.
+///
+/// ```
+/// use pipeline::error::Flat;
+///
+/// #[derive(Debug, thiserror::Error)]
+/// #[error("reading runs.csv")]
+/// struct Reading(#[source] std::num::ParseIntError);
+///
+/// #[derive(Debug, thiserror::Error)]
+/// #[error("bad seed: {0}")]
+/// struct BadSeed(#[source] std::num::ParseIntError);
+///
+/// let cause = || "x1".parse::<u32>().unwrap_err();
+/// // The source's message is appended...
+/// assert_eq!(Flat::from(Reading(cause())).0, "reading runs.csv: invalid digit found in string");
+/// // ...unless the error's own message already contains it.
+/// assert_eq!(Flat::from(BadSeed(cause())).0, "bad seed: invalid digit found in string");
+/// ```
 pub struct Flat(pub String);
 
 impl<E: std::error::Error> From<E> for Flat {
@@ -110,6 +153,20 @@ internal_from!(
 );
 
 /// anyhow-style context on any result whose error converts into [`Error`]; the kind is kept.
+///
+/// ```
+/// use pipeline::error::{Context, Error};
+///
+/// // On an Option: None becomes an internal error.
+/// let none: Option<u32> = None;
+/// assert_eq!(none.context("no seed column").unwrap_err().to_string(), "no seed column");
+/// // The kind is kept, contexts stack outermost first, and `with_context` builds its text only on
+/// // error.
+/// let r: Result<(), Error> = Err(Error::BadInput("line 3: expected 4 fields".into()));
+/// let e = r.with_context(|| format!("{}", "runs.csv")).context("regions").unwrap_err();
+/// assert!(e.is_bad_input());
+/// assert_eq!(e.to_string(), "regions: runs.csv: line 3: expected 4 fields");
+/// ```
 pub trait Context<T> {
     /// Prefixes the error with `ctx`.
     fn context(self, ctx: impl Display) -> Result<T>;

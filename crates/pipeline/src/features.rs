@@ -12,6 +12,31 @@ use topo::{EntropyOptions, SeriesStats};
 /// CSV `step,agent,x,y`, or navsim's compact binary (recognised by its magic header
 /// `NAVPOS1\0`, see `navsim::positions`). Errors are bad input naming the file and line (CSV) or
 /// byte offset (binary).
+///
+/// ```
+/// use navsim::positions::{Positions, write_compact};
+/// use pipeline::features::load_positions;
+///
+/// let dir = tempfile::tempdir().unwrap();
+/// let csv = dir.path().join("pos.csv");
+/// // Rows in any order: each step comes back with its agents in order.
+/// std::fs::write(&csv, "step,agent,x,y\n0,1,1,0\n0,0,0,0\n1,0,0,0.5\n1,1,2,0\n").unwrap();
+/// let steps = load_positions(&csv).unwrap();
+/// assert_eq!(steps, [vec![[0.0, 0.0], [1.0, 0.0]], vec![[0.0, 0.5], [2.0, 0.0]]]);
+/// // The same positions in navsim's compact binary read the same (f32 -> f64 is exact).
+/// let mut p = Positions::new(2);
+/// p.push_step([[0.0, 0.0], [1.0, 0.0]]);
+/// p.push_step([[0.0, 0.5], [2.0, 0.0]]);
+/// let mut bytes = Vec::new();
+/// write_compact(&mut bytes, &p).unwrap();
+/// let bin = dir.path().join("pos.bin");
+/// std::fs::write(&bin, bytes).unwrap();
+/// assert_eq!(load_positions(&bin).unwrap(), steps);
+/// // A gap in the steps is bad input.
+/// std::fs::write(&csv, "step,agent,x,y\n0,0,0,0\n2,0,1,1\n").unwrap();
+/// let e = load_positions(&csv).unwrap_err();
+/// assert!(e.is_bad_input() && e.to_string().contains("step 1 is missing"), "{e}");
+/// ```
 pub fn load_positions(path: &Path) -> Result<Vec<Vec<[f64; 2]>>> {
     let mut head = [0u8; 8];
     let is_compact = std::fs::File::open(path)
@@ -112,6 +137,17 @@ fn load_positions_csv(path: &Path) -> Result<Vec<Vec<[f64; 2]>>> {
 
 /// `summary.json`: the statistics of the per-step entropy series (keys in this order; NaN, e.g.
 /// the kurtosis of a constant series, is written as null).
+///
+/// ```
+/// use pipeline::features::Summary;
+///
+/// // A constant series of 0.5 nats: std 0, kurtosis undefined (null in summary.json).
+/// let summary = Summary::from(topo::series_stats(&[0.5, 0.5, 0.5]));
+/// let json = serde_json::to_value(&summary).unwrap();
+/// assert_eq!((json["steps"].as_u64(), json["mean_entropy"].as_f64()), (Some(3), Some(0.5)));
+/// assert_eq!(json["std_entropy"].as_f64(), Some(0.0));
+/// assert!(json["kurtosis_entropy"].is_null());
+/// ```
 #[derive(Serialize)]
 pub struct Summary {
     /// Steps in the series.

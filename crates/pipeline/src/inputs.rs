@@ -6,6 +6,14 @@ use std::collections::HashMap;
 use std::path::Path;
 
 /// One data row of a CSV file: its 1-based line number and its fields (trimmed, UTF-8 checked).
+///
+/// ```
+/// let rows = pipeline::inputs::parse_csv("pts.csv", b"cloud,x,y\n a , 0,1\nb,2 ,3\n", &["cloud", "x", "y"]).unwrap();
+/// // Line numbers count the header as line 1; fields are trimmed.
+/// assert_eq!((rows[0].line, rows[1].line), (2, 3));
+/// assert_eq!(rows[0].fields, ["a", "0", "1"]);
+/// assert_eq!(rows[1].fields, ["b", "2", "3"]);
+/// ```
 pub struct Row {
     /// 1-based line number in the file.
     pub line: u64,
@@ -14,6 +22,17 @@ pub struct Row {
 }
 
 /// How [`read_input`] bounds a file (see [`vocab::bounded`]).
+///
+/// ```
+/// use pipeline::inputs::{InputKind, read_input};
+///
+/// let dir = tempfile::tempdir().unwrap();
+/// let path = dir.path().join("one-line.json");
+/// // One line of 1 MiB + 1 byte: too long a line for a text table, fine as one-line JSON.
+/// std::fs::write(&path, vec![b' '; (1 << 20) + 1]).unwrap();
+/// assert!(read_input(&path, InputKind::Text).unwrap_err().to_string().contains("longer than 1048576 bytes"));
+/// assert_eq!(read_input(&path, InputKind::Binary).unwrap().len(), (1 << 20) + 1);
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum InputKind {
     /// Text read line by line (CSV, rule files): lines of at most 1 MiB.
@@ -66,6 +85,19 @@ pub fn read_text(path: &Path, kind: InputKind) -> Result<String> {
 
 /// Reads `path` as CSV whose header must be exactly `header`; every data row must have
 /// `header.len()` fields. Errors are bad input, one line naming the file and line (and column).
+///
+/// ```
+/// use pipeline::inputs::read_csv;
+///
+/// let dir = tempfile::tempdir().unwrap();
+/// let path = dir.path().join("pts.csv");
+/// std::fs::write(&path, "cloud,x,y\na,0,1\na,2\n").unwrap();
+/// let Err(e) = read_csv(&path, &["cloud", "x", "y"]) else { panic!("line 3 is short") };
+/// assert!(e.is_bad_input());
+/// assert_eq!(e.to_string(), format!("{}: line 3: expected 3 fields (cloud,x,y), found 2", path.display()));
+/// let Err(e) = read_csv(&path, &["id", "x", "y"]) else { panic!("the header differs") };
+/// assert!(e.to_string().ends_with("line 1: expected header `id,x,y`, found `cloud,x,y`"));
+/// ```
 pub fn read_csv(path: &Path, header: &[&str]) -> Result<Vec<Row>> {
     let file = path.display().to_string();
     let bytes = read_input(path, InputKind::Text)?;
@@ -139,6 +171,16 @@ pub fn parse_csv(file: &str, bytes: &[u8], header: &[&str]) -> Result<Vec<Row>> 
 }
 
 /// Field `col` (0-based) of `row` as a finite f64; `path` names the file in messages.
+///
+/// ```
+/// use pipeline::inputs::{Row, parse_finite};
+/// use std::path::Path;
+///
+/// let row = Row { line: 7, fields: vec!["1.5".into(), "inf".into()] };
+/// assert_eq!(parse_finite(Path::new("pts.csv"), &row, 0, "x").unwrap(), 1.5);
+/// let e = parse_finite(Path::new("pts.csv"), &row, 1, "y").unwrap_err();
+/// assert_eq!(e.to_string(), "pts.csv: line 7, column 2 (y): expected a finite number, found `inf`");
+/// ```
 pub fn parse_finite(path: &Path, row: &Row, col: usize, name: &str) -> Result<f64> {
     let s = &row.fields[col];
     match s.parse::<f64>() {
@@ -153,6 +195,16 @@ pub fn parse_finite(path: &Path, row: &Row, col: usize, name: &str) -> Result<f6
 }
 
 /// Field `col` (0-based) of `row` as a non-negative integer; `path` names the file in messages.
+///
+/// ```
+/// use pipeline::inputs::{Row, parse_index};
+/// use std::path::Path;
+///
+/// let row = Row { line: 4, fields: vec!["12".into(), "-1".into()] };
+/// assert_eq!(parse_index(Path::new("pos.csv"), &row, 0, "step").unwrap(), 12);
+/// let e = parse_index(Path::new("pos.csv"), &row, 1, "agent").unwrap_err();
+/// assert_eq!(e.to_string(), "pos.csv: line 4, column 2 (agent): expected a non-negative integer, found `-1`");
+/// ```
 pub fn parse_index(path: &Path, row: &Row, col: usize, name: &str) -> Result<u64> {
     let s = &row.fields[col];
     s.parse::<u64>().map_err(|_| {
@@ -167,6 +219,17 @@ pub fn parse_index(path: &Path, row: &Row, col: usize, name: &str) -> Result<u64
 
 /// Clouds of a `cloud,x,y` file in order of first appearance (rows with the same id form one
 /// cloud wherever they appear).
+///
+/// ```
+/// let dir = tempfile::tempdir().unwrap();
+/// let path = dir.path().join("clouds.csv");
+/// // Cloud `a`'s rows are not contiguous; it still comes first, with both its points.
+/// std::fs::write(&path, "cloud,x,y\na,0,0\nb,5,5\na,1,0\n").unwrap();
+/// let clouds = pipeline::inputs::load_clouds(&path).unwrap();
+/// assert_eq!(clouds, [("a".to_string(), vec![[0.0, 0.0], [1.0, 0.0]]), ("b".to_string(), vec![[5.0, 5.0]])]);
+/// std::fs::write(&path, "cloud,x,y\n,0,0\n").unwrap();
+/// assert!(pipeline::inputs::load_clouds(&path).unwrap_err().to_string().ends_with("line 2, column 1 (cloud): empty cloud id"));
+/// ```
 pub fn load_clouds(path: &Path) -> Result<Vec<(String, Vec<[f64; 2]>)>> {
     let rows = read_csv(path, &["cloud", "x", "y"])?;
     let mut index: HashMap<String, usize> = HashMap::new();

@@ -32,6 +32,13 @@ pub fn sweep_bytes(runs: u64, agents: u64, steps: u64, threads: u64, positions: 
 }
 
 /// Bytes of memory available now (Linux `MemAvailable`), if known.
+///
+/// ```
+/// // /proc/meminfo gives kibibytes, so a known value is a positive multiple of 1024 bytes.
+/// if let Some(bytes) = pipeline::limits::available_bytes() {
+///     assert!(bytes > 0 && bytes % 1024 == 0);
+/// }
+/// ```
 pub fn available_bytes() -> Option<u128> {
     let text = std::fs::read_to_string("/proc/meminfo").ok()?;
     let line = text.lines().find(|l| l.starts_with("MemAvailable:"))?;

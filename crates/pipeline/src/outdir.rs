@@ -21,6 +21,22 @@ const OLD_LOCK: &str = "lock.pid";
 const MANIFEST: &str = "staging.json";
 
 /// A staging folder for one output folder; its [`Lock`] is held until published or dropped.
+///
+/// ```
+/// use pipeline::outdir::Staging;
+///
+/// let dir = tempfile::tempdir().unwrap();
+/// let out = dir.path().join("result");
+/// // An old result is replaced as a whole, only once the new one is complete.
+/// std::fs::create_dir(&out).unwrap();
+/// std::fs::write(out.join("old.csv"), "1\n").unwrap();
+/// let s = Staging::open(&out, "request 2").unwrap();
+/// std::fs::write(s.dir().join("new.csv"), "2\n").unwrap();
+/// assert!(out.join("old.csv").is_file()); // untouched while the new result is built
+/// s.publish().unwrap();
+/// assert!(out.join("new.csv").is_file() && !out.join("old.csv").exists());
+/// assert!(!pipeline::outdir::staging_path(&out).exists());
+/// ```
 #[derive(Debug)]
 pub struct Staging {
     dir: PathBuf,
@@ -241,6 +257,20 @@ pub fn check_replaceable(out: &Path, force: bool, owned: &[&str]) -> Result<()> 
 impl Lock {
     /// Takes the lock of the output folder `out` (creating its parent folders), or refuses with
     /// "`--out DIR`: in use by pid N" while another live process holds it.
+    ///
+    /// ```
+    /// use pipeline::outdir::{Lock, lock_path};
+    ///
+    /// let dir = tempfile::tempdir().unwrap();
+    /// // Parent folders are created; the lock file beside `out` holds our pid.
+    /// let out = dir.path().join("a/b/runs");
+    /// let lock = Lock::acquire(&out).unwrap();
+    /// let file = lock_path(&out);
+    /// assert_eq!(file, dir.path().join("a/b/.runs.lock"));
+    /// assert_eq!(std::fs::read_to_string(&file).unwrap(), std::process::id().to_string());
+    /// drop(lock);
+    /// assert!(!file.exists());
+    /// ```
     pub fn acquire(out: &Path) -> Result<Lock> {
         let path = lock_path(out);
         let parent = path.parent().unwrap_or(Path::new("."));
@@ -302,6 +332,13 @@ impl Lock {
     }
 
     /// The output folder this lock is for.
+    ///
+    /// ```
+    /// let dir = tempfile::tempdir().unwrap();
+    /// let out = dir.path().join("runs");
+    /// let lock = pipeline::outdir::Lock::acquire(&out).unwrap();
+    /// assert_eq!(lock.out(), out);
+    /// ```
     pub fn out(&self) -> &Path {
         &self.out
     }
@@ -448,6 +485,18 @@ impl Staging {
     }
 
     /// The staging folder (write the result here).
+    ///
+    /// ```
+    /// use pipeline::outdir::{Staging, staging_path};
+    ///
+    /// let dir = tempfile::tempdir().unwrap();
+    /// let out = dir.path().join("result");
+    /// let s = Staging::open(&out, "request 1").unwrap();
+    /// // `.<name>.staging` beside `out`, holding the request's manifest.
+    /// assert_eq!(s.dir(), staging_path(&out));
+    /// assert_eq!(s.dir(), dir.path().join(".result.staging"));
+    /// assert!(s.dir().join("staging.json").is_file());
+    /// ```
     pub fn dir(&self) -> &Path {
         &self.dir
     }
@@ -455,6 +504,20 @@ impl Staging {
     /// Publishes the complete result: the staging folder becomes `out`; an old `out` is moved
     /// aside first and removed only once the new one is in place (a publish interrupted between
     /// the two renames is undone by the next [`Lock::acquire`]). The lock is released last.
+    ///
+    /// ```
+    /// use pipeline::outdir::Staging;
+    ///
+    /// let dir = tempfile::tempdir().unwrap();
+    /// let out = dir.path().join("result");
+    /// let s = Staging::open(&out, "request 1").unwrap();
+    /// std::fs::write(s.dir().join("metrics.csv"), "a\n").unwrap();
+    /// s.publish().unwrap();
+    /// // The staging folder became `out` (without its manifest); the lock is released.
+    /// let names: Vec<_> = std::fs::read_dir(&out).unwrap().map(|e| e.unwrap().file_name()).collect();
+    /// assert_eq!(names, ["metrics.csv"]);
+    /// assert!(!dir.path().join(".result.lock").exists());
+    /// ```
     pub fn publish(self) -> Result<()> {
         let manifest = self.dir.join(MANIFEST);
         fs::remove_file(&manifest).with_context(|| format!("removing {}", manifest.display()))?;

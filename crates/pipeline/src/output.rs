@@ -24,6 +24,31 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
 
 /// Streams into a temporary file via `fill`, then renames it to `path`. On error the temporary file
 /// is removed and `path` is untouched.
+///
+/// ```
+/// use pipeline::Error;
+/// use std::io::Write;
+///
+/// let dir = tempfile::tempdir().unwrap();
+/// let path = dir.path().join("table.csv");
+/// pipeline::output::write_atomic_with(&path, |w| {
+///     for k in 0..3 {
+///         writeln!(w, "{k}")?;
+///     }
+///     Ok(())
+/// })
+/// .unwrap();
+/// assert_eq!(std::fs::read_to_string(&path).unwrap(), "0\n1\n2\n");
+/// // A failing `fill` leaves the old file as it was and no temporary file behind.
+/// let e = pipeline::output::write_atomic_with(&path, |w| {
+///     w.write_all(b"half")?;
+///     Err(Error::BadInput("stop".into()))
+/// })
+/// .unwrap_err();
+/// assert_eq!(e.to_string(), format!("writing {}: stop", path.display()));
+/// assert_eq!(std::fs::read_to_string(&path).unwrap(), "0\n1\n2\n");
+/// assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 1);
+/// ```
 pub fn write_atomic_with<F>(path: &Path, fill: F) -> Result<()>
 where
     F: FnOnce(&mut std::io::BufWriter<fs::File>) -> Result<()>,
@@ -59,6 +84,13 @@ where
 }
 
 /// Syncs a directory's entries (after a rename into it); best effort where the platform cannot.
+///
+/// ```
+/// let dir = tempfile::tempdir().unwrap();
+/// pipeline::output::sync_dir(dir.path());
+/// // Best effort: a folder that cannot be opened is skipped without an error.
+/// pipeline::output::sync_dir(&dir.path().join("missing"));
+/// ```
 pub fn sync_dir(dir: &Path) {
     if let Ok(d) = fs::File::open(dir) {
         let _ = d.sync_all();

@@ -37,6 +37,14 @@ pub trait Progress: Sync {
 }
 
 /// A hook that shows nothing and never cancels.
+///
+/// ```
+/// use pipeline::progress::{Progress, Silent, check};
+///
+/// // Silent never cancels, so `check` always lets the work go on.
+/// assert!(!Silent.cancelled());
+/// assert!(check(&Silent).is_ok());
+/// ```
 #[derive(Debug, Default, Clone, Copy)]
 pub struct Silent;
 
@@ -47,6 +55,26 @@ impl Progress for Silent {
 }
 
 /// Errors with [`crate::Error::Cancelled`] when `p` asks to stop.
+///
+/// ```
+/// use pipeline::progress::{Progress, check};
+/// use std::sync::atomic::{AtomicBool, Ordering};
+///
+/// // A hook the user can stop (e.g. from a Ctrl-C handler).
+/// struct Stoppable(AtomicBool);
+/// impl Progress for Stoppable {
+///     fn start(&self, _: &str, _: u64) {}
+///     fn inc(&self, _: u64) {}
+///     fn finish(&self, _: &str) {}
+///     fn cancelled(&self) -> bool {
+///         self.0.load(Ordering::Relaxed)
+///     }
+/// }
+/// let p = Stoppable(AtomicBool::new(false));
+/// assert!(check(&p).is_ok());
+/// p.0.store(true, Ordering::Relaxed);
+/// assert!(matches!(check(&p), Err(pipeline::Error::Cancelled)));
+/// ```
 pub fn check(p: &dyn Progress) -> crate::Result<()> {
     if p.cancelled() {
         Err(crate::Error::Cancelled)

@@ -26,6 +26,17 @@ const MODEL_FILES: [&str; 2] = ["_svm_params.json", "_train_alpha.csv"];
 static ARCHIVE: &[u8] = include_bytes!(concat!(env!("OUT_DIR"), "/published.zst"));
 
 /// Where the published inputs come from.
+///
+/// ```
+/// use pipeline::published::{Published, Source};
+///
+/// // A folder without the expected layout is bad input naming the first missing file.
+/// let dir = tempfile::tempdir().unwrap();
+/// let e = Published::resolve(&Source::Dir(dir.path().to_path_buf())).unwrap_err();
+/// assert!(e.is_bad_input());
+/// assert!(e.to_string().contains("repo_csv/ExpTopologicalCollision/dataset.csv"), "{e}");
+/// assert_ne!(Source::Embedded, Source::Dir(dir.path().to_path_buf()));
+/// ```
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub enum Source {
     /// The copy embedded in the binary.
@@ -35,6 +46,19 @@ pub enum Source {
 }
 
 /// Resolved published inputs: one folder per experiment and the exported SVMs.
+///
+/// ```
+/// use pipeline::published::{FOLDERS, Published, Source};
+///
+/// let p = Published::resolve(&Source::Embedded).unwrap();
+/// assert!(p.origin.contains("embedded"));
+/// // Every experiment folder holds the runs table and the paper's three split files.
+/// for exp in FOLDERS {
+///     for file in ["dataset.csv", "train.csv", "test.csv", "calib.csv"] {
+///         assert!(p.folder(exp).join(file).is_file(), "{exp}/{file}");
+///     }
+/// }
+/// ```
 #[derive(Debug)]
 pub struct Published {
     folders: Vec<(&'static str, PathBuf)>,
@@ -76,6 +100,15 @@ impl Published {
     }
 
     /// The folder of `experiment` (one of [`FOLDERS`]).
+    ///
+    /// ```
+    /// use pipeline::published::{Published, Source};
+    ///
+    /// let p = Published::resolve(&Source::Embedded).unwrap();
+    /// // The paper's split of 10000 runs: 40 / 10 / 50 %, so test.csv has 1000 rows and a header.
+    /// let test = std::fs::read_to_string(p.folder("ExpTopologicalCollision").join("test.csv")).unwrap();
+    /// assert_eq!(test.lines().count(), 1001);
+    /// ```
     pub fn folder(&self, experiment: &str) -> &Path {
         &self
             .folders
@@ -86,6 +119,17 @@ impl Published {
     }
 
     /// The folder holding the exported SVMs.
+    ///
+    /// ```
+    /// use pipeline::published::{FOLDERS, Published, Source};
+    ///
+    /// let p = Published::resolve(&Source::Embedded).unwrap();
+    /// // One exported SVM per experiment: parameters and training duals.
+    /// for exp in FOLDERS {
+    ///     assert!(p.models().join(format!("{exp}_svm_params.json")).is_file());
+    ///     assert!(p.models().join(format!("{exp}_train_alpha.csv")).is_file());
+    /// }
+    /// ```
     pub fn models(&self) -> &Path {
         &self.models
     }
@@ -181,6 +225,17 @@ fn unpack_embedded() -> Result<tempfile::TempDir> {
 }
 
 /// The embedded files as (relative path, contents), in archive order.
+///
+/// ```
+/// use pipeline::published::{FOLDERS, entries};
+///
+/// let files = entries().unwrap();
+/// // 3 experiments x (dataset, train, test, calib, split_run_indices) + 3 x 2 SVM files.
+/// assert_eq!(files.len(), 3 * 5 + 3 * 2);
+/// let (name, bytes) = &files[0];
+/// assert_eq!(name, &format!("repo_csv/{}/dataset.csv", FOLDERS[0]));
+/// assert!(bytes.starts_with(b"SafetyMargin,Eta,Tau,NumberOfCollisions"));
+/// ```
 pub fn entries() -> Result<Vec<(String, Vec<u8>)>> {
     let raw = zstd::decode_all(ARCHIVE).context("decompressing the embedded published data")?;
     let mut out = Vec::new();

@@ -4,12 +4,36 @@ use rules::anchors::Classifier;
 use safety::KernelModel;
 
 /// The region's classifier: sign(rho_bar(x) - rho_eps), with exactly the labels of
-/// `safety::KernelModel::score` (same operations in the same order, [`direct_score`]). A tie is 0
+/// `safety::KernelModel::score` (same operations in the same order, `direct_score`). A tie is 0
 /// in paper mode (numpy's sign), -1 otherwise (the region is open).
 ///
-/// Speed: when it is provably safe, the label comes from [`TaylorRbf`], a polynomial form of the
+/// Speed: when it is provably safe, the label comes from `TaylorRbf`, a polynomial form of the
 /// same kernel sum whose error bound is far below `GUARD`; only when that score lies within
 /// `GUARD` of rho_eps is the direct sum computed. Labels are therefore those of the direct sum.
+///
+/// ```
+/// use pipeline::region_classifier::RegionClassifier;
+/// use rules::anchors::Classifier;
+/// use safety::KernelModel;
+///
+/// // rho_bar(x) = exp(-x^2): one support vector at 0, gamma 1, b 0. With rho = e^-1 the region
+/// // {rho_bar > rho} is |x| < 1.
+/// let model = KernelModel {
+///     source: "hand".into(),
+///     feature_names: vec!["x".into()],
+///     gamma: 1.0,
+///     b: 0.0,
+///     scale: 1.0,
+///     support: vec![vec![0.0]],
+///     coef: vec![1.0],
+/// };
+/// let rho = (-1.0f64).exp();
+/// let box_rows = [vec![-2.0], vec![2.0]];
+/// let c = RegionClassifier::new(&model, rho, false, &box_rows);
+/// let mut labels = Vec::new();
+/// c.predict(&[0.0, 0.5, -0.99, 1.5, -2.0], 1, &mut labels);
+/// assert_eq!(labels, [1, 1, 1, -1, -1]);
+/// ```
 pub struct RegionClassifier {
     sv: Vec<f64>,
     coef: Vec<f64>,
@@ -28,6 +52,32 @@ const GUARD: f64 = 1e-8;
 impl RegionClassifier {
     /// The classifier of region {x : rho_bar(x) > rho} of `model`; `box_rows` (normally the
     /// training rows) bound where the fast form is used; `paper` makes a tie 0 instead of -1.
+    ///
+    /// ```
+    /// use pipeline::region_classifier::RegionClassifier;
+    /// use rules::anchors::Classifier;
+    /// use safety::KernelModel;
+    ///
+    /// // rho_bar(x) = exp(-x^2): one support vector at 0, gamma 1, b 0. With rho = e^-1 the region
+    /// // {rho_bar > rho} is |x| < 1.
+    /// let model = KernelModel {
+    ///     source: "hand".into(),
+    ///     feature_names: vec!["x".into()],
+    ///     gamma: 1.0,
+    ///     b: 0.0,
+    ///     scale: 1.0,
+    ///     support: vec![vec![0.0]],
+    ///     coef: vec![1.0],
+    /// };
+    /// let rho = (-1.0f64).exp();
+    /// let box_rows = [vec![-2.0], vec![2.0]];
+    /// // x = 1 lies on the border: rho_bar(1) = e^-1 = rho exactly, a tie.
+    /// let mut labels = Vec::new();
+    /// RegionClassifier::new(&model, rho, true, &box_rows).predict(&[1.0], 1, &mut labels);
+    /// assert_eq!(labels, [0]); // paper mode: numpy's sign
+    /// RegionClassifier::new(&model, rho, false, &box_rows).predict(&[1.0], 1, &mut labels);
+    /// assert_eq!(labels, [-1]); // the region is open
+    /// ```
     pub fn new(model: &KernelModel, rho: f64, paper: bool, box_rows: &[Vec<f64>]) -> Self {
         let sv: Vec<f64> = model.support.iter().flatten().copied().collect();
         let fast = TaylorRbf::build(model, box_rows, GUARD / 1000.0);
@@ -44,6 +94,30 @@ impl RegionClassifier {
     }
 
     /// The label of a score: +1 inside the region (score > rho), -1 outside, a tie 0 in paper mode.
+    ///
+    /// ```
+    /// # use pipeline::region_classifier::RegionClassifier;
+    /// # use rules::anchors::Classifier;
+    /// # use safety::KernelModel;
+    /// #
+    /// # // rho_bar(x) = exp(-x^2): one support vector at 0, gamma 1, b 0. With rho = e^-1 the region
+    /// # // {rho_bar > rho} is |x| < 1.
+    /// # let model = KernelModel {
+    /// #     source: "hand".into(),
+    /// #     feature_names: vec!["x".into()],
+    /// #     gamma: 1.0,
+    /// #     b: 0.0,
+    /// #     scale: 1.0,
+    /// #     support: vec![vec![0.0]],
+    /// #     coef: vec![1.0],
+    /// # };
+    /// # let rho = (-1.0f64).exp();
+    /// # let box_rows = [vec![-2.0], vec![2.0]];
+    /// let paper = RegionClassifier::new(&model, 0.5, true, &box_rows);
+    /// let open = RegionClassifier::new(&model, 0.5, false, &box_rows);
+    /// assert_eq!([0.7, 0.2, 0.5].map(|s| paper.label_of_score(s)), [1, -1, 0]);
+    /// assert_eq!([0.7, 0.2, 0.5].map(|s| open.label_of_score(s)), [1, -1, -1]);
+    /// ```
     pub fn label_of_score(&self, s: f64) -> i8 {
         if s > self.rho {
             1

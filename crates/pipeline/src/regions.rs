@@ -16,6 +16,29 @@ use std::path::{Path, PathBuf};
 use vocab::Compat;
 
 /// What `toposafe regions` computes (its flags, parsed).
+///
+/// ```
+/// use pipeline::data::DataSelection;
+/// use pipeline::regions::{ModelSource, RegionsRequest, run};
+/// use safety::{SolverOptions, SvmParams};
+///
+/// let req = RegionsRequest {
+///     data: DataSelection {
+///         dataset: "runs.csv".into(),
+///         split_dir: None,
+///         seed: None,
+///         stratify: false,
+///         label: vocab::Outcome::Safe,
+///         features: vocab::FeatureSet::Behavior,
+///     },
+///     epsilon: 1.5,
+///     delta: 1e-6,
+///     compat: vocab::Compat::Correct,
+///     model: ModelSource::Fit { params: SvmParams::PAPER, options: SolverOptions::default() },
+/// };
+/// // Values are checked before any file is read.
+/// assert_eq!(run(&req).unwrap_err().to_string(), "--epsilon 1.5: expected 0 < epsilon < 1");
+/// ```
 #[derive(Clone, Debug)]
 pub struct RegionsRequest {
     /// The data.
@@ -31,6 +54,33 @@ pub struct RegionsRequest {
 }
 
 /// Where a region's SVM comes from.
+///
+/// ```
+/// use pipeline::published::{Published, Source};
+/// use pipeline::regions::{ModelSource, model_for};
+/// use safety::{SolverOptions, SvmParams};
+/// use vocab::{FeatureSet, LabelMapping, Outcome};
+/// let dir = tempfile::tempdir().unwrap();
+/// let dataset = dir.path().join("runs.csv");
+/// // 20 runs; runs 0..6 collide (-1, the bad outcome), the other 14 are safe (+1).
+/// let mut csv = String::from("seed,safety_margin,eta,tau,collisions\n");
+/// for i in 0..20 {
+///     csv += &format!("{i},{},0.5,0.5,{}\n", i as f64 / 20.0, u8::from(i < 6));
+/// }
+/// std::fs::write(&dataset, csv).unwrap();
+/// let (_, data) = pipeline::data::load_split_data(
+///     &dataset, None, None, true, Outcome::Safe, FeatureSet::Behavior, LabelMapping::Correct,
+/// )
+/// .unwrap();
+/// // Fitted: sigma 0.5 gives gamma = 1 / (2 * 0.5^2) = 2.
+/// let fit = ModelSource::Fit { params: SvmParams::PAPER, options: SolverOptions::default() };
+/// let model = model_for(&fit, &data).unwrap();
+/// assert_eq!((model.source.as_str(), model.gamma), ("libsvm", 2.0));
+/// // The paper's topological SVM does not take behaviour features.
+/// let published = Published::resolve(&Source::Embedded).unwrap();
+/// let file = ModelSource::File(published.models().join("ExpTopologicalCollision_svm_params.json"));
+/// assert!(model_for(&file, &data).unwrap_err().to_string().contains("differ from the requested feature set"));
+/// ```
 #[derive(Clone, Debug)]
 pub enum ModelSource {
     /// The paper's exported SVM (`<exp>_svm_params.json` + `<exp>_train_alpha.csv`).
@@ -45,6 +95,47 @@ pub enum ModelSource {
 }
 
 /// The regions stage's result and its files, rendered.
+///
+/// ```
+/// use pipeline::data::DataSelection;
+/// use pipeline::regions::{ModelSource, RegionsRequest, run};
+/// use safety::{SolverOptions, SvmParams};
+/// let dir = tempfile::tempdir().unwrap();
+/// let dataset = dir.path().join("runs.csv");
+/// // 300 runs: a collision whenever the safety margin is below 0.2 m, or for every 7th run.
+/// let mut csv = String::from("seed,safety_margin,eta,tau,collisions\n");
+/// for i in 0..300 {
+///     let sigma = 0.5 * i as f64 / 300.0;
+///     let collisions = u32::from(sigma < 0.2 || i % 7 == 0);
+///     csv += &format!("{i},{sigma},{},{},{collisions}\n", 0.3 + 0.05 * (i % 9) as f64, 0.2 + 0.1 * (i % 5) as f64);
+/// }
+/// std::fs::write(&dataset, csv).unwrap();
+/// let req = RegionsRequest {
+///     data: DataSelection {
+///         dataset,
+///         split_dir: None,
+///         seed: Some(0),
+///         stratify: false,
+///         label: vocab::Outcome::Safe,
+///         features: vocab::FeatureSet::Behavior,
+///     },
+///     epsilon: 0.1,
+///     delta: 1e-6,
+///     compat: vocab::Compat::Correct,
+///     model: ModelSource::Fit { params: SvmParams::PAPER, options: SolverOptions::default() },
+/// };
+/// let out = run(&req).unwrap();
+/// let names: Vec<&str> = out.files.iter().map(|(n, _)| *n).collect();
+/// assert_eq!(names, ["model.json", "regions.json", "metrics.csv", "metrics.md", "predictions.csv"]);
+/// let text = |name: &str| String::from_utf8(out.files.iter().find(|f| f.0 == name).unwrap().1.clone()).unwrap();
+/// // One prediction per test run: floor(300 * 10 %) = 30, after the header.
+/// assert_eq!(text("predictions.csv").lines().count(), 31);
+/// assert_eq!(out.result.test_scores.len(), 30);
+/// // A header and the three methods.
+/// assert_eq!(text("metrics.csv").lines().count(), 4);
+/// let regions: serde_json::Value = serde_json::from_str(&text("regions.json")).unwrap();
+/// assert_eq!(regions["positive_class"], "+1 = safe (no collision)");
+/// ```
 #[derive(Debug, Clone)]
 pub struct RegionsOutput {
     /// The model used.
@@ -61,6 +152,28 @@ pub struct RegionsOutput {
 
 /// The SVM of `source` for `data`: loaded (its features checked against `data`'s) or fitted on
 /// the training part (which must hold both classes).
+///
+/// ```
+/// use pipeline::regions::{ModelSource, model_for};
+/// use safety::{SolverOptions, SvmParams};
+/// use vocab::{FeatureSet, LabelMapping, Outcome};
+///
+/// let dir = tempfile::tempdir().unwrap();
+/// let dataset = dir.path().join("runs.csv");
+/// // 20 runs, none collides: the training part holds only +1 (safe) runs.
+/// let mut csv = String::from("seed,safety_margin,eta,tau,collisions\n");
+/// for i in 0..20 {
+///     csv += &format!("{i},{},0.5,0.5,0\n", i as f64 / 20.0);
+/// }
+/// std::fs::write(&dataset, csv).unwrap();
+/// let (_, data) = pipeline::data::load_split_data(
+///     &dataset, None, None, false, Outcome::Safe, FeatureSet::Behavior, LabelMapping::Correct,
+/// )
+/// .unwrap();
+/// let fit = ModelSource::Fit { params: SvmParams::PAPER, options: SolverOptions::default() };
+/// let e = model_for(&fit, &data).unwrap_err();
+/// assert!(e.is_bad_input() && e.to_string().contains("single class"), "{e}");
+/// ```
 pub fn model_for(source: &ModelSource, data: &SplitData) -> Result<KernelModel> {
     match source {
         ModelSource::File(path) => {
@@ -85,6 +198,18 @@ pub fn model_for(source: &ModelSource, data: &SplitData) -> Result<KernelModel> 
 
 /// The region rules of `compat`: the paper's PS index and numpy CP quantile, or the correct
 /// binomial index (confidence 1 − `delta`) and exact order statistic.
+///
+/// ```
+/// use pipeline::regions::region_config;
+/// use safety::{PsIndex, QuantileRule};
+/// use vocab::Compat;
+///
+/// let paper = region_config(Compat::Paper, 0.1, 1e-6);
+/// assert_eq!((paper.epsilon, paper.ps_index, paper.cp_rule), (0.1, PsIndex::Paper, QuantileRule::NumpyLinear));
+/// let correct = region_config(Compat::Correct, 0.1, 1e-6);
+/// assert_eq!(correct.ps_index, PsIndex::Binomial { delta: 1e-6 });
+/// assert_eq!(correct.cp_rule, QuantileRule::OrderStatistic);
+/// ```
 pub fn region_config(compat: Compat, epsilon: f64, delta: f64) -> RegionConfig {
     if compat.is_paper() {
         RegionConfig::paper(epsilon)
@@ -169,6 +294,43 @@ pub fn run(req: &RegionsRequest) -> Result<RegionsOutput> {
 }
 
 /// Checks that the model's inputs are the requested feature set, in order (names may be paper or toposafe).
+///
+/// ```
+/// use pipeline::regions::check_model_features;
+/// use safety::KernelModel;
+/// use std::path::Path;
+/// use vocab::{FeatureSet, LabelMapping, Outcome};
+/// let dir = tempfile::tempdir().unwrap();
+/// let dataset = dir.path().join("runs.csv");
+/// // 20 runs; runs 0..6 collide (-1, the bad outcome), the other 14 are safe (+1).
+/// let mut csv = String::from("seed,safety_margin,eta,tau,collisions\n");
+/// for i in 0..20 {
+///     csv += &format!("{i},{},0.5,0.5,{}\n", i as f64 / 20.0, u8::from(i < 6));
+/// }
+/// std::fs::write(&dataset, csv).unwrap();
+/// let (_, data) = pipeline::data::load_split_data(
+///     &dataset, None, None, true, Outcome::Safe, FeatureSet::Behavior, LabelMapping::Correct,
+/// )
+/// .unwrap();
+/// let model = |names: [&str; 3]| KernelModel {
+///     source: "hand".into(),
+///     feature_names: names.map(String::from).to_vec(),
+///     gamma: 2.0,
+///     b: 0.0,
+///     scale: 1.0,
+///     support: vec![vec![0.0; 3]],
+///     coef: vec![1.0],
+/// };
+/// let path = Path::new("m_svm_params.json");
+/// // The paper's column names are the same features.
+/// assert!(check_model_features(&model(["SafetyMargin", "Eta", "Tau"]), &data, path).is_ok());
+/// // The order matters.
+/// let e = check_model_features(&model(["eta", "safety_margin", "tau"]), &data, path).unwrap_err();
+/// assert_eq!(
+///     e.to_string(),
+///     "m_svm_params.json: model features [eta, safety_margin, tau] differ from the requested feature set [safety_margin, eta, tau]"
+/// );
+/// ```
 pub fn check_model_features(model: &KernelModel, data: &SplitData, path: &Path) -> Result<()> {
     let model_features: Vec<Option<safety::Feature>> = model
         .feature_names

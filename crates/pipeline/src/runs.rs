@@ -15,6 +15,28 @@ pub use vocab::schema::RUNS_HEADER;
 
 /// One run's row: its outcome (seed, sampled parameters, steps, collision records, deadlocks) and
 /// the statistics of its per-step entropy series.
+///
+/// ```
+/// use navsim::{RunOutcome, SampledParams};
+/// use pipeline::runs::RunRow;
+///
+/// let row = RunRow {
+///     outcome: RunOutcome {
+///         seed: 0,
+///         params: SampledParams { safety_margin: 0.1, eta: 0.5, tau: 0.25 },
+///         steps: 2000,
+///         collisions: Vec::new(),
+///         stuck_since: vec![-1.0; 20],
+///         deadlocks: 0,
+///     },
+///     // Entropies 1 and 3 nats: mean 2, std 1, kurtosis 1 / 1 - 3 = -2, acf1 = -1 / 2.
+///     stats: topo::series_stats(&[1.0, 3.0]),
+/// };
+/// let line = row.csv_line();
+/// // 0.1f32 is written as its exact value, 0.10000000149011612.
+/// assert!(line.starts_with("0,0.10000000149011612,0.5,0.25,2000,0,0,2,2,1,1,2,"), "{line}");
+/// assert!(line.ends_with(",-2,0,-0.5"), "{line}");
+/// ```
 #[derive(Debug, Clone)]
 pub struct RunRow {
     /// What the simulation produced.
@@ -27,6 +49,20 @@ impl RunRow {
     /// The CSV line (no newline), in [`vocab::schema::RUNS_COLUMNS`] order. f32 parameters are
     /// written as their exact f64 value in shortest round-trip form (as the paper's dataset.csv),
     /// f64 statistics in shortest round-trip form.
+    ///
+    /// ```
+    /// use pipeline::runs::{RUNS_HEADER, simulate_one};
+    ///
+    /// let mut cfg = navsim::ExperimentConfig::paper_collision();
+    /// cfg.steps = 10;
+    /// let (row, _) = simulate_one(&cfg, 4, navsim::Semantics::default(), false).unwrap();
+    /// let line = row.csv_line();
+    /// let fields: Vec<&str> = line.split(',').collect();
+    /// assert_eq!(fields.len(), RUNS_HEADER.split(',').count());
+    /// assert_eq!(fields[0], "4");
+    /// // The parameters read back as the very f32 values the run drew.
+    /// assert_eq!(fields[1].parse::<f32>().unwrap(), row.outcome.params.safety_margin);
+    /// ```
     pub fn csv_line(&self) -> String {
         let o = &self.outcome;
         let s = &self.stats;
@@ -102,6 +138,21 @@ pub fn simulate_one(
 }
 
 /// The paper's embedded experiments.
+///
+/// ```
+/// use navsim::config::Param;
+/// use pipeline::runs::{ConfigSource, Overrides, Preset, load_experiment};
+///
+/// let sigma_max = |p| {
+///     let e = load_experiment(&ConfigSource::Preset(p), Overrides::default()).unwrap();
+///     match e.config.scenario.groups[0].behavior.safety_margin {
+///         Param::Uniform { to, .. } => (e.name, e.config.steps, to),
+///         other => panic!("{other:?}"),
+///     }
+/// };
+/// assert_eq!(sigma_max(Preset::Collision), ("<preset collision>".into(), 2000, 0.1));
+/// assert_eq!(sigma_max(Preset::Deadlock), ("<preset deadlock>".into(), 2000, 0.5));
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Preset {
     /// σ_max 0.1, 2000 steps (the collision experiment).
@@ -111,6 +162,20 @@ pub enum Preset {
 }
 
 /// Where an experiment config comes from.
+///
+/// ```
+/// use pipeline::runs::{ConfigSource, Overrides, load_experiment};
+///
+/// let dir = tempfile::tempdir().unwrap();
+/// let path = dir.path().join("exp.yaml");
+/// std::fs::write(&path, navsim::config::COLLISION_YAML.replace("steps: 2000", "steps: 300")).unwrap();
+/// let e = load_experiment(&ConfigSource::File(path.clone()), Overrides::default()).unwrap();
+/// assert_eq!((e.config.steps, e.name), (300, path.display().to_string()));
+/// // A config error is bad input prefixed by the file.
+/// std::fs::write(&path, navsim::config::COLLISION_YAML.replace("horizon:", "horizom:")).unwrap();
+/// let err = load_experiment(&ConfigSource::File(path.clone()), Overrides::default()).unwrap_err();
+/// assert!(err.is_bad_input() && err.to_string().starts_with(&format!("{}: key `", path.display())));
+/// ```
 #[derive(Clone, Debug)]
 pub enum ConfigSource {
     /// A YAML file in navground's schema.
@@ -120,6 +185,23 @@ pub enum ConfigSource {
 }
 
 /// Overrides of the config's sweep keys (the CLI's `--runs`, `--run-index`, `--steps`).
+///
+/// ```
+/// use pipeline::runs::{ConfigSource, Overrides, Preset, load_experiment};
+///
+/// let preset = ConfigSource::Preset(Preset::Collision);
+/// let over = Overrides { runs: Some(5), run_index: Some(100), steps: Some(50) };
+/// let c = load_experiment(&preset, over).unwrap().config;
+/// assert_eq!((c.runs, c.run_index, c.steps), (5, 100, 50));
+/// // Seeds are u32: run_index + runs may reach 2^32 but not exceed it.
+/// let last = Overrides { runs: Some(1), run_index: Some(u32::MAX), steps: None };
+/// assert!(load_experiment(&preset, last).is_ok());
+/// let beyond = Overrides { runs: Some(2), ..last };
+/// assert_eq!(
+///     load_experiment(&preset, beyond).unwrap_err().to_string(),
+///     "run_index 4294967295 + runs 2 exceeds the 32-bit seed range"
+/// );
+/// ```
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Overrides {
     /// Number of runs.
@@ -132,6 +214,22 @@ pub struct Overrides {
 
 /// A loaded experiment: the parsed config (overrides applied), its YAML text, and the warnings
 /// for keys navground knows but toposafe ignores (`key path`, message).
+///
+/// ```
+/// use pipeline::runs::{ConfigSource, Overrides, load_experiment};
+///
+/// let dir = tempfile::tempdir().unwrap();
+/// let path = dir.path().join("exp.yaml");
+/// let yaml = format!("record_twist: true\n{}", navsim::config::COLLISION_YAML);
+/// std::fs::write(&path, &yaml).unwrap();
+/// let e = load_experiment(&ConfigSource::File(path), Overrides { runs: Some(2), ..Default::default() }).unwrap();
+/// // The text is kept as read (overrides apply to `config` only).
+/// assert_eq!((e.yaml, e.config.runs), (yaml, 2));
+/// assert_eq!(
+///     e.warnings,
+///     [("record_twist".to_string(), "known to navground but not used by toposafe; ignored".to_string())]
+/// );
+/// ```
 #[derive(Clone, Debug)]
 pub struct Experiment {
     /// The parsed config.
@@ -195,6 +293,19 @@ pub fn load_experiment(source: &ConfigSource, over: Overrides) -> Result<Experim
 }
 
 /// Per-run positions file format.
+///
+/// ```
+/// use pipeline::runs::{PositionsFormat, simulate_one, write_positions};
+///
+/// let mut cfg = navsim::ExperimentConfig::paper_collision();
+/// cfg.steps = 5;
+/// let (_, pos) = simulate_one(&cfg, 3, navsim::Semantics::default(), true).unwrap();
+/// let dir = tempfile::tempdir().unwrap();
+/// write_positions(dir.path(), 3, PositionsFormat::Bin, &pos.unwrap()).unwrap();
+/// let bytes = std::fs::read(dir.path().join("positions/run_3.bin")).unwrap();
+/// // 16 header bytes, then 5 steps x 20 agents x (x, y) as f32: 16 + 5 * 20 * 8 = 816 bytes.
+/// assert_eq!((&bytes[..8], bytes.len()), (&b"NAVPOS1\0"[..], 816));
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum PositionsFormat {
     /// `step,agent,x,y` CSV.
@@ -232,6 +343,29 @@ pub fn write_positions(dir: &Path, seed: u32, fmt: PositionsFormat, p: &Position
 }
 
 /// A sweep to run into a resumable run directory.
+///
+/// ```
+/// use pipeline::runs::*;
+/// use pipeline::sweep::ShardSpec;
+///
+/// let dir = tempfile::tempdir().unwrap();
+/// let out = dir.path().join("shard2");
+/// let over = Overrides { runs: Some(3), steps: Some(10), ..Default::default() };
+/// let experiment = load_experiment(&ConfigSource::Preset(Preset::Collision), over).unwrap();
+/// // Shard 2 of 2 of seeds 0..3 is [floor(3 / 2), 3) = seeds 1 and 2.
+/// let req = SweepRequest {
+///     experiment: &experiment,
+///     semantics: navsim::Semantics::default(),
+///     shard: ShardSpec { index: 2, count: 2 },
+///     out: &out,
+///     force: false,
+///     positions: None,
+/// };
+/// run_sweep(&req, &pipeline::Silent).unwrap();
+/// let table = std::fs::read_to_string(out.join("runs.csv")).unwrap();
+/// let seeds: Vec<&str> = table.lines().skip(1).map(|l| l.split(',').next().unwrap()).collect();
+/// assert_eq!(seeds, ["1", "2"]);
+/// ```
 #[derive(Clone, Debug)]
 pub struct SweepRequest<'a> {
     /// The experiment (its `runs`, `run_index`, `steps` define the sweep).
@@ -250,6 +384,45 @@ pub struct SweepRequest<'a> {
 }
 
 /// What [`run_sweep`] did.
+///
+/// ```
+/// use pipeline::Progress;
+/// use pipeline::runs::*;
+/// use std::sync::atomic::{AtomicU64, Ordering};
+///
+/// // A hook that asks to stop once CHUNK_RUNS runs are done (like a Ctrl-C).
+/// struct StopAfter(AtomicU64);
+/// impl Progress for StopAfter {
+///     fn start(&self, _: &str, _: u64) {}
+///     fn inc(&self, n: u64) {
+///         self.0.fetch_add(n, Ordering::Relaxed);
+///     }
+///     fn finish(&self, _: &str) {}
+///     fn cancelled(&self) -> bool {
+///         self.0.load(Ordering::Relaxed) >= CHUNK_RUNS as u64
+///     }
+/// }
+/// let dir = tempfile::tempdir().unwrap();
+/// let out = dir.path().join("runs");
+/// let over = Overrides { runs: Some(CHUNK_RUNS as u32 + 1), steps: Some(2), ..Default::default() };
+/// let experiment = load_experiment(&ConfigSource::Preset(Preset::Collision), over).unwrap();
+/// let req = SweepRequest {
+///     experiment: &experiment,
+///     semantics: navsim::Semantics::default(),
+///     shard: pipeline::sweep::ShardSpec::WHOLE,
+///     out: &out,
+///     force: false,
+///     positions: None,
+/// };
+/// // Stopped after the first chunk of 64 runs; the rerun resumes those 64 and does the 65th.
+/// let stopped = run_sweep(&req, &StopAfter(AtomicU64::new(0)));
+/// assert!(matches!(stopped, Err(pipeline::Error::Cancelled)));
+/// let summary = run_sweep(&req, &pipeline::Silent).unwrap();
+/// assert_eq!(summary.resumed, CHUNK_RUNS);
+/// assert_eq!(summary.manifest.seeds(), 0..65);
+/// let on_disk = pipeline::sweep::Manifest::load(&out).unwrap().unwrap();
+/// assert!(on_disk.complete && on_disk.rows == Some(65));
+/// ```
 #[derive(Clone, Debug)]
 pub struct SweepSummary {
     /// The directory's manifest (as requested; `manifest.json` on disk is now complete).

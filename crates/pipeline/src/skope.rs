@@ -15,6 +15,30 @@ use std::path::{Path, PathBuf};
 use vocab::Compat;
 
 /// What `toposafe rules skope` computes (its flags, parsed).
+///
+/// ```
+/// use pipeline::data::DataSelection;
+/// use pipeline::skope::{SkopeRequest, run};
+///
+/// let req = SkopeRequest {
+///     data: DataSelection {
+///         dataset: "runs.csv".into(),
+///         split_dir: None,
+///         seed: None,
+///         stratify: false,
+///         label: vocab::Outcome::Safe,
+///         features: vocab::FeatureSet::Behavior,
+///     },
+///     compat: vocab::Compat::Paper,
+///     random_state: 12,
+///     search_seed: 25,
+///     n_iter: 0,
+///     rules_bad: None,
+///     rules_good: None,
+/// };
+/// // Checked before any file is read.
+/// assert_eq!(run(&req).unwrap_err().to_string(), "--n-iter must be at least 1");
+/// ```
 #[derive(Clone, Debug)]
 pub struct SkopeRequest {
     /// The data.
@@ -35,6 +59,13 @@ pub struct SkopeRequest {
 
 /// SkopeRules' out-of-bag mode of `compat`: the PyPI 1.0.1 build's mirrored rows under the paper,
 /// else the true out-of-bag rows.
+///
+/// ```
+/// use rules::skope::OobMode;
+///
+/// assert_eq!(pipeline::skope::oob_mode(vocab::Compat::Paper), OobMode::PaperMirror);
+/// assert_eq!(pipeline::skope::oob_mode(vocab::Compat::Correct), OobMode::OutOfBag);
+/// ```
 pub fn oob_mode(compat: Compat) -> OobMode {
     if compat.is_paper() {
         OobMode::PaperMirror

@@ -43,6 +43,15 @@ const CHUNKS: &str = "chunks";
 const FORMAT: &str = "toposafe-runs/1";
 
 /// Shard I of K, 1-based.
+///
+/// ```
+/// use pipeline::sweep::ShardSpec;
+///
+/// // 10 seeds from 100 in 3 shards: [100 + floor(10 i / 3), 100 + floor(10 (i + 1) / 3)).
+/// let blocks: Vec<_> = (1..=3).map(|index| ShardSpec { index, count: 3 }.seeds(100, 10)).collect();
+/// assert_eq!(blocks, [100..103, 103..106, 106..110]);
+/// assert_eq!(ShardSpec::WHOLE.seeds(100, 10), 100..110);
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub struct ShardSpec {
     /// I, 1-based.
@@ -80,6 +89,15 @@ impl ShardSpec {
     }
 
     /// Seeds of this shard within the sweep `[start, start + runs)`.
+    ///
+    /// ```
+    /// use pipeline::sweep::ShardSpec;
+    ///
+    /// // Shard 4 of 4 of 10 seeds from 0: [floor(30 / 4), 10) = [7, 10).
+    /// assert_eq!(ShardSpec { index: 4, count: 4 }.seeds(0, 10), 7..10);
+    /// // More shards than runs: some shards are empty.
+    /// assert_eq!(ShardSpec { index: 1, count: 4 }.seeds(0, 2), 0..0);
+    /// ```
     pub fn seeds(&self, start: u64, runs: u64) -> Range<u64> {
         let bound = |i: u64| start + ((i as u128 * runs as u128) / self.count as u128) as u64;
         bound(self.index - 1)..bound(self.index)
@@ -87,6 +105,16 @@ impl ShardSpec {
 }
 
 /// What a directory of runs holds; compared field by field before resuming or merging.
+///
+/// ```
+/// use pipeline::sweep::{Manifest, ShardSpec};
+///
+/// let m = Manifest::new("c0ffee".into(), 100, 10, ShardSpec { index: 2, count: 3 });
+/// assert_eq!((m.format.as_str(), m.sweep_run_index, m.sweep_runs), ("toposafe-runs/1", 100, 10));
+/// assert_eq!((m.seed_start, m.seed_end), (103, 106));
+/// // Incomplete until the directory's tables are written.
+/// assert!(!m.complete && m.rows.is_none() && m.runs_csv_sha256.is_none());
+/// ```
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Manifest {
     /// `toposafe-runs/1`.
@@ -119,6 +147,15 @@ pub struct Manifest {
 
 impl Manifest {
     /// The manifest of a new (incomplete) run.
+    ///
+    /// ```
+    /// use pipeline::sweep::{Manifest, ShardSpec};
+    ///
+    /// // Shard 3 of 3 of 10 runs from 100: seeds [100 + floor(20 / 3), 110) = [106, 110).
+    /// let m = Manifest::new("c0ffee".into(), 100, 10, ShardSpec { index: 3, count: 3 });
+    /// assert_eq!(m.seeds(), 106..110);
+    /// assert_eq!(m.toposafe_version, env!("CARGO_PKG_VERSION"));
+    /// ```
     pub fn new(config_sha256: String, run_index: u64, runs: u64, shard: ShardSpec) -> Self {
         let seeds = shard.seeds(run_index, runs);
         Manifest {
@@ -138,12 +175,29 @@ impl Manifest {
     }
 
     /// The same manifest recording `outputs` (see [`Manifest::outputs`]).
+    ///
+    /// ```
+    /// use pipeline::sweep::{Manifest, ShardSpec};
+    ///
+    /// let base = Manifest::new("c0ffee".into(), 0, 10, ShardSpec::WHOLE);
+    /// let a = base.clone().with_outputs("steps 2000".into());
+    /// let b = base.with_outputs("steps 100".into());
+    /// assert_eq!(a.outputs.as_deref(), Some("steps 2000"));
+    /// assert_eq!(a.difference(&b).unwrap(), "output options: steps 2000 (directory) vs steps 100 (this run)");
+    /// ```
     pub fn with_outputs(mut self, outputs: String) -> Self {
         self.outputs = Some(outputs);
         self
     }
 
     /// This directory's seeds.
+    ///
+    /// ```
+    /// use pipeline::sweep::{Manifest, ShardSpec};
+    ///
+    /// let m = Manifest::new("c0ffee".into(), 5, 4, ShardSpec::WHOLE);
+    /// assert_eq!(m.seeds().collect::<Vec<_>>(), [5, 6, 7, 8]);
+    /// ```
     pub fn seeds(&self) -> Range<u64> {
         self.seed_start..self.seed_end
     }
@@ -179,12 +233,36 @@ impl Manifest {
     }
 
     /// Writes `dir/manifest.json` atomically.
+    ///
+    /// ```
+    /// use pipeline::sweep::{MANIFEST, Manifest, ShardSpec};
+    ///
+    /// let dir = tempfile::tempdir().unwrap();
+    /// let m = Manifest::new("c0ffee".into(), 0, 10, ShardSpec::WHOLE);
+    /// m.save(dir.path()).unwrap();
+    /// let json: serde_json::Value =
+    ///     serde_json::from_str(&std::fs::read_to_string(dir.path().join(MANIFEST)).unwrap()).unwrap();
+    /// assert_eq!((json["format"].as_str(), json["seed_end"].as_u64()), (Some("toposafe-runs/1"), Some(10)));
+    /// assert_eq!(Manifest::load(dir.path()).unwrap(), Some(m));
+    /// ```
     pub fn save(&self, dir: &Path) -> Result<()> {
         let text = serde_json::to_string_pretty(self)?;
         crate::output::write_atomic(&dir.join(MANIFEST), text.as_bytes())
     }
 
     /// The first difference that forbids resuming `self` from `other`, as `field: a vs b`.
+    ///
+    /// ```
+    /// use pipeline::sweep::{Manifest, ShardSpec};
+    ///
+    /// let first = Manifest::new("c0ffee".into(), 0, 10, ShardSpec { index: 1, count: 2 });
+    /// assert_eq!(first.difference(&first.clone()), None);
+    /// let second = Manifest::new("c0ffee".into(), 0, 10, ShardSpec { index: 2, count: 2 });
+    /// assert_eq!(first.difference(&second).unwrap(), "shard: 1/2 (directory) vs 2/2 (this run)");
+    /// // Fields are compared in order: the config comes before the shard.
+    /// let other = Manifest::new("decaf".into(), 0, 10, ShardSpec { index: 2, count: 2 });
+    /// assert_eq!(first.difference(&other).unwrap(), "config_sha256: c0ffee (directory) vs decaf (this run)");
+    /// ```
     pub fn difference(&self, other: &Manifest) -> Option<String> {
         let pairs = [
             (
@@ -221,6 +299,14 @@ impl Manifest {
 }
 
 /// SHA-256 of `bytes`, lower-case hex.
+///
+/// ```
+/// use pipeline::sweep::sha256_hex;
+///
+/// // FIPS 180-2 test vectors.
+/// assert_eq!(sha256_hex(b"abc"), "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
+/// assert_eq!(sha256_hex(b""), "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
+/// ```
 pub fn sha256_hex(bytes: &[u8]) -> String {
     Sha256::digest(bytes)
         .iter()
@@ -233,6 +319,21 @@ pub fn sha256_hex(bytes: &[u8]) -> String {
 /// place), or, for `--force` on an existing `--out`, its staging folder, which replaces it only
 /// when the run is complete ([`RunDir::finish`]); an interrupted `--force` leaves `--out` as it
 /// was, and the same request resumes the staging folder.
+///
+/// ```
+/// use pipeline::sweep::{Manifest, ShardSpec, open_run_dir};
+///
+/// let tmp = tempfile::tempdir().unwrap();
+/// let out = tmp.path().join("runs");
+/// let wanted = Manifest::new("c0ffee".into(), 0, 2, ShardSpec::WHOLE);
+/// // A new run is written in place, under `out`'s lock.
+/// let (run, done) = open_run_dir(&out, &wanted, false, &mut Vec::new()).unwrap();
+/// assert!(done.is_empty());
+/// assert_eq!((run.dir(), run.staged(), run.resumed_staging()), (out.as_path(), false, false));
+/// assert!(tmp.path().join(".runs.lock").is_file());
+/// run.finish(&wanted, "seed,x", &[(0, "0,1".into()), (1, "1,2".into())].into()).unwrap();
+/// assert!(!tmp.path().join(".runs.lock").exists());
+/// ```
 #[derive(Debug)]
 pub struct RunDir {
     dir: PathBuf,
@@ -247,22 +348,84 @@ enum Hold {
 
 impl RunDir {
     /// Where the run is written (chunks, positions, `config.yaml`, then the tables).
+    ///
+    /// ```
+    /// use pipeline::sweep::{Manifest, ShardSpec, open_run_dir};
+    ///
+    /// let tmp = tempfile::tempdir().unwrap();
+    /// let out = tmp.path().join("runs");
+    /// let wanted = Manifest::new("c0ffee".into(), 0, 1, ShardSpec::WHOLE);
+    /// let (run, _) = open_run_dir(&out, &wanted, false, &mut Vec::new()).unwrap();
+    /// // A fresh run directory: its manifest and an empty chunks folder.
+    /// assert_eq!(run.dir(), out);
+    /// assert!(run.dir().join("manifest.json").is_file() && run.dir().join("chunks").is_dir());
+    /// ```
     pub fn dir(&self) -> &Path {
         &self.dir
     }
 
     /// True when the run is built in the staging folder (`--force` on an existing `--out`).
+    ///
+    /// ```
+    /// use pipeline::sweep::{Manifest, ShardSpec, open_run_dir};
+    ///
+    /// let tmp = tempfile::tempdir().unwrap();
+    /// let out = tmp.path().join("runs");
+    /// let wanted = Manifest::new("c0ffee".into(), 0, 1, ShardSpec::WHOLE);
+    /// let (run, _) = open_run_dir(&out, &wanted, false, &mut Vec::new()).unwrap();
+    /// run.finish(&wanted, "seed,x", &[(0, "0,1".into())].into()).unwrap();
+    /// // --force on the complete directory: the new run is built in `.runs.staging`.
+    /// let (run, _) = open_run_dir(&out, &wanted, true, &mut Vec::new()).unwrap();
+    /// assert!(run.staged());
+    /// assert_eq!(run.dir(), tmp.path().join(".runs.staging"));
+    /// ```
     pub fn staged(&self) -> bool {
         matches!(self.hold, Hold::Staged(_))
     }
 
     /// True when the staging folder was left by an interrupted `--force` of the same request.
+    ///
+    /// ```
+    /// use pipeline::sweep::{Manifest, ShardSpec, open_run_dir, write_chunk};
+    ///
+    /// let tmp = tempfile::tempdir().unwrap();
+    /// let out = tmp.path().join("runs");
+    /// let wanted = Manifest::new("c0ffee".into(), 0, 2, ShardSpec::WHOLE);
+    /// let (run, _) = open_run_dir(&out, &wanted, false, &mut Vec::new()).unwrap();
+    /// run.finish(&wanted, "seed,x", &[(0, "0,1".into()), (1, "1,2".into())].into()).unwrap();
+    /// let (run, _) = open_run_dir(&out, &wanted, true, &mut Vec::new()).unwrap();
+    /// assert!(!run.resumed_staging());
+    /// write_chunk(run.dir(), &[(0, "0,3".into())]).unwrap();
+    /// drop(run); // the --force run is interrupted
+    /// // The same request resumes the staging folder, with the chunk it had written.
+    /// let (run, done) = open_run_dir(&out, &wanted, true, &mut Vec::new()).unwrap();
+    /// assert!(run.resumed_staging());
+    /// assert_eq!(done.into_iter().collect::<Vec<_>>(), [(0, "0,3".to_string())]);
+    /// ```
     pub fn resumed_staging(&self) -> bool {
         matches!(&self.hold, Hold::Staged(s) if s.resumed)
     }
 
     /// Writes the tables and completes the manifest ([`finish_run_dir`]); a staged run then
     /// replaces `--out` as a whole. The lock is released.
+    ///
+    /// ```
+    /// use pipeline::sweep::{Manifest, ShardSpec, open_run_dir};
+    ///
+    /// let tmp = tempfile::tempdir().unwrap();
+    /// let out = tmp.path().join("runs");
+    /// let wanted = Manifest::new("c0ffee".into(), 0, 2, ShardSpec::WHOLE);
+    /// let (run, _) = open_run_dir(&out, &wanted, false, &mut Vec::new()).unwrap();
+    /// run.finish(&wanted, "seed,x", &[(0, "0,1".into()), (1, "1,2".into())].into()).unwrap();
+    /// let old = std::fs::read_to_string(out.join("runs.csv")).unwrap();
+    /// assert_eq!(old, "seed,x\n0,1\n1,2\n");
+    /// // A staged (--force) run replaces the whole directory only when it finishes.
+    /// let (run, _) = open_run_dir(&out, &wanted, true, &mut Vec::new()).unwrap();
+    /// assert_eq!(std::fs::read_to_string(out.join("runs.csv")).unwrap(), old);
+    /// run.finish(&wanted, "seed,x", &[(0, "0,5".into()), (1, "1,6".into())].into()).unwrap();
+    /// assert_eq!(std::fs::read_to_string(out.join("runs.csv")).unwrap(), "seed,x\n0,5\n1,6\n");
+    /// assert!(!tmp.path().join(".runs.staging").exists());
+    /// ```
     pub fn finish(
         self,
         manifest: &Manifest,
@@ -473,6 +636,22 @@ fn read_chunks(
 }
 
 /// Stores a finished block of rows (CSV lines, each starting with its seed) durably.
+///
+/// ```
+/// use pipeline::sweep::{sha256_hex, write_chunk};
+///
+/// let dir = tempfile::tempdir().unwrap();
+/// write_chunk(dir.path(), &[(5, "5,0.5".into()), (6, "6,1.5".into())]).unwrap();
+/// // Named after its first seed (20 digits), with the SHA-256 of its text beside it.
+/// let chunk = dir.path().join("chunks/00000000000000000005.csv");
+/// let text = std::fs::read_to_string(&chunk).unwrap();
+/// assert_eq!(text, "5,0.5\n6,1.5\n");
+/// let sum = std::fs::read_to_string(chunk.with_extension("sha256")).unwrap();
+/// assert_eq!(sum, sha256_hex(text.as_bytes()));
+/// // No rows, no chunk.
+/// write_chunk(dir.path(), &[]).unwrap();
+/// assert_eq!(std::fs::read_dir(dir.path().join("chunks")).unwrap().count(), 2);
+/// ```
 pub fn write_chunk(dir: &Path, rows: &[(u64, String)]) -> Result<()> {
     let Some((first, _)) = rows.first() else {
         return Ok(());
