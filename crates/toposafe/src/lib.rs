@@ -2,6 +2,10 @@
 //! sweep bookkeeping. The `toposafe` binary is a thin `main` over it; fuzz targets and integration
 //! tests call the readers here directly.
 
+// The argument structs' doc comments are clap's --help text, where `<exp>` means a placeholder,
+// not an HTML tag.
+#![allow(rustdoc::invalid_html_tags)]
+
 pub mod cmd;
 pub mod exit;
 pub mod progress;
