@@ -40,10 +40,7 @@ pub fn sweep_bytes(runs: u64, agents: u64, steps: u64, threads: u64, positions: 
 /// }
 /// ```
 pub fn available_bytes() -> Option<u128> {
-    let text = std::fs::read_to_string("/proc/meminfo").ok()?;
-    let line = text.lines().find(|l| l.starts_with("MemAvailable:"))?;
-    let kib: u128 = line.split_whitespace().nth(1)?.parse().ok()?;
-    Some(kib * 1024)
+    vocab::bounded::available_memory().map(u128::from)
 }
 
 fn gib(b: u128) -> String {
@@ -70,6 +67,23 @@ pub fn check_memory(what: &str, needed: u128) -> Result<()> {
         )));
     }
     Ok(())
+}
+
+/// The worker threads of a `--threads K` flag: K in 1..=[`MAX_THREADS`], or one per core when
+/// absent; 0 and larger values are bad input.
+///
+/// ```
+/// use pipeline::limits::resolve_threads;
+/// assert_eq!(resolve_threads(Some(3)).unwrap(), 3);
+/// assert!(resolve_threads(None).unwrap() >= 1);
+/// assert!(resolve_threads(Some(0)).unwrap_err().is_bad_input());
+/// ```
+pub fn resolve_threads(flag: Option<usize>) -> Result<usize> {
+    match flag {
+        Some(0) => Err(Error::BadInput("--threads 0: expected at least 1".into())),
+        Some(k) => check_threads(k).map(|()| k),
+        None => Ok(std::thread::available_parallelism().map_or(1, |n| n.get())),
+    }
 }
 
 /// Refuses a thread count above [`MAX_THREADS`] (0 means all cores and is accepted).

@@ -79,6 +79,28 @@ impl Published {
     /// assert!(Published::resolve(&Source::Dir("no/such/folder".into())).unwrap_err().is_bad_input());
     /// ```
     pub fn resolve(source: &Source) -> Result<Published> {
+        Published::resolve_inner(source)
+    }
+
+    /// The `--from-published [DIR]` flag: absent -> `None`; without DIR -> the embedded copy;
+    /// with DIR -> that folder ([`Published::resolve`]).
+    ///
+    /// ```
+    /// use pipeline::published::Published;
+    /// assert!(Published::from_flag(None).unwrap().is_none());
+    /// assert!(Published::from_flag(Some(&None)).unwrap().is_some());
+    /// ```
+    pub fn from_flag(flag: Option<&Option<PathBuf>>) -> Result<Option<Published>> {
+        flag.map(|d| {
+            Published::resolve(&match d {
+                Some(dir) => Source::Dir(dir.clone()),
+                None => Source::Embedded,
+            })
+        })
+        .transpose()
+    }
+
+    fn resolve_inner(source: &Source) -> Result<Published> {
         match source {
             Source::Embedded => {
                 let tmp = unpack_embedded()?;

@@ -81,12 +81,14 @@ fn killed_then_rerun_gives_the_uninterrupted_tables() {
 
     let err = run_to_end(&out);
     assert!(err.contains("resuming"), "{err}");
-    // The simulations continue from their verified chunks (killed during the collision runs) or
-    // reuse the complete, verified collision runs (killed later) instead of starting over.
+    // The simulations continue from their verified chunks (killed during the collision runs; a
+    // chunk caught mid-write fails its checksum and is redone) or reuse the complete, verified
+    // collision runs (killed later), instead of starting over.
     assert!(
         err.lines().any(|l| (l.starts_with("resuming: ")
             && l.ends_with(" of 200 runs already done"))
-            || l.ends_with("collision/runs.csv: complete and verified; reused")),
+            || l.ends_with("collision/runs.csv: complete and verified; reused")
+            || l.ends_with("its checksum does not match (an interrupted write or an edit); its runs are simulated again")),
         "{err}"
     );
     assert!(!staging.exists(), "the staging folder became the output");

@@ -14,8 +14,8 @@ mod write;
 use sections::*;
 use tables::*;
 pub use write::{
-    FIGURE_DATA_JSON, PROVENANCE_JSON, RESULTS_JSON, Rendered, TITLE, Written, rebuild, render,
-    write,
+    FIGURE_DATA_JSON, OWNED, PROVENANCE_JSON, RESULTS_JSON, Rendered, TITLE, Written, rebuild,
+    render, write,
 };
 
 /// A figure slot: its title and the figure, or why it was not drawn (not run by design, e.g. no

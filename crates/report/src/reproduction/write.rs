@@ -19,6 +19,23 @@ pub const FIGURE_DATA_JSON: &str = "figure_data.json";
 /// Its provenance.
 pub const PROVENANCE_JSON: &str = "provenance.json";
 
+/// The top-level entries of a complete reproduction folder (what `--force` may replace).
+///
+/// ```
+/// assert!(report::reproduction::OWNED.contains(&"report.html"));
+/// assert!(report::reproduction::OWNED.contains(&report::reproduction::RESULTS_JSON));
+/// ```
+pub const OWNED: [&str; 8] = [
+    "report.html",
+    "report.md",
+    PROVENANCE_JSON,
+    RESULTS_JSON,
+    FIGURE_DATA_JSON,
+    "tables",
+    "figures",
+    "data",
+];
+
 /// The title of every reproduction report.
 pub const TITLE: &str = "toposafe reproduce: Toscano-Duran et al. (XAI 2025), paper vs this run";
 

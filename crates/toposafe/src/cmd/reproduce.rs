@@ -12,27 +12,14 @@
 //! unless `--force`, which replaces only toposafe's own results. A failed stage (not one that is
 //! not run by design) keeps the report, marked incomplete, unpublished in the staging folder: exit 1.
 
-use crate::exit::bad_input_msg;
 use crate::progress::StageBars;
 use anyhow::{Context, Result};
 use pipeline::outdir::Staging;
-use pipeline::published::{Published, Source};
+use pipeline::published::Published;
 use pipeline::reproduce::{Request, Stages};
 use report::RunInfo;
 use report::reproduction::{self, Written};
 use std::path::PathBuf;
-
-/// Top-level entries of a complete reproduction (what `--force` may replace).
-const OWNED: [&str; 8] = [
-    "report.html",
-    "report.md",
-    "provenance.json",
-    "results.json",
-    "figure_data.json",
-    "tables",
-    "figures",
-    "data",
-];
 
 /// Arguments of `toposafe reproduce`.
 #[derive(clap::Args, Debug)]
@@ -76,24 +63,9 @@ pub fn run(args: Args) -> Result<()> {
     let compat = args.compat.profile();
     let runs = args.runs.unwrap_or(10_000);
     pipeline::reproduce::check_runs(runs)?;
-    if args.threads == Some(0) {
-        return Err(bad_input_msg("--threads 0: expected at least 1"));
-    }
-    pipeline::limits::check_threads(args.threads.unwrap_or(1))?;
-    let threads = args
-        .threads
-        .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
-    let published = args
-        .from_published
-        .as_ref()
-        .map(|d| {
-            Published::resolve(&match d {
-                Some(dir) => Source::Dir(dir.clone()),
-                None => Source::Embedded,
-            })
-        })
-        .transpose()?;
-    pipeline::outdir::check_replaceable(&args.out, args.force, &OWNED)?;
+    let threads = pipeline::limits::resolve_threads(args.threads)?;
+    let published = Published::from_flag(args.from_published.as_ref())?;
+    pipeline::outdir::check_replaceable(&args.out, args.force, &reproduction::OWNED)?;
     let fingerprint =
         pipeline::reproduce::fingerprint(compat, runs, published.as_ref(), args.split_seed);
     let staging = Staging::open(&args.out, &fingerprint)?;
