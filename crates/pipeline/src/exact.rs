@@ -29,6 +29,22 @@ use serde::{Deserialize, Deserializer, Serialize, Serializer};
 use serde_json::value::RawValue;
 
 /// A value whose numbers are written and read exactly.
+///
+/// Implemented for `f64`, `f32`, and `Option`, `Vec` and `[_; 2]` of those; used through
+/// `#[serde(with = "pipeline::exact")]` (see the module example).
+///
+/// ```
+/// #[derive(serde::Serialize, serde::Deserialize)]
+/// struct Band {
+///     #[serde(with = "pipeline::exact")]
+///     edges: Option<[f32; 2]>,
+/// }
+/// let text = serde_json::to_string(&Band { edges: Some([0.1, f32::NEG_INFINITY]) }).unwrap();
+/// // An f32 is written as the shortest decimal of the f32, not of its f64 widening.
+/// assert_eq!(text, r#"{"edges":[0.1,"-inf"]}"#);
+/// let back: Band = serde_json::from_str(&text).unwrap();
+/// assert_eq!(back.edges, Some([0.1, f32::NEG_INFINITY]));
+/// ```
 pub trait Exact: Sized {
     /// Writes the value.
     fn write<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error>;
@@ -37,11 +53,26 @@ pub trait Exact: Sized {
 }
 
 /// `#[serde(with = "pipeline::exact")]`: writes `v` exactly.
+///
+/// ```
+/// let mut out = Vec::new();
+/// pipeline::exact::serialize(&f64::NAN, &mut serde_json::Serializer::new(&mut out)).unwrap();
+/// assert_eq!(out, br#""NaN""#);
+/// ```
 pub fn serialize<T: Exact, S: Serializer>(v: &T, s: S) -> Result<S::Ok, S::Error> {
     v.write(s)
 }
 
 /// `#[serde(with = "pipeline::exact")]`: reads a value written by [`serialize`].
+///
+/// ```
+/// let mut d = serde_json::Deserializer::from_str("[1e-300, \"inf\"]");
+/// let v: Vec<f64> = pipeline::exact::deserialize(&mut d).unwrap();
+/// assert_eq!(v, [1e-300, f64::INFINITY]);
+/// // Only numbers and the three strings are accepted.
+/// let mut d = serde_json::Deserializer::from_str("\"nan\"");
+/// assert!(pipeline::exact::deserialize::<f64, _>(&mut d).is_err());
+/// ```
 pub fn deserialize<'de, T: Exact, D: Deserializer<'de>>(d: D) -> Result<T, D::Error> {
     T::read(d)
 }

@@ -40,6 +40,12 @@ pub enum Stage<T> {
 
 impl<T> Stage<T> {
     /// The output, if it ran.
+    ///
+    /// ```
+    /// use pipeline::results::Stage;
+    /// assert_eq!(Stage::Done(7u32).as_done(), Some(&7));
+    /// assert_eq!(Stage::<u32>::NotRun("too few points".into()).as_done(), None);
+    /// ```
     pub fn as_done(&self) -> Option<&T> {
         match self {
             Stage::Done(t) => Some(t),
@@ -48,6 +54,12 @@ impl<T> Stage<T> {
     }
 
     /// The reason it did not run (either kind), or "" when done.
+    ///
+    /// ```
+    /// use pipeline::results::Stage;
+    /// assert_eq!(Stage::Done(1u8).reason(), "");
+    /// assert_eq!(Stage::<u8>::Failed("failed: bad file".into()).reason(), "failed: bad file");
+    /// ```
     pub fn reason(&self) -> &str {
         match self {
             Stage::Done(_) => "",
@@ -56,11 +68,26 @@ impl<T> Stage<T> {
     }
 
     /// True when it failed (an error, not a lack of data).
+    ///
+    /// ```
+    /// use pipeline::results::Stage;
+    /// assert!(Stage::<u8>::Failed("failed: bad file".into()).is_failed());
+    /// // Not run by design is not a failure, and neither is done.
+    /// assert!(!Stage::<u8>::NotRun("single class".into()).is_failed());
+    /// assert!(!Stage::Done(1u8).is_failed());
+    /// ```
     pub fn is_failed(&self) -> bool {
         matches!(self, Stage::Failed(_))
     }
 
     /// Why it is missing, or `None` when done.
+    ///
+    /// ```
+    /// use pipeline::results::{Missing, Stage};
+    /// assert_eq!(Stage::Done(1u8).missing(), None);
+    /// let s = Stage::<u8>::NotRun("single class".into());
+    /// assert_eq!(s.missing(), Some(Missing::NotRun("single class".into())));
+    /// ```
     pub fn missing(&self) -> Option<Missing> {
         match self {
             Stage::Done(_) => None,
@@ -70,6 +97,13 @@ impl<T> Stage<T> {
     }
 
     /// `Done` from `Ok`, else the kind and reason of the error.
+    ///
+    /// ```
+    /// use pipeline::results::{Missing, Stage};
+    /// assert_eq!(Stage::from_result(Ok(3u8)), Stage::Done(3));
+    /// let f: Stage<u8> = Stage::from_result(Err(Missing::Failed("failed: io".into())));
+    /// assert_eq!(f, Stage::Failed("failed: io".into()));
+    /// ```
     pub fn from_result(r: std::result::Result<T, Missing>) -> Stage<T> {
         match r {
             Ok(t) => Stage::Done(t),
@@ -103,6 +137,12 @@ impl Missing {
     }
 
     /// True for [`Missing::Failed`].
+    ///
+    /// ```
+    /// use pipeline::results::Missing;
+    /// assert!(Missing::Failed("failed: io".into()).is_failed());
+    /// assert!(!Missing::NotRun("single class".into()).is_failed());
+    /// ```
     pub fn is_failed(&self) -> bool {
         matches!(self, Missing::Failed(_))
     }
@@ -116,6 +156,12 @@ impl Missing {
     }
 
     /// As a stage result of any type.
+    ///
+    /// ```
+    /// use pipeline::results::{Missing, Stage};
+    /// let s: Stage<Vec<u8>> = Missing::NotRun("no border point".into()).into_stage();
+    /// assert_eq!(s, Stage::NotRun("no border point".into()));
+    /// ```
     pub fn into_stage<T>(self) -> Stage<T> {
         match self {
             Missing::NotRun(r) => Stage::NotRun(r),
@@ -125,6 +171,13 @@ impl Missing {
 }
 
 /// A stage that produced nothing, named for the end-of-run summary.
+///
+/// ```
+/// use pipeline::results::{Missing, Unfinished};
+/// let u = Unfinished { stage: "compliant rule".into(), why: Missing::NotRun("needs the anchors".into()) };
+/// assert_eq!(u.why.reason(), "needs the anchors");
+/// assert!(!u.why.is_failed());
+/// ```
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct Unfinished {
     /// Which stage, e.g. "SVM / PS / CP regions (safe / topological)".
@@ -155,6 +208,13 @@ pub(crate) enum MethodDef {
 }
 
 /// Model inputs.
+///
+/// ```
+/// use pipeline::results::Features;
+/// // Serialised in snake case, as in `results.json`.
+/// assert_eq!(serde_json::to_string(&Features::Topological).unwrap(), "\"topological\"");
+/// assert_eq!(serde_json::from_str::<Features>("\"behaviour\"").unwrap(), Features::Behaviour);
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Features {
@@ -166,6 +226,12 @@ pub enum Features {
 
 impl Features {
     /// Readable name.
+    ///
+    /// ```
+    /// use pipeline::results::Features;
+    /// assert_eq!(Features::Topological.name(), "topological");
+    /// assert_eq!(Features::Behaviour.name(), "behaviour parameters");
+    /// ```
     pub fn name(self) -> &'static str {
         match self {
             Features::Topological => "topological",
@@ -186,6 +252,18 @@ pub use vocab::Confusion as Counts;
 const Z: vocab::ZeroDivision = vocab::ZeroDivision::Nan;
 
 /// ACC, F1, TPR, FPR, FNR, TNR in % (the order of `report::paper::RATE_NAMES`).
+///
+/// ```
+/// use pipeline::results::{rates_pct, Counts};
+/// // N = 10: ACC = 7/10, F1 = 2·3/(2·3 + 1 + 2) = 2/3, TPR = 3/5, FPR = 1/5, FNR = 2/5, TNR = 4/5.
+/// let r = rates_pct(&Counts { tp: 3, fp: 1, tn: 4, fn_: 2 });
+/// let by_hand = [70.0, 200.0 / 3.0, 60.0, 20.0, 40.0, 80.0];
+/// for (got, want) in r.iter().zip(by_hand) {
+///     assert!((got - want).abs() < 1e-9, "{got} vs {want}");
+/// }
+/// // 0/0 is NaN (shown as "n/a"), never 0.
+/// assert!(rates_pct(&Counts::default()).iter().all(|v| v.is_nan()));
+/// ```
 pub fn rates_pct(c: &Counts) -> [f64; 6] {
     [
         c.accuracy(Z),
@@ -199,21 +277,51 @@ pub fn rates_pct(c: &Counts) -> [f64; 6] {
 }
 
 /// Anchors' "covering" = TP/(TP+FN).
+///
+/// ```
+/// use pipeline::results::{covering, Counts};
+/// // TP/(TP+FN) = 3/(3+1).
+/// assert_eq!(covering(&Counts { tp: 3, fp: 5, tn: 0, fn_: 1 }), 0.75);
+/// ```
 pub fn covering(c: &Counts) -> f64 {
     c.tpr(Z)
 }
 
 /// The union "error" of the paper's Table 3 = FP/(FP+TP).
+///
+/// ```
+/// use pipeline::results::{error_fdr, Counts};
+/// // FP/(FP+TP) = 1/(1+3).
+/// assert_eq!(error_fdr(&Counts { tp: 3, fp: 1, tn: 9, fn_: 9 }), 0.25);
+/// assert!(error_fdr(&Counts::default()).is_nan());
+/// ```
 pub fn error_fdr(c: &Counts) -> f64 {
     c.fdr(Z)
 }
 
 /// Accuracy (TP + TN) / N.
+///
+/// ```
+/// use pipeline::results::{accuracy, Counts};
+/// // (TP + TN)/N = (3 + 5)/(3 + 1 + 5 + 1).
+/// assert_eq!(accuracy(&Counts { tp: 3, fp: 1, tn: 5, fn_: 1 }), 0.8);
+/// ```
 pub fn accuracy(c: &Counts) -> f64 {
     c.accuracy(Z)
 }
 
 /// One SkopeRules model (one target class).
+///
+/// ```
+/// use pipeline::results::{Counts, SkopeModel};
+/// let m = SkopeModel {
+///     target_class: "collision".into(),
+///     params: "precision_min 0.5".into(),
+///     rules: vec!["sigma <= 0.1".into()],
+///     counts: Counts { tp: 2, fp: 0, tn: 3, fn_: 1 },
+/// };
+/// assert_eq!(m.rules.len(), 1);
+/// ```
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct SkopeModel {
     /// e.g. "collision" (target = the bad class) or "no collision".
@@ -227,6 +335,18 @@ pub struct SkopeModel {
 }
 
 /// The two SkopeRules models of one experiment (bad class first, then good class).
+///
+/// ```
+/// use pipeline::results::{Counts, SkopeModel, SkopeResult};
+/// let model = |class: &str, n_rules: usize| SkopeModel {
+///     target_class: class.into(),
+///     params: String::new(),
+///     rules: vec!["sigma <= 0.1".into(); n_rules],
+///     counts: Counts { tp: 1, fp: 1, tn: 1, fn_: 1 },
+/// };
+/// let r = SkopeResult { models: vec![model("collision", 2), model("no collision", 1)] };
+/// assert_eq!(r.n_rules(), 3);
+/// ```
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct SkopeResult {
     /// Bad-outcome model, then good-outcome model.
@@ -235,10 +355,29 @@ pub struct SkopeResult {
 
 impl SkopeResult {
     /// Rules of both models together.
+    ///
+    /// ```
+    /// use pipeline::results::SkopeResult;
+    /// assert_eq!(SkopeResult { models: vec![] }.n_rules(), 0);
+    /// ```
     pub fn n_rules(&self) -> usize {
         self.models.iter().map(|m| m.rules.len()).sum()
     }
     /// Unweighted mean of the models' rates in % (the paper's Table 1 convention).
+    ///
+    /// ```
+    /// use pipeline::results::{Counts, SkopeModel, SkopeResult};
+    /// let model = |tp, fn_| SkopeModel {
+    ///     target_class: String::new(),
+    ///     params: String::new(),
+    ///     rules: vec![],
+    ///     counts: Counts { tp, fp: 0, tn: 2, fn_ },
+    /// };
+    /// // TPR 2/2 = 100 % and 0/2 = 0 %: the unweighted mean is 50 %.
+    /// let r = SkopeResult { models: vec![model(2, 0), model(0, 2)] };
+    /// assert_eq!(r.mean_rates_pct().unwrap()[2], 50.0);
+    /// assert_eq!(SkopeResult { models: vec![] }.mean_rates_pct(), None);
+    /// ```
     pub fn mean_rates_pct(&self) -> Option<[f64; 6]> {
         if self.models.is_empty() {
             return None;
@@ -254,6 +393,14 @@ impl SkopeResult {
 }
 
 /// One safety region evaluated on the test part.
+///
+/// ```
+/// use pipeline::results::{Counts, Method, RegionResult};
+/// let r = RegionResult { method: Method::Ps, rho: 0.25, counts: Counts::default() };
+/// // The method is written by its `regions.json` id.
+/// let text = serde_json::to_string(&r).unwrap();
+/// assert!(text.starts_with(r#"{"method":"ps","rho":0.25,"#), "{text}");
+/// ```
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct RegionResult {
     /// Classic, PS or CP.
@@ -267,6 +414,14 @@ pub struct RegionResult {
 }
 
 /// The classic / PS / CP regions of one experiment.
+///
+/// ```
+/// use pipeline::results::{Counts, Method, RegionResult, RegionsResult};
+/// let region = |method| RegionResult { method, rho: 0.0, counts: Counts::default() };
+/// let r = RegionsResult { model: "libsvm fit".into(), regions: vec![region(Method::Classic), region(Method::Cp)] };
+/// assert!(r.method(Method::Cp).is_some());
+/// assert!(r.method(Method::Ps).is_none());
+/// ```
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct RegionsResult {
     /// Where the SVM came from ("the paper's exported SVM", "libsvm fit, C = 0.15, γ = 2").
@@ -283,6 +438,20 @@ impl RegionsResult {
 }
 
 /// Anchors of the border points of one region, their union and its metrics (positive = +1).
+///
+/// ```
+/// use pipeline::results::{AnchorsResult, Counts, Method};
+/// let a = AnchorsResult {
+///     method: Method::Cp,
+///     border_points: 3,
+///     anchors: vec![("sigma > 0.2".into(), 2), ("eta > 1".into(), 1)],
+///     union: "sigma > 0.2 OR eta > 1".into(),
+///     vs_method: Counts::default(),
+///     vs_truth: Counts::default(),
+/// };
+/// // Every border point gives one anchor.
+/// assert_eq!(a.anchors.iter().map(|(_, n)| n).sum::<usize>(), a.border_points);
+/// ```
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct AnchorsResult {
     /// The region explained: PS or CP.
@@ -301,6 +470,20 @@ pub struct AnchorsResult {
 }
 
 /// Everything computed for one (target, features) pair.
+///
+/// ```
+/// use pipeline::results::{Experiment, Features, Stage, Target};
+/// let e = Experiment {
+///     target: Target::Safe,
+///     features: Features::Topological,
+///     data: "hand-made".into(),
+///     skope: Stage::NotRun("single class".into()),
+///     regions: Stage::NotRun("single class".into()),
+///     anchors: Stage::NotRun("no regions: single class".into()),
+/// };
+/// // The target is written by its CLI name.
+/// assert!(serde_json::to_string(&e).unwrap().starts_with(r#"{"target":"safe","features":"topological","#));
+/// ```
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Experiment {
     /// What +1 means.
@@ -319,6 +502,16 @@ pub struct Experiment {
 }
 
 /// The compliant rule from the safe and efficient anchors, evaluated on the compliant test part.
+///
+/// ```
+/// use pipeline::results::{CompliantRule, Counts, Method};
+/// let r = CompliantRule {
+///     method: Method::Ps,
+///     rule: "(sigma > 0.2) AND (eta > 1)".into(),
+///     vs_truth: Counts { tp: 4, fp: 1, tn: 5, fn_: 0 },
+/// };
+/// assert_eq!(pipeline::results::covering(&r.vs_truth), 1.0); // 4/(4+0)
+/// ```
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct CompliantRule {
     /// Whose anchors it combines: PS or CP.
@@ -331,6 +524,20 @@ pub struct CompliantRule {
 }
 
 /// All results of a reproduction.
+///
+/// See [`Results::to_json`] and [`Results::unfinished`] for examples.
+///
+/// ```
+/// use pipeline::results::{Features, Results, Stage, Target};
+/// let r = Results {
+///     source: "simulated".into(),
+///     compat_paper: false,
+///     experiments: vec![],
+///     compliant_rules: Stage::NotRun("needs the anchors".into()),
+///     gaps: vec![],
+/// };
+/// assert!(r.experiment(Target::Safe, Features::Topological).is_none());
+/// ```
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Results {
     /// "published data" or "simulated".
@@ -397,6 +604,15 @@ impl Results {
     }
 
     /// Reads what [`Results::to_json`] wrote (bad input when it is not that).
+    ///
+    /// ```
+    /// use pipeline::results::Results;
+    /// // Anything but what `to_json` wrote is bad input, e.g. a missing or different `format`.
+    /// assert!(Results::from_json("{}").is_err());
+    /// let other = r#"{"format": "something else", "results": {"source": "", "compat_paper": false,
+    ///     "experiments": [], "compliant_rules": {"not_run": "x"}, "gaps": []}}"#;
+    /// assert!(Results::from_json(other).is_err());
+    /// ```
     pub fn from_json(text: &str) -> crate::Result<Results> {
         let saved: Saved = serde_json::from_str(text).map_err(crate::Error::bad_input)?;
         check_format(&saved.format, "results")?;
@@ -438,6 +654,27 @@ impl Results {
     }
 
     /// The experiment of (target, features).
+    ///
+    /// ```
+    /// use pipeline::results::{Experiment, Features, Results, Stage, Target};
+    /// let e = |target| Experiment {
+    ///     target,
+    ///     features: Features::Behaviour,
+    ///     data: String::new(),
+    ///     skope: Stage::NotRun("x".into()),
+    ///     regions: Stage::NotRun("x".into()),
+    ///     anchors: Stage::NotRun("x".into()),
+    /// };
+    /// let r = Results {
+    ///     source: String::new(),
+    ///     compat_paper: false,
+    ///     experiments: vec![e(Target::Safe), e(Target::Efficient)],
+    ///     compliant_rules: Stage::NotRun("x".into()),
+    ///     gaps: vec![],
+    /// };
+    /// assert_eq!(r.experiment(Target::Efficient, Features::Behaviour).unwrap().target, Target::Efficient);
+    /// assert!(r.experiment(Target::Efficient, Features::Topological).is_none());
+    /// ```
     pub fn experiment(&self, target: Target, features: Features) -> Option<&Experiment> {
         self.experiments
             .iter()

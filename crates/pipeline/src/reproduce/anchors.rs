@@ -8,6 +8,21 @@ use vocab::Compat;
 
 /// Anchors of one region: the report's summary plus the distinct rules (for the compliant rule and
 /// the region figure).
+///
+/// Built by [`anchors_experiment`], one per explained region (PS, CP); see its example.
+///
+/// ```no_run
+/// // no_run: reads the whole published data and explains its border points.
+/// use pipeline::published::{Published, Source};
+/// use pipeline::reproduce::{anchors::anchors_experiment, data::load_published, regions::fit_regions};
+/// use vocab::Compat;
+/// let published = Published::resolve(&Source::Embedded).unwrap();
+/// let prepared = load_published(&published, Compat::Paper, 10_000, false, &pipeline::Silent).unwrap();
+/// let (fitted, _) = fit_regions(&prepared[0], Compat::Paper, Some(published.models())).unwrap();
+/// for out in anchors_experiment(&prepared[0], &fitted, Compat::Paper).unwrap() {
+///     println!("{}: {} distinct anchors", out.result.method.label(), out.rules.len());
+/// }
+/// ```
 pub struct AnchorsOut {
     /// The report's summary.
     pub result: res::AnchorsResult,
@@ -16,6 +31,12 @@ pub struct AnchorsOut {
 }
 
 /// Flattens rows into one row-major buffer.
+///
+/// ```
+/// use pipeline::reproduce::anchors::flat;
+/// assert_eq!(flat(&[vec![1.0, 2.0], vec![3.0, 4.0]]), [1.0, 2.0, 3.0, 4.0]);
+/// assert!(flat(&[]).is_empty());
+/// ```
 pub fn flat(rows: &[Vec<f64>]) -> Vec<f64> {
     rows.iter().flatten().copied().collect()
 }

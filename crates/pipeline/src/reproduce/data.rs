@@ -15,6 +15,17 @@ use vocab::Compat;
 
 /// Loads the published datasets and splits of every experiment; with `subset`, keeps only the
 /// rows of runs 0..runs-1.
+///
+/// ```no_run
+/// // no_run: reads every published dataset and split (10 000 runs per experiment).
+/// use pipeline::published::{Published, Source};
+/// use pipeline::reproduce::data::load_published;
+/// let published = Published::resolve(&Source::Embedded).unwrap();
+/// // A quick look: only the rows of runs 0..99.
+/// let prepared = load_published(&published, vocab::Compat::Paper, 100, true, &pipeline::Silent).unwrap();
+/// assert_eq!(prepared.len(), 4);
+/// assert!(prepared[0].data.test.run_ids.iter().all(|&i| i < 100));
+/// ```
 pub fn load_published(
     data: &Published,
     compat: Compat,
@@ -80,6 +91,17 @@ fn keep_runs_below(part: &mut safety::PartData, n: u64) {
 }
 
 /// Simulated runs tables, loaded back as datasets.
+///
+/// Made by [`simulate_all`]; any three datasets will do, e.g. hand-made ones:
+///
+/// ```
+/// use pipeline::reproduce::data::SimSets;
+/// use std::sync::Arc;
+/// let runs = "seed,safety_margin,eta,tau,collisions\n0,0.1,0.5,0.5,2\n1,0.4,0.5,0.5,0\n";
+/// let ds = Arc::new(safety::Dataset::from_reader("runs.csv", runs.as_bytes()).unwrap());
+/// let sets = SimSets { collision: ds.clone(), deadlock: ds.clone(), baseline: ds, baseline_steps: 2000 };
+/// assert_eq!(sets.collision.len(), 2);
+/// ```
 pub struct SimSets {
     /// σ_max 0.1 runs.
     pub collision: std::sync::Arc<Dataset>,
@@ -94,6 +116,18 @@ pub struct SimSets {
 /// Simulates the paper's experiments (seeds 0..runs-1) into `staging/data/<name>/`, each a
 /// resumable run directory (manifest, chunks, `runs.csv`, `runs.parquet`): an interrupted
 /// reproduction continues its simulations where they stopped.
+///
+/// ```no_run
+/// // no_run: simulates 3 × 20 runs of 2000 steps, then splits them.
+/// use pipeline::reproduce::{Stages, data::{prepare_simulated, simulate_all}};
+/// use vocab::Compat;
+/// let staging = tempfile::tempdir().unwrap();
+/// let mut stages = Stages::new(&pipeline::Silent);
+/// let sets = simulate_all(&mut stages, Compat::Correct, 20, staging.path()).unwrap();
+/// assert_eq!((sets.collision.len(), sets.baseline_steps), (20, 2000));
+/// let prepared = prepare_simulated(&sets, Compat::Correct, 0, &pipeline::Silent).unwrap();
+/// assert_eq!(prepared.len(), 4);
+/// ```
 pub fn simulate_all(st: &mut Stages, compat: Compat, runs: u32, staging: &Path) -> Result<SimSets> {
     let sem = Semantics::default();
     let sim = |name: &str,
@@ -185,6 +219,20 @@ impl Progress for Forward<'_> {
 }
 
 /// Splits each simulated dataset (seeded 40/10/50, one split per dataset) for its experiments.
+///
+/// See [`simulate_all`] for the datasets:
+///
+/// ```no_run
+/// // no_run: needs simulated datasets with entropy features (see `simulate_all`).
+/// use pipeline::reproduce::{Stages, data::{prepare_simulated, simulate_all}};
+/// use vocab::Compat;
+/// let staging = tempfile::tempdir().unwrap();
+/// let sets = simulate_all(&mut Stages::new(&pipeline::Silent), Compat::Correct, 20, staging.path()).unwrap();
+/// let prepared = prepare_simulated(&sets, Compat::Correct, 42, &pipeline::Silent).unwrap();
+/// // The same split seed gives the same split.
+/// let again = prepare_simulated(&sets, Compat::Correct, 42, &pipeline::Silent).unwrap();
+/// assert_eq!(prepared[0].data.test.run_ids, again[0].data.test.run_ids);
+/// ```
 pub fn prepare_simulated(
     sets: &SimSets,
     compat: Compat,

@@ -1,6 +1,14 @@
 //! The report's notes on what differs from the paper by construction.
 
 /// What differs from the paper by construction, for the report.
+///
+/// ```
+/// use pipeline::reproduce::gaps::gap_notes;
+/// // Three notes always, one more for the published data, two more for simulated data.
+/// assert_eq!(gap_notes(true, vocab::Compat::Paper).len(), 4);
+/// assert_eq!(gap_notes(false, vocab::Compat::Correct).len(), 5);
+/// assert!(gap_notes(false, vocab::Compat::Paper)[3].starts_with("Simulated data: "));
+/// ```
 pub fn gap_notes(published: bool, compat: vocab::Compat) -> Vec<String> {
     let mut g = vec![
         "Anchors: the explainer is seeded (seed 0, one stream per explained point), the paper's anchor-exp run was not; a border point whose anchor search is close to the threshold can therefore get a different anchor than in the paper's run. Only the border points are explained (the paper explained all 1000 test points, which does not change the border points' anchors).".to_string(),

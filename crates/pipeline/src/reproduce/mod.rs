@@ -29,6 +29,20 @@ use std::path::Path;
 use std::time::Instant;
 
 /// The data of one experiment, ready for the models.
+///
+/// Built by [`data::load_published`] or [`data::prepare_simulated`], one per [`specs::SPECS`] entry,
+/// in that order:
+///
+/// ```no_run
+/// // no_run: reads the whole published data (10 000 runs per experiment).
+/// use pipeline::published::{Published, Source};
+/// let published = Published::resolve(&Source::Embedded).unwrap();
+/// let prepared = pipeline::reproduce::data::load_published(
+///     &published, vocab::Compat::Paper, 10_000, false, &pipeline::Silent,
+/// ).unwrap();
+/// assert_eq!(prepared.len(), pipeline::reproduce::specs::SPECS.len());
+/// assert_eq!(prepared[0].spec.folder, "ExpTopologicalCollision");
+/// ```
 pub struct Prepared {
     /// Which experiment.
     pub spec: Spec,
@@ -41,6 +55,19 @@ pub struct Prepared {
 }
 
 /// A fitted region model and its calibration.
+///
+/// Built by [`regions::fit_regions`] from a [`Prepared`]:
+///
+/// ```no_run
+/// // no_run: reads the whole published data and calibrates on it.
+/// use pipeline::published::{Published, Source};
+/// use pipeline::reproduce::{data::load_published, regions::fit_regions};
+/// let published = Published::resolve(&Source::Embedded).unwrap();
+/// let prepared = load_published(&published, vocab::Compat::Paper, 10_000, false, &pipeline::Silent).unwrap();
+/// let (fitted, model) = fit_regions(&prepared[0], vocab::Compat::Paper, Some(published.models())).unwrap();
+/// assert_eq!(fitted.regions.test_scores.len(), prepared[0].data.test.x.len());
+/// println!("{model}");
+/// ```
 pub struct Fitted {
     /// The SVM.
     pub model: KernelModel,
@@ -50,6 +77,20 @@ pub struct Fitted {
 
 /// Runs stages one after the other, each reported to the progress hook, and records their wall
 /// times and status.
+///
+/// ```
+/// use pipeline::reproduce::Stages;
+/// let mut stages = Stages::new(&pipeline::Silent);
+/// let sum = stages.run("add", 1, |pb| { pb.inc(1); Ok(2 + 2) }).unwrap();
+/// assert_eq!(sum, 4);
+/// let err = stages.run("fail", 0, |_| -> pipeline::Result<()> {
+///     Err(pipeline::Error::BadInput("no data".into()))
+/// });
+/// assert!(err.is_err());
+/// // Both stages are recorded, with their status.
+/// assert_eq!(stages.timings[0].status, "ok");
+/// assert!(stages.timings[1].status.starts_with("failed: "));
+/// ```
 pub struct Stages<'a> {
     progress: &'a dyn Progress,
     /// Wall time and status of every stage run so far.
@@ -58,6 +99,11 @@ pub struct Stages<'a> {
 
 impl<'a> Stages<'a> {
     /// Stages reporting to `progress`.
+    ///
+    /// ```
+    /// let stages = pipeline::reproduce::Stages::new(&pipeline::Silent);
+    /// assert!(stages.timings.is_empty());
+    /// ```
     pub fn new(progress: &'a dyn Progress) -> Self {
         Stages {
             progress,
@@ -66,6 +112,14 @@ impl<'a> Stages<'a> {
     }
 
     /// Runs `f` as stage `name` of `len` steps, records its wall time and status.
+    ///
+    /// ```
+    /// let mut stages = pipeline::reproduce::Stages::new(&pipeline::Silent);
+    /// let n = stages.run("count", 3, |pb| { pb.inc(3); Ok(3u32) }).unwrap();
+    /// assert_eq!(n, 3);
+    /// assert_eq!(stages.timings[0].stage, "count");
+    /// assert!(stages.timings[0].seconds >= 0.0);
+    /// ```
     pub fn run<T>(
         &mut self,
         name: &str,
@@ -91,6 +145,21 @@ impl<'a> Stages<'a> {
 }
 
 /// What to reproduce.
+///
+/// ```
+/// use pipeline::reproduce::Request;
+/// let staging = std::env::temp_dir();
+/// // Simulate 20 runs per experiment (not run here: see `analyse`).
+/// let req = Request {
+///     compat: vocab::Compat::Correct,
+///     runs: 20,
+///     subset: false,
+///     published: None,
+///     split_seed: 7,
+///     staging: &staging,
+/// };
+/// assert_eq!(req.config_json()["split_seed"], 7);
+/// ```
 pub struct Request<'a> {
     /// The paper's numbers (`--compat paper`) or the correct method.
     pub compat: vocab::Compat,
@@ -107,6 +176,28 @@ pub struct Request<'a> {
 }
 
 /// Everything a reproduction computed: the report's results and the data behind the figures.
+///
+/// Returned by [`analyse`] (see its example).
+///
+/// ```no_run
+/// // no_run: a full reproduction on the published data.
+/// use pipeline::published::{Published, Source};
+/// use pipeline::reproduce::{Request, Stages, analyse};
+/// let published = Published::resolve(&Source::Embedded).unwrap();
+/// let staging = tempfile::tempdir().unwrap();
+/// let req = Request {
+///     compat: vocab::Compat::Paper,
+///     runs: 10_000,
+///     subset: false,
+///     published: Some(&published),
+///     split_seed: 0,
+///     staging: staging.path(),
+/// };
+/// let a = analyse(&req, &mut Stages::new(&pipeline::Silent)).unwrap();
+/// // One entry per experiment in every list.
+/// assert_eq!(a.prepared.len(), a.fitted.len());
+/// assert_eq!(a.fitted.len(), a.anchors.len());
+/// ```
 pub struct Analysis {
     /// The report's result tables.
     pub results: Results,
@@ -295,6 +386,25 @@ pub fn fingerprint(
 
 impl Request<'_> {
     /// The effective settings, as recorded in the report's provenance.
+    ///
+    /// ```
+    /// use pipeline::reproduce::Request;
+    /// let staging = std::env::temp_dir();
+    /// let req = Request {
+    ///     compat: vocab::Compat::Paper,
+    ///     runs: 300,
+    ///     subset: false,
+    ///     published: None,
+    ///     split_seed: 1,
+    ///     staging: &staging,
+    /// };
+    /// let c = req.config_json();
+    /// assert_eq!(c["runs"], 300);
+    /// assert_eq!(c["compat"], "paper");
+    /// // The paper's behaviour baseline has 3000-step runs; no δ under --compat paper.
+    /// assert_eq!(c["baseline_steps"], 3000);
+    /// assert!(c["delta_ps"].is_null());
+    /// ```
     pub fn config_json(&self) -> serde_json::Value {
         let compat = self.compat;
         serde_json::json!({
@@ -313,6 +423,23 @@ impl Request<'_> {
     }
 
     /// How every random choice was seeded, for the provenance.
+    ///
+    /// ```
+    /// use pipeline::reproduce::Request;
+    /// let staging = std::env::temp_dir();
+    /// let req = Request {
+    ///     compat: vocab::Compat::Correct,
+    ///     runs: 20,
+    ///     subset: false,
+    ///     published: None,
+    ///     split_seed: 3,
+    ///     staging: &staging,
+    /// };
+    /// assert_eq!(
+    ///     req.seeds_note(),
+    ///     "run i uses seed i, i = 0..19; split seed 3; SkopeRules random_state 12"
+    /// );
+    /// ```
     pub fn seeds_note(&self) -> String {
         match self.published {
             Some(_) => {

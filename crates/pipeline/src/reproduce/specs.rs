@@ -9,6 +9,16 @@ pub const EPSILON: f64 = 0.1;
 pub const DELTA: f64 = 1e-6;
 
 /// One analysed experiment: which target, which inputs, and where its data come from.
+///
+/// ```
+/// use pipeline::reproduce::specs::{SPECS, SimSet};
+/// use pipeline::results::{Features, Target};
+/// let behaviour = SPECS.iter().find(|s| s.features == Features::Behaviour).unwrap();
+/// assert_eq!(behaviour.target, Target::Safe);
+/// assert_eq!(behaviour.sim, SimSet::Baseline);
+/// // Only the compliant experiment has no exported SVM.
+/// assert_eq!(SPECS.iter().filter(|s| s.svm.is_none()).count(), 1);
+/// ```
 #[derive(Clone, Copy)]
 pub struct Spec {
     /// What +1 means.
@@ -24,6 +34,11 @@ pub struct Spec {
 }
 
 /// Which simulated runs table an experiment uses.
+///
+/// ```
+/// use pipeline::reproduce::specs::SimSet;
+/// assert_eq!(serde_json::to_string(&SimSet::Deadlock).unwrap(), "\"deadlock\"");
+/// ```
 #[derive(Clone, Copy, PartialEq, Eq, Debug, serde::Serialize, serde::Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum SimSet {
@@ -70,10 +85,21 @@ pub const SPECS: [Spec; 4] = [
 
 impl Spec {
     /// The outcome predicted (+1 = good).
+    ///
+    /// ```
+    /// use pipeline::reproduce::specs::SPECS;
+    /// assert_eq!(SPECS[2].label(), vocab::Outcome::Efficient);
+    /// ```
     pub fn label(&self) -> Outcome {
         self.target
     }
     /// The model inputs.
+    ///
+    /// ```
+    /// use pipeline::reproduce::specs::SPECS;
+    /// assert_eq!(SPECS[0].set(), safety::FeatureSet::Topological);
+    /// assert_eq!(SPECS[1].set(), safety::FeatureSet::Behavior);
+    /// ```
     pub fn set(&self) -> FeatureSet {
         match self.features {
             Features::Topological => FeatureSet::Topological,

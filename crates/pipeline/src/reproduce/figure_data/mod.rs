@@ -16,6 +16,21 @@ mod compute;
 pub use compute::{GRID, figure_data};
 
 /// The data of every figure of a reproduction, in report order.
+///
+/// See [`FigureData::to_json`] for a hand-made one; [`figure_data`] computes it from an analysis.
+///
+/// ```
+/// use pipeline::reproduce::figure_data::FigureData;
+/// use pipeline::results::Stage;
+/// let empty = FigureData {
+///     pair_plots: vec![],
+///     example_runs: Stage::NotRun("no example run".into()),
+///     middle_step: Stage::NotRun("no example run".into()),
+///     regions: vec![],
+///     rates: vec![],
+/// };
+/// assert_eq!(FigureData::from_json(&empty.to_json().unwrap()).unwrap(), empty);
+/// ```
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct FigureData {
     /// The paper's Fig. 6, one per target (safe, efficient, compliant).
@@ -77,6 +92,13 @@ impl FigureData {
     }
 
     /// Reads what [`FigureData::to_json`] wrote (bad input when it is not that).
+    ///
+    /// ```
+    /// use pipeline::reproduce::figure_data::FigureData;
+    /// // Not `figure_data.json`: bad input.
+    /// let err = FigureData::from_json(r#"{"format": "x", "figures": {}}"#).unwrap_err();
+    /// assert!(err.is_bad_input());
+    /// ```
     pub fn from_json(text: &str) -> crate::Result<FigureData> {
         let saved: Saved = serde_json::from_str(text).map_err(crate::Error::bad_input)?;
         crate::results::check_format(&saved.format, "figure data")?;
@@ -85,6 +107,13 @@ impl FigureData {
 }
 
 /// A figure of one target.
+///
+/// ```
+/// use pipeline::reproduce::figure_data::TargetFigure;
+/// use pipeline::results::{Stage, Target};
+/// let f: TargetFigure<u8> = TargetFigure { target: Target::Compliant, data: Stage::NotRun("no SVM".into()) };
+/// assert_eq!(serde_json::to_string(&f).unwrap(), r#"{"target":"compliant","data":{"not_run":"no SVM"}}"#);
+/// ```
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct TargetFigure<T> {
     /// What +1 means.
@@ -95,6 +124,13 @@ pub struct TargetFigure<T> {
 }
 
 /// A figure of one simulated config.
+///
+/// ```
+/// use pipeline::reproduce::{figure_data::ConfigFigure, specs::SimSet};
+/// use pipeline::results::Stage;
+/// let f = ConfigFigure { config: SimSet::Collision, data: Stage::Done(1u8) };
+/// assert_eq!(serde_json::to_string(&f).unwrap(), r#"{"config":"collision","data":{"done":1}}"#);
+/// ```
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct ConfigFigure<T> {
     /// Collision (σ ≤ 0.1 m) or deadlock (σ ≤ 0.5 m).
@@ -104,6 +140,13 @@ pub struct ConfigFigure<T> {
 }
 
 /// One named column of values, one per run.
+///
+/// ```
+/// use pipeline::reproduce::figure_data::Column;
+/// let c = Column { name: "meanEntropy".into(), values: vec![0.5, f64::NAN] };
+/// // Values are written exactly, NaN as a string.
+/// assert_eq!(serde_json::to_string(&c).unwrap(), r#"{"name":"meanEntropy","values":[0.5,"NaN"]}"#);
+/// ```
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Column {
     /// The feature's name, e.g. "meanEntropy".
@@ -114,6 +157,18 @@ pub struct Column {
 }
 
 /// The pair plot of a target: the four entropy statistics of every run of its dataset.
+///
+/// ```
+/// use pipeline::reproduce::figure_data::{Column, PairPlotData};
+/// let column = |name: &str| Column { name: name.into(), values: vec![1.0, 2.0] };
+/// let p = PairPlotData {
+///     source: "hand-made".into(),
+///     columns: ["meanEntropy", "medianEntropy", "stdsEntropy", "iqrsEntropy"].map(column).to_vec(),
+///     good: vec![true, false],
+/// };
+/// // One value per run in every column.
+/// assert!(p.columns.iter().all(|c| c.values.len() == p.good.len()));
+/// ```
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct PairPlotData {
     /// Where the data come from.
@@ -125,6 +180,20 @@ pub struct PairPlotData {
 }
 
 /// One example run re-simulated with positions.
+///
+/// ```
+/// use pipeline::reproduce::figure_data::ExampleRun;
+/// let r = ExampleRun {
+///     seed: 3,
+///     kind: "collision".into(),
+///     collision_records: 2,
+///     deadlocked_agents: 0,
+///     safety_margin: 0.05,
+///     entropy: vec![1.5, 1.25],
+/// };
+/// // An f32 margin is written as its own shortest decimal.
+/// assert!(serde_json::to_string(&r).unwrap().contains(r#""safety_margin":0.05,"#));
+/// ```
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct ExampleRun {
     /// Its seed (= run index).
@@ -145,6 +214,15 @@ pub struct ExampleRun {
 
 /// The robots' positions at the middle recorded step of the first example run, with the H0
 /// Vietoris–Rips barcode of the cloud.
+///
+/// See [`FigureData::to_json`] for one in a figure file.
+///
+/// ```
+/// use pipeline::reproduce::figure_data::MiddleStep;
+/// // Two robots 3-4-5 apart: one finite bar, dying at their distance 5 m.
+/// let m = MiddleStep { seed: 0, points: vec![[0.0, 0.0], [3.0, 4.0]], deaths: vec![5.0], diameter: 5.0, entropy: 0.0 };
+/// assert_eq!(m.deaths.len(), m.points.len() - 1);
+/// ```
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct MiddleStep {
     /// The run's seed.
@@ -164,6 +242,13 @@ pub struct MiddleStep {
 }
 
 /// A bound of an anchor on one feature: lower < x <= upper, either side optional.
+///
+/// ```
+/// use pipeline::reproduce::figure_data::Bounds;
+/// // 0.5 < x (no upper bound).
+/// let b = Bounds { lower: Some(0.5), upper: None };
+/// assert_eq!(serde_json::to_string(&b).unwrap(), r#"{"lower":0.5,"upper":null}"#);
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Bounds {
     /// Strict lower bound.
@@ -175,6 +260,19 @@ pub struct Bounds {
 }
 
 /// Anchors with the same projection on the meanEntropy–medianEntropy plane, as one rectangle.
+///
+/// ```
+/// use pipeline::reproduce::figure_data::{AnchorRect, Bounds};
+/// use pipeline::results::Method;
+/// let r = AnchorRect {
+///     method: Method::Cp,
+///     anchors: 2,
+///     x: Bounds { lower: Some(1.0), upper: None },
+///     y: Bounds { lower: None, upper: Some(2.0) },
+///     other_bounds: false,
+/// };
+/// assert!(serde_json::to_string(&r).unwrap().starts_with(r#"{"method":"cp","anchors":2,"#));
+/// ```
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct AnchorRect {
     /// The region whose border points they explain.
@@ -191,6 +289,12 @@ pub struct AnchorRect {
 }
 
 /// The PS / CP anchors of a region figure.
+///
+/// ```
+/// use pipeline::reproduce::figure_data::AnchorRects;
+/// let none = AnchorRects { rects: vec![], other_features: false };
+/// assert!(none.rects.is_empty());
+/// ```
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct AnchorRects {
     /// One per distinct projection, in the order found (PS anchors first).
@@ -200,6 +304,13 @@ pub struct AnchorRects {
 }
 
 /// A region's boundary: where the SVM score equals its threshold.
+///
+/// ```
+/// use pipeline::reproduce::figure_data::Level;
+/// use pipeline::results::Method;
+/// let l = Level { method: Method::Ps, rho: -0.25 };
+/// assert_eq!(serde_json::to_string(&l).unwrap(), r#"{"method":"ps","rho":-0.25}"#);
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Level {
     /// Classic, PS or CP.
@@ -211,6 +322,12 @@ pub struct Level {
 }
 
 /// A test point in the plane.
+///
+/// ```
+/// use pipeline::reproduce::figure_data::PlanePoint;
+/// let p = PlanePoint { x: 1.5, y: 1.25, good: true };
+/// assert_eq!(serde_json::to_string(&p).unwrap(), r#"{"x":1.5,"y":1.25,"good":true}"#);
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct PlanePoint {
     /// meanEntropy.
@@ -224,6 +341,26 @@ pub struct PlanePoint {
 }
 
 /// A target's safety regions in the meanEntropy–medianEntropy plane.
+///
+/// ```
+/// use pipeline::reproduce::figure_data::{Level, RegionPlaneData};
+/// use pipeline::results::Method;
+/// // A 3 × 2 grid: 2 rows (y) of 3 scores (x).
+/// let r = RegionPlaneData {
+///     source: "hand-made".into(),
+///     grid_x: vec![0.0, 0.5, 1.0],
+///     grid_y: vec![0.0, 1.0],
+///     score: vec![-1.0, 0.0, 1.0, -0.5, 0.5, 1.5],
+///     std_median: 0.1,
+///     iqr_median: 0.2,
+///     points: vec![],
+///     boundaries: vec![Level { method: Method::Classic, rho: 0.0 }],
+///     anchors: None,
+/// };
+/// assert_eq!(r.score.len(), r.grid_x.len() * r.grid_y.len());
+/// // Row-major, y outer: the score at (x = 0.5, y = 1.0) is row 1, column 1.
+/// assert_eq!(r.score[r.grid_x.len() + 1], 0.5);
+/// ```
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct RegionPlaneData {
     /// Where the data come from.
@@ -252,6 +389,20 @@ pub struct RegionPlaneData {
 }
 
 /// The event flags of every run of a config, with its behaviour parameters.
+///
+/// ```
+/// use pipeline::reproduce::figure_data::RatesData;
+/// let r = RatesData {
+///     sigma: vec![0.05, 0.1],
+///     eta: vec![0.5, 0.5],
+///     tau: vec![0.5, 0.5],
+///     collided: vec![true, false],
+///     deadlocked: None,
+/// };
+/// // Half of these runs collided.
+/// let rate = r.collided.iter().filter(|&&c| c).count() as f64 / r.collided.len() as f64;
+/// assert_eq!(rate, 0.5);
+/// ```
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct RatesData {
     /// σ, the safety margin, m.
