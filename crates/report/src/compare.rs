@@ -3,6 +3,13 @@
 use crate::table::{Cell, Table};
 
 /// A value this run produced, or the reason it could not.
+///
+/// ```
+/// use report::Measured;
+/// // A stage that produced nothing carries its reason, never a number.
+/// let m = Measured::from_option(None, "no SVM");
+/// assert_eq!(m, Measured::NotRun("no SVM".into()));
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub enum Measured {
     /// The value, in the unit of the paper's column (e.g. %).
@@ -13,6 +20,11 @@ pub enum Measured {
 
 impl Measured {
     /// `Value(v)` for `Some(v)`, `NotRun(reason)` for `None`.
+    ///
+    /// ```
+    /// use report::Measured;
+    /// assert_eq!(Measured::from_option(Some(84.1), "unused"), Measured::Value(84.1));
+    /// ```
     pub fn from_option(v: Option<f64>, reason: &str) -> Self {
         match v {
             Some(v) => Measured::Value(v),

@@ -7,6 +7,13 @@ use crate::provenance::Provenance;
 use crate::table::Table;
 
 /// One piece of a section.
+///
+/// ```
+/// use report::{Block, Section};
+/// let mut s = Section::new("anchors", "Anchors");
+/// s.not_run("Anchors on the deadlock data", "no border point");
+/// assert!(matches!(&s.blocks[0], Block::NotRun { reason, .. } if reason == "no border point"));
+/// ```
 #[derive(Debug, Clone)]
 pub enum Block {
     /// A paragraph of plain text.
@@ -33,6 +40,14 @@ pub enum Block {
 
 /// A titled section with a stable anchor id. The builder methods append one block each and
 /// return `&mut Self` so that calls chain.
+///
+/// ```
+/// use report::{Block, Section};
+/// let mut s = Section::new("skope", "SkopeRules");
+/// s.paragraph("Positive = collision.").rules("Collision", vec![]);
+/// assert_eq!(s.blocks.len(), 2);
+/// assert!(matches!(&s.blocks[1], Block::Rules { rules, .. } if rules.is_empty()));
+/// ```
 #[derive(Debug, Clone)]
 pub struct Section {
     /// HTML anchor (`#<id>`) of the section; unique within a report.
@@ -45,6 +60,11 @@ pub struct Section {
 
 impl Section {
     /// An empty section.
+    ///
+    /// ```
+    /// let s = report::Section::new("regions", "Safety regions");
+    /// assert_eq!((s.id.as_str(), s.blocks.len()), ("regions", 0));
+    /// ```
     pub fn new(id: &str, title: &str) -> Self {
         Section {
             id: id.to_string(),

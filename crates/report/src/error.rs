@@ -1,4 +1,11 @@
 /// Errors of the report crate.
+///
+/// ```
+/// // A figure with no points is a data error, named after the figure.
+/// let err = report::plots::cloud_barcode("fig3", "Step 1000", "", &[], &[], 1.0, 0.0).unwrap_err();
+/// assert!(matches!(err, report::Error::Data { .. }));
+/// assert_eq!(err.to_string(), "barcode plot fig3: needs points and a positive finite cap");
+/// ```
 #[derive(Debug, thiserror::Error)]
 pub enum Error {
     /// plotters failed to draw a figure (the message names the figure).

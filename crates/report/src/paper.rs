@@ -8,6 +8,15 @@
 pub use crate::results::Method;
 
 /// ACC, F1, TPR, FPR, FNR, TNR in %, positive = the model's target class.
+///
+/// ```
+/// use report::paper::TABLE2;
+/// // The paper's rates are percentages: FNR = 100 − TPR and TNR = 100 − FPR, up to rounding.
+/// for row in TABLE2 {
+///     let r = row.rates;
+///     assert!((r.fnr + r.tpr - 100.0).abs() < 0.2 && (r.tnr + r.fpr - 100.0).abs() < 0.2);
+/// }
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Rates {
     /// Accuracy (TP+TN)/N.
@@ -29,6 +38,13 @@ pub const RATE_NAMES: [&str; 6] = ["ACC", "F1", "TPR", "FPR", "FNR", "TNR"];
 
 impl Rates {
     /// The six rates in the order of [`RATE_NAMES`].
+    ///
+    /// ```
+    /// use report::paper::{RATE_NAMES, Rates};
+    /// let r = Rates { acc: 1.0, f1: 2.0, tpr: 3.0, fpr: 4.0, fnr: 5.0, tnr: 6.0 };
+    /// assert_eq!(r.values(), [1.0, 2.0, 3.0, 4.0, 5.0, 6.0]);
+    /// assert_eq!(RATE_NAMES[r.values().iter().position(|&v| v == 3.0).unwrap()], "TPR");
+    /// ```
     pub fn values(&self) -> [f64; 6] {
         [self.acc, self.f1, self.tpr, self.fpr, self.fnr, self.tnr]
     }
@@ -36,6 +52,11 @@ impl Rates {
 
 /// Table 1 (`tab:comparisonSkrules`): SkopeRules, collision target, mean of the "collision" and
 /// "no collision" models' metrics (the LaTeX averages the two; see spec §5.4).
+///
+/// ```
+/// use report::paper::TABLE1;
+/// assert_eq!(TABLE1.map(|r| r.features), ["behaviour parameters", "topological"]);
+/// ```
 #[derive(Debug, Clone, Copy)]
 pub struct SkopeRow {
     /// Feature set ("behaviour parameters" or "topological").
@@ -82,6 +103,12 @@ pub const DEADLOCK_SKOPE: [(&str, f64); 4] =
     [("ACC", 88.6), ("F1", 89.0), ("TPR", 93.0), ("TNR", 84.0)];
 
 /// One safety-region row: features, method, ρ_ε as printed, rates in %.
+///
+/// ```
+/// use report::paper::{Method, TABLE2};
+/// let cp: Vec<_> = TABLE2.iter().filter(|r| r.method == Method::Cp).collect();
+/// assert_eq!(cp.len(), 2); // behaviour and topological
+/// ```
 #[derive(Debug, Clone, Copy)]
 pub struct RegionRow {
     /// Feature set ("behaviour parameters" or "topological").
@@ -215,6 +242,11 @@ pub const SKOPE_COUNTS: [(&str, &str, usize, u32, u32, u32, u32); 6] = [
 
 /// One Table 3 row: anchors' union, covering and error in % against the method's labels and the
 /// ground truth (covering = TP/(TP+FN), error = FP/(FP+TP), positive = +1).
+///
+/// ```
+/// use report::paper::{Method, TABLE3};
+/// assert!(TABLE3.iter().all(|r| matches!(r.method, Method::Ps | Method::Cp)));
+/// ```
 #[derive(Debug, Clone, Copy)]
 pub struct AnchorRow {
     /// Feature set ("behaviour parameters" or "topological").

@@ -3,6 +3,15 @@
 /// Segments ((x0, y0), (x1, y1)) of the level set `f = level` of `values`, sampled at
 /// `xs` × `ys` and stored row by row (`values[j * xs.len() + i]` = `f(xs[i], ys[j])`). Crossings are
 /// placed by linear interpolation along cell edges; a saddle cell gives two segments.
+///
+/// ```
+/// use report::plots::contour::level_segments;
+/// // f(x, y) = x on a 2 × 2 grid: the level 0.5 is the vertical segment x = 0.5.
+/// let segs = level_segments(&[0.0, 1.0], &[0.0, 1.0], &[0.0, 1.0, 0.0, 1.0], 0.5);
+/// assert_eq!(segs.len(), 1);
+/// let ((x0, _), (x1, _)) = segs[0];
+/// assert_eq!((x0, x1), (0.5, 0.5));
+/// ```
 pub fn level_segments(
     xs: &[f64],
     ys: &[f64],

@@ -4,6 +4,15 @@
 
 /// Density of `data` at each point of `grid`. Returns `None` if `data` has fewer than two values or
 /// zero variance (scipy raises a singular-matrix error there).
+///
+/// ```
+/// use report::plots::kde::gaussian_kde_scott;
+/// // Two points ±1: sample variance 2 (ddof 1), factor 2^(-1/5), so the density is symmetric about 0.
+/// let d = gaussian_kde_scott(&[-1.0, 1.0], &[-0.5, 0.0, 0.5]).unwrap();
+/// assert!((d[0] - d[2]).abs() < 1e-15);
+/// assert!(gaussian_kde_scott(&[1.0, 1.0], &[0.0]).is_none()); // zero variance
+/// assert!(gaussian_kde_scott(&[1.0], &[0.0]).is_none());
+/// ```
 pub fn gaussian_kde_scott(data: &[f64], grid: &[f64]) -> Option<Vec<f64>> {
     let n = data.len();
     if n < 2 {
@@ -31,6 +40,12 @@ pub fn gaussian_kde_scott(data: &[f64], grid: &[f64]) -> Option<Vec<f64>> {
 }
 
 /// `n` evenly spaced points from `lo` to `hi` inclusive.
+///
+/// ```
+/// use report::plots::kde::linspace;
+/// assert_eq!(linspace(0.0, 1.0, 5), [0.0, 0.25, 0.5, 0.75, 1.0]);
+/// assert_eq!(linspace(2.0, 3.0, 1), [2.0]);
+/// ```
 pub fn linspace(lo: f64, hi: f64, n: usize) -> Vec<f64> {
     match n {
         0 => Vec::new(),
