@@ -25,7 +25,7 @@ use std::path::{Path, PathBuf};
 
 mod manifest;
 mod merge;
-pub use manifest::{Manifest, ShardSpec};
+pub use manifest::{MANIFEST, Manifest, ShardSpec};
 pub use merge::merge_dirs;
 
 /// Top-level entries a run directory may hold (what `--force` may replace).
@@ -38,10 +38,7 @@ pub const RUN_DIR_ENTRIES: [&str; 6] = [
     "positions",
 ];
 
-/// Name of the manifest file inside an output directory.
-pub const MANIFEST: &str = "manifest.json";
 const CHUNKS: &str = "chunks";
-const FORMAT: &str = "toposafe-runs/1";
 
 /// SHA-256 of `bytes`, lower-case hex.
 ///

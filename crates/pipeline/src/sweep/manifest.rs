@@ -1,12 +1,15 @@
 //! The sweep's bookkeeping types: which block of seeds a shard takes ([`ShardSpec`]) and the
 //! manifest that describes a run directory ([`Manifest`]).
 
-use super::{FORMAT, MANIFEST};
 use crate::error::{Context, Error, Result};
 use serde::{Deserialize, Serialize};
 use std::fs;
 use std::ops::Range;
 use std::path::Path;
+
+/// Name of the manifest file inside an output directory.
+pub const MANIFEST: &str = "manifest.json";
+const FORMAT: &str = "toposafe-runs/1";
 
 /// Shard I of K, 1-based.
 ///
