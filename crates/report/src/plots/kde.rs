@@ -30,16 +30,8 @@ pub fn gaussian_kde_scott(data: &[f64], grid: &[f64]) -> Option<Vec<f64>> {
     )
 }
 
-/// `n` evenly spaced points from `lo` to `hi` inclusive.
-pub fn linspace(lo: f64, hi: f64, n: usize) -> Vec<f64> {
-    match n {
-        0 => Vec::new(),
-        1 => vec![lo],
-        _ => (0..n)
-            .map(|i| lo + (hi - lo) * i as f64 / (n - 1) as f64)
-            .collect(),
-    }
-}
+/// `n` evenly spaced points from `lo` to `hi` inclusive: the pipeline's figure-data grid.
+pub use pipeline::reproduce::figure_data::linspace;
 
 #[cfg(test)]
 mod tests {

@@ -234,8 +234,9 @@ fn median(v: &[f64]) -> f64 {
     }
 }
 
-/// `n` evenly spaced points from `lo` to `hi` inclusive.
-fn linspace(lo: f64, hi: f64, n: usize) -> Vec<f64> {
+/// `n` evenly spaced points from `lo` to `hi` inclusive (`lo + (hi - lo)·i/(n - 1)`; not numpy's
+/// step-then-multiply rounding). Shared with `report::plots::kde`.
+pub fn linspace(lo: f64, hi: f64, n: usize) -> Vec<f64> {
     match n {
         0 => Vec::new(),
         1 => vec![lo],

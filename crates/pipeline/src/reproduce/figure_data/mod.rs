@@ -13,7 +13,7 @@ use crate::results::{Method, MethodDef, Stage, Target, TargetDef};
 use serde::{Deserialize, Serialize};
 
 mod compute;
-pub use compute::{GRID, figure_data};
+pub use compute::{GRID, figure_data, linspace};
 
 /// The data of every figure of a reproduction, in report order.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
