@@ -5,8 +5,8 @@
 use super::error::{ConfigError, ConfigWarning, err};
 use super::scalars::Quantity::{AngularSpeed, Duration, Length, Speed, Tolerance};
 use super::scalars::{
-    boolean, describe, join, nonneg_f32, number, path_or_root, pos_f32, required_number, show,
-    show32, type_is, uint,
+    boolean, describe, join, nonneg_f32, number, path_or_root, pos_f32, required, required_number,
+    show, show32, type_is, uint,
 };
 use super::schema::{
     CrossConfig, ExperimentConfig, GroupConfig, HlConfig, KinematicsConfig, Param,
@@ -275,33 +275,12 @@ impl Parser {
         }
         let d = GroupConfig::default();
         let number: u32 = uint(m, path, "number", 0)?;
-        let kin = match m.get("kinematics") {
-            Some(k) => self.kinematics(k, &join(path, "kinematics"))?,
-            None => {
-                return Err(err(
-                    &join(path, "kinematics"),
-                    "missing (expected a 2WDiff kinematics)",
-                ));
-            }
-        };
-        let behavior = match m.get("behavior") {
-            Some(b) => self.behavior(b, &join(path, "behavior"))?,
-            None => {
-                return Err(err(
-                    &join(path, "behavior"),
-                    "missing (expected an HL behavior)",
-                ));
-            }
-        };
-        let range = match m.get("state_estimation") {
-            Some(s) => self.state_estimation(s, &join(path, "state_estimation"))?,
-            None => {
-                return Err(err(
-                    &join(path, "state_estimation"),
-                    "missing (expected a Bounded state estimation)",
-                ));
-            }
-        };
+        let (k, kp) = required(m, path, "kinematics", "a 2WDiff kinematics")?;
+        let kin = self.kinematics(k, &kp)?;
+        let (b, bp) = required(m, path, "behavior", "an HL behavior")?;
+        let behavior = self.behavior(b, &bp)?;
+        let (s, sp) = required(m, path, "state_estimation", "a Bounded state estimation")?;
+        let range = self.state_estimation(s, &sp)?;
         Ok(GroupConfig {
             number: number as usize,
             radius: nonneg_f32(m, path, "radius", d.radius, Length)?,

@@ -103,15 +103,27 @@ pub(super) fn number(v: &Value, path: &str) -> Result<f32, ConfigError> {
     Ok(f)
 }
 
+/// The value at required `key` with its joined path, or `missing (expected {what})` at that path.
+pub(super) fn required<'a>(
+    m: &'a Map<String, Value>,
+    path: &str,
+    key: &str,
+    what: &str,
+) -> Result<(&'a Value, String), ConfigError> {
+    let kp = join(path, key);
+    match m.get(key) {
+        Some(v) => Ok((v, kp)),
+        None => Err(err(&kp, format!("missing (expected {what})"))),
+    }
+}
+
 pub(super) fn required_number(
     m: &Map<String, Value>,
     path: &str,
     key: &str,
 ) -> Result<f32, ConfigError> {
-    let kp = join(path, key);
-    m.get(key)
-        .ok_or_else(|| err(&kp, "missing (expected a number)"))
-        .and_then(|v| number(v, &kp))
+    let (v, kp) = required(m, path, key, "a number")?;
+    number(v, &kp)
 }
 
 /// What an f32 key holds, for its range message.
