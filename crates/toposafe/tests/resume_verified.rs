@@ -4,6 +4,8 @@
 //! resuming with other output options is refused, naming them. Expected values: the same binary's
 //! uninterrupted run (the property is "an interruption or a damaged chunk changes nothing").
 
+mod common;
+use common::stored_chunks;
 use std::path::Path;
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
@@ -54,20 +56,7 @@ fn damaged_chunks_are_redone_and_other_options_refused() {
         .spawn()
         .unwrap();
     let t0 = Instant::now();
-    while std::fs::read_dir(out.join("chunks"))
-        .map(|d| {
-            d.filter(|e| {
-                e.as_ref()
-                    .unwrap()
-                    .path()
-                    .extension()
-                    .is_some_and(|x| x == "sha256")
-            })
-            .count()
-        })
-        .unwrap_or(0)
-        < 2
-    {
+    while stored_chunks(&out) < 2 {
         assert!(
             child.try_wait().unwrap().is_none(),
             "finished before two chunks were seen"

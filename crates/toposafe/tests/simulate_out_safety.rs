@@ -9,6 +9,8 @@
 //! nothing"; the rows themselves are checked against the paper in simulate_cli.rs), and the
 //! hand-made fixtures' own bytes.
 
+mod common;
+use common::stored_chunks;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Output, Stdio};
@@ -92,21 +94,6 @@ fn assert_same(a: &BTreeMap<PathBuf, Vec<u8>>, b: &BTreeMap<PathBuf, Vec<u8>>, w
     for (name, bytes) in a {
         assert!(b[name] == *bytes, "{what}: {} differs", name.display());
     }
-}
-
-fn stored_chunks(dir: &Path) -> usize {
-    std::fs::read_dir(dir.join("chunks"))
-        .map(|d| {
-            d.filter(|e| {
-                e.as_ref()
-                    .unwrap()
-                    .path()
-                    .extension()
-                    .is_some_and(|x| x == "sha256")
-            })
-            .count()
-        })
-        .unwrap_or(0)
 }
 
 /// Waits until `ready` holds while `child` runs (panics if it ends first or after 120 s).
