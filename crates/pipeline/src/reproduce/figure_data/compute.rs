@@ -234,8 +234,15 @@ fn median(v: &[f64]) -> f64 {
     }
 }
 
-/// `n` evenly spaced points from `lo` to `hi` inclusive.
-fn linspace(lo: f64, hi: f64, n: usize) -> Vec<f64> {
+/// `n` evenly spaced points from `lo` to `hi` inclusive (`lo + (hi - lo)·i/(n - 1)`; not numpy's
+/// step-then-multiply rounding). Shared with `report::plots::kde`.
+///
+/// ```
+/// use pipeline::reproduce::figure_data::linspace;
+/// assert_eq!(linspace(0.0, 1.0, 5), [0.0, 0.25, 0.5, 0.75, 1.0]);
+/// assert_eq!(linspace(2.0, 3.0, 1), [2.0]);
+/// ```
+pub fn linspace(lo: f64, hi: f64, n: usize) -> Vec<f64> {
     match n {
         0 => Vec::new(),
         1 => vec![lo],
