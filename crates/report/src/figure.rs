@@ -6,6 +6,18 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 
 /// A figure rendered as PNG and SVG from the same drawing code.
+///
+/// Every function in [`crate::plots`] returns one:
+///
+/// ```
+/// use report::plots::{Series, entropy_series};
+///
+/// let series = [Series { label: "run 0".into(), values: vec![0.5, 0.7] }];
+/// let fig = entropy_series("pe", "Entropy", "Two steps.", "PE (nats)", &series).unwrap();
+/// assert_eq!((fig.id.as_str(), fig.title.as_str()), ("pe", "Entropy"));
+/// assert!(fig.png.starts_with(b"\x89PNG"));
+/// assert!(fig.svg.contains("<svg"));
+/// ```
 #[derive(Debug, Clone)]
 pub struct Figure {
     /// File stem: `figures/<id>.png` and `figures/<id>.svg`.

@@ -16,6 +16,19 @@ struct CloudPlot<'a> {
 /// `points` in m (world frame); `finite_deaths` are the H0 death values (birth 0) in m; the one
 /// infinite bar is drawn capped at `infinite_cap` (the cloud's diameter, as the paper does);
 /// `entropy` is the persistent entropy shown in the title.
+///
+/// Errors if there are no points or the cap is not positive and finite.
+///
+/// ```
+/// use report::plots::cloud_barcode;
+///
+/// let points = [[0.0, 0.0], [1.0, 0.0], [0.0, 2.0]];
+/// let fig = cloud_barcode("cloud", "Step 0", "Three robots.", &points, &[1.0, 2.0], 3.0, 0.6).unwrap();
+/// assert_eq!((fig.width, fig.height), (1500, 560));
+/// assert!(fig.png.starts_with(b"\x89PNG") && fig.svg.contains("<svg"));
+/// assert!(cloud_barcode("cloud", "Step 0", "", &points, &[1.0], 0.0, 0.6).is_err());
+/// assert!(cloud_barcode("cloud", "Step 0", "", &[], &[], 1.0, 0.0).is_err());
+/// ```
 pub fn cloud_barcode(
     id: &str,
     title: &str,

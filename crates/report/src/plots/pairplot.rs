@@ -9,6 +9,23 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 
 /// Input of [`pair_plot`]: named feature columns (equal lengths) and the class of each row.
+///
+/// ```
+/// use report::plots::{PairPlot, pair_plot};
+///
+/// let (a, b) = ([0.1, 0.4, 0.2, 0.9, 0.8, 0.7], [1.0, 2.0, 1.5, 3.0, 2.5, 3.5]);
+/// let input = PairPlot {
+///     features: vec![("a (m)", &a[..]), ("b (s)", &b[..])],
+///     good: &[true, true, true, false, false, false],
+///     good_label: "safe",
+///     bad_label: "collision",
+///     max_points_per_class: 100,
+/// };
+/// let fig = pair_plot("pair", "Pairs", "Two features.", &input).unwrap();
+/// // 240 px per feature and panel row/column, plus margins.
+/// assert_eq!((fig.width, fig.height), (240 * 2 + 80, 240 * 2 + 110));
+/// assert!(fig.png.starts_with(b"\x89PNG") && fig.svg.contains("<svg"));
+/// ```
 pub struct PairPlot<'a> {
     /// (axis name with unit, one value per row); NaN and infinite values are left out.
     pub features: Vec<(&'a str, &'a [f64])>,
@@ -38,6 +55,23 @@ struct Prepared {
 const KDE_GRID: usize = 160;
 
 /// Draws the pair plot. Errors if the columns differ in length or a column has no finite value.
+///
+/// ```
+/// use report::plots::{PairPlot, pair_plot};
+///
+/// let (a, short) = ([0.1, 0.4, 0.9], [1.0, 2.0]);
+/// let mut input = PairPlot {
+///     features: vec![("a", &a[..])],
+///     good: &[true, false, true],
+///     good_label: "safe",
+///     bad_label: "collision",
+///     max_points_per_class: 10,
+/// };
+/// assert!(pair_plot("p", "P", "", &input).is_ok());
+/// // A column of another length is an error.
+/// input.features.push(("short", &short[..]));
+/// assert!(pair_plot("p", "P", "", &input).is_err());
+/// ```
 pub fn pair_plot(id: &str, title: &str, caption: &str, input: &PairPlot) -> Result<Figure, Error> {
     let n = input.good.len();
     let what = format!("pair plot {id}");

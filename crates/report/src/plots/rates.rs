@@ -7,6 +7,13 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 
 /// One outcome per run, e.g. ("collision", runs with ≥ 1 collision).
+///
+/// ```
+/// use report::plots::Outcome;
+///
+/// let o = Outcome { name: "collision", happened: &[true, false, false] };
+/// assert_eq!(o.happened.iter().filter(|h| **h).count(), 1);
+/// ```
 pub struct Outcome<'a> {
     /// Legend name.
     pub name: &'a str,
@@ -30,6 +37,21 @@ struct RatesPlot<'a> {
 
 /// Fraction of runs in each of `bins` equal-width bins of each parameter in which each outcome
 /// happened. Bins with no run are skipped.
+///
+/// ```
+/// use report::plots::{Outcome, rates_vs_params};
+///
+/// let sigma = [0.0, 0.1, 0.2, 0.3];
+/// let tau = [1.0, 2.0, 3.0, 4.0];
+/// let outcomes = [Outcome { name: "collision", happened: &[false, false, true, true] }];
+/// let params = [("σ", &sigma[..]), ("τ (s)", &tau[..])];
+/// let fig = rates_vs_params("rates", "Rates", "Two bins.", &params, &outcomes, 2).unwrap();
+/// // 420 px per parameter panel plus 40.
+/// assert_eq!((fig.width, fig.height), (2 * 420 + 40, 480));
+/// assert!(fig.png.starts_with(b"\x89PNG") && fig.svg.contains("<svg"));
+/// // Zero bins is an error.
+/// assert!(rates_vs_params("rates", "Rates", "", &params, &outcomes, 0).is_err());
+/// ```
 pub fn rates_vs_params(
     id: &str,
     title: &str,
@@ -95,6 +117,14 @@ fn finite_range(values: &[f64]) -> Option<(f64, f64)> {
 }
 
 /// One bin of [`binned_rates`].
+///
+/// ```
+/// use report::plots::{BinRate, binned_rates};
+///
+/// // One bin holding all three runs, one of which had the outcome.
+/// let bins = binned_rates(&[1.0, 2.0, 3.0], &[true, false, false], 1);
+/// assert_eq!(bins, vec![BinRate { centre: 2.0, rate: 1.0 / 3.0, runs: 3 }]);
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct BinRate {
     /// Bin centre, in the parameter's unit.

@@ -9,6 +9,13 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 
 /// One region boundary: S_ε = {x : score(x) > level}, drawn where the grid crosses `level`.
+///
+/// ```
+/// use report::plots::Boundary;
+///
+/// let b = Boundary { label: "CP, ε = 0.1".into(), level: 0.5 };
+/// assert_eq!(b.level, 0.5);
+/// ```
 pub struct Boundary {
     /// Legend name (e.g. "CP, ε = 0.1").
     pub label: String,
@@ -17,6 +24,14 @@ pub struct Boundary {
 }
 
 /// An anchor's box in the plane; `None` = unbounded on that side (drawn to the plot edge).
+///
+/// ```
+/// use report::plots::Rect;
+///
+/// // x ≤ 0.5, y unbounded below, y > 1.
+/// let r = Rect { label: "x ≤ 0.5 ∧ y > 1".into(), x: (None, Some(0.5)), y: (Some(1.0), None) };
+/// assert!(r.x.0.is_none() && r.y.1.is_none());
+/// ```
 pub struct Rect {
     /// Legend name (e.g. the anchor's rule).
     pub label: String,
@@ -27,6 +42,21 @@ pub struct Rect {
 }
 
 /// Input of [`region_plane`].
+///
+/// See [`region_plane`] for a full example; the score grid is stored row by row:
+///
+/// ```
+/// use report::plots::RegionPlane;
+///
+/// let (gx, gy) = ([0.0, 1.0, 2.0], [0.0, 1.0]);
+/// // score = x + 10·y, so the value at (grid_x[2], grid_y[1]) is 12.
+/// let score: Vec<f64> = gy.iter().flat_map(|y| gx.iter().map(move |x| x + 10.0 * y)).collect();
+/// let input = RegionPlane {
+///     x_name: "x", y_name: "y", grid_x: &gx, grid_y: &gy, score: &score,
+///     boundaries: vec![], points: &[], rects: vec![], max_points: 0,
+/// };
+/// assert_eq!(input.score[1 * input.grid_x.len() + 2], 12.0);
+/// ```
 pub struct RegionPlane<'a> {
     /// x axis label (feature name and unit).
     pub x_name: &'a str,
@@ -60,7 +90,32 @@ struct Prepared<'a> {
     shown: Vec<usize>,
 }
 
-/// Draws the plane.
+/// Draws the plane. Errors unless both grids have at least 2 values and `score` has
+/// `grid_x.len() * grid_y.len()` values.
+///
+/// ```
+/// use report::plots::{Boundary, Rect, RegionPlane, region_plane};
+///
+/// let (gx, gy) = ([0.0, 1.0, 2.0], [0.0, 1.0, 2.0]);
+/// let score: Vec<f64> = gy.iter().flat_map(|y| gx.iter().map(move |x| x + y)).collect();
+/// let mut input = RegionPlane {
+///     x_name: "x (m)",
+///     y_name: "y (m)",
+///     grid_x: &gx,
+///     grid_y: &gy,
+///     score: &score,
+///     boundaries: vec![Boundary { label: "x + y = 2".into(), level: 2.0 }],
+///     points: &[(0.5, 0.5, true), (1.5, 1.8, false)],
+///     rects: vec![Rect { label: "box".into(), x: (None, Some(1.0)), y: (None, Some(1.0)) }],
+///     max_points: 10,
+/// };
+/// let fig = region_plane("plane", "Regions", "One boundary.", &input).unwrap();
+/// assert_eq!((fig.width, fig.height), (1000, 860));
+/// assert!(fig.png.starts_with(b"\x89PNG") && fig.svg.contains("<svg"));
+/// // 9 grid points need 9 scores.
+/// input.score = &score[..8];
+/// assert!(region_plane("plane", "Regions", "", &input).is_err());
+/// ```
 pub fn region_plane(
     id: &str,
     title: &str,

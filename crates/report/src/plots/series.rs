@@ -7,6 +7,13 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 
 /// One line: a label (e.g. "run 12: collision (σ = 0.03)") and one value per recorded step.
+///
+/// ```
+/// use report::plots::Series;
+///
+/// let s = Series { label: "run 12: collision".into(), values: vec![1.0, f64::NAN, 1.1] };
+/// assert_eq!(s.values.iter().filter(|v| v.is_finite()).count(), 2);
+/// ```
 pub struct Series {
     /// Legend text.
     pub label: String,
