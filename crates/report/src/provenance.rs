@@ -7,6 +7,13 @@ pub use pipeline::results::StageTiming;
 
 /// The provenance block of a report (also written as `provenance.json`, and read back by
 /// [`crate::reproduction::rebuild`]; its numbers are exact, see `pipeline::exact`).
+///
+/// ```
+/// let run = report::RunInfo::now("toposafe reproduce".into(), serde_json::json!({"k": 1}), "seed 0".into(), 4);
+/// let p = report::Provenance::toposafe(&run, vec![]);
+/// assert_eq!((p.threads, p.seeds.as_str()), (4, "seed 0"));
+/// assert_eq!(p.config["k"], 1);
+/// ```
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct Provenance {
     /// Program name.
@@ -59,12 +66,25 @@ impl Provenance {
     }
 
     /// Pretty JSON.
+    ///
+    /// ```
+    /// let run = report::RunInfo::now("toposafe reproduce".into(), serde_json::Value::Null, String::new(), 2);
+    /// let json = report::Provenance::toposafe(&run, vec![]).to_json().unwrap();
+    /// let back: serde_json::Value = serde_json::from_str(&json).unwrap();
+    /// assert_eq!(back["tool"], "toposafe");
+    /// assert_eq!(back["threads"], 2);
+    /// ```
     pub fn to_json(&self) -> Result<String, serde_json::Error> {
         serde_json::to_string_pretty(self)
     }
 }
 
 /// How a run was started, for its [`Provenance`].
+///
+/// ```
+/// let run = report::RunInfo::now("toposafe reproduce".into(), serde_json::Value::Null, "seed 0".into(), 8);
+/// assert_eq!((run.command.as_str(), run.threads), ("toposafe reproduce", 8));
+/// ```
 #[derive(Debug, Clone)]
 pub struct RunInfo {
     /// The command line as invoked.

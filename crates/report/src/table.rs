@@ -3,6 +3,16 @@
 use crate::error::Error;
 
 /// One table cell.
+///
+/// ```
+/// use report::Cell;
+///
+/// assert_eq!(Cell::Int(42).display(), "42");
+/// assert_eq!(Cell::Empty.display(), "—");
+/// let cell = Cell::NotRunRef { key: 2, reason: "no data".into() };
+/// assert_eq!(cell.display(), "not run [2]");
+/// assert_eq!(cell.csv(), "not run: no data");
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub enum Cell {
     /// Free text.
@@ -34,16 +44,35 @@ pub enum Cell {
 
 impl Cell {
     /// Text cell.
+    ///
+    /// ```
+    /// assert_eq!(report::Cell::text("collision"), report::Cell::Text("collision".into()));
+    /// ```
     pub fn text(s: impl Into<String>) -> Self {
         Cell::Text(s.into())
     }
 
     /// Number cell with `decimals` shown.
+    ///
+    /// ```
+    /// use report::Cell;
+    ///
+    /// assert_eq!(Cell::num(0.5, 2), Cell::Num { value: 0.5, decimals: 2 });
+    /// ```
     pub fn num(value: f64, decimals: usize) -> Self {
         Cell::Num { value, decimals }
     }
 
     /// How the cell reads in HTML and Markdown.
+    ///
+    /// ```
+    /// use report::Cell;
+    ///
+    /// assert_eq!(Cell::num(83.72, 1).display(), "83.7");
+    /// assert_eq!(Cell::num(f64::NAN, 1).display(), "n/a");
+    /// assert_eq!(Cell::num(-0.001, 2).display(), "0.00"); // no "-0.00"
+    /// assert_eq!(Cell::NotRun("no data".into()).display(), "not run: no data");
+    /// ```
     pub fn display(&self) -> String {
         match self {
             Cell::Text(s) => s.clone(),
@@ -57,6 +86,14 @@ impl Cell {
 
     /// How the cell is written to CSV: numbers in full precision (shortest round-trip form),
     /// `"not run: <reason>"` for missing values, empty for [`Cell::Empty`].
+    ///
+    /// ```
+    /// use report::Cell;
+    ///
+    /// assert_eq!(Cell::num(0.123456789, 2).csv(), "0.123456789");
+    /// assert_eq!(Cell::Empty.csv(), "");
+    /// assert_eq!(Cell::text("a, b").csv(), "a, b"); // quoting is the writer's job
+    /// ```
     pub fn csv(&self) -> String {
         match self {
             Cell::Num { value, .. } => format!("{value}"),
@@ -82,6 +119,15 @@ fn format_num(value: f64, decimals: usize) -> String {
 }
 
 /// A table with a stable `id` (used as `tables/<id>.csv`), a title, columns, rows and notes.
+///
+/// ```
+/// use report::{Cell, Table};
+///
+/// let mut t = Table::new("t1", "Rules found", &["target", "rules"]);
+/// t.push(vec![Cell::text("collision"), Cell::Int(11)]).unwrap();
+/// t.note("Paper values from Table 1.");
+/// assert_eq!((t.rows.len(), t.notes.len()), (1, 1));
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct Table {
     /// File stem of `tables/<id>.csv` and the HTML anchor `#tab-<id>`; unique within a report.
@@ -98,6 +144,12 @@ pub struct Table {
 
 impl Table {
     /// An empty table with the given columns.
+    ///
+    /// ```
+    /// let t = report::Table::new("t2", "Accuracy", &["method", "accuracy (%)"]);
+    /// assert_eq!(t.columns, ["method", "accuracy (%)"]);
+    /// assert!(t.rows.is_empty() && t.notes.is_empty());
+    /// ```
     pub fn new(id: impl Into<String>, title: impl Into<String>, columns: &[&str]) -> Self {
         Table {
             id: id.into(),
@@ -109,6 +161,16 @@ impl Table {
     }
 
     /// Appends a row; it must have one cell per column.
+    ///
+    /// ```
+    /// use report::{Cell, Table};
+    ///
+    /// let mut t = Table::new("t", "T", &["a", "b"]);
+    /// assert!(t.push(vec![Cell::Int(1), Cell::Int(2)]).is_ok());
+    /// // One cell for two columns: an error, and the table is unchanged.
+    /// assert!(t.push(vec![Cell::Int(3)]).is_err());
+    /// assert_eq!(t.rows.len(), 1);
+    /// ```
     pub fn push(&mut self, row: Vec<Cell>) -> Result<(), Error> {
         if row.len() != self.columns.len() {
             return Err(Error::data(
@@ -125,11 +187,26 @@ impl Table {
     }
 
     /// Adds a footnote.
+    ///
+    /// ```
+    /// let mut t = report::Table::new("t", "T", &["a"]);
+    /// t.note("n/a: no run in the bin.");
+    /// assert_eq!(t.notes, ["n/a: no run in the bin."]);
+    /// ```
     pub fn note(&mut self, note: impl Into<String>) {
         self.notes.push(note.into());
     }
 
     /// The table as CSV (header + rows, RFC 4180 quoting).
+    ///
+    /// ```
+    /// use report::{Cell, Table};
+    ///
+    /// let mut t = Table::new("t", "T", &["name", "value", "n"]);
+    /// t.push(vec![Cell::text("a, b"), Cell::num(0.125, 1), Cell::Empty]).unwrap();
+    /// let csv = String::from_utf8(t.to_csv().unwrap()).unwrap();
+    /// assert_eq!(csv, "name,value,n\n\"a, b\",0.125,\n");
+    /// ```
     pub fn to_csv(&self) -> Result<Vec<u8>, Error> {
         let err = |e: csv::Error| Error::Csv {
             table: self.id.clone(),
