@@ -58,6 +58,11 @@ pub struct ComparisonTable {
 
 impl ComparisonTable {
     /// A comparison table with the given key columns.
+    ///
+    /// ```
+    /// let t = report::ComparisonTable::new("t1", "Table 1", &["target"]).finish();
+    /// assert_eq!(t.columns, ["target", "paper", "this run", "difference"]);
+    /// ```
     pub fn new(id: &str, title: &str, key_columns: &[&str]) -> Self {
         let mut columns: Vec<&str> = key_columns.to_vec();
         columns.extend(["paper", "this run", "difference"]);
@@ -69,7 +74,20 @@ impl ComparisonTable {
     }
 
     /// Adds one compared value. `paper = None` marks a value the paper does not give: the row is
-    /// labelled "ours (not in the paper)" and has no difference.
+    /// labelled "ours (not in the paper)" and has no difference. Panics unless there is one key
+    /// per key column.
+    ///
+    /// ```
+    /// use report::{ComparisonTable, Measured};
+    ///
+    /// let mut c = ComparisonTable::new("t", "T", &["metric"]);
+    /// c.row(&["rules"], None, Measured::Value(12.0), 0);
+    /// c.row(&["ACC"], Some(80.0), Measured::Value(79.5), 1);
+    /// let t = c.finish();
+    /// assert_eq!(t.rows[0][1].display(), "ours (not in the paper)");
+    /// assert_eq!(t.rows[0][3].display(), "—"); // no difference without a paper value
+    /// assert_eq!(t.rows[1][3].display(), "-0.5");
+    /// ```
     pub fn row(&mut self, keys: &[&str], paper: Option<f64>, ours: Measured, decimals: usize) {
         assert_eq!(keys.len(), self.keys, "one key per key column");
         let mut row: Vec<Cell> = keys.iter().map(|k| Cell::text(*k)).collect();
@@ -101,11 +119,30 @@ impl ComparisonTable {
     }
 
     /// Adds a footnote.
+    ///
+    /// ```
+    /// let mut c = report::ComparisonTable::new("t", "T", &["metric"]);
+    /// c.note("Paper values: Table 2.");
+    /// assert_eq!(c.finish().notes, ["Paper values: Table 2."]);
+    /// ```
     pub fn note(&mut self, note: impl Into<String>) {
         self.table.note(note);
     }
 
     /// The finished table (not-run reasons appended as footnotes).
+    ///
+    /// ```
+    /// use report::{ComparisonTable, Measured};
+    ///
+    /// let mut c = ComparisonTable::new("t", "T", &["metric"]);
+    /// c.note("First note.");
+    /// // The same reason twice gets one footnote.
+    /// c.row(&["ACC"], Some(80.0), Measured::NotRun("no SVM".into()), 1);
+    /// c.row(&["TPR"], Some(70.0), Measured::NotRun("no SVM".into()), 1);
+    /// let t = c.finish();
+    /// assert_eq!(t.notes, ["First note.", "[1] not run: no SVM"]);
+    /// assert_eq!(t.rows[1][2].display(), "not run [1]");
+    /// ```
     pub fn finish(mut self) -> Table {
         for (k, r) in self.reasons.iter().enumerate() {
             self.table.notes.push(format!("[{}] not run: {r}", k + 1));

@@ -74,24 +74,55 @@ impl Section {
     }
 
     /// Appends a [`Block::Paragraph`].
+    ///
+    /// ```
+    /// use report::{Block, Section};
+    /// let mut s = Section::new("s", "S");
+    /// s.paragraph("Positive = collision.");
+    /// assert!(matches!(&s.blocks[0], Block::Paragraph(p) if p == "Positive = collision."));
+    /// ```
     pub fn paragraph(&mut self, text: impl Into<String>) -> &mut Self {
         self.blocks.push(Block::Paragraph(text.into()));
         self
     }
 
     /// Appends a [`Block::Table`].
+    ///
+    /// ```
+    /// use report::{Block, Section};
+    /// let mut s = Section::new("s", "S");
+    /// s.table(report::Table::new("t1", "T", &["a"]));
+    /// assert!(matches!(&s.blocks[0], Block::Table(t) if t.id == "t1"));
+    /// ```
     pub fn table(&mut self, table: Table) -> &mut Self {
         self.blocks.push(Block::Table(table));
         self
     }
 
     /// Appends a [`Block::Figure`].
+    ///
+    /// ```
+    /// use report::plots::{Series, entropy_series};
+    /// use report::{Block, Section};
+    /// let series = [Series { label: "run 0".into(), values: vec![0.5, 0.7] }];
+    /// let fig = entropy_series("pe", "Entropy", "", "PE", &series).unwrap();
+    /// let mut s = Section::new("s", "S");
+    /// s.figure(fig);
+    /// assert!(matches!(&s.blocks[0], Block::Figure(f) if f.id == "pe"));
+    /// ```
     pub fn figure(&mut self, figure: Figure) -> &mut Self {
         self.blocks.push(Block::Figure(figure));
         self
     }
 
     /// Appends a [`Block::Rules`].
+    ///
+    /// ```
+    /// use report::{Block, Section};
+    /// let mut s = Section::new("s", "S");
+    /// s.rules("Collision", vec!["meanEntropy > 2.68".into()]);
+    /// assert!(matches!(&s.blocks[0], Block::Rules { rules, .. } if rules.len() == 1));
+    /// ```
     pub fn rules(&mut self, title: impl Into<String>, rules: Vec<String>) -> &mut Self {
         self.blocks.push(Block::Rules {
             title: title.into(),
@@ -101,6 +132,13 @@ impl Section {
     }
 
     /// Appends a [`Block::NotRun`].
+    ///
+    /// ```
+    /// use report::{Block, Section};
+    /// let mut s = Section::new("s", "S");
+    /// s.not_run("SVM", "no calibration point");
+    /// assert!(matches!(&s.blocks[0], Block::NotRun { what, .. } if what == "SVM"));
+    /// ```
     pub fn not_run(&mut self, what: impl Into<String>, reason: impl Into<String>) -> &mut Self {
         self.blocks.push(Block::NotRun {
             what: what.into(),
@@ -175,6 +213,21 @@ pub struct Report {
 
 impl Report {
     /// Every table of the report, in order.
+    ///
+    /// ```
+    /// use report::{Report, Section, Table};
+    /// # let provenance = report::Provenance::toposafe(
+    /// #     &report::RunInfo::now("doc".into(), serde_json::Value::Null, String::new(), 1),
+    /// #     vec![],
+    /// # );
+    /// let (mut a, mut b) = (Section::new("a", "A"), Section::new("b", "B"));
+    /// a.table(Table::new("t1", "T1", &["x"])).paragraph("text");
+    /// b.table(Table::new("t2", "T2", &["x"]));
+    /// let report = Report { title: "R".into(), summary: vec![], sections: vec![a, b], provenance };
+    /// let ids: Vec<&str> = report.tables().map(|t| t.id.as_str()).collect();
+    /// assert_eq!(ids, ["t1", "t2"]);
+    /// assert_eq!(report.figures().count(), 0);
+    /// ```
     pub fn tables(&self) -> impl Iterator<Item = &Table> {
         self.blocks().filter_map(|b| match b {
             Block::Table(t) => Some(t),
@@ -183,6 +236,20 @@ impl Report {
     }
 
     /// Every figure of the report, in order.
+    ///
+    /// ```
+    /// use report::plots::{Series, entropy_series};
+    /// use report::{Report, Section};
+    /// # let provenance = report::Provenance::toposafe(
+    /// #     &report::RunInfo::now("doc".into(), serde_json::Value::Null, String::new(), 1),
+    /// #     vec![],
+    /// # );
+    /// let series = [Series { label: "run 0".into(), values: vec![0.5, 0.7] }];
+    /// let mut s = Section::new("s", "S");
+    /// s.figure(entropy_series("pe", "Entropy", "", "PE", &series).unwrap());
+    /// let report = Report { title: "R".into(), summary: vec![], sections: vec![s], provenance };
+    /// assert_eq!(report.figures().map(|f| f.id.as_str()).collect::<Vec<_>>(), ["pe"]);
+    /// ```
     pub fn figures(&self) -> impl Iterator<Item = &Figure> {
         self.blocks().filter_map(|b| match b {
             Block::Figure(f) => Some(f),

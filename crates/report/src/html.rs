@@ -22,6 +22,17 @@ nav ul{columns:2;font-size:.9em}";
 
 impl Report {
     /// The self-contained HTML page (UTF-8; every text escaped; figures as embedded PNGs).
+    ///
+    /// ```
+    /// use report::Report;
+    /// # let provenance = report::Provenance::toposafe(
+    /// #     &report::RunInfo::now("doc".into(), serde_json::Value::Null, String::new(), 1),
+    /// #     vec![],
+    /// # );
+    /// let report = Report { title: "a < b".into(), summary: vec![], sections: vec![], provenance };
+    /// let html = report.to_html().unwrap();
+    /// assert!(html.contains("a &lt; b") && !html.contains("a < b"));
+    /// ```
     pub fn to_html(&self) -> Result<String, Error> {
         render(self)
     }

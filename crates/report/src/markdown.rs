@@ -8,6 +8,20 @@ use std::fmt::Write;
 
 impl Report {
     /// The Markdown page (figures linked as `figures/<id>.png`, tables as pipe tables).
+    ///
+    /// ```
+    /// use report::plots::{Series, entropy_series};
+    /// use report::{Report, Section};
+    /// # let provenance = report::Provenance::toposafe(
+    /// #     &report::RunInfo::now("doc".into(), serde_json::Value::Null, String::new(), 1),
+    /// #     vec![],
+    /// # );
+    /// let series = [Series { label: "run 0".into(), values: vec![0.5, 0.7] }];
+    /// let mut s = Section::new("s", "S");
+    /// s.figure(entropy_series("pe", "Entropy", "", "PE", &series).unwrap());
+    /// let report = Report { title: "R".into(), summary: vec![], sections: vec![s], provenance };
+    /// assert!(report.to_markdown().unwrap().contains("figures/pe.png"));
+    /// ```
     pub fn to_markdown(&self) -> Result<String, Error> {
         render(self)
     }

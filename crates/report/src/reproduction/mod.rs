@@ -20,6 +20,13 @@ pub use write::{
 
 /// A figure slot: its title and the figure, or why it was not drawn (not run by design, e.g. no
 /// SVM for want of calibration points, or failed, e.g. a drawing error).
+///
+/// ```
+/// use report::reproduction::FigureSlot;
+/// use report::results::Stage;
+/// let slot = FigureSlot { title: "SVM region".into(), figure: Stage::NotRun("no calibration point".into()) };
+/// assert!(slot.figure.missing().is_some_and(|why| !why.is_failed()));
+/// ```
 pub struct FigureSlot {
     /// The figure's title, also shown when it was not drawn.
     pub title: String,

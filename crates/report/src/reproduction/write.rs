@@ -40,6 +40,11 @@ pub const OWNED: [&str; 8] = [
 pub const TITLE: &str = "toposafe reproduce: Toscano-Duran et al. (XAI 2025), paper vs this run";
 
 /// What [`write()`] did.
+///
+/// ```
+/// let w = report::reproduction::Written { timings: vec![], unfinished: vec![] };
+/// assert!(!w.failed() && w.failed_stages().is_empty());
+/// ```
 #[derive(Debug, Clone)]
 pub struct Written {
     /// The stage timings with the "report" stage appended (its real wall time; the provenance
@@ -52,11 +57,32 @@ pub struct Written {
 
 impl Written {
     /// True when a stage failed: the report is incomplete.
+    ///
+    /// ```
+    /// use report::results::{Missing, Unfinished};
+    /// let w = report::reproduction::Written {
+    ///     timings: vec![],
+    ///     unfinished: vec![Unfinished { stage: "SVM".into(), why: Missing::Failed("diverged".into()) }],
+    /// };
+    /// assert!(w.failed());
+    /// ```
     pub fn failed(&self) -> bool {
         self.unfinished.iter().any(|u| u.why.is_failed())
     }
 
     /// The stages that failed, in report order.
+    ///
+    /// ```
+    /// use report::results::{Missing, Unfinished};
+    /// let w = report::reproduction::Written {
+    ///     timings: vec![],
+    ///     unfinished: vec![
+    ///         Unfinished { stage: "anchors".into(), why: Missing::NotRun("no border point".into()) },
+    ///         Unfinished { stage: "SVM".into(), why: Missing::Failed("diverged".into()) },
+    ///     ],
+    /// };
+    /// assert_eq!(w.failed_stages(), ["SVM"]); // not-run-by-design stages are not failures
+    /// ```
     pub fn failed_stages(&self) -> Vec<&str> {
         self.unfinished
             .iter()
@@ -112,7 +138,18 @@ impl Written {
     }
 }
 
-/// A reproduction's report as files, with what it did not produce.
+/// A reproduction's report as files, with what it did not produce. [`render`] has a full
+/// example; a `Rendered` is plain data:
+///
+/// ```
+/// use report::OutputFile;
+/// use report::reproduction::Rendered;
+/// let r = Rendered {
+///     files: vec![OutputFile { path: "report.html".into(), bytes: b"<html>".to_vec() }],
+///     unfinished: vec![],
+/// };
+/// assert_eq!(r.files.last().unwrap().path.to_str(), Some("report.html"));
+/// ```
 #[derive(Debug, Clone)]
 pub struct Rendered {
     /// `results.json`, `figure_data.json`, `tables/*.csv`, `figures/*.png|svg`,
