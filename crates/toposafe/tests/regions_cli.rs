@@ -1,26 +1,14 @@
 //! `toposafe regions` end to end. Expected paper numbers: specs/paper-pipeline.md §9 (the paper's
 //! notebook outputs) and the exported svm_params.json (the paper's pickles).
 
+mod common;
+use common::{paper, read};
 use std::fmt::Write as _;
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::path::PathBuf;
+use std::process::Output;
 
 fn toposafe(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_toposafe"))
-        .arg("regions")
-        .args(args)
-        .output()
-        .expect("run toposafe")
-}
-
-fn paper(rel: &str) -> String {
-    testkit::reference(&format!("paper-data/{rel}"))
-        .display()
-        .to_string()
-}
-
-fn read(path: &Path) -> String {
-    std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+    common::toposafe_sub(&["regions"], args)
 }
 
 /// A synthetic runs.csv in toposafe's format: `n` runs whose collisions depend on the entropy mean.

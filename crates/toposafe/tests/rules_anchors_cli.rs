@@ -3,6 +3,8 @@
 //! and, where the paper's own files were wrong (collision PS labels were CP labels), the counts
 //! recomputed independently in this file from the split CSVs.
 
+mod common;
+use common::{paper, read};
 use std::collections::BTreeSet;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
@@ -14,16 +16,6 @@ fn toposafe(args: &[&str], threads: Option<&str>) -> Output {
         cmd.env("RAYON_NUM_THREADS", t);
     }
     cmd.output().expect("run toposafe")
-}
-
-fn paper(rel: &str) -> String {
-    testkit::reference(&format!("paper-data/{rel}"))
-        .display()
-        .to_string()
-}
-
-fn read(path: &Path) -> String {
-    std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
 }
 
 /// `toposafe rules anchors --compat paper` on experiment `exp` with the paper's SVM.

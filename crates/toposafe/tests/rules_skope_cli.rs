@@ -2,15 +2,12 @@
 //! the paper's shipped SkopeRules rule files and the notebook confusion matrices
 //! (specs/paper-pipeline.md §5.3-5.4).
 
+mod common;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::process::Output;
 
 fn toposafe(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_toposafe"))
-        .args(["rules", "skope"])
-        .args(args)
-        .output()
-        .expect("run toposafe")
+    common::toposafe_sub(&["rules", "skope"], args)
 }
 
 /// The workspace root from this crate's manifest dir (robust to a testkit built elsewhere).

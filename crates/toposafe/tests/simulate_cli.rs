@@ -3,15 +3,10 @@
 //! navground 0.2.2 position fixture, determinism across thread counts and batches, positions
 //! formats, and bad input (exit 2, key path in the message, no output directory).
 
+mod common;
+use common::toposafe;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
-
-fn toposafe(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_toposafe"))
-        .args(args)
-        .output()
-        .expect("run toposafe")
-}
+use std::process::Output;
 
 fn ok(args: &[&str]) -> Output {
     let o = toposafe(args);

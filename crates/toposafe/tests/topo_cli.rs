@@ -2,21 +2,10 @@
 //! (`scripts/gudhi_ref.py`, venv `peers`) and the paper's fixtures, and a table of bad inputs
 //! (exit code 2, one line naming file/line/column, no output written, no panic).
 
+mod common;
+use common::{toposafe, write};
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
-
-fn toposafe(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_toposafe"))
-        .args(args)
-        .output()
-        .expect("run toposafe")
-}
-
-fn write(dir: &Path, name: &str, bytes: &[u8]) -> PathBuf {
-    let p = dir.join(name);
-    std::fs::write(&p, bytes).unwrap();
-    p
-}
+use std::process::Output;
 
 fn fixture(name: &str) -> PathBuf {
     testkit::reference(&format!("paper-data/fixtures/{name}"))

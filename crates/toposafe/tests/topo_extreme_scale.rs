@@ -3,21 +3,9 @@
 //! output, and the same entropies as the same shapes at scale 1 (persistent entropy only depends
 //! on the ratios of the bar lengths; scaling by a power of two is exact in binary).
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
-
-fn toposafe(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_toposafe"))
-        .args(args)
-        .output()
-        .expect("run toposafe")
-}
-
-fn write(dir: &Path, name: &str, bytes: &[u8]) -> PathBuf {
-    let p = dir.join(name);
-    std::fs::write(&p, bytes).unwrap();
-    p
-}
+mod common;
+use common::{toposafe, write};
+use std::process::Output;
 
 fn ok_stdout(o: &Output) -> String {
     assert_eq!(

@@ -1,7 +1,8 @@
 //! Helpers shared by the toposafe CLI test binaries (each one uses `mod common;`).
 #![allow(dead_code)]
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
 
 /// How many chunks of the run directory `dir` carry their checksum (`chunks/*.sha256`).
 pub fn stored_chunks(dir: &Path) -> usize {
@@ -17,4 +18,37 @@ pub fn stored_chunks(dir: &Path) -> usize {
             .count()
         })
         .unwrap_or(0)
+}
+
+/// Runs the built `toposafe` binary with `args` and captures its output.
+pub fn toposafe(args: &[&str]) -> Output {
+    toposafe_sub(&[], args)
+}
+
+/// Runs `toposafe <sub…> <args…>` (e.g. `sub = ["rules", "skope"]`) and captures its output.
+pub fn toposafe_sub(sub: &[&str], args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_toposafe"))
+        .args(sub)
+        .args(args)
+        .output()
+        .expect("run toposafe")
+}
+
+/// Writes `bytes` to `dir/name` and returns that path.
+pub fn write(dir: &Path, name: &str, bytes: &[u8]) -> PathBuf {
+    let p = dir.join(name);
+    std::fs::write(&p, bytes).unwrap();
+    p
+}
+
+/// The path of `reference/paper-data/<rel>` as a string argument.
+pub fn paper(rel: &str) -> String {
+    testkit::reference(&format!("paper-data/{rel}"))
+        .display()
+        .to_string()
+}
+
+/// The text of `path`, panicking with the path on failure.
+pub fn read(path: &Path) -> String {
+    std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
 }
