@@ -4,6 +4,8 @@
 //! `--force` refuses a folder holding a file toposafe did not write, naming it. Expected values:
 //! the file is still there with its contents (a hand-made fixture).
 
+mod common;
+use common::assert_one_line_error;
 use std::process::Command;
 
 fn toposafe(cwd: &std::path::Path, args: &[&str]) -> std::process::Output {
@@ -34,15 +36,7 @@ fn simulate_and_merge_refuse_the_working_directory() {
         let mut a = sim.to_vec();
         a.push(out);
         let o = toposafe(&d, &a);
-        assert_eq!(
-            o.status.code(),
-            Some(2),
-            "{out}: {}",
-            String::from_utf8_lossy(&o.stderr)
-        );
-        let e = String::from_utf8_lossy(&o.stderr);
-        assert!(e.contains("working directory"), "{e}");
-        assert_eq!(e.trim().lines().count(), 1, "one line: {e}");
+        assert_one_line_error(&o, &["working directory"]);
     }
     let o = toposafe(&d, &["merge", "x", "--out", ".", "--force"]);
     assert_eq!(o.status.code(), Some(2));

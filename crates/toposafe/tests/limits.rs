@@ -4,6 +4,8 @@
 //! written. Expected values: the exit code and message shape (the estimate itself is
 //! `pipeline::limits::sweep_bytes`, documented there).
 
+mod common;
+use common::assert_bad_input;
 use std::process::Command;
 
 fn simulate(dir: &std::path::Path, args: &[&str]) -> std::process::Output {
@@ -14,17 +16,6 @@ fn simulate(dir: &std::path::Path, args: &[&str]) -> std::process::Output {
         .arg(dir.join("out"))
         .output()
         .unwrap()
-}
-
-fn assert_refused(dir: &std::path::Path, o: &std::process::Output, what: &str) {
-    let e = String::from_utf8_lossy(&o.stderr);
-    assert_eq!(o.status.code(), Some(2), "{what}: {e}");
-    assert!(
-        e.starts_with("error: ") && e.contains("GiB of memory"),
-        "{what}: {e}"
-    );
-    assert_eq!(e.trim().lines().count(), 1, "{what}: {e}");
-    assert!(!dir.join("out").exists(), "{what}: nothing written");
 }
 
 #[test]
@@ -43,7 +34,7 @@ fn huge_sweeps_are_refused_with_an_estimate() {
             "1",
         ],
     );
-    assert_refused(&dir, &o, "steps");
+    assert_bad_input(&o, &["GiB of memory"], &dir.join("out"));
     let o = simulate(
         &dir,
         &[
@@ -55,7 +46,7 @@ fn huge_sweeps_are_refused_with_an_estimate() {
             "5",
         ],
     );
-    assert_refused(&dir, &o, "runs");
+    assert_bad_input(&o, &["GiB of memory"], &dir.join("out"));
     let cfg = dir.join("many.yaml");
     let yaml = navsim::config::COLLISION_YAML.replacen("number: 20", "number: 4294967295", 1);
     assert_ne!(yaml, navsim::config::COLLISION_YAML);
@@ -71,7 +62,7 @@ fn huge_sweeps_are_refused_with_an_estimate() {
             "5",
         ],
     );
-    assert_refused(&dir, &o, "agents");
+    assert_bad_input(&o, &["GiB of memory"], &dir.join("out"));
 }
 
 #[test]
@@ -90,7 +81,5 @@ fn absurd_thread_counts_are_refused() {
             "100000",
         ],
     );
-    assert_eq!(o.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&o.stderr).contains("--threads 100000"));
-    assert!(!dir.join("out").exists());
+    assert_bad_input(&o, &["--threads 100000"], &dir.join("out"));
 }

@@ -4,7 +4,7 @@
 //! recomputed independently in this file from the split CSVs.
 
 mod common;
-use common::{paper, read};
+use common::{assert_bad_input, paper, read};
 use std::collections::BTreeSet;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
@@ -255,19 +255,6 @@ fn compliant_rule_on_the_deadlock_data() {
     assert_eq!(tp + fp + tn + fn_, 1000);
 }
 
-fn fails_with(out: &Output, needle: &str, dir: &Path) {
-    assert_eq!(
-        out.status.code(),
-        Some(2),
-        "stderr: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert!(err.contains(needle), "stderr: {err}");
-    assert_eq!(err.lines().count(), 1, "one line: {err}");
-    assert!(!dir.exists(), "no output on bad input");
-}
-
 // Bad input: no point near the border, rules naming a feature the data lacks, empty data.
 #[test]
 fn bad_input_exits_2_without_output() {
@@ -281,7 +268,11 @@ fn bad_input_exits_2_without_output() {
         &["--border", "1e-12"],
         None,
     );
-    fails_with(&o, "no point labelled +1 by the region lies within", &out);
+    assert_bad_input(
+        &o,
+        &["no point labelled +1 by the region lies within"],
+        &out,
+    );
 
     let bogus = tmp.join("bogus.json");
     std::fs::write(
@@ -309,7 +300,7 @@ fn bad_input_exits_2_without_output() {
         ],
         None,
     );
-    fails_with(&o, "unknown feature `foo`", &out);
+    assert_bad_input(&o, &["unknown feature `foo`"], &out);
 
     let empty: PathBuf = tmp.join("empty.csv");
     std::fs::write(
@@ -328,11 +319,5 @@ fn bad_input_exits_2_without_output() {
         ],
         None,
     );
-    assert_eq!(
-        o.status.code(),
-        Some(2),
-        "stderr: {}",
-        String::from_utf8_lossy(&o.stderr)
-    );
-    assert!(!out.exists());
+    assert_bad_input(&o, &[], &out);
 }

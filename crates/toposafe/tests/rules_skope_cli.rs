@@ -3,6 +3,7 @@
 //! (specs/paper-pipeline.md §5.3-5.4).
 
 mod common;
+use common::assert_bad_input;
 use std::path::{Path, PathBuf};
 use std::process::Output;
 
@@ -180,14 +181,7 @@ fn unknown_feature_in_rules_is_bad_input() {
         exp("skope/skope_rules_noncollisions.csv"),
     ]);
     let o = run(args);
-    assert_eq!(o.status.code(), Some(2));
-    let err = String::from_utf8_lossy(&o.stderr);
-    assert!(
-        err.contains("bad.txt:2") && err.contains("unknown feature `speed`"),
-        "{err}"
-    );
-    assert_eq!(err.trim().lines().count(), 1, "{err}");
-    assert!(!out.exists());
+    assert_bad_input(&o, &["bad.txt:2", "unknown feature `speed`"], &out);
 }
 
 /// A dataset without rows and a rule file without rules are bad input (exit 2, no output).
@@ -211,13 +205,7 @@ fn empty_inputs_are_bad_input() {
         "--out",
         out.to_str().unwrap(),
     ]);
-    assert_eq!(
-        o.status.code(),
-        Some(2),
-        "{}",
-        String::from_utf8_lossy(&o.stderr)
-    );
-    assert!(!out.exists());
+    assert_bad_input(&o, &[], &out);
 
     let empty = dir.join("empty.txt");
     std::fs::write(&empty, "# nothing\n\n").unwrap();
@@ -229,7 +217,5 @@ fn empty_inputs_are_bad_input() {
         empty.display().to_string(),
     ]);
     let o = run(args);
-    assert_eq!(o.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&o.stderr).contains("no rules"));
-    assert!(!out.exists());
+    assert_bad_input(&o, &["no rules"], &out);
 }

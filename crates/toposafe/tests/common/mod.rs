@@ -52,3 +52,26 @@ pub fn paper(rel: &str) -> String {
 pub fn read(path: &Path) -> String {
     std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
 }
+
+/// Bad input without the output check: exit code 2 and stderr one `error: ` line naming every
+/// one of `needles`.
+pub fn assert_one_line_error(o: &Output, needles: &[&str]) {
+    let e = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "exit 2 expected; stderr: {e}");
+    assert!(e.starts_with("error: "), "an `error: ` line: {e}");
+    for n in needles {
+        assert!(e.contains(n), "stderr names {n:?}: {e}");
+    }
+    assert_eq!(e.lines().count(), 1, "one line: {e}");
+}
+
+/// Bad input: exit code 2, stderr one `error: ` line naming every one of `needles`, and no
+/// `--out` folder `out` written.
+pub fn assert_bad_input(o: &Output, needles: &[&str], out: &Path) {
+    assert_one_line_error(o, needles);
+    assert!(
+        !out.exists(),
+        "no output on bad input: {} exists",
+        out.display()
+    );
+}
