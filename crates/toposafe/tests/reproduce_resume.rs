@@ -4,9 +4,11 @@
 //! uninterrupted run of the same binary (the property under test is "interruption changes
 //! nothing"; the tables' agreement with the paper is checked by `reproduce_published.rs`).
 
+mod common;
+use common::wait_for_every;
 use std::path::Path;
 use std::process::{Command, Stdio};
-use std::time::{Duration, Instant};
+use std::time::Duration;
 
 const ARGS: [&str; 5] = ["reproduce", "--runs", "200", "--threads", "2"];
 
@@ -54,23 +56,12 @@ fn killed_then_rerun_gives_the_uninterrupted_tables() {
         .spawn()
         .expect("spawn");
     // Kill once the first chunk of the collision runs is on disk (or the deadlock runs started).
-    let t0 = Instant::now();
     let progress = || {
         let chunks = staging.join("data/collision/chunks");
         std::fs::read_dir(&chunks).is_ok_and(|mut d| d.next().is_some())
             || staging.join("data/deadlock").exists()
     };
-    while !progress() {
-        assert!(
-            child.try_wait().unwrap().is_none(),
-            "the run ended before it could be interrupted"
-        );
-        assert!(
-            t0.elapsed() < Duration::from_secs(120),
-            "no progress in 120 s"
-        );
-        std::thread::sleep(Duration::from_millis(20));
-    }
+    wait_for_every(&mut child, "progress", Duration::from_millis(20), progress);
     child.kill().unwrap(); // SIGKILL
     child.wait().unwrap();
     assert!(!out.exists(), "no output folder after the kill");

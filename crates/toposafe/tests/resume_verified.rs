@@ -5,10 +5,9 @@
 //! uninterrupted run (the property is "an interruption or a damaged chunk changes nothing").
 
 mod common;
-use common::stored_chunks;
+use common::{stored_chunks, wait_for};
 use std::path::Path;
 use std::process::{Command, Stdio};
-use std::time::{Duration, Instant};
 
 const ARGS: [&str; 9] = [
     "simulate",
@@ -55,15 +54,9 @@ fn damaged_chunks_are_redone_and_other_options_refused() {
         .stderr(Stdio::null())
         .spawn()
         .unwrap();
-    let t0 = Instant::now();
-    while stored_chunks(&out) < 2 {
-        assert!(
-            child.try_wait().unwrap().is_none(),
-            "finished before two chunks were seen"
-        );
-        assert!(t0.elapsed() < Duration::from_secs(120));
-        std::thread::sleep(Duration::from_millis(5));
-    }
+    wait_for(&mut child, "two chunks were seen", || {
+        stored_chunks(&out) >= 2
+    });
     child.kill().unwrap();
     child.wait().unwrap();
     let c = chunks(&out);

@@ -10,7 +10,7 @@
 //! hand-made fixtures' own bytes.
 
 mod common;
-use common::stored_chunks;
+use common::{stored_chunks, wait_for};
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Output, Stdio};
@@ -93,22 +93,6 @@ fn assert_same(a: &BTreeMap<PathBuf, Vec<u8>>, b: &BTreeMap<PathBuf, Vec<u8>>, w
     assert_eq!(names(a), names(b), "{what}: other files");
     for (name, bytes) in a {
         assert!(b[name] == *bytes, "{what}: {} differs", name.display());
-    }
-}
-
-/// Waits until `ready` holds while `child` runs (panics if it ends first or after 120 s).
-fn wait_for(child: &mut Child, what: &str, ready: impl Fn() -> bool) {
-    let t0 = Instant::now();
-    while !ready() {
-        assert!(
-            child.try_wait().unwrap().is_none(),
-            "the run ended before {what}"
-        );
-        assert!(
-            t0.elapsed() < Duration::from_secs(120),
-            "no {what} in 120 s"
-        );
-        std::thread::sleep(Duration::from_millis(5));
     }
 }
 

@@ -2,7 +2,8 @@
 #![allow(dead_code)]
 
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::process::{Child, Command, Output};
+use std::time::{Duration, Instant};
 
 /// How many chunks of the run directory `dir` carry their checksum (`chunks/*.sha256`).
 pub fn stored_chunks(dir: &Path) -> usize {
@@ -74,4 +75,26 @@ pub fn assert_bad_input(o: &Output, needles: &[&str], out: &Path) {
         "no output on bad input: {} exists",
         out.display()
     );
+}
+
+/// Waits until `ready` holds while `child` runs (panics if it ends first or after 120 s).
+pub fn wait_for(child: &mut Child, what: &str, ready: impl Fn() -> bool) {
+    wait_for_every(child, what, Duration::from_millis(5), ready);
+}
+
+/// [`wait_for`], checking `ready` every `every` (a test that kills the child as soon as `ready`
+/// holds depends on this interval for how far the child got).
+pub fn wait_for_every(child: &mut Child, what: &str, every: Duration, ready: impl Fn() -> bool) {
+    let t0 = Instant::now();
+    while !ready() {
+        assert!(
+            child.try_wait().unwrap().is_none(),
+            "the run ended before {what}"
+        );
+        assert!(
+            t0.elapsed() < Duration::from_secs(120),
+            "no {what} in 120 s"
+        );
+        std::thread::sleep(every);
+    }
 }
