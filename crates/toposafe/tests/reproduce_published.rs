@@ -8,7 +8,9 @@
 use std::path::Path;
 use std::process::Command;
 
+mod common;
 mod rebuild_check;
+use common::assert_no_staging_left;
 
 /// Rows of a CSV written by the report (header + rows, no quoted commas in the checked columns).
 fn csv_rows(path: &Path) -> Vec<std::collections::HashMap<String, String>> {
@@ -139,12 +141,7 @@ fn published_compat_paper_reproduces_the_paper() {
     rebuild_check::assert_rebuilds(&out);
 
     // Nothing is left behind next to the output.
-    let leftovers: Vec<_> = std::fs::read_dir(&dir)
-        .unwrap()
-        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
-        .filter(|n| n.contains("partial"))
-        .collect();
-    assert!(leftovers.is_empty(), "{leftovers:?}");
+    assert_no_staging_left(&dir, "reproduce");
 
     // The report in a real browser: no errors, every figure decoded; screenshot kept.
     let shot = dir.join("screenshot.png");

@@ -4,7 +4,7 @@
 //! formats, and bad input (exit 2, key path in the message, no output directory).
 
 mod common;
-use common::toposafe;
+use common::{assert_no_staging_left, toposafe};
 use std::path::{Path, PathBuf};
 use std::process::Output;
 
@@ -426,12 +426,7 @@ fn bad_input_table() {
             assert!(err.contains(n), "{name}: `{n}` missing in: {err}");
         }
         assert!(!out.exists(), "{name}: output directory written");
-        let siblings: Vec<_> = std::fs::read_dir(&dir)
-            .unwrap()
-            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
-            .filter(|n| n.contains("partial"))
-            .collect();
-        assert!(siblings.is_empty(), "{name}: staging left: {siblings:?}");
+        assert_no_staging_left(&dir, name);
     }
     let o = toposafe(&[
         "simulate",

@@ -98,3 +98,13 @@ pub fn wait_for_every(child: &mut Child, what: &str, every: Duration, ready: imp
         std::thread::sleep(every);
     }
 }
+
+/// No `*partial*` staging folder is left in `dir` (beside an output); `what` labels the failure.
+pub fn assert_no_staging_left(dir: &Path, what: &str) {
+    let leftovers: Vec<_> = std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .filter(|n| n.contains("partial"))
+        .collect();
+    assert!(leftovers.is_empty(), "{what}: staging left: {leftovers:?}");
+}
