@@ -55,11 +55,14 @@ fn killed_then_rerun_gives_the_uninterrupted_tables() {
         .stderr(Stdio::null())
         .spawn()
         .expect("spawn");
-    // Kill once the first chunk of the collision runs is on disk (or the deadlock runs started).
+    // Kill once the first chunk of the collision runs is stored with its checksum (or the
+    // deadlock runs started), so that the rerun has verified work to resume from.
     let progress = || {
         let chunks = staging.join("data/collision/chunks");
-        std::fs::read_dir(&chunks).is_ok_and(|mut d| d.next().is_some())
-            || staging.join("data/deadlock").exists()
+        std::fs::read_dir(&chunks).is_ok_and(|d| {
+            d.flatten()
+                .any(|e| e.file_name().to_string_lossy().ends_with(".sha256"))
+        }) || staging.join("data/deadlock").exists()
     };
     wait_for_every(&mut child, "progress", Duration::from_millis(20), progress);
     child.kill().unwrap(); // SIGKILL
