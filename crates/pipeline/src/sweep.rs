@@ -56,6 +56,30 @@ pub fn sha256_hex(bytes: &[u8]) -> String {
         .collect()
 }
 
+/// The bytes of `dir/runs.csv` when `manifest` (that directory's) is complete and records their
+/// SHA-256, i.e. a finished run that can be reused as it is; `None` otherwise.
+///
+/// ```
+/// use pipeline::sweep::{Manifest, ShardSpec, sha256_hex, verified_runs_csv};
+/// let dir = tempfile::tempdir().unwrap();
+/// let text = b"seed\n0\n";
+/// std::fs::write(dir.path().join("runs.csv"), text).unwrap();
+/// let mut m = Manifest::new("cfg".into(), 0, 1, ShardSpec::WHOLE);
+/// assert!(verified_runs_csv(dir.path(), &m).is_none()); // not complete
+/// m.complete = true;
+/// m.runs_csv_sha256 = Some(sha256_hex(text));
+/// assert_eq!(verified_runs_csv(dir.path(), &m).unwrap(), text);
+/// std::fs::write(dir.path().join("runs.csv"), b"seed\n1\n").unwrap(); // edited
+/// assert!(verified_runs_csv(dir.path(), &m).is_none());
+/// ```
+pub fn verified_runs_csv(dir: &Path, manifest: &Manifest) -> Option<Vec<u8>> {
+    if !manifest.complete {
+        return None;
+    }
+    let bytes = fs::read(dir.join("runs.csv")).ok()?;
+    (manifest.runs_csv_sha256.as_deref() == Some(sha256_hex(&bytes).as_str())).then_some(bytes)
+}
+
 /// A run directory opened for writing by [`open_run_dir`], with the lock of its `--out` (see
 /// [`crate::outdir::Lock`]): either `--out` itself (a new run, or an interrupted one resumed in
 /// place), or, for `--force` on an existing `--out`, its staging folder, which replaces it only
@@ -307,11 +331,9 @@ fn resume_staged(
     if !found.complete {
         return read_chunks(dir, &wanted.seeds(), redo);
     }
-    let csv_path = dir.join("runs.csv");
-    let text = fs::read_to_string(&csv_path).unwrap_or_default();
-    if found.runs_csv_sha256.as_deref() != Some(sha256_hex(text.as_bytes()).as_str()) {
+    let Some(text) = verified_runs_csv(dir, &found).and_then(|b| String::from_utf8(b).ok()) else {
         return create_run_dir(dir, wanted);
-    }
+    };
     let mut rows = BTreeMap::new();
     for line in text.lines().skip(1) {
         let seed = line.split(',').next().and_then(|s| s.parse().ok());

@@ -149,33 +149,35 @@ pub fn simulate_all(st: &mut Stages, compat: Compat, runs: u32, staging: &Path) 
             // its recorded checksum, continues an incomplete one from its verified chunks, and
             // redoes (beside it) a complete one that fails the check.
             let runs_csv = dir.join("runs.csv");
-            let complete = crate::sweep::Manifest::load(&dir)
-                .ok()
-                .flatten()
-                .filter(|m| m.complete);
-            let verified = complete.as_ref().is_some_and(|m| {
-                std::fs::read(&runs_csv).ok().is_some_and(|b| {
-                    m.runs_csv_sha256.as_deref() == Some(crate::sweep::sha256_hex(&b).as_str())
-                })
-            });
-            if verified {
-                pb.note(&format!(
-                    "{}: complete and verified; reused",
-                    runs_csv.display()
-                ));
-            } else {
-                let req = SweepRequest {
-                    experiment: &experiment,
-                    semantics: sem,
-                    shard: ShardSpec::WHOLE,
-                    out: &dir,
-                    force: complete.is_some(),
-                    positions: None,
-                };
-                run_sweep(&req, &Forward(pb))?;
-            }
+            let manifest = crate::sweep::Manifest::load(&dir).ok().flatten();
+            let bytes = match manifest
+                .as_ref()
+                .and_then(|m| crate::sweep::verified_runs_csv(&dir, m))
+            {
+                Some(bytes) => {
+                    pb.note(&format!(
+                        "{}: complete and verified; reused",
+                        runs_csv.display()
+                    ));
+                    bytes
+                }
+                None => {
+                    let req = SweepRequest {
+                        experiment: &experiment,
+                        semantics: sem,
+                        shard: ShardSpec::WHOLE,
+                        out: &dir,
+                        force: manifest.is_some_and(|m| m.complete),
+                        positions: None,
+                    };
+                    run_sweep(&req, &Forward(pb))?;
+                    std::fs::read(&runs_csv)
+                        .with_context(|| format!("reading back {}", runs_csv.display()))?
+                }
+            };
             Ok(std::sync::Arc::new(
-                Dataset::load(&dir.join("runs.csv")).context("reading back the runs table")?,
+                Dataset::from_reader(&runs_csv, bytes.as_slice())
+                    .context("reading back the runs table")?,
             ))
         })
     };
