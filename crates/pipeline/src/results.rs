@@ -7,7 +7,11 @@
 //! read `results.json` exactly (numbers bit for bit, NaN as a string, see [`crate::exact`]).
 
 use serde::{Deserialize, Serialize};
+mod compliant;
 mod stage;
+pub use compliant::{
+    BoxRule, CalibratedBox, CompliantAnalysis, CompliantRegion, Construction, violation_rate,
+};
 pub use stage::{Missing, Stage, Unfinished};
 
 /// The prediction target: +1 = safe (no collision), efficient (no deadlock), compliant (neither).
@@ -358,6 +362,7 @@ pub struct CompliantRule {
 ///     compat_paper: false,
 ///     experiments: vec![],
 ///     compliant_rules: Stage::NotRun("needs the anchors".into()),
+///     compliant: Stage::NotRun("not analysed".into()),
 ///     gaps: vec![],
 /// };
 /// assert!(r.experiment(Target::Safe, Features::Topological).is_none());
@@ -372,6 +377,8 @@ pub struct Results {
     pub experiments: Vec<Experiment>,
     /// The compliant rules (PS, CP), or why not.
     pub compliant_rules: Stage<Vec<CompliantRule>>,
+    /// The compliant regions, box rule and calibrated box (default mode), or why not.
+    pub compliant: Stage<CompliantAnalysis>,
     /// Free-text explanations of known gaps (navground version, labels, split...).
     pub gaps: Vec<String>,
 }
@@ -414,6 +421,7 @@ impl Results {
     ///     compat_paper: true,
     ///     experiments: vec![],
     ///     compliant_rules: Stage::NotRun("no anchors".into()),
+    ///     compliant: Stage::NotRun("not analysed".into()),
     ///     gaps: vec!["a gap".into()],
     /// };
     /// let text = r.to_json().unwrap();
@@ -453,6 +461,7 @@ impl Results {
     ///     compat_paper: false,
     ///     experiments: vec![],
     ///     compliant_rules: Stage::NotRun("needs the anchors".into()),
+    ///     compliant: Stage::NotRun("not analysed".into()),
     ///     gaps: vec![],
     /// };
     /// let u = r.unfinished();
@@ -474,6 +483,11 @@ impl Results {
             push(format!("Anchors {what}"), e.anchors.missing());
         }
         push("compliant rule".into(), self.compliant_rules.missing());
+        // Not run by design under --compat paper: only its failure is unfinished work.
+        push(
+            "compliant analysis".into(),
+            self.compliant.missing().filter(|m| m.is_failed()),
+        );
         out
     }
 
@@ -494,6 +508,7 @@ impl Results {
     ///     compat_paper: false,
     ///     experiments: vec![e(Target::Safe), e(Target::Efficient)],
     ///     compliant_rules: Stage::NotRun("x".into()),
+    ///     compliant: Stage::NotRun("not analysed".into()),
     ///     gaps: vec![],
     /// };
     /// assert_eq!(r.experiment(Target::Efficient, Features::Behaviour).unwrap().target, Target::Efficient);

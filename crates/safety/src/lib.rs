@@ -25,7 +25,7 @@ pub mod error;
 pub mod method;
 
 pub use data::{dataset, split, split_data};
-pub use method::{conformal, exchangeability, metrics, model, region, scaling, svm};
+pub use method::{boxes, conformal, exchangeability, metrics, model, region, scaling, svm};
 
 /// The paper's exported SVMs: reading the files ([`crate::data::paper_model`]) and the kernel
 /// model built from them ([`crate::load_paper_model`]).

@@ -6,6 +6,7 @@
 //! Convention: +1 = the good outcome (safe / efficient / compliant).
 
 pub mod anchors;
+pub mod compliant;
 pub mod data;
 pub mod figure_data;
 pub mod gaps;
@@ -306,7 +307,30 @@ pub fn analyse(req: &Request, st: &mut Stages) -> Result<Analysis> {
                 })
                 .collect())
         })?;
-    let compliant_rules: Stage<Vec<CompliantRule>> = anchors::compliant_rules(&prepared, &anchors);
+    // 5. The compliant analysis (default mode): regions with a guarantee on the deadlock
+    // configuration's runs, the box rule and its calibrated versions; under --compat paper, the
+    // paper's rule from the collision and deadlock anchors.
+    let (compliant_rules, compliant): (Stage<Vec<CompliantRule>>, Stage<_>) = if compat.is_paper() {
+        (
+            anchors::compliant_rules(&prepared, &anchors),
+            Stage::NotRun("--compat paper: the paper builds its compliant rule from the collision and deadlock anchors".into()),
+        )
+    } else {
+        match prepared.iter().find(|p| p.spec.target == crate::results::Target::Compliant) {
+            Some(p) => {
+                let a = st.run("compliant regions and box rule", 1, |pb| {
+                    let a = compliant::compliant_analysis(p);
+                    pb.inc(1);
+                    Ok(a)
+                })?;
+                (compliant::rules_of(&a), Stage::Done(a))
+            }
+            None => {
+                let why = "needs the compliant experiment".to_string();
+                (Stage::NotRun(why.clone()), Stage::NotRun(why))
+            }
+        }
+    };
 
     let experiments: Vec<Experiment> = prepared
         .iter()
@@ -333,6 +357,7 @@ pub fn analyse(req: &Request, st: &mut Stages) -> Result<Analysis> {
         compat_paper: compat.is_paper(),
         experiments,
         compliant_rules,
+        compliant,
         gaps: gaps::gap_notes(req.published.is_some(), compat),
     };
     Ok(Analysis {

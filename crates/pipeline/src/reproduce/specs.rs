@@ -8,6 +8,14 @@ pub const EPSILON: f64 = 0.1;
 /// Confidence of the (correct) binomial PS index outside `--compat paper`.
 pub const DELTA: f64 = 1e-6;
 
+/// The paper's PS compliant rule (§5.3), `2.68 <= meanEntropy <= 2.75 AND 2.68 <= medianEntropy
+/// <= 2.75`, as (lower, upper) bounds of (meanEntropy, medianEntropy), both inclusive.
+///
+/// ```
+/// assert_eq!(pipeline::reproduce::specs::PAPER_COMPLIANT_BOX, ([2.68, 2.68], [2.75, 2.75]));
+/// ```
+pub const PAPER_COMPLIANT_BOX: ([f64; 2], [f64; 2]) = ([2.68, 2.68], [2.75, 2.75]);
+
 /// One analysed experiment: which target, which inputs, and where its data come from.
 ///
 /// ```

@@ -52,6 +52,7 @@ fn results_json_round_trip_is_exact() {
             anchors: Stage::NotRun("no SVM: y".into()),
         }],
         compliant_rules: Stage::Done(vec![]),
+        compliant: Stage::NotRun("not analysed".into()),
         gaps: vec![],
     };
     let text = r.to_json().unwrap();

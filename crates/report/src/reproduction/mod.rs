@@ -8,6 +8,7 @@ use crate::figure::Figure;
 use crate::provenance::Provenance;
 use crate::results::{Features, Results, Stage, Target, Unfinished};
 
+mod compliant;
 mod sections;
 mod tables;
 mod write;
@@ -48,6 +49,7 @@ const B: Features = Features::Behaviour;
 ///     compat_paper: false,
 ///     experiments: vec![],
 ///     compliant_rules: Stage::Done(vec![]),
+///     compliant: Stage::NotRun("not analysed".into()),
 ///     gaps: vec![],
 /// };
 /// let slot = FigureSlot { title: "pair plot".into(), figure: Stage::Failed("drawing failed".into()) };
@@ -97,6 +99,7 @@ fn incomplete_note(unfinished: &[Unfinished]) -> Option<String> {
 ///     compat_paper: false,
 ///     experiments: vec![],
 ///     compliant_rules: Stage::Failed("failed: evaluating the compliant rule".into()),
+///     compliant: Stage::NotRun("not analysed".into()),
 ///     gaps: vec![],
 /// };
 /// let run = report::RunInfo::now("test".into(), serde_json::Value::Null, String::new(), 1);
@@ -237,6 +240,7 @@ mod tests {
                 anchors: Stage::NotRun("no anchors".into()),
             }],
             compliant_rules: Stage::NotRun("no anchors".into()),
+            compliant: Stage::NotRun("not analysed".into()),
             gaps: vec!["a gap".into()],
         };
         let report = build(

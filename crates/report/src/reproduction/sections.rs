@@ -147,7 +147,13 @@ pub(super) fn compliant(results: &Results) -> Section {
         let _ = rules.push(row);
     }
     rules.note("Paper: the last paragraph of §5.3. The paper reports no metric for these rules; the metrics here are ours (on the compliant test part).");
+    if !results.compat_paper {
+        rules.note("This run's rule (default mode): the box on meanEntropy and medianEntropy fitted on the deadlock runs' training part, grown or shrunk by the PS / CP calibration (table compliant_box); the paper's rule combines anchors of the collision runs with anchors of the deadlock runs, which gives no guarantee on either.");
+    }
     s.table(rules);
+    if let Stage::Done(a) = &results.compliant {
+        super::compliant::analysis_tables(&mut s, a);
+    }
     match results.experiment(Target::Compliant, T) {
         None => {
             s.not_run(

@@ -170,6 +170,7 @@ pub struct Rendered {
 ///     compat_paper: false,
 ///     experiments: vec![],
 ///     compliant_rules: Stage::NotRun("no experiment".into()),
+///     compliant: Stage::NotRun("not analysed".into()),
 ///     gaps: vec![],
 /// };
 /// let data = FigureData {
@@ -223,6 +224,7 @@ pub fn render(
 ///     compat_paper: false,
 ///     experiments: vec![],
 ///     compliant_rules: Stage::NotRun("no experiment".into()),
+///     compliant: Stage::NotRun("not analysed".into()),
 ///     gaps: vec![],
 /// };
 /// let data = FigureData {
@@ -282,6 +284,7 @@ pub fn write(
 ///     compat_paper: false,
 ///     experiments: vec![],
 ///     compliant_rules: Stage::NotRun("no experiment".into()),
+///     compliant: Stage::NotRun("not analysed".into()),
 ///     gaps: vec!["a gap".into()],
 /// };
 /// let data = FigureData {

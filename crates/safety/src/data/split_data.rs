@@ -240,6 +240,45 @@ impl SplitData {
         SplitData::new(&dataset, &split, set, label, mapping)
     }
 
+    /// The same rows and features with the labels of another outcome, read from the dataset's
+    /// counts (e.g. the safe and the efficient labels of the runs a compliant split holds). Errors
+    /// when the dataset has no count for `label`.
+    ///
+    /// ```
+    /// use safety::{Dataset, FeatureSet, LabelMapping, Outcome, Split, SplitData};
+    /// let mut runs = String::from("seed,safety_margin,eta,tau,collisions,deadlocks\n");
+    /// for i in 0..20 {
+    ///     runs += &format!("{i},{},0.5,0.5,{},{}\n", i as f64 / 20.0, u8::from(i < 6), u8::from(i % 2 == 0));
+    /// }
+    /// let dataset = Dataset::from_reader("runs.csv", runs.as_bytes()).unwrap();
+    /// let split = Split::random(dataset.len(), 5, None).unwrap();
+    /// let compliant = SplitData::new(&dataset, &split, FeatureSet::Behavior, Outcome::Compliant, LabelMapping::Correct).unwrap();
+    /// let safe = compliant.relabel(&dataset, Outcome::Safe, LabelMapping::Correct).unwrap();
+    /// assert_eq!(safe.test.rows, compliant.test.rows);
+    /// // compliant = safe and efficient: a compliant run is safe.
+    /// assert!(compliant.train.y.iter().zip(&safe.train.y).all(|(c, s)| *c < 0 || *s > 0));
+    /// ```
+    pub fn relabel(
+        &self,
+        dataset: &Dataset,
+        label: Outcome,
+        mapping: LabelMapping,
+    ) -> Result<SplitData> {
+        let part = |p: &PartData| -> Result<PartData> {
+            Ok(PartData {
+                y: dataset.labels(label, mapping, &p.rows)?,
+                ..p.clone()
+            })
+        };
+        Ok(SplitData {
+            label,
+            train: part(&self.train)?,
+            test: part(&self.test)?,
+            calib: part(&self.calib)?,
+            ..self.clone()
+        })
+    }
+
     /// The data of `part`.
     ///
     /// ```

@@ -3,6 +3,7 @@
 //! evaluation ([`region`], [`metrics`]), with a check of the exchangeability
 //! assumption behind PS and CP ([`exchangeability`]). Uses [`crate::data`] for its inputs, never the reverse.
 
+pub mod boxes;
 pub mod conformal;
 pub mod exchangeability;
 pub mod metrics;
