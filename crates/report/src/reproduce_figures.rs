@@ -202,6 +202,18 @@ fn region_plane(target: Target, d: &RegionPlaneData, title: &str) -> Result<Figu
     if groups.len() > shown_groups {
         other_features = true;
     }
+    let finite = |v: f64| v.is_finite().then_some(v);
+    let mut rects = rects;
+    rects.extend(d.boxes.iter().map(|b| Rect {
+        label: b.label.clone(),
+        x: (finite(b.lo[0]), finite(b.hi[0])),
+        y: (finite(b.lo[1]), finite(b.hi[1])),
+    }));
+    let box_note = if d.boxes.is_empty() {
+        String::new()
+    } else {
+        " The compliant box rules (table compliant_box) are drawn as rectangles: the box fitted on the training part and the boxes calibrated by PS and CP.".to_string()
+    };
     let anchor_note = match d.anchors {
         None => "Anchors: not run.".to_string(),
         Some(_) if rects.is_empty() => "No border anchor with output +1.".to_string(),
@@ -218,7 +230,7 @@ fn region_plane(target: Target, d: &RegionPlaneData, title: &str) -> Result<Figu
              the SVM saw them). Lines: where the SVM score ρ̄ equals each method's ρ_ε (the region is \
              the side with larger score), evaluated on a {}×{} grid with stdsEntropy = {m2:.4} and \
              iqrsEntropy = {m3:.4} fixed at their test medians, so a point's colour and side can \
-             disagree when its other two features are far from those medians. {anchor_note}",
+             disagree when its other two features are far from those medians. {anchor_note}{box_note}",
             d.source,
             d.grid_x.len(),
             d.grid_y.len()

@@ -76,7 +76,12 @@ pub fn figure_data(a: &Analysis, pb: &dyn Progress) -> FigureData {
         .map(|((p, fit), anch)| TargetFigure {
             target: p.spec.target,
             data: Stage::from_result(match fit {
-                Ok((f, _)) => region_plane(p, f, anch.as_ref().ok()),
+                Ok((f, _)) => region_plane(p, f, anch.as_ref().ok()).map(|mut d| {
+                    if p.spec.target == Target::Compliant {
+                        d.boxes = compliant_boxes(&a.results);
+                    }
+                    d
+                }),
                 Err(e) => Err(e.after("no SVM: ")),
             }),
         })
@@ -306,7 +311,30 @@ fn region_plane(
         points,
         boundaries,
         anchors: anchors.map(|a| anchor_rects(a)),
+        boxes: Vec::new(),
     })
+}
+
+/// The compliant box rule and its calibrated versions (default mode), when they were found.
+fn compliant_boxes(results: &crate::results::Results) -> Vec<PlaneBox> {
+    let Stage::Done(a) = &results.compliant else {
+        return Vec::new();
+    };
+    let plane = |label: String, r: &crate::results::BoxRule| PlaneBox {
+        label,
+        lo: [r.lo[0], r.lo[1]],
+        hi: [r.hi[0], r.hi[1]],
+    };
+    let mut out = Vec::new();
+    if let Stage::Done(r) = &a.box_rule {
+        out.push(plane("compliant box (training part)".into(), r));
+    }
+    if let Stage::Done(list) = &a.calibrated {
+        for c in list {
+            out.push(plane(format!("box calibrated by {}", c.method.label()), &c.rule));
+        }
+    }
+    out
 }
 
 /// The anchors projected on the plane; anchors with the same projection (differing only in their

@@ -356,6 +356,7 @@ pub struct PlanePoint {
 ///     points: vec![],
 ///     boundaries: vec![Level { method: Method::Classic, rho: 0.0 }],
 ///     anchors: None,
+///     boxes: vec![],
 /// };
 /// assert_eq!(r.score.len(), r.grid_x.len() * r.grid_y.len());
 /// // Row-major, y outer: the score at (x = 0.5, y = 1.0) is row 1, column 1.
@@ -386,6 +387,30 @@ pub struct RegionPlaneData {
     pub boundaries: Vec<Level>,
     /// The anchors' rectangles, or `None` when Anchors did not run.
     pub anchors: Option<AnchorRects>,
+    /// Box rules drawn in the plane (the compliant box and its calibrated versions, default
+    /// mode); absent from the JSON when there is none.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub boxes: Vec<PlaneBox>,
+}
+
+/// A box rule in the meanEntropy-medianEntropy plane (an infinite bound is an open side).
+///
+/// ```
+/// use pipeline::reproduce::figure_data::PlaneBox;
+/// let b = PlaneBox { label: "box".into(), lo: [2.6, f64::NEG_INFINITY], hi: [2.75, 2.74] };
+/// let text = serde_json::to_string(&b).unwrap();
+/// assert_eq!(text, r#"{"label":"box","lo":[2.6,"-inf"],"hi":[2.75,2.74]}"#);
+/// ```
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct PlaneBox {
+    /// Legend text.
+    pub label: String,
+    /// Lower bounds (meanEntropy, medianEntropy).
+    #[serde(with = "crate::exact")]
+    pub lo: [f64; 2],
+    /// Upper bounds (meanEntropy, medianEntropy).
+    #[serde(with = "crate::exact")]
+    pub hi: [f64; 2],
 }
 
 /// The event flags of every run of a config, with its behaviour parameters.
