@@ -10,6 +10,7 @@ use crate::results::{Features, Results, Stage, Target, Unfinished};
 
 mod compliant;
 mod sections;
+mod summary;
 mod tables;
 mod write;
 use sections::*;
@@ -37,6 +38,28 @@ pub struct FigureSlot {
 
 const T: Features = Features::Topological;
 const B: Features = Features::Behaviour;
+
+/// The section whose table a figure illustrates (by its title), if any.
+fn section_of(title: &str) -> Option<&'static str> {
+    let target = title.rsplit("target ").next()?;
+    if title.starts_with("Safety regions, target ") {
+        return match target {
+            "safe" => Some("table2"),
+            "efficient" => Some("deadlock"),
+            "compliant" => Some("compliant"),
+            _ => None,
+        };
+    }
+    if title.starts_with("Entropy statistics by class, target ") {
+        return match target {
+            "safe" => Some("table1"),
+            "efficient" => Some("deadlock"),
+            "compliant" => Some("compliant"),
+            _ => None,
+        };
+    }
+    None
+}
 
 /// Every stage and figure that produced nothing (not run by design, or failed), in report order:
 /// [`Results::unfinished`], then the figures, named `figure "<title>"`.
@@ -131,6 +154,9 @@ pub fn build(
          this run − paper. \"not run: …\" means the stage did not produce a value, and why."
             .to_string(),
     ];
+    for (i, line) in summary::findings(results).into_iter().enumerate() {
+        summary.insert(i, line);
+    }
     if let Some(note) = incomplete {
         summary.insert(0, note);
     }
@@ -142,14 +168,18 @@ pub fn build(
         compliant(results),
         rules_found(results),
     ];
-    let mut figs = Section::new("figures", "Figures");
+    let mut figs = Section::new("figures", "Other figures");
     for slot in figures {
+        // A figure sits next to the table it illustrates; the data overviews go last.
+        let home = section_of(&slot.title)
+            .and_then(|id| sections.iter_mut().find(|s| s.id == id))
+            .unwrap_or(&mut figs);
         match slot.figure {
             Stage::Done(f) => {
-                figs.figure(f);
+                home.figure(f);
             }
             Stage::NotRun(reason) | Stage::Failed(reason) => {
-                figs.not_run(slot.title, reason);
+                home.not_run(slot.title, reason);
             }
         }
     }
