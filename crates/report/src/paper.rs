@@ -2,7 +2,7 @@
 //! reference data for the "paper" column of the report. Percentages are in % as printed; where the
 //! paper's LaTeX computes a value (Table 1 averages two models with `\pgfmathparse`), the same
 //! formula is written here. Confusion counts are the notebook outputs recorded in
-//! `specs/paper-pipeline.md` (§5.4, §9, §10.3), which the paper's percentages are derived from.
+//! `docs/paper-pipeline.md` (§5.4, §9, §10.3), which the paper's percentages are derived from.
 //! Region methods are typed ([`Method`]); the report prints their [`Method::label`].
 
 pub use crate::results::Method;

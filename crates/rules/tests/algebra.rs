@@ -115,7 +115,7 @@ fn evaluation_on_rows_and_flat() {
     );
 }
 
-/// The paper's own worked example (specs/xai-algorithms.md §3): TP 415, FP 39, TN 357, FN 189 gives
+/// The paper's own worked example (docs/xai-algorithms.md §3): TP 415, FP 39, TN 357, FN 189 gives
 /// C = 0.687, FP/(FP+TP) = 0.0859 and E = FP/(FP+TN) = 39/396 = 0.0985.
 #[test]
 fn metrics_match_the_papers_worked_example() {
@@ -169,7 +169,7 @@ fn read_csv(path: &std::path::Path) -> (Vec<String>, Vec<Vec<f64>>) {
 }
 
 /// The paper's SkopeRules rule files, OR-ed and evaluated on its test split, reproduce the notebook's
-/// confusion matrices (specs/paper-pipeline.md §5.4): collision model TP 356, FP 96, TN 481, FN 67;
+/// confusion matrices (docs/paper-pipeline.md §5.4): collision model TP 356, FP 96, TN 481, FN 67;
 /// no-collision model TP 520, FP 88, TN 335, FN 57.
 #[test]
 fn paper_rule_files_reproduce_the_papers_confusions() {

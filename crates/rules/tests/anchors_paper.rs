@@ -2,7 +2,7 @@
 //!
 //! Reference: the distinct border anchors the paper reports (paper.tex §5 and Table 3; the
 //! anchors CSVs in reference/paper-data/repo_csv/*/anchors/, summarised in
-//! specs/paper-pipeline.md §10.2). The SVM here is evaluated from the exported dual solution
+//! docs/paper-pipeline.md §10.2). The SVM here is evaluated from the exported dual solution
 //! (reference/paper-data/svm_models), independently of the safety crate.
 
 use rules::anchors::border::border_points;

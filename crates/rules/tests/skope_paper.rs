@@ -1,6 +1,6 @@
 //! The paper's SkopeRules experiment (search + refit, two models) with the PyPI build's mirrored
 //! "OOB" rows reproduces the rule files the paper shipped (reference/paper-data/repo_csv/*/skope/)
-//! and its test confusions (specs/paper-pipeline.md §5.4, notebook outputs).
+//! and its test confusions (docs/paper-pipeline.md §5.4, notebook outputs).
 
 mod skope_common;
 use rules::Confusion;

@@ -6,7 +6,7 @@ use rules::skope::{
 };
 use skope_common::*;
 
-/// Reference: specs/paper-pipeline.md §5.2 lists the 10 configurations the paper's
+/// Reference: docs/paper-pipeline.md §5.2 lists the 10 configurations the paper's
 /// RandomizedSearchCV(random_state=25) sampled, as (precision_min, n_estimators, mdd).
 #[test]
 fn paper_sampler_draws_the_papers_ten_configurations() {

@@ -1,5 +1,5 @@
 //! Everything `--compat paper` changes in the safety crate, in one place (spec
-//! `specs/paper-pipeline.md` §13). The default code paths are the correct ones; these functions
+//! `docs/paper-pipeline.md` §13). The default code paths are the correct ones; these functions
 //! reproduce the paper's notebooks exactly.
 //!
 //! 1. Labels (§4.3, §13.1): [`vocab::compat::paper_label_from_count`] — a count of exactly 1 stays +1.

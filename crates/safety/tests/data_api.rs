@@ -1,5 +1,5 @@
 //! Loading the paper's datasets and splits. Expected class sizes are the published numbers of
-//! specs/paper-pipeline.md §4.1 and §4.3 (counted from the paper's notebooks).
+//! docs/paper-pipeline.md §4.1 and §4.3 (counted from the paper's notebooks).
 
 use safety::{Dataset, FeatureSet, LabelMapping, Outcome, Part, Split, SplitData};
 use std::path::PathBuf;

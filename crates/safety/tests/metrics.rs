@@ -1,4 +1,4 @@
-//! Confusion rates against the paper's published table (specs/paper-pipeline.md §9, values from the
+//! Confusion rates against the paper's published table (docs/paper-pipeline.md §9, values from the
 //! notebooks' `EvaluateModel`, rounded to 4 decimals there).
 
 use safety::Confusion;

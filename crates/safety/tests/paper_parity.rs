@@ -1,5 +1,5 @@
 //! `--compat paper` with the paper's own fitted SVM reproduces the paper's thresholds and confusion
-//! counts exactly. Expected values: specs/paper-pipeline.md §9 (from the paper's notebook outputs)
+//! counts exactly. Expected values: docs/paper-pipeline.md §9 (from the paper's notebook outputs)
 //! and the rho_eps stored in the exported svm_params.json (from the paper's pickles).
 
 use safety::{

@@ -1,4 +1,4 @@
-//! `toposafe regions` end to end. Expected paper numbers: specs/paper-pipeline.md §9 (the paper's
+//! `toposafe regions` end to end. Expected paper numbers: docs/paper-pipeline.md §9 (the paper's
 //! notebook outputs) and the exported svm_params.json (the paper's pickles).
 
 mod common;

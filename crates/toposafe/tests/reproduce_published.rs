@@ -1,6 +1,6 @@
 //! `toposafe reproduce --from-published --compat paper` end to end on the paper's published
 //! datasets, splits and exported SVMs. Expected values are the paper's (hard-coded in the report as
-//! reference constants, from paper.tex Tables 1-3 and specs/paper-pipeline.md §5.4 / §9 / §10.2,
+//! reference constants, from paper.tex Tables 1-3 and docs/paper-pipeline.md §5.4 / §9 / §10.2,
 //! i.e. the paper's notebook outputs); the test reads the report's CSV tables, whose "paper" column
 //! carries them, and the anchors the rules issue states (paper.tex §5.3, spec §10.2). The report is
 //! then opened in headless Chromium (scripts/check_report_browser.sh).

@@ -1,5 +1,5 @@
 //! `toposafe rules anchors` end to end on the paper's splits and exported SVMs.
-//! Expected numbers: the paper's notebook outputs and anchors (specs/paper-pipeline.md §10.2-10.3),
+//! Expected numbers: the paper's notebook outputs and anchors (docs/paper-pipeline.md §10.2-10.3),
 //! and, where the paper's own files were wrong (collision PS labels were CP labels), the counts
 //! recomputed independently in this file from the split CSVs.
 

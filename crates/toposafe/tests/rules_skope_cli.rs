@@ -1,6 +1,6 @@
 //! `toposafe rules skope` end to end on the paper's topological collision split. Expected values:
 //! the paper's shipped SkopeRules rule files and the notebook confusion matrices
-//! (specs/paper-pipeline.md §5.3-5.4).
+//! (docs/paper-pipeline.md §5.3-5.4).
 
 mod common;
 use common::assert_bad_input;

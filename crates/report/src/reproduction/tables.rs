@@ -42,7 +42,7 @@ pub(super) fn table1(results: &Results) -> Section {
             c.row(&[row.features, name], Some(p), m, 1);
         }
     }
-    c.note("Paper: Table 1 (tab:comparisonSkrules); its LaTeX averages the two models' metrics, and its behaviour TNR uses 0.7532 where the notebook counts give 0.7573 (specs/paper-pipeline.md §15).");
+    c.note("Paper: Table 1 (tab:comparisonSkrules); its LaTeX averages the two models' metrics, and its behaviour TNR uses 0.7532 where the notebook counts give 0.7573 (docs/paper-pipeline.md §15).");
     s.table(c.finish());
 
     let mut k = ComparisonTable::new(
@@ -77,7 +77,7 @@ pub(super) fn table1(results: &Results) -> Section {
             k.row(&[exp, model, name], Some(p as f64), get(i), 0);
         }
     }
-    k.note("Paper: the SkopeRules notebooks' confusion matrices, as recorded in specs/paper-pipeline.md §5.4 (Table 1 is computed from them).");
+    k.note("Paper: the SkopeRules notebooks' confusion matrices, as recorded in docs/paper-pipeline.md §5.4 (Table 1 is computed from them).");
     s.table(k.finish());
     s
 }
@@ -174,7 +174,7 @@ pub(super) fn region_counts(results: &Results) -> Table {
             k.row(&[exp, method.label(), name], Some(p as f64), get(i + 1), 0);
         }
     }
-    k.note("Paper: the SVM notebooks' outputs as recorded in specs/paper-pipeline.md §9 (the paper's Table 2 and in-text percentages are computed from these counts). With --from-published --compat paper and the exported SVMs the differences must all be 0.");
+    k.note("Paper: the SVM notebooks' outputs as recorded in docs/paper-pipeline.md §9 (the paper's Table 2 and in-text percentages are computed from these counts). With --from-published --compat paper and the exported SVMs the differences must all be 0.");
     k.finish()
 }
 
