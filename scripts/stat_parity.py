@@ -91,28 +91,33 @@ def two_proportion_z(x1, n1, x2, n2):
 
 def compare(ours, paper, ours_path, paper_path):
     """List of result dicts (test, stat, ours, paper, p)."""
-    results = []
-    for name in PROPORTIONS:
+    def paired(name):
+        """(ours, paper) values of metric `name`, NaN dropped; None if either file lacks it."""
         a = column(ours, ours_path, METRICS[name])
         b = column(paper, paper_path, METRICS[name])
         if a is None or b is None:
-            continue
+            return None
         a, b = a[~np.isnan(a)], b[~np.isnan(b)]
         if len(a) == 0 or len(b) == 0:
             raise BadInput(f'column for {name}: no values')
+        return a, b
+
+    results = []
+    for name in PROPORTIONS:
+        ab = paired(name)
+        if ab is None:
+            continue
+        a, b = ab
         xa, xb = int((a > 0).sum()), int((b > 0).sum())
         z, p = two_proportion_z(xa, len(a), xb, len(b))
         results.append({'test': f'P({name}>0)', 'method': 'z 2-prop', 'stat': z,
                         'ours': xa / len(a), 'paper': xb / len(b),
                         'n_ours': len(a), 'n_paper': len(b), 'p': p})
     for name in DISTRIBUTIONS:
-        a = column(ours, ours_path, METRICS[name])
-        b = column(paper, paper_path, METRICS[name])
-        if a is None or b is None:
+        ab = paired(name)
+        if ab is None:
             continue
-        a, b = a[~np.isnan(a)], b[~np.isnan(b)]
-        if len(a) == 0 or len(b) == 0:
-            raise BadInput(f'column for {name}: no values')
+        a, b = ab
         r = stats.ks_2samp(a, b)
         results.append({'test': name, 'method': 'KS 2-samp', 'stat': float(r.statistic),
                         'ours': float(np.median(a)), 'paper': float(np.median(b)),
