@@ -10,7 +10,7 @@ exp="$ref_root/paper-data/repo_csv/ExpTopologicalCollision"
 py="$root/target/pyenv/peers/bin/python"
 [ -x "$py" ] || bash "$root/scripts/pyenv.sh" peers >/dev/null
 cargo build --release -q -p safety --example bench_regions --manifest-path "$root/Cargo.toml"
-ours=$("$root/target/release/examples/bench_regions" "$exp/dataset.csv" "$exp" "$repeats")
+ours=$("$root/target/release/examples/bench_regions" "$exp" "$repeats")
 peer=$("$py" "$root/scripts/sklearn_bench_regions.py" "$exp" "$repeats")
 echo "$ours"
 echo "$peer"

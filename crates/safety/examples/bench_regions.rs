@@ -1,21 +1,19 @@
 //! Times fit + calibrate of the paper's collision experiment (4000 training rows, 5000 calibration
 //! rows): libsvm-rs SVM (sigma 0.5, eta 0.3, tau 0.5), scores of the calibration rows, PS and CP.
-//! Used by scripts/bench_regions.sh. usage: bench_regions DATASET SPLIT_DIR REPEATS
+//! Used by scripts/bench_regions.sh. usage: bench_regions SPLIT_DIR REPEATS (SPLIT_DIR holds
+//! dataset.csv and the split files, as for scripts/sklearn_bench_regions.py)
 
 use safety::{
-    Dataset, FeatureSet, LabelMapping, Outcome, RegionConfig, ScoreModel, SolverOptions, Split,
-    SplitData, SvmParams, conformal, fit_svm, probabilistic_scaling,
+    FeatureSet, LabelMapping, Outcome, RegionConfig, ScoreModel, SolverOptions, SplitData,
+    SvmParams, conformal, fit_svm, probabilistic_scaling,
 };
 use std::time::Instant;
 
 fn main() {
     let args: Vec<String> = std::env::args().collect();
-    let ds = Dataset::load(args[1].as_ref()).expect("dataset");
-    let split = Split::from_dir(args[2].as_ref(), &ds).expect("split");
-    let repeats: usize = args[3].parse().expect("repeats");
-    let data = SplitData::new(
-        &ds,
-        &split,
+    let repeats: usize = args[2].parse().expect("repeats");
+    let data = SplitData::from_paper_dir(
+        args[1].as_ref(),
         FeatureSet::Topological,
         Outcome::Safe,
         LabelMapping::Paper,

@@ -36,9 +36,7 @@ fn paper_splits_give_the_notebooks_class_sizes() {
         ),
     ];
     for (name, label, set, expected) in cases {
-        let ds = Dataset::load(&exp(name).join("dataset.csv")).unwrap();
-        let split = Split::from_dir(&exp(name), &ds).unwrap();
-        let data = SplitData::new(&ds, &split, set, label, LabelMapping::Paper).unwrap();
+        let data = SplitData::from_paper_dir(&exp(name), set, label, LabelMapping::Paper).unwrap();
         assert_eq!(sizes(&data), expected, "{name}");
     }
 }

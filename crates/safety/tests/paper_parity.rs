@@ -3,7 +3,7 @@
 //! and the rho_eps stored in the exported svm_params.json (from the paper's pickles).
 
 use safety::{
-    Dataset, FeatureSet, LabelMapping, Method, Outcome, RegionConfig, Split, SplitData,
+    FeatureSet, LabelMapping, Method, Outcome, RegionConfig, RegionsResult, SplitData,
     calibrate_and_evaluate, load_paper_model,
 };
 
@@ -48,13 +48,23 @@ const CASES: [Case; 3] = [
     },
 ];
 
+/// The paper's split of `case.exp` with the case's features and target, under the paper's labels.
+fn paper_data(case: &Case) -> SplitData {
+    let dir = testkit::reference(&format!("paper-data/repo_csv/{}", case.exp));
+    SplitData::from_paper_dir(&dir, case.set, case.label, LabelMapping::Paper).unwrap()
+}
+
+/// PS and CP thresholds within `tol` of the paper's (strictly), naming the experiment.
+fn assert_thresholds(case: &Case, res: &RegionsResult, tol: f64) {
+    for (method, got, want) in [("PS", res.ps.rho_eps, case.ps), ("CP", res.cp.rho_eps, case.cp)] {
+        assert!((got - want).abs() < tol, "{} {method} {got}", case.exp);
+    }
+}
+
 #[test]
 fn paper_model_reproduces_paper_tables() {
     for case in CASES {
-        let dir = testkit::reference(&format!("paper-data/repo_csv/{}", case.exp));
-        let ds = Dataset::load(&dir.join("dataset.csv")).unwrap();
-        let split = Split::from_dir(&dir, &ds).unwrap();
-        let data = SplitData::new(&ds, &split, case.set, case.label, LabelMapping::Paper).unwrap();
+        let data = paper_data(&case);
         let model = load_paper_model(&testkit::reference(&format!(
             "paper-data/svm_models/{}_svm_params.json",
             case.exp
@@ -63,18 +73,7 @@ fn paper_model_reproduces_paper_tables() {
         assert_eq!(model.feature_names, data.feature_names);
         let res = calibrate_and_evaluate(&model, &data, &RegionConfig::paper(0.1)).unwrap();
         assert_eq!(res.ps.r, 250);
-        assert!(
-            (res.ps.rho_eps - case.ps).abs() < 1e-9,
-            "{} PS {}",
-            case.exp,
-            res.ps.rho_eps
-        );
-        assert!(
-            (res.cp.rho_eps - case.cp).abs() < 1e-9,
-            "{} CP {}",
-            case.exp,
-            res.cp.rho_eps
-        );
+        assert_thresholds(&case, &res, 1e-9);
         for (m, want) in Method::ALL.iter().zip(case.counts) {
             let c = res.evaluation(*m).confusion;
             assert_eq!((c.tp, c.fp, c.tn, c.fn_), want, "{} {:?}", case.exp, m);
@@ -87,10 +86,7 @@ fn refitted_svm_is_close_to_the_paper() {
     // Refit with libsvm (C = 0.15, gamma = 2, i.e. sigma 0.5, eta 0.3, tau 0.5) on the paper's
     // training split and labels: thresholds within 2e-3 and every count within 3 of §9.
     for case in CASES {
-        let dir = testkit::reference(&format!("paper-data/repo_csv/{}", case.exp));
-        let ds = Dataset::load(&dir.join("dataset.csv")).unwrap();
-        let split = Split::from_dir(&dir, &ds).unwrap();
-        let data = SplitData::new(&ds, &split, case.set, case.label, LabelMapping::Paper).unwrap();
+        let data = paper_data(&case);
         let t = std::time::Instant::now();
         let model = safety::fit_svm(
             &data.train.x,
@@ -114,18 +110,7 @@ fn refitted_svm_is_close_to_the_paper() {
             let c = res.evaluation(*m).confusion;
             eprintln!("  {:?} {:?} want {:?}", m, (c.tp, c.fp, c.tn, c.fn_), want);
         }
-        assert!(
-            (res.ps.rho_eps - case.ps).abs() < 2e-3,
-            "{} PS {}",
-            case.exp,
-            res.ps.rho_eps
-        );
-        assert!(
-            (res.cp.rho_eps - case.cp).abs() < 2e-3,
-            "{} CP {}",
-            case.exp,
-            res.cp.rho_eps
-        );
+        assert_thresholds(&case, &res, 2e-3);
         for (m, want) in Method::ALL.iter().zip(case.counts) {
             let c = res.evaluation(*m).confusion;
             let got = [c.tp, c.fp, c.tn, c.fn_];

@@ -108,9 +108,7 @@ fn compare(
 
 fn paper_split(exp: &str, set: FeatureSet) -> SplitData {
     let dir = testkit::reference(&format!("paper-data/repo_csv/{exp}"));
-    let ds = Dataset::load(&dir.join("dataset.csv")).unwrap();
-    let split = Split::from_dir(&dir, &ds).unwrap();
-    SplitData::new(&ds, &split, set, Outcome::Safe, LabelMapping::Correct).unwrap()
+    SplitData::from_paper_dir(&dir, set, Outcome::Safe, LabelMapping::Correct).unwrap()
 }
 
 #[test]
@@ -201,11 +199,8 @@ fn full_paper_fit_matches_sklearn_and_the_papers_solution() {
     // sklearn SVC(C=0.15, gamma=2) on the paper's 4000 training rows (its buggy labels, as the paper
     // trained) against both our fit and the paper's exported OSQP solution (spec §6.1 equivalence).
     let dir = testkit::reference("paper-data/repo_csv/ExpTopologicalCollision");
-    let ds = Dataset::load(&dir.join("dataset.csv")).unwrap();
-    let split = Split::from_dir(&dir, &ds).unwrap();
-    let data = SplitData::new(
-        &ds,
-        &split,
+    let data = SplitData::from_paper_dir(
+        &dir,
         FeatureSet::Topological,
         Outcome::Safe,
         LabelMapping::Paper,
