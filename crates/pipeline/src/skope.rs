@@ -246,12 +246,7 @@ fn given_rules(
         if l.is_empty() || l.starts_with('#') {
             continue;
         }
-        let body = match l.strip_prefix("RULE ") {
-            Some(rest) => rest.split_once(": ").map(|(_, b)| b).unwrap_or(rest),
-            None => l,
-        };
-        let body = body.split(", COVERING").next().unwrap_or(body);
-        let rule = Rule::parse(body, names)
+        let rule = Rule::parse_skope_line(l, names)
             .map_err(|e| Error::BadInput(format!("{}:{}: {e}", path.display(), i + 1)))?;
         rules.push(rule);
     }

@@ -13,11 +13,7 @@ fn file_rules(exp: &str, file: &str, names: &[String]) -> Vec<String> {
         .unwrap()
         .lines()
         .filter(|l| !l.is_empty())
-        .map(|l| {
-            let body = l.split_once(": ").unwrap().1;
-            let body = body.split(", COVERING").next().unwrap();
-            rules::Rule::parse(body, names).unwrap().to_string()
-        })
+        .map(|l| rules::Rule::parse_skope_line(l, names).unwrap().to_string())
         .collect()
 }
 

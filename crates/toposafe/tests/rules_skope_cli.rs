@@ -59,11 +59,7 @@ fn paper_rules(file: &str) -> Vec<String> {
         .unwrap()
         .lines()
         .filter(|l| !l.is_empty())
-        .map(|l| {
-            let body = l.split_once(": ").unwrap().1;
-            let body = body.split(", COVERING").next().unwrap();
-            rules::Rule::parse(body, &NAMES).unwrap().to_string()
-        })
+        .map(|l| rules::Rule::parse_skope_line(l, &NAMES).unwrap().to_string())
         .collect()
 }
 

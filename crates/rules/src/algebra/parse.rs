@@ -40,6 +40,31 @@ impl Rule {
         }
         Ok(Rule::new(conditions))
     }
+
+    /// Parses one line of a skope-rules rule file as the paper shipped them
+    /// (`RULE k: IF … THEN …, COVERING: c, ERROR: e`): the `RULE k: ` prefix and the trailing
+    /// `, COVERING…` statistics are dropped and the rest goes to [`Rule::parse`]. A line without
+    /// the prefix is read as a rule as it stands.
+    ///
+    /// ```
+    /// use rules::Rule;
+    /// let names = ["meanEntropy", "medianEntropy"];
+    /// let line = "RULE 2: IF medianEntropy <= 2.65 THEN output = 1, COVERING: 0.49, ERROR: 0.02";
+    /// let rule = Rule::parse_skope_line(line, &names).unwrap();
+    /// assert_eq!(rule.to_string(), "medianEntropy <= 2.65");
+    /// // A bare rule is the same as Rule::parse.
+    /// let bare = Rule::parse_skope_line("meanEntropy > 2.68", &names).unwrap();
+    /// assert_eq!(bare, Rule::parse("meanEntropy > 2.68", &names).unwrap());
+    /// ```
+    pub fn parse_skope_line<S: AsRef<str>>(line: &str, names: &[S]) -> Result<Rule, RuleError> {
+        let line = line.trim();
+        let body = match line.strip_prefix("RULE ") {
+            Some(rest) => rest.split_once(": ").map(|(_, b)| b).unwrap_or(rest),
+            None => line,
+        };
+        let body = body.split(", COVERING").next().unwrap_or(body);
+        Rule::parse(body, names)
+    }
 }
 
 fn split_and(s: &str) -> Vec<&str> {
