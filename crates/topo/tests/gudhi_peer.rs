@@ -208,15 +208,7 @@ fn barcodes_and_entropies_match_gudhi() {
 fn bar_counts_match_gudhi_without_duplicates() {
     let (clouds, rows) = clouds_and_peer();
     for ((name, pts), row) in clouds.iter().zip(rows) {
-        let distinct = {
-            let mut v: Vec<(u64, u64)> = pts
-                .iter()
-                .map(|p| (p[0].to_bits(), p[1].to_bits()))
-                .collect();
-            v.sort();
-            v.dedup();
-            v.len()
-        };
+        let distinct = common::distinct_count(pts);
         let bc = h0_barcode(pts);
         // gudhi: one finite bar per merge of distinct points.
         assert_eq!(row.deaths.len(), distinct - 1, "{name}");

@@ -2,6 +2,8 @@
 //! (it depends only on pairwise distances, and on them only through their ratios), and the H0 bar
 //! count of a Rips filtration (n - 1 finite bars + 1 infinite for n distinct points).
 
+mod common;
+
 use proptest::prelude::*;
 use topo::{EntropyOptions, InfiniteBar, h0_barcode, persistent_entropy};
 
@@ -21,13 +23,7 @@ fn opts() -> impl Strategy<Value = EntropyOptions> {
 }
 
 fn distinct(pts: &[[f64; 2]]) -> bool {
-    let mut v: Vec<(u64, u64)> = pts
-        .iter()
-        .map(|p| (p[0].to_bits(), p[1].to_bits()))
-        .collect();
-    v.sort();
-    v.dedup();
-    v.len() == pts.len()
+    common::distinct_count(pts) == pts.len()
 }
 
 proptest! {

@@ -1,5 +1,5 @@
-//! Shared helpers of the topo integration tests: a seeded generator and CSV writers for the peer
-//! scripts.
+//! Shared helpers of the topo integration tests: a seeded generator, a distinct-point count and CSV
+//! writers for the peer scripts.
 #![allow(dead_code)]
 
 use std::fmt::Write as _;
@@ -29,6 +29,17 @@ impl Rng {
     pub fn below(&mut self, n: usize) -> usize {
         (self.next_u64() % n as u64) as usize
     }
+}
+
+/// How many distinct points `pts` holds (equal when every coordinate has the same bits).
+pub fn distinct_count(pts: &[[f64; 2]]) -> usize {
+    let mut v: Vec<(u64, u64)> = pts
+        .iter()
+        .map(|p| (p[0].to_bits(), p[1].to_bits()))
+        .collect();
+    v.sort();
+    v.dedup();
+    v.len()
 }
 
 /// Writes named clouds as `cloud,x,y` (shortest round-trip floats, so Python reads the same bits).
