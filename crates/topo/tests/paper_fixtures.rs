@@ -82,29 +82,14 @@ fn check_run(run: &str) {
     let s = series_stats(&rounded);
     assert_eq!(s.steps, steps.len());
     // Bit for bit: the paper's numpy mean / median / std (ddof 0) / scipy iqr.
-    assert_eq!(
-        s.mean.to_bits(),
-        want("meanEntropy").to_bits(),
-        "{run}: mean {}",
-        s.mean
-    );
-    assert_eq!(
-        s.median.to_bits(),
-        want("medianEntropy").to_bits(),
-        "{run}: median"
-    );
-    assert_eq!(
-        s.std.to_bits(),
-        want("stdsEntropy").to_bits(),
-        "{run}: std {}",
-        s.std
-    );
-    assert_eq!(
-        s.iqr.to_bits(),
-        want("iqrsEntropy").to_bits(),
-        "{run}: iqr {}",
-        s.iqr
-    );
+    for (stat, ours, key) in [
+        ("mean", s.mean, "meanEntropy"),
+        ("median", s.median, "medianEntropy"),
+        ("std", s.std, "stdsEntropy"),
+        ("iqr", s.iqr, "iqrsEntropy"),
+    ] {
+        assert_eq!(ours.to_bits(), want(key).to_bits(), "{run}: {stat} {ours}");
+    }
 }
 
 /// The number after `"key":` parsed by Rust's correctly rounded `f64::from_str`: serde_json's
