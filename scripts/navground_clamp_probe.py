@@ -7,8 +7,11 @@ Run under either venv:
 For each case: load YAML (sim.load_experiment), build world of seed 0 (make_world / init_world),
 read back properties, then run 3 world steps and read again. Prints one line per case.
 """
-import importlib.metadata, sys, traceback, math
+import importlib.metadata, os, sys, traceback, math
 import navground.sim as sim
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from navground_common import initial_world  # noqa: E402
 
 BASE = """steps: 3
 time_step: {time_step}
@@ -82,14 +85,6 @@ def yaml_for(over):
     return BASE.format(**p)
 
 
-def world_of(exp, seed=0):
-    if hasattr(exp.scenario, 'make_world'):
-        return exp.scenario.make_world(seed)
-    w = sim.World()
-    exp.scenario.init_world(w, seed=seed)
-    return w
-
-
 def props(world):
     out = []
     for a in world.agents[:4]:
@@ -114,7 +109,7 @@ def run_case(name, over):
     except Exception:
         msg.append('scenario.side=%r' % getattr(sc, 'side', None))
     try:
-        w = world_of(exp)
+        w = initial_world(exp, 0)
     except Exception as e:
         return ' '.join(msg) + f' | INIT-EXC {type(e).__name__}: {e}'
     p0 = props(w)

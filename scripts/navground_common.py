@@ -1,4 +1,5 @@
-"""Shared helpers for the navground reference scripts (navground_dump.py, navground_initial.py).
+"""Shared helpers for the navground reference scripts (navground_dump.py, navground_initial.py,
+navground_ref.py, navground_clamp_probe.py).
 
 Runs under the `navground022` or `navground070` venv (scripts/pyenv.sh); both navground APIs are
 handled here. See docs/navground-dump-format.md and docs/navground-reference.md.
