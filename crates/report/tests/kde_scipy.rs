@@ -26,16 +26,7 @@ fn kde_matches_scipy_gaussian_kde() {
         join(&data),
         join(&grid)
     );
-    let out = Command::new(testkit::python("peers"))
-        .arg("-c")
-        .arg(script)
-        .output()
-        .expect("run python");
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    let out = testkit::run_ok(Command::new(testkit::python("peers")).arg("-c").arg(script));
     let scipy: Vec<f64> = String::from_utf8(out.stdout)
         .unwrap()
         .split_whitespace()

@@ -6,7 +6,7 @@
 //! runtime dependency of toposafe: only tests and bench scripts call them.
 
 use std::path::PathBuf;
-use std::process::Command;
+use std::process::{Command, Output};
 
 /// The workspace root (the folder holding the top-level `Cargo.toml`). Taken from the run-time
 /// `CARGO_MANIFEST_DIR` (cargo sets it to `crates/<crate>` when it runs a test), so a build of this
@@ -38,8 +38,8 @@ pub fn reference(rel: &str) -> PathBuf {
 }
 
 /// Path of the Python interpreter of venv `name`, creating the venv (once, under a file lock) if
-/// needed. Panics with the script's output if the venv cannot be made: a test that needs a peer
-/// must fail loudly, never skip silently.
+/// needed. Panics with the script's output (see [`run_ok`]) if the venv cannot be made: a test that
+/// needs a peer must fail loudly, never skip silently.
 pub fn python(name: &str) -> PathBuf {
     let root = workspace_root();
     let py = root
@@ -52,35 +52,45 @@ pub fn python(name: &str) -> PathBuf {
     if ready.exists() && py.exists() {
         return py;
     }
-    let out = Command::new("bash")
-        .arg(root.join("scripts").join("pyenv.sh"))
-        .arg(name)
-        .output()
-        .expect("run scripts/pyenv.sh");
-    assert!(
-        out.status.success(),
-        "scripts/pyenv.sh {name} failed:\n{}\n{}",
-        String::from_utf8_lossy(&out.stdout),
-        String::from_utf8_lossy(&out.stderr)
+    run_ok(
+        Command::new("bash")
+            .arg(root.join("scripts").join("pyenv.sh"))
+            .arg(name),
     );
     py
 }
 
 /// Runs `script` (a path relative to the workspace root) with venv `name`'s Python and the given
-/// arguments; returns stdout. Panics with stderr on failure.
+/// arguments; returns stdout. Panics as [`run_ok`] on failure.
 pub fn run_python(name: &str, script: &str, args: &[&str]) -> String {
-    let py = python(name);
-    let out = Command::new(&py)
-        .arg(workspace_root().join(script))
-        .args(args)
-        .output()
-        .expect("spawn python");
-    assert!(
-        out.status.success(),
-        "{script} failed:\n{}",
-        String::from_utf8_lossy(&out.stderr)
+    let out = run_ok(
+        Command::new(python(name))
+            .arg(workspace_root().join(script))
+            .args(args),
     );
     String::from_utf8(out.stdout).expect("utf-8 output")
+}
+
+/// Runs `cmd` to the end and returns its output. Panics unless it exits successfully, showing the
+/// command, its exit status, stdout and stderr.
+///
+/// ```
+/// use std::process::Command;
+/// let out = testkit::run_ok(Command::new("sh").args(["-c", "echo hi"]));
+/// assert_eq!(out.stdout, b"hi\n");
+/// ```
+pub fn run_ok(cmd: &mut Command) -> Output {
+    let out = cmd
+        .output()
+        .unwrap_or_else(|e| panic!("cannot run {cmd:?}: {e}"));
+    assert!(
+        out.status.success(),
+        "{cmd:?} failed ({}):\nstdout:\n{}\nstderr:\n{}",
+        out.status,
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out.stderr)
+    );
+    out
 }
 
 /// A fresh temporary directory under `target/test-tmp` (kept for inspection, unique per call).

@@ -26,27 +26,22 @@ fn compact_and_csv_positions_give_the_runs_table_features() {
     let mut summaries = Vec::new();
     for fmt in ["bin", "csv"] {
         let out = dir.join(fmt);
-        let sim = Command::new(BIN)
-            .args([
-                "simulate",
-                "--preset",
-                "collision",
-                "--runs",
-                "1",
-                "--run-index",
-                "7",
-                "--steps",
-                "120",
-                "--quiet",
-            ])
-            .args(["--record-positions", fmt, "--out"])
-            .arg(&out)
-            .output()
-            .unwrap();
-        assert!(
-            sim.status.success(),
-            "{}",
-            String::from_utf8_lossy(&sim.stderr)
+        testkit::run_ok(
+            Command::new(BIN)
+                .args([
+                    "simulate",
+                    "--preset",
+                    "collision",
+                    "--runs",
+                    "1",
+                    "--run-index",
+                    "7",
+                    "--steps",
+                    "120",
+                    "--quiet",
+                ])
+                .args(["--record-positions", fmt, "--out"])
+                .arg(&out),
         );
         let pos = std::fs::read_dir(out.join("positions"))
             .unwrap()
@@ -54,15 +49,10 @@ fn compact_and_csv_positions_give_the_runs_table_features() {
             .unwrap()
             .unwrap()
             .path();
-        let feat = Command::new(BIN)
-            .args(["features", "--positions"])
-            .arg(&pos)
-            .output()
-            .unwrap();
-        assert!(
-            feat.status.success(),
-            "{}",
-            String::from_utf8_lossy(&feat.stderr)
+        let feat = testkit::run_ok(
+            Command::new(BIN)
+                .args(["features", "--positions"])
+                .arg(&pos),
         );
         let summary: serde_json::Value = serde_json::from_slice(&feat.stdout).unwrap();
         let runs = std::fs::read_to_string(out.join("runs.csv")).unwrap();
@@ -104,18 +94,13 @@ fn large_but_computable_configs_simulate_with_finite_output() {
         let cfg = dir.join(format!("edge{k}.yaml"));
         std::fs::write(&cfg, yaml_with(from, to)).unwrap();
         let out = dir.join(format!("out{k}"));
-        let run = Command::new(BIN)
-            .args(["simulate", "--config"])
-            .arg(&cfg)
-            .args(["--runs", "2", "--steps", "80", "--quiet"])
-            .args(["--record-positions", "csv", "--out"])
-            .arg(&out)
-            .output()
-            .unwrap();
-        assert!(
-            run.status.success(),
-            "{to}: {}",
-            String::from_utf8_lossy(&run.stderr)
+        testkit::run_ok(
+            Command::new(BIN)
+                .args(["simulate", "--config"])
+                .arg(&cfg)
+                .args(["--runs", "2", "--steps", "80", "--quiet"])
+                .args(["--record-positions", "csv", "--out"])
+                .arg(&out),
         );
         for entry in std::fs::read_dir(out.join("positions")).unwrap() {
             let text = std::fs::read_to_string(entry.unwrap().path()).unwrap();

@@ -37,17 +37,12 @@ fn published_compat_paper_reproduces_the_paper() {
     let dir = testkit::temp_dir("reproduce-published");
     let out = dir.join("report");
     let data = testkit::reference("paper-data");
-    let run = Command::new(env!("CARGO_BIN_EXE_toposafe"))
-        .args(["reproduce", "--from-published"])
-        .arg(&data)
-        .args(["--compat", "paper", "--threads", "2", "--out"])
-        .arg(&out)
-        .output()
-        .expect("run toposafe");
-    assert!(
-        run.status.success(),
-        "reproduce failed:\n{}",
-        String::from_utf8_lossy(&run.stderr)
+    testkit::run_ok(
+        Command::new(env!("CARGO_BIN_EXE_toposafe"))
+            .args(["reproduce", "--from-published"])
+            .arg(&data)
+            .args(["--compat", "paper", "--threads", "2", "--out"])
+            .arg(&out),
     );
     for f in [
         "report.html",
@@ -145,18 +140,12 @@ fn published_compat_paper_reproduces_the_paper() {
 
     // The report in a real browser: no errors, every figure decoded; screenshot kept.
     let shot = dir.join("screenshot.png");
-    let check = Command::new("bash")
-        .arg(testkit::workspace_root().join("scripts/check_report_browser.sh"))
-        .arg(out.join("report.html"))
-        .arg(&shot)
-        .arg("10")
-        .output()
-        .expect("run the browser check");
-    assert!(
-        check.status.success(),
-        "browser check failed:\n{}\n{}",
-        String::from_utf8_lossy(&check.stdout),
-        String::from_utf8_lossy(&check.stderr)
+    testkit::run_ok(
+        Command::new("bash")
+            .arg(testkit::workspace_root().join("scripts/check_report_browser.sh"))
+            .arg(out.join("report.html"))
+            .arg(&shot)
+            .arg("10"),
     );
     eprintln!("report {} screenshot {}", out.display(), shot.display());
 }

@@ -13,12 +13,11 @@ mod rebuild_check;
 fn report_rebuilt_from_saved_results_is_byte_identical() {
     let dir = testkit::temp_dir("reproduce-rebuild");
     let out = dir.join("r");
-    let o = Command::new(env!("CARGO_BIN_EXE_toposafe"))
-        .args(["reproduce", "--runs", "40", "--threads", "2", "--out"])
-        .arg(&out)
-        .output()
-        .expect("run toposafe");
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    testkit::run_ok(
+        Command::new(env!("CARGO_BIN_EXE_toposafe"))
+            .args(["reproduce", "--runs", "40", "--threads", "2", "--out"])
+            .arg(&out),
+    );
     for f in ["results.json", "figure_data.json", "provenance.json"] {
         assert!(out.join(f).is_file(), "missing {f}");
     }

@@ -13,15 +13,13 @@ use std::time::Duration;
 const ARGS: [&str; 5] = ["reproduce", "--runs", "200", "--threads", "2"];
 
 fn run_to_end(out: &Path) -> String {
-    let o = Command::new(env!("CARGO_BIN_EXE_toposafe"))
-        .args(ARGS)
-        .arg("--out")
-        .arg(out)
-        .output()
-        .expect("run toposafe");
-    let err = String::from_utf8_lossy(&o.stderr).into_owned();
-    assert!(o.status.success(), "{err}");
-    err
+    let o = testkit::run_ok(
+        Command::new(env!("CARGO_BIN_EXE_toposafe"))
+            .args(ARGS)
+            .arg("--out")
+            .arg(out),
+    );
+    String::from_utf8_lossy(&o.stderr).into_owned()
 }
 
 fn tables(out: &Path) -> Vec<(String, Vec<u8>)> {

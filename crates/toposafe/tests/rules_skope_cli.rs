@@ -59,7 +59,11 @@ fn paper_rules(file: &str) -> Vec<String> {
         .unwrap()
         .lines()
         .filter(|l| !l.is_empty())
-        .map(|l| rules::Rule::parse_skope_line(l, &NAMES).unwrap().to_string())
+        .map(|l| {
+            rules::Rule::parse_skope_line(l, &NAMES)
+                .unwrap()
+                .to_string()
+        })
         .collect()
 }
 

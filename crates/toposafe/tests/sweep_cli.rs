@@ -5,24 +5,14 @@
 //! seeds (whose rows are themselves checked against the paper's dataset in simulate_cli.rs).
 
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output, Stdio};
+use std::process::{Command, Stdio};
 use std::time::Duration;
+use testkit::run_ok;
 
 const BIN: &str = env!("CARGO_BIN_EXE_toposafe");
 
 fn p(path: &Path) -> &str {
     path.to_str().unwrap()
-}
-
-fn ok(cmd: &mut Command) -> Output {
-    let out = cmd.output().expect("spawn");
-    assert!(
-        out.status.success(),
-        "{:?} failed: {}",
-        cmd,
-        String::from_utf8_lossy(&out.stderr)
-    );
-    out
 }
 
 /// A small sweep: enough runs for several 64-run chunks, short runs so the test stays quick.
@@ -46,7 +36,7 @@ fn simulate(out: &Path, extra: &[&str]) -> Command {
 
 fn reference(dir: &Path) -> PathBuf {
     let whole = dir.join("whole");
-    ok(&mut simulate(&whole, &[]));
+    run_ok(&mut simulate(&whole, &[]));
     whole
 }
 
@@ -98,7 +88,7 @@ fn sigkill_then_rerun_resumes_to_the_uninterrupted_result() {
             !out.join("runs.csv").exists(),
             "a killed run left a runs.csv that looks complete"
         );
-        let rerun = ok(&mut simulate(&out, &[]));
+        let rerun = run_ok(&mut simulate(&out, &[]));
         let resumed = String::from_utf8_lossy(&rerun.stderr).contains("already done");
         resumed_runs += usize::from(resumed);
         assert!(
@@ -202,12 +192,14 @@ fn entrypoint_shards_from_scheduler_variables_merge_to_the_unsharded_run() {
             for (k, v) in env {
                 cmd.env(k, v);
             }
-            ok(&mut cmd);
+            run_ok(&mut cmd);
         }
-        ok(Command::new("bash")
-            .arg(entrypoint())
-            .args(["merge", p(&root)])
-            .env("TOPOSAFE", BIN));
+        run_ok(
+            Command::new("bash")
+                .arg(entrypoint())
+                .args(["merge", p(&root)])
+                .env("TOPOSAFE", BIN),
+        );
         let merged = root.join("merged");
         assert_eq!(
             read(merged.join("runs.csv")),
@@ -265,16 +257,7 @@ fn entrypoint_rejects_bad_indices() {
 fn deployment_files_are_well_formed() {
     let root = testkit::workspace_root().join("deploy");
     for script in ["entrypoint.sh", "slurm/sweep.sbatch", "slurm/merge.sbatch"] {
-        let out = Command::new("bash")
-            .arg("-n")
-            .arg(root.join(script))
-            .output()
-            .unwrap();
-        assert!(
-            out.status.success(),
-            "{script}: {}",
-            String::from_utf8_lossy(&out.stderr)
-        );
+        run_ok(Command::new("bash").arg("-n").arg(root.join(script)));
     }
     let job: serde_json::Value =
         serde_saphyr::from_str(&std::fs::read_to_string(root.join("k8s/sweep-job.yaml")).unwrap())

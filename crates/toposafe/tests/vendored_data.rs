@@ -78,21 +78,20 @@ fn behaviour_baseline_rows_resimulate() {
         .collect();
     for seed in (0..12u32).map(|k| k * 833) {
         let out = dir.join(format!("s{seed}"));
-        let o = Command::new(env!("CARGO_BIN_EXE_toposafe"))
-            .args(["simulate", "--config"])
-            .arg(exp.join("config_used_for_dataset_steps3000.yaml"))
-            .args([
-                "--runs",
-                "1",
-                "--run-index",
-                &seed.to_string(),
-                "--quiet",
-                "--out",
-            ])
-            .arg(&out)
-            .output()
-            .unwrap();
-        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        testkit::run_ok(
+            Command::new(env!("CARGO_BIN_EXE_toposafe"))
+                .args(["simulate", "--config"])
+                .arg(exp.join("config_used_for_dataset_steps3000.yaml"))
+                .args([
+                    "--runs",
+                    "1",
+                    "--run-index",
+                    &seed.to_string(),
+                    "--quiet",
+                    "--out",
+                ])
+                .arg(&out),
+        );
         let runs = std::fs::read_to_string(out.join("runs.csv")).unwrap();
         let mut lines = runs.lines();
         let header: Vec<&str> = lines.next().unwrap().split(',').collect();
