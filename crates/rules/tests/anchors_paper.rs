@@ -5,29 +5,15 @@
 //! specs/paper-pipeline.md §10.2). The SVM here is evaluated from the exported dual solution
 //! (reference/paper-data/svm_models), independently of the safety crate.
 
+mod skope_common;
+
 use rules::anchors::border::border_points;
 use rules::anchors::union::{Thresholds, distinct_anchors};
 use rules::anchors::{AnchorConfig, AnchorExplainer, Classifier};
+use skope_common::read_columns;
 use std::collections::BTreeSet;
 
 const FEATURES: [&str; 4] = ["meanEntropy", "medianEntropy", "stdsEntropy", "iqrsEntropy"];
-
-/// Rows of the named columns of a CSV with a header (plain numbers only).
-fn read_columns(path: &std::path::Path, cols: &[&str]) -> Vec<f64> {
-    let text = std::fs::read_to_string(path).unwrap();
-    let mut lines = text.lines();
-    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
-    let idx: Vec<usize> = cols
-        .iter()
-        .map(|c| header.iter().position(|h| h == c).unwrap())
-        .collect();
-    let mut out = Vec::new();
-    for l in lines.filter(|l| !l.is_empty()) {
-        let v: Vec<&str> = l.split(',').collect();
-        out.extend(idx.iter().map(|&i| v[i].parse::<f64>().unwrap()));
-    }
-    out
-}
 
 /// rho_bar(x) = b + eta * sum_i alpha_i y_i exp(-|x_i - x|^2 / (2 sigma^2)), predict = sign(rho_bar - rho_eps).
 struct PaperSvm {

@@ -34,7 +34,7 @@ fn compare(criterion: Criterion, max_depth: Option<usize>, grid: f64, seed: u32,
     let p = 3;
     let (x, y) = data(n, p, grid, 7 + seed as u64);
     let names: Vec<String> = (0..p).map(|j| format!("f{j}")).collect();
-    let dir = tmp("skope-cart");
+    let dir = testkit::temp_dir("skope-cart");
     let path = dir.join("d.csv");
     write_csv(&path, &names, &x, &y);
     let crit = match criterion {
@@ -81,12 +81,7 @@ fn compare(criterion: Criterion, max_depth: Option<usize>, grid: f64, seed: u32,
             .map(|v| v.as_i64().unwrap())
             .collect()
     };
-    let thresholds: Vec<f64> = r["threshold"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|v| v.as_str().unwrap().parse().unwrap())
-        .collect();
+    let thresholds = floats(&r["threshold"]);
     let (feature, left, right, sizes) = (
         ints("feature"),
         ints("left"),

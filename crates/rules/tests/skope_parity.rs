@@ -8,7 +8,7 @@ use skope_common::*;
 fn compare(oob: OobMode, n_estimators: usize, mdd: Option<usize>, precision_min: f64) {
     let (x, y) = paper_split("ExpTopologicalCollision", "train");
     let names = names(&TOPO);
-    let dir = tmp("skope-parity");
+    let dir = testkit::temp_dir("skope-parity");
     let train = dir.join("train.csv");
     write_csv(&train, &names, &x, &y);
     let (tx, ty) = paper_split("ExpTopologicalCollision", "test");
@@ -61,8 +61,7 @@ fn compare(oob: OobMode, n_estimators: usize, mdd: Option<usize>, precision_min:
         .iter()
         .map(|r| {
             let rule = rules::Rule::parse(r[0].as_str().unwrap(), &names).unwrap();
-            let f = |v: &serde_json::Value| v.as_str().unwrap().parse::<f64>().unwrap();
-            format!("{} | {} | {} | {}", rule, f(&r[1]), f(&r[2]), r[3])
+            format!("{} | {} | {} | {}", rule, float(&r[1]), float(&r[2]), r[3])
         })
         .collect();
     assert_eq!(ours_txt, theirs_txt);

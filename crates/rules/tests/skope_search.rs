@@ -49,7 +49,7 @@ fn small_search_matches_randomized_search_cv() {
     let (x, y) = paper_split("ExpTopologicalCollision", "train");
     let (x, y) = (&x[..1000], &y[..1000]);
     let names = names(&TOPO);
-    let dir = tmp("skope-search");
+    let dir = testkit::temp_dir("skope-search");
     let train = dir.join("train.csv");
     write_csv(&train, &names, x, y);
     for (oob, flag) in [(OobMode::PaperMirror, "pypi"), (OobMode::OutOfBag, "fixed")] {
@@ -89,12 +89,7 @@ fn small_search_matches_randomized_search_cv() {
             })
             .collect();
         assert_eq!(ours.configs, their_configs, "{flag}");
-        let their_f1: Vec<f64> = reference["cv_mean_f1"]
-            .as_array()
-            .unwrap()
-            .iter()
-            .map(|v| v.as_str().unwrap().parse().unwrap())
-            .collect();
+        let their_f1 = floats(&reference["cv_mean_f1"]);
         assert_eq!(ours.cv_mean_f1, their_f1, "{flag}");
         let their_rules: Vec<String> = reference["rules"]
             .as_array()

@@ -1,23 +1,11 @@
-//! Shared helpers of the SkopeRules tests: paper split loading, CSV writing for the Python peer.
+//! Shared helpers of the rules crate's tests on the paper's data and the Python peers: paper split
+//! and CSV column loading, CSV writing for the peer, skope_ref.py runs and its string floats.
 #![allow(dead_code)]
 
-use std::path::{Path, PathBuf};
-use std::process::Command;
-
-/// The workspace root, from this crate's own manifest dir (not testkit's compiled-in one, which
-/// is wrong when testkit was last built from another checkout sharing `target/`).
-pub fn root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .ancestors()
-        .nth(2)
-        .unwrap()
-        .to_path_buf()
-}
+use std::path::Path;
 
 /// `reference/<rel>`, the vendored reference data.
-pub fn reference(rel: &str) -> PathBuf {
-    testkit::reference(rel)
-}
+pub use testkit::reference;
 
 pub const TOPO: [&str; 4] = ["meanEntropy", "medianEntropy", "stdsEntropy", "iqrsEntropy"];
 
@@ -35,22 +23,30 @@ pub fn paper_split_features(
     features: &[&str],
 ) -> (Vec<Vec<f64>>, Vec<bool>) {
     let path = reference(&format!("paper-data/repo_csv/{exp}/{split}.csv"));
-    let text = std::fs::read_to_string(&path).unwrap();
+    let mut cols = features.to_vec();
+    cols.push("output");
+    read_columns(&path, &cols)
+        .chunks_exact(cols.len())
+        .map(|r| (r[..features.len()].to_vec(), r[features.len()] > 0.0))
+        .unzip()
+}
+
+/// The named columns of a CSV with a header (plain numbers only), row-major: `cols.len()` values
+/// per row, in the order of `cols`.
+pub fn read_columns(path: &Path, cols: &[&str]) -> Vec<f64> {
+    let text = std::fs::read_to_string(path).unwrap();
     let mut lines = text.lines();
     let header: Vec<&str> = lines.next().unwrap().split(',').collect();
-    let idx: Vec<usize> = features
+    let idx: Vec<usize> = cols
         .iter()
-        .map(|n| header.iter().position(|h| h == n).unwrap())
+        .map(|c| header.iter().position(|h| h == c).unwrap())
         .collect();
-    let out = header.iter().position(|h| *h == "output").unwrap();
-    let mut x = Vec::new();
-    let mut y = Vec::new();
+    let mut out = Vec::new();
     for l in lines.filter(|l| !l.is_empty()) {
-        let v: Vec<f64> = l.split(',').map(|s| s.parse().unwrap()).collect();
-        x.push(idx.iter().map(|&i| v[i]).collect());
-        y.push(v[out] > 0.0);
+        let v: Vec<&str> = l.split(',').collect();
+        out.extend(idx.iter().map(|&i| v[i].parse::<f64>().unwrap()));
     }
-    (x, y)
+    out
 }
 
 pub fn names(n: &[&str]) -> Vec<String> {
@@ -70,40 +66,17 @@ pub fn write_csv(path: &Path, names: &[String], x: &[Vec<f64>], y: &[bool]) {
     std::fs::write(path, s).unwrap();
 }
 
-/// A fresh scratch folder under `target/test-tmp`.
-pub fn tmp(tag: &str) -> PathBuf {
-    use std::sync::atomic::{AtomicUsize, Ordering};
-    static N: AtomicUsize = AtomicUsize::new(0);
-    let n = N.fetch_add(1, Ordering::SeqCst);
-    let dir = root()
-        .join("target")
-        .join("test-tmp")
-        .join(format!("{tag}-{}-{n}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
-
-/// The xai venv's Python (created through testkit if it does not exist yet).
-fn xai_python() -> PathBuf {
-    let py = root().join("target/pyenv/xai/bin/python");
-    if root().join("target/pyenv/xai/.ready").exists() && py.exists() {
-        py
-    } else {
-        testkit::python("xai")
-    }
-}
-
 /// Runs scripts/skope_ref.py with the xai venv and parses its JSON.
 pub fn skope_ref(args: &[&str]) -> serde_json::Value {
-    let out = Command::new(xai_python())
-        .arg(root().join("scripts/skope_ref.py"))
-        .args(args)
-        .output()
-        .expect("spawn python");
-    assert!(
-        out.status.success(),
-        "skope_ref.py failed:\n{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    serde_json::from_str(&String::from_utf8(out.stdout).unwrap()).unwrap()
+    serde_json::from_str(&testkit::run_python("xai", "scripts/skope_ref.py", args)).unwrap()
+}
+
+/// A float skope_ref.py wrote as a string (Python's repr, so every bit survives the JSON reader).
+pub fn float(v: &serde_json::Value) -> f64 {
+    v.as_str().unwrap().parse().unwrap()
+}
+
+/// An array of [`float`]s.
+pub fn floats(v: &serde_json::Value) -> Vec<f64> {
+    v.as_array().unwrap().iter().map(float).collect()
 }
