@@ -56,7 +56,10 @@ fn paper_data(case: &Case) -> SplitData {
 
 /// PS and CP thresholds within `tol` of the paper's (strictly), naming the experiment.
 fn assert_thresholds(case: &Case, res: &RegionsResult, tol: f64) {
-    for (method, got, want) in [("PS", res.ps.rho_eps, case.ps), ("CP", res.cp.rho_eps, case.cp)] {
+    for (method, got, want) in [
+        ("PS", res.ps.rho_eps, case.ps),
+        ("CP", res.cp.rho_eps, case.cp),
+    ] {
         assert!((got - want).abs() < tol, "{} {method} {got}", case.exp);
     }
 }
