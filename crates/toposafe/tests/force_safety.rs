@@ -16,25 +16,25 @@ fn toposafe(cwd: &std::path::Path, args: &[&str]) -> std::process::Output {
         .expect("run toposafe")
 }
 
+/// A quick simulate (2 collision runs of 5 steps), `--out` not given yet.
+const SMALL_SIMULATE: [&str; 8] = [
+    "simulate",
+    "--preset",
+    "collision",
+    "--runs",
+    "2",
+    "--steps",
+    "5",
+    "--quiet",
+];
+
 #[test]
 fn simulate_and_merge_refuse_the_working_directory() {
     let d = testkit::temp_dir("force-dot");
     std::fs::write(d.join("notes.txt"), "mine").unwrap();
-    let sim = [
-        "simulate",
-        "--preset",
-        "collision",
-        "--runs",
-        "2",
-        "--steps",
-        "5",
-        "--quiet",
-        "--force",
-        "--out",
-    ];
     for out in [".", "..", "./"] {
-        let mut a = sim.to_vec();
-        a.push(out);
+        let mut a = SMALL_SIMULATE.to_vec();
+        a.extend(["--force", "--out", out]);
         let o = toposafe(&d, &a);
         assert_one_line_error(&o, &["working directory"]);
     }
@@ -50,18 +50,8 @@ fn simulate_and_merge_refuse_the_working_directory() {
 fn force_refuses_a_folder_with_foreign_files() {
     let d = testkit::temp_dir("force-foreign");
     let out = d.join("runs");
-    let base = [
-        "simulate",
-        "--preset",
-        "collision",
-        "--runs",
-        "2",
-        "--steps",
-        "5",
-        "--quiet",
-    ];
     let run = |extra: &[&str]| {
-        let mut a = base.to_vec();
+        let mut a = SMALL_SIMULATE.to_vec();
         a.extend_from_slice(extra);
         a.push("--out");
         a.push(out.to_str().unwrap());

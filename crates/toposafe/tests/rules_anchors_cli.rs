@@ -91,6 +91,24 @@ fn anchor_rules(dir: &Path) -> (u64, BTreeSet<String>) {
     (v["explained"].as_u64().unwrap(), set)
 }
 
+/// The union written to `out`: `n` explained border points, exactly the anchor rules `want`, and
+/// (TP, FP, TN, FN) against the true labels and against the region's own labels.
+#[track_caller]
+fn assert_union(
+    out: &Path,
+    n: u64,
+    want: &[&str],
+    ground_truth: (u64, u64, u64, u64),
+    region: (u64, u64, u64, u64),
+) {
+    let (explained, rules) = anchor_rules(out);
+    assert_eq!(explained, n);
+    let want: BTreeSet<String> = want.iter().map(|s| s.to_string()).collect();
+    assert_eq!(rules, want);
+    assert_eq!(counts(out, "ground_truth"), ground_truth);
+    assert_eq!(counts(out, "region"), region);
+}
+
 // Paper (§10.2-10.3): 22 border points, anchors meanEntropy > 2.68 and medianEntropy > 2.68;
 // against the true labels the union gives TP 415, FP 39, TN 357, FN 189 (notebook output). Against
 // the region's labels the notebook printed 454/0/425/121, but its `test_ps.csv` held CP labels
@@ -107,15 +125,13 @@ fn collision_ps_paper() {
         &[],
         Some("1"),
     ));
-    let (n, rules) = anchor_rules(&out);
-    assert_eq!(n, 22);
-    let want: BTreeSet<String> = ["meanEntropy > 2.68", "medianEntropy > 2.68"]
-        .iter()
-        .map(|s| s.to_string())
-        .collect();
-    assert_eq!(rules, want);
-    assert_eq!(counts(&out, "ground_truth"), (415, 39, 357, 189));
-    assert_eq!(counts(&out, "region"), (454, 0, 504, 42));
+    assert_union(
+        &out,
+        22,
+        &["meanEntropy > 2.68", "medianEntropy > 2.68"],
+        (415, 39, 357, 189),
+        (454, 0, 504, 42),
+    );
     let again = testkit::temp_dir("anchors-cli").join("out");
     ok(&paper_run(
         "ExpTopologicalCollision",
@@ -148,15 +164,13 @@ fn deadlock_ps_paper() {
         &[],
         None,
     ));
-    let (n, rules) = anchor_rules(&out);
-    assert_eq!(n, 11);
-    let want: BTreeSet<String> = ["meanEntropy <= 2.75", "medianEntropy <= 2.75"]
-        .iter()
-        .map(|s| s.to_string())
-        .collect();
-    assert_eq!(rules, want);
-    assert_eq!(counts(&out, "ground_truth"), (398, 108, 454, 40));
-    assert_eq!(counts(&out, "region"), (392, 114, 494, 0));
+    assert_union(
+        &out,
+        11,
+        &["meanEntropy <= 2.75", "medianEntropy <= 2.75"],
+        (398, 108, 454, 40),
+        (392, 114, 494, 0),
+    );
 }
 
 /// Compliant (+1) flags of the deadlock experiment's test rows, from split_run_indices.csv and
