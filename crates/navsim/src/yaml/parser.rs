@@ -185,22 +185,7 @@ impl Parser {
             "inits",
         ];
         let m = self.map(v, path, USED, IGNORED)?;
-        match m.get("type") {
-            Some(Value::String(t)) if t == "Cross" => {}
-            Some(Value::String(t)) => {
-                return Err(err(
-                    &join(path, "type"),
-                    format!("unknown scenario type `{t}` (toposafe supports `Cross`)"),
-                ));
-            }
-            Some(v) => {
-                return Err(err(
-                    &join(path, "type"),
-                    format!("expected a scenario type string, got {}", describe(v)),
-                ));
-            }
-            None => return Err(err(&join(path, "type"), "missing (expected `Cross`)")),
-        }
+        type_is(m, path, "Cross", "scenario")?;
         let d = CrossConfig::default();
         let mut c = CrossConfig {
             side: pos_f32(m, path, "side", d.side, Length)?,
