@@ -6,14 +6,22 @@
 
 mod common;
 use common::assert_one_line_error;
-use std::process::Command;
+use std::process::{Command, Output};
 
-fn toposafe(cwd: &std::path::Path, args: &[&str]) -> std::process::Output {
+fn toposafe(cwd: &std::path::Path, args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_toposafe"))
         .current_dir(cwd)
         .args(args)
         .output()
         .expect("run toposafe")
+}
+
+/// Refused: exit code 2 and stderr naming `needle`.
+#[track_caller]
+fn assert_refused(o: &Output, needle: &str) {
+    let e = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{e}");
+    assert!(e.contains(needle), "stderr names {needle:?}: {e}");
 }
 
 /// A quick simulate (2 collision runs of 5 steps), `--out` not given yet.
@@ -60,13 +68,7 @@ fn force_refuses_a_folder_with_foreign_files() {
     assert!(run(&[]).status.success());
     std::fs::write(out.join("notes.txt"), "mine").unwrap();
     let o = run(&["--force"]);
-    assert_eq!(
-        o.status.code(),
-        Some(2),
-        "{}",
-        String::from_utf8_lossy(&o.stderr)
-    );
-    assert!(String::from_utf8_lossy(&o.stderr).contains("notes.txt"));
+    assert_refused(&o, "notes.txt");
     assert_eq!(
         std::fs::read_to_string(out.join("notes.txt")).unwrap(),
         "mine"
@@ -108,13 +110,7 @@ fn analysis_commands_refuse_a_non_empty_out_and_replace_whole_results() {
     assert!(regions(&[]).status.success());
     let first = std::fs::read(out.join("metrics.csv")).unwrap();
     let o = regions(&[]);
-    assert_eq!(
-        o.status.code(),
-        Some(2),
-        "{}",
-        String::from_utf8_lossy(&o.stderr)
-    );
-    assert!(String::from_utf8_lossy(&o.stderr).contains("--force"));
+    assert_refused(&o, "--force");
     assert!(regions(&["--force"]).status.success());
     assert_eq!(
         std::fs::read(out.join("metrics.csv")).unwrap(),
@@ -123,8 +119,7 @@ fn analysis_commands_refuse_a_non_empty_out_and_replace_whole_results() {
     );
     std::fs::write(out.join("notes.txt"), "mine").unwrap();
     let o = regions(&["--force"]);
-    assert_eq!(o.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&o.stderr).contains("notes.txt"));
+    assert_refused(&o, "notes.txt");
     assert_eq!(
         std::fs::read_to_string(out.join("notes.txt")).unwrap(),
         "mine"
@@ -147,8 +142,7 @@ fn analysis_commands_refuse_a_non_empty_out_and_replace_whole_results() {
             file.to_str().unwrap(),
         ],
     );
-    assert_eq!(o.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&o.stderr).contains("is a file"));
+    assert_refused(&o, "is a file");
     let leftovers: Vec<_> = std::fs::read_dir(&d)
         .unwrap()
         .map(|e| e.unwrap().file_name())
