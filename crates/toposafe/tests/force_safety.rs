@@ -6,9 +6,10 @@
 
 mod common;
 use common::assert_one_line_error;
+use std::path::Path;
 use std::process::{Command, Output};
 
-fn toposafe(cwd: &std::path::Path, args: &[&str]) -> Output {
+fn toposafe(cwd: &Path, args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_toposafe"))
         .current_dir(cwd)
         .args(args)
@@ -22,6 +23,17 @@ fn assert_refused(o: &Output, needle: &str) {
     let e = String::from_utf8_lossy(&o.stderr);
     assert_eq!(o.status.code(), Some(2), "{e}");
     assert!(e.contains(needle), "stderr names {needle:?}: {e}");
+}
+
+/// `--force` on the folder `out` holding the user's `notes.txt` ("mine"): refused naming the
+/// file, which is untouched.
+#[track_caller]
+fn assert_foreign_file_kept(o: &Output, out: &Path) {
+    assert_refused(o, "notes.txt");
+    assert_eq!(
+        std::fs::read_to_string(out.join("notes.txt")).unwrap(),
+        "mine"
+    );
 }
 
 /// A quick simulate (2 collision runs of 5 steps), `--out` not given yet.
@@ -68,11 +80,7 @@ fn force_refuses_a_folder_with_foreign_files() {
     assert!(run(&[]).status.success());
     std::fs::write(out.join("notes.txt"), "mine").unwrap();
     let o = run(&["--force"]);
-    assert_refused(&o, "notes.txt");
-    assert_eq!(
-        std::fs::read_to_string(out.join("notes.txt")).unwrap(),
-        "mine"
-    );
+    assert_foreign_file_kept(&o, &out);
     assert!(
         out.join("runs.csv").is_file(),
         "the earlier result is untouched"
@@ -119,11 +127,7 @@ fn analysis_commands_refuse_a_non_empty_out_and_replace_whole_results() {
     );
     std::fs::write(out.join("notes.txt"), "mine").unwrap();
     let o = regions(&["--force"]);
-    assert_refused(&o, "notes.txt");
-    assert_eq!(
-        std::fs::read_to_string(out.join("notes.txt")).unwrap(),
-        "mine"
-    );
+    assert_foreign_file_kept(&o, &out);
     // An --out that is a file is noticed before the fit.
     let file = d.join("a-file");
     std::fs::write(&file, "x").unwrap();
