@@ -139,15 +139,27 @@ fn set(items: &[&str]) -> BTreeSet<String> {
     items.iter().map(|s| s.to_string()).collect()
 }
 
+/// `n` border points whose distinct anchors are exactly `want`, over all of them and over the ones
+/// the paper's run explained (seed 0).
+#[track_caller]
+fn assert_border_anchors(exp: &str, method: &str, n: usize, want: &[&str]) {
+    let (got_n, all, on_paper_points) = border_anchor_set(exp, method, 0);
+    assert_eq!(got_n, n);
+    let want = set(want);
+    assert_eq!(all, want);
+    assert_eq!(on_paper_points, want);
+}
+
 // Paper: collision PS anchors meanEntropy > 2.68, medianEntropy > 2.68 (22 border points, none
 // empty in the paper's run).
 #[test]
 fn collision_ps_border_anchors() {
-    let (n, all, on_paper_points) = border_anchor_set("ExpTopologicalCollision", "ps", 0);
-    assert_eq!(n, 22);
-    let want = set(&["meanEntropy > 2.68", "medianEntropy > 2.68"]);
-    assert_eq!(all, want);
-    assert_eq!(on_paper_points, want);
+    assert_border_anchors(
+        "ExpTopologicalCollision",
+        "ps",
+        22,
+        &["meanEntropy > 2.68", "medianEntropy > 2.68"],
+    );
 }
 
 // Paper: collision CP anchors meanEntropy > 2.66, medianEntropy > 2.65 (19 border points; 4 got
@@ -178,11 +190,12 @@ fn collision_cp_border_anchors() {
 // Paper: deadlock PS anchors meanEntropy <= 2.75, medianEntropy <= 2.75 (11 border points).
 #[test]
 fn deadlock_ps_border_anchors() {
-    let (n, all, on_paper_points) = border_anchor_set("ExpTopologicalDeadlock", "ps", 0);
-    assert_eq!(n, 11);
-    let want = set(&["meanEntropy <= 2.75", "medianEntropy <= 2.75"]);
-    assert_eq!(all, want);
-    assert_eq!(on_paper_points, want);
+    assert_border_anchors(
+        "ExpTopologicalDeadlock",
+        "ps",
+        11,
+        &["meanEntropy <= 2.75", "medianEntropy <= 2.75"],
+    );
 }
 
 // Paper: deadlock CP, one conjunctive anchor meanEntropy <= 2.75 AND medianEntropy <= 2.75 (7
