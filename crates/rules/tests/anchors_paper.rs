@@ -5,29 +5,15 @@
 //! docs/paper-pipeline.md §10.2). The SVM here is evaluated from the exported dual solution
 //! (reference/paper-data/svm_models), independently of the safety crate.
 
+mod skope_common;
+
 use rules::anchors::border::border_points;
 use rules::anchors::union::{Thresholds, distinct_anchors};
 use rules::anchors::{AnchorConfig, AnchorExplainer, Classifier};
+use skope_common::read_columns;
 use std::collections::BTreeSet;
 
 const FEATURES: [&str; 4] = ["meanEntropy", "medianEntropy", "stdsEntropy", "iqrsEntropy"];
-
-/// Rows of the named columns of a CSV with a header (plain numbers only).
-fn read_columns(path: &std::path::Path, cols: &[&str]) -> Vec<f64> {
-    let text = std::fs::read_to_string(path).unwrap();
-    let mut lines = text.lines();
-    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
-    let idx: Vec<usize> = cols
-        .iter()
-        .map(|c| header.iter().position(|h| h == c).unwrap())
-        .collect();
-    let mut out = Vec::new();
-    for l in lines.filter(|l| !l.is_empty()) {
-        let v: Vec<&str> = l.split(',').collect();
-        out.extend(idx.iter().map(|&i| v[i].parse::<f64>().unwrap()));
-    }
-    out
-}
 
 /// rho_bar(x) = b + eta * sum_i alpha_i y_i exp(-|x_i - x|^2 / (2 sigma^2)), predict = sign(rho_bar - rho_eps).
 struct PaperSvm {
@@ -153,15 +139,27 @@ fn set(items: &[&str]) -> BTreeSet<String> {
     items.iter().map(|s| s.to_string()).collect()
 }
 
+/// `n` border points whose distinct anchors are exactly `want`, over all of them and over the ones
+/// the paper's run explained (seed 0).
+#[track_caller]
+fn assert_border_anchors(exp: &str, method: &str, n: usize, want: &[&str]) {
+    let (got_n, all, on_paper_points) = border_anchor_set(exp, method, 0);
+    assert_eq!(got_n, n);
+    let want = set(want);
+    assert_eq!(all, want);
+    assert_eq!(on_paper_points, want);
+}
+
 // Paper: collision PS anchors meanEntropy > 2.68, medianEntropy > 2.68 (22 border points, none
 // empty in the paper's run).
 #[test]
 fn collision_ps_border_anchors() {
-    let (n, all, on_paper_points) = border_anchor_set("ExpTopologicalCollision", "ps", 0);
-    assert_eq!(n, 22);
-    let want = set(&["meanEntropy > 2.68", "medianEntropy > 2.68"]);
-    assert_eq!(all, want);
-    assert_eq!(on_paper_points, want);
+    assert_border_anchors(
+        "ExpTopologicalCollision",
+        "ps",
+        22,
+        &["meanEntropy > 2.68", "medianEntropy > 2.68"],
+    );
 }
 
 // Paper: collision CP anchors meanEntropy > 2.66, medianEntropy > 2.65 (19 border points; 4 got
@@ -192,11 +190,12 @@ fn collision_cp_border_anchors() {
 // Paper: deadlock PS anchors meanEntropy <= 2.75, medianEntropy <= 2.75 (11 border points).
 #[test]
 fn deadlock_ps_border_anchors() {
-    let (n, all, on_paper_points) = border_anchor_set("ExpTopologicalDeadlock", "ps", 0);
-    assert_eq!(n, 11);
-    let want = set(&["meanEntropy <= 2.75", "medianEntropy <= 2.75"]);
-    assert_eq!(all, want);
-    assert_eq!(on_paper_points, want);
+    assert_border_anchors(
+        "ExpTopologicalDeadlock",
+        "ps",
+        11,
+        &["meanEntropy <= 2.75", "medianEntropy <= 2.75"],
+    );
 }
 
 // Paper: deadlock CP, one conjunctive anchor meanEntropy <= 2.75 AND medianEntropy <= 2.75 (7

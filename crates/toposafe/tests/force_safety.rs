@@ -6,9 +6,10 @@
 
 mod common;
 use common::assert_one_line_error;
-use std::process::Command;
+use std::path::Path;
+use std::process::{Command, Output};
 
-fn toposafe(cwd: &std::path::Path, args: &[&str]) -> std::process::Output {
+fn toposafe(cwd: &Path, args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_toposafe"))
         .current_dir(cwd)
         .args(args)
@@ -16,25 +17,44 @@ fn toposafe(cwd: &std::path::Path, args: &[&str]) -> std::process::Output {
         .expect("run toposafe")
 }
 
+/// Refused: exit code 2 and stderr naming `needle`.
+#[track_caller]
+fn assert_refused(o: &Output, needle: &str) {
+    let e = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{e}");
+    assert!(e.contains(needle), "stderr names {needle:?}: {e}");
+}
+
+/// `--force` on the folder `out` holding the user's `notes.txt` ("mine"): refused naming the
+/// file, which is untouched.
+#[track_caller]
+fn assert_foreign_file_kept(o: &Output, out: &Path) {
+    assert_refused(o, "notes.txt");
+    assert_eq!(
+        std::fs::read_to_string(out.join("notes.txt")).unwrap(),
+        "mine"
+    );
+}
+
+/// A quick simulate (2 collision runs of 5 steps), `--out` not given yet.
+const SMALL_SIMULATE: [&str; 8] = [
+    "simulate",
+    "--preset",
+    "collision",
+    "--runs",
+    "2",
+    "--steps",
+    "5",
+    "--quiet",
+];
+
 #[test]
 fn simulate_and_merge_refuse_the_working_directory() {
     let d = testkit::temp_dir("force-dot");
     std::fs::write(d.join("notes.txt"), "mine").unwrap();
-    let sim = [
-        "simulate",
-        "--preset",
-        "collision",
-        "--runs",
-        "2",
-        "--steps",
-        "5",
-        "--quiet",
-        "--force",
-        "--out",
-    ];
     for out in [".", "..", "./"] {
-        let mut a = sim.to_vec();
-        a.push(out);
+        let mut a = SMALL_SIMULATE.to_vec();
+        a.extend(["--force", "--out", out]);
         let o = toposafe(&d, &a);
         assert_one_line_error(&o, &["working directory"]);
     }
@@ -50,18 +70,8 @@ fn simulate_and_merge_refuse_the_working_directory() {
 fn force_refuses_a_folder_with_foreign_files() {
     let d = testkit::temp_dir("force-foreign");
     let out = d.join("runs");
-    let base = [
-        "simulate",
-        "--preset",
-        "collision",
-        "--runs",
-        "2",
-        "--steps",
-        "5",
-        "--quiet",
-    ];
     let run = |extra: &[&str]| {
-        let mut a = base.to_vec();
+        let mut a = SMALL_SIMULATE.to_vec();
         a.extend_from_slice(extra);
         a.push("--out");
         a.push(out.to_str().unwrap());
@@ -70,17 +80,7 @@ fn force_refuses_a_folder_with_foreign_files() {
     assert!(run(&[]).status.success());
     std::fs::write(out.join("notes.txt"), "mine").unwrap();
     let o = run(&["--force"]);
-    assert_eq!(
-        o.status.code(),
-        Some(2),
-        "{}",
-        String::from_utf8_lossy(&o.stderr)
-    );
-    assert!(String::from_utf8_lossy(&o.stderr).contains("notes.txt"));
-    assert_eq!(
-        std::fs::read_to_string(out.join("notes.txt")).unwrap(),
-        "mine"
-    );
+    assert_foreign_file_kept(&o, &out);
     assert!(
         out.join("runs.csv").is_file(),
         "the earlier result is untouched"
@@ -118,13 +118,7 @@ fn analysis_commands_refuse_a_non_empty_out_and_replace_whole_results() {
     assert!(regions(&[]).status.success());
     let first = std::fs::read(out.join("metrics.csv")).unwrap();
     let o = regions(&[]);
-    assert_eq!(
-        o.status.code(),
-        Some(2),
-        "{}",
-        String::from_utf8_lossy(&o.stderr)
-    );
-    assert!(String::from_utf8_lossy(&o.stderr).contains("--force"));
+    assert_refused(&o, "--force");
     assert!(regions(&["--force"]).status.success());
     assert_eq!(
         std::fs::read(out.join("metrics.csv")).unwrap(),
@@ -133,12 +127,7 @@ fn analysis_commands_refuse_a_non_empty_out_and_replace_whole_results() {
     );
     std::fs::write(out.join("notes.txt"), "mine").unwrap();
     let o = regions(&["--force"]);
-    assert_eq!(o.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&o.stderr).contains("notes.txt"));
-    assert_eq!(
-        std::fs::read_to_string(out.join("notes.txt")).unwrap(),
-        "mine"
-    );
+    assert_foreign_file_kept(&o, &out);
     // An --out that is a file is noticed before the fit.
     let file = d.join("a-file");
     std::fs::write(&file, "x").unwrap();
@@ -157,8 +146,7 @@ fn analysis_commands_refuse_a_non_empty_out_and_replace_whole_results() {
             file.to_str().unwrap(),
         ],
     );
-    assert_eq!(o.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&o.stderr).contains("is a file"));
+    assert_refused(&o, "is a file");
     let leftovers: Vec<_> = std::fs::read_dir(&d)
         .unwrap()
         .map(|e| e.unwrap().file_name())
