@@ -5,21 +5,23 @@
 //! rule (lower bounds of the safe anchors, upper bounds of the efficient ones) and evaluates it
 //! next to the compliant region. Formats: docs/rules-anchors.md.
 
+use crate::border_anchors::{AnchorSettings, BorderAnchors, explain_border};
 use crate::data::DataSelection;
 use crate::error::{Error, Result};
 use crate::region_classifier::RegionClassifier;
 use crate::regions::{ModelSource, model_for, region_config};
 use rules::anchors::border::border_points;
-use rules::anchors::union::{
-    DistinctAnchor, Thresholds, UnionMetrics, compliant_rule, distinct_anchors, evaluate, union_of,
-};
-use rules::anchors::{AnchorConfig, AnchorExplainer, Explanation};
+use rules::anchors::union::{UnionMetrics, compliant_rule, evaluate};
+use rules::anchors::{AnchorExplainer, Discretization};
 use rules::{Condition, Op, Rule, RuleSet};
-use safety::{Method, Outcome, SolverOptions, SplitData, SvmParams};
+use safety::{Method, Outcome, SolverOptions, SvmParams};
 use serde_json::json;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 use vocab::Compat;
+
+mod json;
+use json::conditions_json;
 
 /// What `toposafe rules anchors` computes (its flags, parsed).
 ///
@@ -44,6 +46,7 @@ use vocab::Compat;
 ///     border: -1.0,
 ///     threshold: None,
 ///     beam_size: None,
+///     grid: None,
 ///     compat: vocab::Compat::Correct,
 ///     model_from: None,
 ///     safe_anchors: None,
@@ -74,6 +77,8 @@ pub struct AnchorsRequest {
     pub threshold: Option<f64>,
     /// Beam width (default 4; 1 under the paper).
     pub beam_size: Option<usize>,
+    /// Candidate cuts per feature (default deciles; quartiles under the paper).
+    pub grid: Option<Discretization>,
     /// Correct method or the paper's.
     pub compat: Compat,
     /// The paper's exported SVM instead of a refit.
@@ -114,6 +119,7 @@ pub struct AnchorsRequest {
 ///     border: 0.5,
 ///     threshold: None,
 ///     beam_size: None,
+///     grid: None,
 ///     compat: vocab::Compat::Correct,
 ///     model_from: None,
 ///     safe_anchors: None,
@@ -141,20 +147,8 @@ pub fn run(req: &AnchorsRequest) -> Result<Vec<(&'static str, Vec<u8>)>> {
             "--safe-anchors/--efficient-anchors combine rules for --label compliant only".into(),
         ));
     }
-    let mut config = if paper {
-        AnchorConfig::paper()
-    } else {
-        AnchorConfig::default()
-    };
-    if let Some(t) = args.threshold {
-        config.threshold = t;
-    }
-    if let Some(b) = args.beam_size {
-        config.beam_size = b;
-    }
-    config
-        .validate()
-        .map_err(|e| Error::BadInput(format!("--threshold/--beam-size: {e}")))?;
+    let settings = AnchorSettings::new(req.compat, args.threshold, args.beam_size, args.grid)
+        .map_err(|e| Error::BadInput(format!("--threshold/--beam-size/--grid: {e}")))?;
     let anchor_seed = args.anchor_seed.or(args.data.seed).unwrap_or(0);
 
     let (_, data) = args.data.load(mapping)?;
@@ -208,30 +202,38 @@ pub fn run(req: &AnchorsRequest) -> Result<Vec<(&'static str, Vec<u8>)>> {
     let test: Vec<f64> = data.test.x.iter().flatten().copied().collect();
     let explainer =
         AnchorExplainer::new(data.feature_names.clone(), &train).map_err(Error::bad_input)?;
-    let points: Vec<f64> = border
-        .iter()
-        .flat_map(|&i| data.test.x[i].clone())
-        .collect();
-    let explanations = explainer
-        .explain_many(&points, &classifier, &config, anchor_seed)
-        .map_err(Error::bad_input)?;
-    let explained: Vec<(usize, Explanation)> = border.iter().copied().zip(explanations).collect();
-    let thresholds = if paper {
-        Thresholds::TwoDecimals
-    } else {
-        Thresholds::Exact
-    };
-    let anchors = distinct_anchors(&explained, thresholds);
-    if anchors.is_empty() {
-        return Err(Error::BadInput(format!(
-            "none of the {} border points got a non-empty anchor for the +1 class; there is no union to evaluate",
-            explained.len()
-        )));
+    explainer
+        .discretizer(settings.config.discretization)
+        .map_err(|e| Error::BadInput(format!("--grid: {e}")))?;
+    let found = explain_border(
+        &explainer,
+        &data.test.x,
+        &border,
+        &classifier,
+        &settings,
+        &train,
+        anchor_seed,
+    )
+    .map_err(Error::bad_input)?;
+    if found.union.set.is_empty() {
+        return Err(Error::BadInput(no_union_message(&found, &settings)));
     }
-    let union = union_of(&anchors);
-    let on_region = evaluate(&union, &test, nf, &region_labels).map_err(Error::bad_input)?;
-    let on_truth = evaluate(&union, &test, nf, &data.test.y).map_err(Error::bad_input)?;
+    let union = &found.union.set;
+    let on_region = evaluate(union, &test, nf, &region_labels).map_err(Error::bad_input)?;
+    let on_truth = evaluate(union, &test, nf, &data.test.y).map_err(Error::bad_input)?;
     let mut rows = vec![("region", on_region), ("ground_truth", on_truth)];
+    if found.union.simplified.is_some() {
+        // The union of every valid distinct anchor, before simplification.
+        let full = RuleSet::new(found.union.anchors.iter().map(|a| a.rule.clone()).collect());
+        rows.push((
+            "full_union:region",
+            evaluate(&full, &test, nf, &region_labels).map_err(Error::bad_input)?,
+        ));
+        rows.push((
+            "full_union:ground_truth",
+            evaluate(&full, &test, nf, &data.test.y).map_err(Error::bad_input)?,
+        ));
+    }
     let mut combined_json = serde_json::Value::Null;
     if let Some((safe, efficient)) = &combine {
         let rule = compliant_rule(safe, efficient);
@@ -257,31 +259,21 @@ pub fn run(req: &AnchorsRequest) -> Result<Vec<(&'static str, Vec<u8>)>> {
         });
     }
 
-    let doc = anchors_json(
+    let doc = json::document(
         args,
         &data,
-        &explained,
-        &anchors,
-        &union,
+        &found,
         &margins,
         rho,
-        &config,
+        &settings,
         anchor_seed,
-        paper,
         combined_json,
-    );
+    )?;
     let csv = union_csv(&rows);
     Ok(vec![
         ("anchors.json", serde_json::to_vec_pretty(&doc)?),
         ("union_metrics.csv", csv.into_bytes()),
     ])
-}
-
-fn conditions_json(rule: &Rule) -> serde_json::Value {
-    rule.conditions()
-        .iter()
-        .map(|c| json!({"feature": c.name, "op": c.op.symbol(), "threshold": c.threshold}))
-        .collect()
 }
 
 /// The anchors (`anchors[].conditions`) of an earlier run's anchors.json, mapped onto `names`.
@@ -331,78 +323,6 @@ fn read_anchor_rules(path: &Path, names: &[String]) -> Result<Vec<Rule>> {
     Ok(out)
 }
 
-#[allow(clippy::too_many_arguments)]
-fn anchors_json(
-    args: &AnchorsRequest,
-    data: &SplitData,
-    explained: &[(usize, Explanation)],
-    anchors: &[DistinctAnchor],
-    union: &RuleSet,
-    margins: &[f64],
-    rho: f64,
-    config: &AnchorConfig,
-    seed: u64,
-    paper: bool,
-    compliant: serde_json::Value,
-) -> serde_json::Value {
-    let decimals = if paper { Some(2) } else { None };
-    let points: Vec<serde_json::Value> = explained
-        .iter()
-        .map(|(i, e)| {
-            json!({
-                "test_row": i,
-                "run": data.test.run_ids[*i],
-                "margin": margins[*i],
-                "label": e.label,
-                "anchor": e.display(),
-                "conditions": conditions_json(&e.rule),
-                "precision": e.precision,
-                "coverage": e.coverage,
-                "valid": e.valid,
-                "n_samples": e.n_samples,
-            })
-        })
-        .collect();
-    let distinct: Vec<serde_json::Value> = anchors
-        .iter()
-        .map(|a| {
-            json!({
-                "rule": a.rule.display_with(decimals),
-                "display": a.display,
-                "conditions": conditions_json(&a.rule),
-                "count": a.count,
-                "valid": a.valid,
-                "precision": a.precision,
-                "coverage": a.coverage,
-                "test_rows": a.points,
-            })
-        })
-        .collect();
-    let union_text = union
-        .rules
-        .iter()
-        .map(|r| format!("({})", r.display_with(decimals)))
-        .collect::<Vec<_>>()
-        .join(" or ");
-    json!({
-        "dataset": args.data.dataset.display().to_string(),
-        "label": data.label.name(),
-        "positive_class": format!("+1 = {} (no {})", data.label.name(), data.label.bad_outcome()),
-        "features": data.feature_names,
-        "compat": if paper { "paper" } else { "none" },
-        "region": {"method": args.region.name(), "rho_eps": rho, "epsilon": args.epsilon},
-        "border": args.border,
-        "anchor_config": config,
-        "anchor_seed": seed,
-        "union_thresholds": if paper { "two_decimals" } else { "exact" },
-        "explained": explained.len(),
-        "points": points,
-        "anchors": distinct,
-        "union": union_text,
-        "compliant_rule": compliant,
-    })
-}
-
 const HEADER: &str = "labels,TP,FP,TN,FN,coverage,precision,error_fpr,error_fdr";
 
 fn union_csv(rows: &[(&str, UnionMetrics)]) -> String {
@@ -417,4 +337,24 @@ fn union_csv(rows: &[(&str, UnionMetrics)]) -> String {
         .unwrap();
     }
     s
+}
+
+/// The one-line reason (with a suggestion) why a run has no union to evaluate.
+fn no_union_message(found: &BorderAnchors, settings: &AnchorSettings) -> String {
+    let n = found.explained.len();
+    if settings.policy.valid_only && !found.union.invalid_points.is_empty() {
+        let c = &settings.config;
+        format!(
+            "none of the {n} border points got a valid anchor: {} found only anchors whose precision on {} fresh samples has a {:.0} % lower bound below the threshold {} (grid: {}); try a lower --threshold or a finer --grid",
+            found.union.invalid_points.len(),
+            c.validation_samples,
+            100.0 * c.validation_confidence,
+            c.threshold,
+            c.discretization,
+        )
+    } else {
+        format!(
+            "none of the {n} border points got a non-empty anchor for the +1 class; there is no union to evaluate (try a larger --border)"
+        )
+    }
 }

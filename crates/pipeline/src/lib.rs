@@ -5,6 +5,7 @@
 #![warn(missing_docs)]
 
 pub mod anchors;
+pub mod border_anchors;
 pub mod data;
 pub mod error;
 pub mod exact;
@@ -30,5 +31,6 @@ pub use progress::{Progress, Silent};
 /// The lower crates' option types that front ends name in their flags, so that a front end
 /// depends on the pipeline alone.
 pub use navsim::Semantics;
+pub use rules::anchors::Discretization;
 pub use safety::{Method, SolverOptions, SvmParams};
 pub use topo::{EntropyOptions, InfiniteBar};

@@ -7,7 +7,9 @@
 //! read `results.json` exactly (numbers bit for bit, NaN as a string, see [`crate::exact`]).
 
 use serde::{Deserialize, Serialize};
+mod anchors;
 mod stage;
+pub use anchors::AnchorsValidity;
 pub use stage::{Missing, Stage, Unfinished};
 
 /// The prediction target: +1 = safe (no collision), efficient (no deadlock), compliant (neither).
@@ -272,8 +274,9 @@ impl RegionsResult {
 ///     union: "sigma > 0.2 OR eta > 1".into(),
 ///     vs_method: Counts::default(),
 ///     vs_truth: Counts::default(),
+///     validity: None, // the paper's union: no validity check, no simplification
 /// };
-/// // Every border point gives one anchor.
+/// // Under the paper every border point gives one anchor.
 /// assert_eq!(a.anchors.iter().map(|(_, n)| n).sum::<usize>(), a.border_points);
 /// ```
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -291,6 +294,10 @@ pub struct AnchorsResult {
     pub vs_method: Counts,
     /// Against the ground truth labels.
     pub vs_truth: Counts,
+    /// The validity check and the simplification (default mode; None under the paper, and then
+    /// absent from `results.json`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub validity: Option<AnchorsValidity>,
 }
 
 /// Everything computed for one (target, features) pair.

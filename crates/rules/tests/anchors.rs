@@ -1,6 +1,6 @@
 //! Anchors on synthetic problems whose answer is known by construction, determinism, and bad input.
 
-use rules::anchors::{AnchorConfig, AnchorError, AnchorExplainer, Explanation};
+use rules::anchors::{AnchorConfig, AnchorError, AnchorExplainer, Discretization, Explanation};
 use rules::{Op, Rule};
 
 /// A tiny LCG for test data (not the code under test's RNG).
@@ -62,12 +62,14 @@ fn cond(f: usize, name: &str, op: Op, t: f64) -> rules::Condition {
 #[test]
 fn recovers_a_known_box() {
     let ex = AnchorExplainer::new(names(), &grid_train(7)).unwrap();
-    assert_eq!(ex.cuts(0), &[100.0, 200.0, 300.0]);
+    let quartiles = ex.discretizer(Discretization::Quartiles).unwrap();
+    assert_eq!(quartiles.cuts(0), &[100.0, 200.0, 300.0]);
     let want = Rule::new([cond(0, "a", Op::Gt, 200.0), cond(1, "b", Op::Le, 300.0)]);
     let points = [250.0, 50.0, 10.0, 380.0, 120.0, 390.0, 210.0, 290.0, 200.0];
     for beam in [1, 4] {
         let cfg = AnchorConfig {
             beam_size: beam,
+            discretization: Discretization::Quartiles,
             ..AnchorConfig::default()
         };
         let exps = ex.explain_many(&points, &boxed, &cfg, 3).unwrap();
@@ -143,10 +145,11 @@ fn disc(x: &[f64]) -> i8 {
     if a * a + b * b < 150.0 * 150.0 { 1 } else { -1 }
 }
 
-// Property of an anchor: its precision, re-estimated on 20 000 fresh samples drawn by this test,
-// is at least the threshold (0.95). The search only guarantees a lower confidence bound above
-// threshold − epsilon_stop, so the mean is checked against the threshold too; the 19 anchors here
-// measure 0.992 and above.
+// Property of a valid anchor: its precision, re-estimated on 20 000 fresh samples drawn by this
+// test, is at least the threshold (0.95) minus a tolerance of 0.01. Why 0.01: the code's check
+// needs >= 1920 of 2000 fresh hits (Clopper-Pearson at 97.5 % or more), which an anchor of true
+// precision 0.94 reaches with probability 4.3e-5 (scipy binom.sf(1919, 2000, 0.94)), and this
+// test's own estimate has 3 sd = 0.0046 at 0.95. Measured (deciles, default settings): all >= 0.994.
 #[test]
 fn precision_holds_on_fresh_samples() {
     let train = grid_train(11);
@@ -166,10 +169,12 @@ fn precision_holds_on_fresh_samples() {
     let mut sum = 0.0;
     let mut n = 0;
     for e in exps.iter().filter(|e| e.valid && !e.rule.is_empty()) {
+        let v = e.validation.expect("the default settings check every anchor");
+        assert!(v.lower_bound >= cfg.threshold && v.samples == 2000, "{v:?}");
         let p = fresh_precision(&train, 3, &e.rule, e.label, disc);
         assert!(
-            p >= cfg.threshold,
-            "{} label {} fresh precision {p}",
+            p >= cfg.threshold - 0.01,
+            "{} label {} fresh precision {p}, check {v:?}",
             e.display(),
             e.label
         );
@@ -182,6 +187,27 @@ fn precision_holds_on_fresh_samples() {
         "mean fresh precision {}",
         sum / n as f64
     );
+}
+
+// Without a check (the paper's settings) nothing is validated; with one, an invalid anchor's
+// fresh-sample precision is still reported, and `valid` is exactly "the check passed".
+#[test]
+fn validity_is_the_check() {
+    let train = grid_train(11);
+    let ex = AnchorExplainer::new(names(), &train).unwrap();
+    let points = [200.0, 350.0, 10.0, 60.0, 60.0, 60.0];
+    let paper = ex.explain_many(&points, &disc, &AnchorConfig::paper(), 5).unwrap();
+    assert!(paper.iter().all(|e| e.validation.is_none()));
+    // A threshold no anchor can reach on fresh samples: every point is invalid, with its check.
+    let strict = AnchorConfig {
+        threshold: 1.0,
+        ..AnchorConfig::default()
+    };
+    for e in ex.explain_many(&points, &disc, &strict, 5).unwrap() {
+        let v = e.validation.unwrap();
+        assert_eq!(e.valid, v.passes(1.0));
+        assert!(!e.valid && v.lower_bound < 1.0);
+    }
 }
 
 fn run_with_threads(threads: usize, seed: u64) -> Vec<Explanation> {

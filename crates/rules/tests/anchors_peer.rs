@@ -59,9 +59,11 @@ fn same_anchors_as_anchor_exp() {
     let names = ["a", "b", "c"].iter().map(|s| s.to_string()).collect();
     let ex = AnchorExplainer::new(names, &train).unwrap();
     for beam in [1, 4] {
+        // anchor-exp's search: quartiles, no validity check, threshold 0.95 as passed above.
         let cfg = AnchorConfig {
             beam_size: beam,
-            ..AnchorConfig::default()
+            threshold: 0.95,
+            ..AnchorConfig::paper()
         };
         let ours = ex.explain_many(&points, &boxed, &cfg, 0).unwrap();
         for line in out.lines() {

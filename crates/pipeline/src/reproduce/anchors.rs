@@ -6,8 +6,9 @@ use super::{Fitted, Prepared};
 use crate::results::{self as res, Counts, Features, Method, Missing, Stage, Target};
 use vocab::Compat;
 
-/// Anchors of one region: the report's summary plus the distinct rules (for the compliant rule and
-/// the region figure).
+/// Anchors of one region: the report's summary plus the union's rules (for the compliant rule and
+/// the region figure): every distinct anchor under the paper, the valid anchors of the simplified
+/// union otherwise (an invalid anchor never enters a union or a rule).
 ///
 /// Built by [`anchors_experiment`], one per explained region (PS, CP); see its example.
 ///
@@ -26,7 +27,7 @@ use vocab::Compat;
 pub struct AnchorsOut {
     /// The report's summary.
     pub result: res::AnchorsResult,
-    /// The distinct anchors.
+    /// The anchors of the union (in union order).
     pub rules: Vec<rules::Rule>,
 }
 
@@ -46,9 +47,10 @@ fn counts_of(c: &rules::Confusion) -> Counts {
 }
 
 /// Border points (inside the region, margin < 0.05 in score units), their anchors (the paper's
-/// anchor-exp settings under --compat paper, else the intended beam search with threshold 0.95),
-/// the distinct +1 anchors and their union, evaluated on test against the region's labels and the
-/// ground truth; for the PS and CP regions. Not run by design when no border point (or no +1
+/// anchor-exp settings under --compat paper, else the beam search with threshold 0.95 on deciles,
+/// checked on fresh samples, see [`crate::border_anchors`]), the distinct +1 anchors and their
+/// union (simplified, valid anchors only, in the default mode), evaluated on test against the
+/// region's labels and the ground truth; for the PS and CP regions. Not run by design when no border point (or no +1
 /// anchor) is found or there is no training row; any other error is a failure.
 ///
 /// ```
@@ -68,22 +70,15 @@ pub fn anchors_experiment(
     f: &Fitted,
     compat: Compat,
 ) -> Result<Vec<AnchorsOut>, Missing> {
+    use crate::border_anchors::{AnchorSettings, explain_border};
+    use rules::anchors::AnchorExplainer;
     use rules::anchors::border::border_points;
-    use rules::anchors::union::{Thresholds, distinct_anchors, evaluate, union_of};
-    use rules::anchors::{AnchorConfig, AnchorExplainer};
+    use rules::anchors::union::evaluate;
     let names = p.data.feature_names.clone();
     let nf = names.len();
-    let explainer = AnchorExplainer::new(names, &flat(&p.data.train.x)).map_err(classify)?;
-    let config = if compat.is_paper() {
-        AnchorConfig::paper()
-    } else {
-        AnchorConfig::default()
-    };
-    let thresholds = if compat.is_paper() {
-        Thresholds::TwoDecimals
-    } else {
-        Thresholds::Exact
-    };
+    let train_flat = flat(&p.data.train.x);
+    let explainer = AnchorExplainer::new(names, &train_flat).map_err(classify)?;
+    let settings = AnchorSettings::new(compat, None, None, None).map_err(classify)?;
     let test_flat = flat(&p.data.test.x);
     let mut out = Vec::new();
     for e in &f.regions.evaluations {
@@ -108,25 +103,57 @@ pub fn anchors_experiment(
             .map(|&s| clf.label_of_score(s))
             .collect();
         let border = border_points(&margins, &labels, 0.05).map_err(classify)?;
-        let points: Vec<f64> = border
-            .iter()
-            .flat_map(|&i| p.data.test.x[i].iter().copied())
-            .collect();
-        let exps = explainer
-            .explain_many(&points, &clf, &config, 0)
-            .map_err(classify)?;
-        let explained: Vec<_> = border.iter().copied().zip(exps).collect();
-        let distinct = distinct_anchors(&explained, thresholds);
-        let union = union_of(&distinct);
+        let found = explain_border(
+            &explainer,
+            &p.data.test.x,
+            &border,
+            &clf,
+            &settings,
+            &train_flat,
+            0,
+        )
+        .map_err(classify)?;
+        let union = &found.union;
         let decimals = if compat.is_paper() { Some(2) } else { Some(5) };
-        let vs_method = evaluate(&union, &test_flat, nf, &labels).map_err(classify)?;
-        let vs_truth = evaluate(&union, &test_flat, nf, &p.data.test.y).map_err(classify)?;
-        let rules: Vec<rules::Rule> = distinct.iter().map(|d| d.rule.clone()).collect();
+        let vs_method = evaluate(&union.set, &test_flat, nf, &labels).map_err(classify)?;
+        let vs_truth = evaluate(&union.set, &test_flat, nf, &p.data.test.y).map_err(classify)?;
+        let kept: Vec<&rules::anchors::union::DistinctAnchor> =
+            union.kept.iter().map(|&k| &union.anchors[k]).collect();
+        let rules: Vec<rules::Rule> = kept.iter().map(|d| d.rule.clone()).collect();
+        let validity = match &union.simplified {
+            None => None,
+            Some(s) => {
+                let full = rules::RuleSet::new(union.anchors.iter().map(|a| a.rule.clone()).collect());
+                let full_truth = evaluate(&full, &test_flat, nf, &p.data.test.y).map_err(classify)?;
+                let texts: Vec<String> =
+                    union.anchors.iter().map(|a| a.rule.display_with(decimals)).collect();
+                Some(res::AnchorsValidity {
+                    grid: settings.config.discretization.to_string(),
+                    threshold: settings.config.threshold,
+                    validation_samples: settings.config.validation_samples,
+                    valid_points: found.valid_points(),
+                    no_valid_anchor: union.invalid_points.len(),
+                    distinct_valid: union.anchors.len(),
+                    dropped: s
+                        .dropped
+                        .iter()
+                        .map(|(k, why)| {
+                            (
+                                texts[*k].clone(),
+                                union.anchors[*k].count,
+                                crate::border_anchors::drop_text(why, &texts),
+                            )
+                        })
+                        .collect(),
+                    full_union_vs_truth: full_truth.confusion,
+                })
+            }
+        };
         out.push(AnchorsOut {
             result: res::AnchorsResult {
                 method,
                 border_points: border.len(),
-                anchors: distinct
+                anchors: kept
                     .iter()
                     .map(|d| (d.rule.display_with(decimals), d.count))
                     .collect(),
@@ -141,6 +168,7 @@ pub fn anchors_experiment(
                 },
                 vs_method: counts_of(&vs_method.confusion),
                 vs_truth: counts_of(&vs_truth.confusion),
+                validity,
             },
             rules,
         });

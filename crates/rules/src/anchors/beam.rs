@@ -8,7 +8,9 @@ use super::config::AnchorConfig;
 use super::error::AnchorError;
 use super::predicates::{Mask, Predicate, anchor_ranges, row_mask};
 use super::rng::below;
-use super::sampler::{Batch, TrainPool};
+use super::sampler::{Batch, LabelBuffers, TrainPool, label_batch};
+use super::validate::{Checker, Validation};
+use crate::algebra::Op;
 use rand::Rng;
 use std::collections::HashMap;
 
@@ -38,8 +40,11 @@ pub struct SearchResult {
     /// Precision of the full anchor (of the empty anchor when `order` is empty).
     pub precision: f64,
     pub coverage: f64,
-    /// Whether the anchor met the threshold (false: anchor-exp's fallback, the best candidate).
+    /// Whether the anchor met the threshold (false: anchor-exp's fallback, the best candidate);
+    /// with a validity check, whether it passed that check.
     pub valid: bool,
+    /// The validity check of the returned anchor (None without a check).
+    pub validation: Option<Validation>,
     /// Perturbation samples labelled (model rows including cached ones).
     pub n_samples: usize,
 }
@@ -54,13 +59,17 @@ pub struct Search<'a, C: Classifier, R: Rng> {
     pub cache: &'a LabelCache,
     pub cfg: &'a AnchorConfig,
     pub rng: R,
+    /// The generator of the validity checks (its own stream: the search's draws do not depend on
+    /// whether anchors are checked).
+    vrng: R,
+    checker: Option<Checker<'a, C>>,
+    validations: HashMap<Mask, Validation>,
     masks: Vec<Mask>,
     labels: Vec<bool>,
     arms: HashMap<Mask, Arm>,
     coverage_masks: Vec<Mask>,
     batch: Batch,
-    rows: Vec<f64>,
-    out: Vec<i8>,
+    buf: LabelBuffers,
 }
 
 impl<'a, C: Classifier, R: Rng> Search<'a, C, R> {
@@ -75,7 +84,21 @@ impl<'a, C: Classifier, R: Rng> Search<'a, C, R> {
         cache: &'a LabelCache,
         cfg: &'a AnchorConfig,
         rng: R,
+        vrng: R,
     ) -> Self {
+        let checker = cfg.strict().then(|| Checker {
+            pool,
+            x,
+            x_bins,
+            target,
+            model,
+            cache,
+            samples: cfg.validation_samples,
+            confidence: cfg.validation_confidence,
+            checks: 0,
+            batch: Batch::default(),
+            buf: LabelBuffers::default(),
+        });
         Search {
             pool,
             preds,
@@ -86,13 +109,15 @@ impl<'a, C: Classifier, R: Rng> Search<'a, C, R> {
             cache,
             cfg,
             rng,
+            vrng,
+            checker,
+            validations: HashMap::new(),
             masks: Vec::new(),
             labels: Vec::new(),
             arms: HashMap::new(),
             coverage_masks: Vec::new(),
             batch: Batch::default(),
-            rows: Vec::new(),
-            out: Vec::new(),
+            buf: LabelBuffers::default(),
         }
     }
 
@@ -109,50 +134,36 @@ impl<'a, C: Classifier, R: Rng> Search<'a, C, R> {
             &mut self.batch,
         );
         let f = self.pool.n_features;
-        let mut labels: Vec<Option<i8>> = self
-            .batch
-            .source
-            .iter()
-            .map(|s| s.and_then(|r| self.cache.get(r)))
-            .collect();
-        self.rows.clear();
-        for (i, l) in labels.iter().enumerate() {
-            if l.is_none() {
-                self.rows
-                    .extend_from_slice(&self.batch.values[i * f..(i + 1) * f]);
-            }
-        }
-        let n_missing = self.rows.len() / f;
-        if n_missing > 0 {
-            self.model.predict(&self.rows, f, &mut self.out);
-            if self.out.len() != n_missing {
-                return Err(AnchorError::ClassifierOutput {
-                    got: self.out.len(),
-                    expected: n_missing,
-                });
-            }
-            let mut k = 0;
-            for (i, l) in labels.iter_mut().enumerate() {
-                if l.is_none() {
-                    let v = self.out[k];
-                    k += 1;
-                    *l = Some(v);
-                    if let Some(r) = self.batch.source[i] {
-                        self.cache.set(r, v);
-                    }
-                }
-            }
-        }
+        let labels = label_batch(&self.batch, f, self.model, self.cache, &mut self.buf)?;
         let first = self.masks.len() as u32;
         let mut positives = 0;
-        for (i, l) in labels.iter().enumerate() {
+        for (i, &l) in labels.iter().enumerate() {
             let bins = &self.batch.bins[i * f..(i + 1) * f];
             self.masks.push(row_mask(self.preds, bins));
-            let hit = *l == Some(self.target);
+            let hit = l == self.target;
             positives += hit as u64;
             self.labels.push(hit);
         }
         Ok((first, positives))
+    }
+
+    /// The validity check of `t` on fresh samples (None without a check; cached per anchor).
+    fn validate(&mut self, t: Mask) -> Result<Option<Validation>, AnchorError> {
+        let Some(checker) = self.checker.as_mut() else {
+            return Ok(None);
+        };
+        if let Some(v) = self.validations.get(&t) {
+            return Ok(Some(*v));
+        }
+        let v = checker.check(&anchor_ranges(self.preds, t), &mut self.vrng)?;
+        self.validations.insert(t, v);
+        Ok(Some(v))
+    }
+
+    /// Whether `t` passes the validity check (always true without one).
+    fn passes(&mut self, t: Mask) -> Result<bool, AnchorError> {
+        let tau = self.cfg.threshold;
+        Ok(self.validate(t)?.is_none_or(|v| v.passes(tau)))
     }
 
     /// Draws `n` samples for candidate `t` and attributes them to it.
@@ -202,6 +213,9 @@ impl<'a, C: Classifier, R: Rng> Search<'a, C, R> {
                 if new_t == t || out.contains(&new_t) {
                     continue;
                 }
+                if self.cfg.prune_redundant && self.implied(t, f) {
+                    continue;
+                }
                 let parent = &self.arms[&t];
                 let idx: Vec<u32> = parent
                     .idx
@@ -226,6 +240,21 @@ impl<'a, C: Classifier, R: Rng> Search<'a, C, R> {
             }
         }
         out
+    }
+
+    /// Whether anchor `t` already implies predicate `f` (a bound on the same feature and side at
+    /// least as tight), so that adding it gives the same box.
+    fn implied(&self, t: Mask, f: usize) -> bool {
+        let p = self.preds[f];
+        self.preds.iter().enumerate().any(|(i, q)| {
+            t & (1 << i) != 0
+                && q.feature == p.feature
+                && q.op == p.op
+                && match p.op {
+                    Op::Gt => q.cut >= p.cut,
+                    Op::Le => q.cut <= p.cut,
+                }
+        })
     }
 
     /// KL-LUCB: the `top` candidates of highest precision (ascending order of mean among them; all
@@ -289,7 +318,7 @@ impl<'a, C: Classifier, R: Rng> Search<'a, C, R> {
             mean = pos as f64 / self.masks.len() as f64;
             lb = lower_bound(mean, level0 / self.masks.len() as f64);
         }
-        if lb > tau {
+        if lb > tau && self.passes(0)? {
             return Ok(SearchResult {
                 order: Vec::new(),
                 prefix_precision: Vec::new(),
@@ -297,6 +326,7 @@ impl<'a, C: Classifier, R: Rng> Search<'a, C, R> {
                 precision: mean,
                 coverage: 1.0,
                 valid: true,
+                validation: self.validations.get(&0).copied(),
                 n_samples: self.masks.len(),
             });
         }
@@ -338,7 +368,11 @@ impl<'a, C: Classifier, R: Rng> Search<'a, C, R> {
                     (mean, lb, ub) = bounds(&self.arms[&t]);
                 }
                 let coverage = self.arms[&t].coverage;
-                if mean >= tau && lb > tau - cfg.epsilon_stop && coverage > best_cov {
+                if mean >= tau
+                    && lb > tau - cfg.epsilon_stop
+                    && coverage > best_cov
+                    && self.passes(t)?
+                {
                     best_cov = coverage;
                     best = Some(t);
                     if best_cov == 1.0 || cfg.stop_on_first {
@@ -371,6 +405,13 @@ impl<'a, C: Classifier, R: Rng> Search<'a, C, R> {
                 prefix_coverage.push(arm.coverage);
             }
         }
+        // A fallback is checked too: it is valid when it passes (its fresh-sample precision is
+        // reported either way).
+        let validation = self.validate(best)?;
+        let valid = match validation {
+            Some(v) => v.passes(tau),
+            None => valid,
+        };
         let arm = &self.arms[&best];
         Ok(SearchResult {
             precision: arm.mean(),
@@ -379,6 +420,7 @@ impl<'a, C: Classifier, R: Rng> Search<'a, C, R> {
             prefix_precision,
             prefix_coverage,
             valid,
+            validation,
             n_samples: self.masks.len(),
         })
     }

@@ -77,6 +77,31 @@ pub fn beta(n_arms: usize, t: usize, delta: f64) -> f64 {
     u + u.ln()
 }
 
+/// One-sided Clopper-Pearson lower bound of a binomial proportion: the p with
+/// P(X ≥ `positives` | n, p) = 1 − `confidence`, i.e. the (1 − confidence) quantile of
+/// Beta(k, n − k + 1); 0 when k = 0 (or n = 0). The true precision is below it with probability at
+/// most 1 − confidence.
+///
+/// ```
+/// use rules::anchors::clopper_pearson_lower;
+/// // scipy.stats.beta.ppf(0.05, 1920, 81) = 0.95202328...: 1920 of 2000 samples (96 %) just clear 0.95.
+/// assert!((clopper_pearson_lower(1920, 2000, 0.95) - 0.9520232810554612).abs() < 1e-9);
+/// // All 2000 positive: 0.05^(1/2000).
+/// assert!((clopper_pearson_lower(2000, 2000, 0.95) - 0.05f64.powf(1.0 / 2000.0)).abs() < 1e-12);
+/// assert_eq!(clopper_pearson_lower(0, 2000, 0.95), 0.0);
+/// ```
+pub fn clopper_pearson_lower(positives: usize, n: usize, confidence: f64) -> f64 {
+    if positives == 0 || n == 0 {
+        return 0.0;
+    }
+    let alpha = 1.0 - confidence;
+    if positives >= n {
+        return alpha.powf(1.0 / n as f64);
+    }
+    let (k, n) = (positives as f64, n as f64);
+    statrs::function::beta::inv_beta_reg(k, n - k + 1.0, alpha)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -95,5 +120,23 @@ mod tests {
         assert!((lower_bound(0.6, 0.05) - 0.44233245287348644).abs() < 1e-15);
         assert!((lower_bound(1.0, 10f64.ln()) - 0.0999908447265625).abs() < 1e-15);
         assert!((beta(12, 3, 0.1) - 14.486083290720583).abs() < 1e-12);
+    }
+
+    // scipy 1.15.3, scipy.stats.beta.ppf(0.05, k, n - k + 1) for (k, n):
+    //   (1900, 2000) 0.9412296857693275   (1950, 2000) 0.9684619722599741
+    //   (1, 10) 0.005116196891823702      (9, 10) 0.6058366975634952
+    //   (1940, 2000) 0.9629396361422
+    #[test]
+    fn clopper_pearson_matches_scipy() {
+        for (k, n, want) in [
+            (1900, 2000, 0.9412296857693275),
+            (1950, 2000, 0.9684619722599741),
+            (1, 10, 0.005116196891823702),
+            (9, 10, 0.6058366975634952),
+            (1940, 2000, 0.9629396361422),
+        ] {
+            let got = clopper_pearson_lower(k, n, 0.95);
+            assert!((got - want).abs() < 1e-9, "({k}, {n}): {got} vs {want}");
+        }
     }
 }

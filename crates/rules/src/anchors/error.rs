@@ -56,11 +56,23 @@ pub enum AnchorError {
     },
     /// Too many predicates for the bit-set representation.
     #[error(
-        "{predicates} candidate predicates (3 per feature) exceed the supported 128; use at most 42 features"
+        "the {grid} grid gives {predicates} candidate predicates over {n_features} features, more than the supported 128; use a coarser --grid (at most 128 / {n_features} cuts per feature) or fewer features"
     )]
     TooManyPredicates {
-        /// Number of distinct quartile cuts over all features.
+        /// Number of distinct cuts over all features.
         predicates: usize,
+        /// The grid (its display).
+        grid: String,
+        /// Number of features.
+        n_features: usize,
+    },
+    /// A discretisation that cannot be used.
+    #[error("anchors grid `{grid}`: {reason}")]
+    BadGrid {
+        /// The grid as given.
+        grid: String,
+        /// Why it cannot be used, with a suggestion.
+        reason: &'static str,
     },
     /// A configuration value out of range.
     #[error("anchors setting `{name}` = {value} is invalid: {expected}")]

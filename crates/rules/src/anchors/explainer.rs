@@ -4,43 +4,67 @@ use super::beam::Search;
 use super::cache::LabelCache;
 use super::classifier::Classifier;
 use super::config::AnchorConfig;
-use super::discretizer::Quartiles;
+use super::discretizer::{Discretization, Discretizer};
 use super::error::AnchorError;
 use super::predicates::{Predicate, instance_predicates};
-use super::rng::point_rng;
+use super::rng::{point_rng, validation_rng};
 use super::sampler::TrainPool;
+use super::validate::Validation;
 use crate::algebra::{Condition, Op, Rule};
 use rayon::prelude::*;
 use serde::Serialize;
+use std::sync::{Arc, Mutex};
 
-/// Anchors for tabular data, fitted on a training set (the sampling distribution and the quartile
-/// cuts). Explanations are a pure function of (training data, classifier, point, config, seed,
-/// point index).
+/// Anchors for tabular data on a training set (the sampling distribution and, per grid of
+/// [`AnchorConfig::discretization`], the cuts). Explanations are a pure function of (training data,
+/// classifier, point, config, seed, point index).
 ///
 /// ```
-/// use rules::anchors::{AnchorConfig, AnchorExplainer};
+/// use rules::anchors::{AnchorConfig, AnchorExplainer, Discretization};
 ///
 /// // 40 training rows: x = 0, 0.025, ..., 0.975 and an irrelevant feature.
 /// let names = vec!["x".to_string(), "noise".to_string()];
 /// let train: Vec<f64> = (0..40).flat_map(|i| [i as f64 / 40.0, ((i * 7) % 10) as f64]).collect();
 /// let explainer = AnchorExplainer::new(names, &train).unwrap();
-/// // Quartiles of x (numpy linear percentiles): the candidate thresholds.
-/// assert_eq!(explainer.cuts(0), [0.24375, 0.4875, 0.73125]);
+/// // Quartiles of x (numpy linear percentiles): the candidate thresholds of anchor-exp.
+/// let quartiles = explainer.discretizer(Discretization::Quartiles).unwrap();
+/// assert_eq!(quartiles.cuts(0), [0.24375, 0.4875, 0.73125]);
 ///
 /// // The black box: +1 (good outcome) iff x >= 0.5.
 /// let model = |row: &[f64]| if row[0] >= 0.5 { 1i8 } else { -1 };
-/// let e = explainer.explain(&[0.9, 3.0], &model, &AnchorConfig::default(), 7, 0).unwrap();
+/// let config = AnchorConfig { discretization: Discretization::Quartiles, ..AnchorConfig::default() };
+/// let e = explainer.explain(&[0.9, 3.0], &model, &config, 7, 0).unwrap();
 /// assert_eq!(e.label, 1);
-/// // Every training row above the median of x is labelled +1, so that bound alone is an anchor.
+/// // Every training row above the median of x is labelled +1, so that bound alone is an anchor,
+/// // and 2000 fresh samples confirm it (lower bound of the precision >= 0.95).
 /// assert_eq!(e.rule.to_string(), "x > 0.4875");
 /// assert_eq!(e.display(), "x > 0.49");
 /// assert!(e.valid && e.precision == 1.0);
+/// assert!(e.validation.unwrap().lower_bound >= 0.95);
 /// ```
-#[derive(Debug, Clone)]
+#[derive(Debug)]
 pub struct AnchorExplainer {
     names: Vec<String>,
-    disc: Quartiles,
+    train: Vec<f64>,
+    /// The grids fitted so far (a few at most), each with its sampling pool.
+    fitted: Mutex<Vec<Arc<Fitted>>>,
+}
+
+/// A grid's cuts and the training rows binned by them.
+#[derive(Debug)]
+struct Fitted {
+    disc: Discretizer,
     pool: TrainPool,
+}
+
+impl Clone for AnchorExplainer {
+    fn clone(&self) -> Self {
+        AnchorExplainer {
+            names: self.names.clone(),
+            train: self.train.clone(),
+            fitted: Mutex::new(self.fitted.lock().expect("not poisoned").clone()),
+        }
+    }
 }
 
 /// The anchor of one point.
@@ -79,9 +103,13 @@ pub struct Explanation {
     pub prefix_precision: Vec<f64>,
     /// Coverage of each prefix of the anchor, in insertion order (the last is `coverage`).
     pub prefix_coverage: Vec<f64>,
-    /// False when no candidate met the threshold and the best candidate was returned instead.
+    /// False when no candidate met the threshold and the best candidate was returned instead;
+    /// with a validity check ([`AnchorConfig::validation_samples`] > 0), true only when the
+    /// anchor passed it (a point whose anchor is not valid has no valid anchor).
     pub valid: bool,
-    /// Number of perturbation samples labelled.
+    /// The validity check of this anchor on fresh samples (None without a check).
+    pub validation: Option<Validation>,
+    /// Number of perturbation samples labelled by the search (the check's samples not included).
     pub n_samples: usize,
 }
 
@@ -100,6 +128,7 @@ impl Explanation {
     ///     prefix_precision: vec![0.9, 1.0],
     ///     prefix_coverage: vec![0.5, 0.4],
     ///     valid: true,
+    ///     validation: None,
     ///     n_samples: 300,
     /// };
     /// assert_eq!(e.display(), "x > 0.49 AND y <= 1.00");
@@ -111,14 +140,16 @@ impl Explanation {
 }
 
 impl AnchorExplainer {
-    /// Fits the quartile discretiser on `train` (row-major, `names.len()` features per row).
+    /// Checks the training data (row-major, `names.len()` features per row); the cuts of a grid are
+    /// fitted when it is first used.
     ///
     /// ```
-    /// use rules::anchors::{AnchorError, AnchorExplainer};
+    /// use rules::anchors::{AnchorError, AnchorExplainer, Discretization};
     /// // Column x = 1, 2, 3, 4: numpy's linear quartiles 1.75, 2.5, 3.25 (index 3q of the
     /// // sorted column).
     /// let explainer = AnchorExplainer::new(vec!["x".into()], &[1.0, 2.0, 3.0, 4.0]).unwrap();
-    /// assert_eq!(explainer.cuts(0), [1.75, 2.5, 3.25]);
+    /// let quartiles = explainer.discretizer(Discretization::Quartiles).unwrap();
+    /// assert_eq!(quartiles.cuts(0), [1.75, 2.5, 3.25]);
     /// assert_eq!(
     ///     AnchorExplainer::new(vec!["x".into()], &[]).unwrap_err(),
     ///     AnchorError::EmptyTrain
@@ -150,13 +181,45 @@ impl AnchorExplainer {
                 value: train[k],
             });
         }
-        let disc = Quartiles::fit(train, n_features);
-        let used: usize = (0..n_features).map(|j| disc.cuts(j).len()).sum();
-        if used > 128 {
-            return Err(AnchorError::TooManyPredicates { predicates: used });
+        Ok(AnchorExplainer {
+            names,
+            train: train.to_vec(),
+            fitted: Mutex::new(Vec::new()),
+        })
+    }
+
+    fn fitted(&self, grid: Discretization) -> Result<Arc<Fitted>, AnchorError> {
+        let mut fitted = self.fitted.lock().expect("not poisoned");
+        if let Some(f) = fitted.iter().find(|f| f.disc.grid() == grid) {
+            return Ok(Arc::clone(f));
         }
-        let pool = TrainPool::new(train.to_vec(), n_features, &disc);
-        Ok(AnchorExplainer { names, disc, pool })
+        let f = self.n_features();
+        let disc = Discretizer::fit(&self.train, f, grid)?;
+        let pool = TrainPool::new(self.train.clone(), f, &disc);
+        let new = Arc::new(Fitted { disc, pool });
+        fitted.push(Arc::clone(&new));
+        Ok(new)
+    }
+
+    /// The cuts of `grid` on this training data (errors when the grid has no cut or gives more
+    /// than 128 predicates).
+    ///
+    /// ```
+    /// use rules::anchors::{AnchorExplainer, Discretization};
+    /// // Feature 0 = 1, 2, 3, 4; feature 1 constant: its three quartiles coincide, one cut
+    /// // remains.
+    /// let explainer = AnchorExplainer::new(
+    ///     vec!["x".into(), "c".into()],
+    ///     &[1.0, 5.0, 2.0, 5.0, 3.0, 5.0, 4.0, 5.0],
+    /// )
+    /// .unwrap();
+    /// let d = explainer.discretizer(Discretization::Quartiles).unwrap();
+    /// assert_eq!((d.cuts(0), d.cuts(1)), (&[1.75, 2.5, 3.25][..], &[5.0][..]));
+    /// assert_eq!(d.n_predicates(), 4);
+    /// assert!(explainer.discretizer(Discretization::Quantiles(1)).is_err());
+    /// ```
+    pub fn discretizer(&self, grid: Discretization) -> Result<Discretizer, AnchorError> {
+        Ok(self.fitted(grid)?.disc.clone())
     }
 
     /// The feature names, one per column.
@@ -181,24 +244,6 @@ impl AnchorExplainer {
     /// ```
     pub fn n_features(&self) -> usize {
         self.names.len()
-    }
-
-    /// The quartile cuts of feature `j`.
-    ///
-    /// ```
-    /// use rules::anchors::AnchorExplainer;
-    /// // Feature 0 = 1, 2, 3, 4; feature 1 constant: its three quartiles coincide, one cut
-    /// // remains.
-    /// let explainer = AnchorExplainer::new(
-    ///     vec!["x".into(), "c".into()],
-    ///     &[1.0, 5.0, 2.0, 5.0, 3.0, 5.0, 4.0, 5.0],
-    /// )
-    /// .unwrap();
-    /// assert_eq!(explainer.cuts(0), [1.75, 2.5, 3.25]);
-    /// assert_eq!(explainer.cuts(1), [5.0]);
-    /// ```
-    pub fn cuts(&self, j: usize) -> &[f64] {
-        self.disc.cuts(j)
     }
 
     /// Explains one point with the generator of (seed, `index`).
@@ -236,8 +281,9 @@ impl AnchorExplainer {
         index: u64,
     ) -> Result<Explanation, AnchorError> {
         config.validate()?;
-        let cache = LabelCache::new(self.pool.n_rows);
-        self.explain_cached(x, model, config, seed, index, &cache)
+        let fitted = self.fitted(config.discretization)?;
+        let cache = LabelCache::new(fitted.pool.n_rows);
+        self.explain_cached(&fitted, x, model, config, seed, index, &cache)
     }
 
     /// Explains every point (row-major `points`); point i uses the generator of (seed, i). Runs in
@@ -279,16 +325,19 @@ impl AnchorExplainer {
                 n_features: f,
             });
         }
-        let cache = LabelCache::new(self.pool.n_rows);
+        let fitted = self.fitted(config.discretization)?;
+        let cache = LabelCache::new(fitted.pool.n_rows);
         points
             .par_chunks_exact(f)
             .enumerate()
-            .map(|(i, x)| self.explain_cached(x, model, config, seed, i as u64, &cache))
+            .map(|(i, x)| self.explain_cached(&fitted, x, model, config, seed, i as u64, &cache))
             .collect()
     }
 
+    #[allow(clippy::too_many_arguments)]
     fn explain_cached<C: Classifier>(
         &self,
+        fitted: &Fitted,
         x: &[f64],
         model: &C,
         config: &AnchorConfig,
@@ -321,44 +370,54 @@ impl AnchorExplainer {
             });
         }
         let label = out[0];
-        let preds = instance_predicates(&self.disc, x);
+        let disc = &fitted.disc;
+        let preds = instance_predicates(disc, x);
         let x_bins: Vec<u8> = x
             .iter()
             .enumerate()
-            .map(|(j, &v)| self.disc.bin(j, v))
+            .map(|(j, &v)| disc.bin(j, v))
             .collect();
-        let rng = point_rng(seed, index);
         let search = Search::new(
-            &self.pool, &preds, x, &x_bins, label, model, cache, config, rng,
+            &fitted.pool,
+            &preds,
+            x,
+            &x_bins,
+            label,
+            model,
+            cache,
+            config,
+            point_rng(seed, index),
+            validation_rng(seed, index),
         );
         let res = search.run()?;
         let chosen: Vec<Predicate> = res.order.iter().map(|&i| preds[i as usize]).collect();
         Ok(Explanation {
             label,
-            rule: self.rule_of(&chosen),
-            names: self.names_of(&chosen),
+            rule: self.rule_of(disc, &chosen),
+            names: self.names_of(disc, &chosen),
             precision: res.precision,
             coverage: res.coverage,
             prefix_precision: res.prefix_precision,
             prefix_coverage: res.prefix_coverage,
             valid: res.valid,
+            validation: res.validation,
             n_samples: res.n_samples,
         })
     }
 
-    fn rule_of(&self, preds: &[Predicate]) -> Rule {
+    fn rule_of(&self, disc: &Discretizer, preds: &[Predicate]) -> Rule {
         Rule::new(preds.iter().map(|p| {
             Condition::new(
                 p.feature,
                 self.names[p.feature].clone(),
                 p.op,
-                self.disc.cuts(p.feature)[p.cut as usize],
+                disc.cuts(p.feature)[p.cut as usize],
             )
         }))
     }
 
     /// anchor-exp's names: per feature (first-added order) the interval of its predicates.
-    fn names_of(&self, preds: &[Predicate]) -> Vec<String> {
+    fn names_of(&self, disc: &Discretizer, preds: &[Predicate]) -> Vec<String> {
         let mut features: Vec<usize> = Vec::new();
         for p in preds {
             if !features.contains(&p.feature) {
@@ -368,7 +427,7 @@ impl AnchorExplainer {
         features
             .iter()
             .map(|&j| {
-                let cuts = self.disc.cuts(j);
+                let cuts = disc.cuts(j);
                 let lo = preds
                     .iter()
                     .filter(|p| p.feature == j && p.op == Op::Gt)

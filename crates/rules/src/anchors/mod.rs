@@ -43,13 +43,16 @@ mod explainer;
 mod predicates;
 mod rng;
 mod sampler;
+mod validate;
 
-pub use bounds::{beta, kl_bernoulli, lower_bound, upper_bound};
+pub use bounds::{beta, clopper_pearson_lower, kl_bernoulli, lower_bound, upper_bound};
 pub use classifier::Classifier;
 pub use config::AnchorConfig;
-pub use discretizer::two_decimals;
+pub use discretizer::{Discretization, Discretizer, two_decimals};
 pub use error::AnchorError;
 pub use explainer::{AnchorExplainer, Explanation};
+pub use validate::Validation;
 
 pub mod border;
+pub mod simplify;
 pub mod union;

@@ -1,10 +1,10 @@
 //! The candidate predicates of an instance and anchors as bit sets of them.
 
-use super::discretizer::Quartiles;
+use super::discretizer::Discretizer;
 use crate::algebra::Op;
 
 /// One predicate `x[feature] <= cut` (`Op::Le`) or `x[feature] > cut` (`Op::Gt`), `cut` being the
-/// index of a quartile cut of that feature.
+/// index of a cut of that feature.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Predicate {
     pub feature: usize,
@@ -28,7 +28,7 @@ pub type Mask = u128;
 
 /// The instance's predicates: for every feature j and every cut k, the side of cut k holding
 /// x_j (`<= q_k` if bin(x_j) ≤ k, else `> q_k`); feature-major, cuts ascending (anchor-exp's order).
-pub fn instance_predicates(disc: &Quartiles, x: &[f64]) -> Vec<Predicate> {
+pub fn instance_predicates(disc: &Discretizer, x: &[f64]) -> Vec<Predicate> {
     let mut out = Vec::new();
     for (j, &v) in x.iter().enumerate() {
         let b = disc.bin(j, v);

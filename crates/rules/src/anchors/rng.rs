@@ -20,6 +20,13 @@ pub fn point_rng(seed: u64, index: u64) -> Pcg64 {
     Pcg64::new((hi << 64) | lo, index as u128)
 }
 
+/// The generator of the validity checks of point `index`: the same construction with the seed
+/// xor-ed with a constant ("VALIDATE" in ASCII), so the checks' samples are independent of the
+/// search's and adding the check leaves the search's draws unchanged.
+pub fn validation_rng(seed: u64, index: u64) -> Pcg64 {
+    point_rng(seed ^ 0x5641_4c49_4441_5445, index)
+}
+
 /// Uniform integer in 0..n (n ≥ 1), Lemire's multiply-and-reject on 64-bit draws (unbiased).
 #[inline]
 pub fn below<R: Rng>(rng: &mut R, n: usize) -> usize {

@@ -1,6 +1,9 @@
 //! The training data as the explainer samples it: D(z|A) of anchor-exp's `sample_from_train`.
 
-use super::discretizer::Quartiles;
+use super::cache::LabelCache;
+use super::classifier::Classifier;
+use super::discretizer::Discretizer;
+use super::error::AnchorError;
 use super::predicates::BinRange;
 use super::rng::below;
 use rand::Rng;
@@ -31,7 +34,7 @@ pub struct Batch {
 }
 
 impl TrainPool {
-    pub fn new(values: Vec<f64>, n_features: usize, disc: &Quartiles) -> Self {
+    pub fn new(values: Vec<f64>, n_features: usize, disc: &Discretizer) -> Self {
         let n_rows = values.len() / n_features;
         let bins: Vec<u8> = values
             .iter()
@@ -114,4 +117,56 @@ impl TrainPool {
             }
         }
     }
+}
+
+/// Reusable buffers of [`label_batch`].
+#[derive(Debug, Default)]
+pub struct LabelBuffers {
+    rows: Vec<f64>,
+    out: Vec<i8>,
+}
+
+/// The classifier's labels of a batch: unmodified training rows from the cache (filling it), the
+/// other samples predicted in one call.
+pub fn label_batch<C: Classifier>(
+    batch: &Batch,
+    n_features: usize,
+    model: &C,
+    cache: &LabelCache,
+    buf: &mut LabelBuffers,
+) -> Result<Vec<i8>, AnchorError> {
+    let f = n_features;
+    let mut labels: Vec<Option<i8>> = batch
+        .source
+        .iter()
+        .map(|s| s.and_then(|r| cache.get(r)))
+        .collect();
+    buf.rows.clear();
+    for (i, l) in labels.iter().enumerate() {
+        if l.is_none() {
+            buf.rows.extend_from_slice(&batch.values[i * f..(i + 1) * f]);
+        }
+    }
+    let n_missing = buf.rows.len() / f;
+    if n_missing > 0 {
+        model.predict(&buf.rows, f, &mut buf.out);
+        if buf.out.len() != n_missing {
+            return Err(AnchorError::ClassifierOutput {
+                got: buf.out.len(),
+                expected: n_missing,
+            });
+        }
+        let mut k = 0;
+        for (i, l) in labels.iter_mut().enumerate() {
+            if l.is_none() {
+                let v = buf.out[k];
+                k += 1;
+                *l = Some(v);
+                if let Some(r) = batch.source[i] {
+                    cache.set(r, v);
+                }
+            }
+        }
+    }
+    Ok(labels.into_iter().map(|l| l.expect("every sample labelled")).collect())
 }

@@ -23,6 +23,7 @@ use serde::Serialize;
 ///     prefix_precision: vec![1.0],
 ///     prefix_coverage: vec![0.5],
 ///     valid: true,
+///     validation: None,
 ///     n_samples: 100,
 /// };
 /// // Two anchors that differ only beyond the second decimal (0.4875 prints as 0.49).
@@ -70,6 +71,7 @@ pub fn retype_two_decimals(rule: &Rule) -> Rule {
 ///     prefix_precision: vec![precision],
 ///     prefix_coverage: vec![coverage],
 ///     valid,
+///     validation: None,
 ///     n_samples: 100,
 /// };
 /// let explained = [(3, explanation(1.0, 0.5, true)), (8, explanation(0.5, 0.25, false))];
@@ -114,6 +116,7 @@ pub struct DistinctAnchor {
 ///     prefix_precision: vec![],
 ///     prefix_coverage: vec![],
 ///     valid: true,
+///     validation: None,
 ///     n_samples: 100,
 /// };
 /// let explained = [
@@ -180,6 +183,7 @@ pub fn distinct_anchors(
 ///     prefix_precision: vec![],
 ///     prefix_coverage: vec![],
 ///     valid: true,
+///     validation: None,
 ///     n_samples: 100,
 /// };
 /// let explained = [(0, explanation("x > 0.7")), (1, explanation("x <= 0.1"))];

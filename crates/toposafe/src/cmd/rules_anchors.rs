@@ -37,6 +37,10 @@ pub struct Args {
     /// Beam width of the anchor search (default 4; 1 with --compat paper).
     #[arg(long)]
     pub beam_size: Option<usize>,
+    /// Candidate cuts per feature: quartiles, deciles or a number of equal-mass bins N (default
+    /// deciles; quartiles with --compat paper).
+    #[arg(long, value_name = "quartiles|deciles|N", value_parser = parse_grid)]
+    pub grid: Option<pipeline::Discretization>,
     /// `--compat paper`: the paper's settings (labels, regions, threshold 0.5, greedy search,
     /// 2-decimal unions).
     #[command(flatten)]
@@ -64,6 +68,10 @@ pub enum RegionArg {
     Cp,
 }
 
+fn parse_grid(text: &str) -> Result<pipeline::Discretization, String> {
+    pipeline::Discretization::parse(text).map_err(|e| e.to_string())
+}
+
 pub fn run(args: Args) -> Result<()> {
     let req = AnchorsRequest {
         data: args.data.selection(),
@@ -77,6 +85,7 @@ pub fn run(args: Args) -> Result<()> {
         border: args.border,
         threshold: args.threshold,
         beam_size: args.beam_size,
+        grid: args.grid,
         compat: args.compat.profile(),
         model_from: args.model_from.clone(),
         safe_anchors: args.safe_anchors.clone(),
