@@ -122,12 +122,7 @@ pub fn explain_border<C: Classifier>(
         .collect();
     let exps = explainer.explain_many(&points, clf, &settings.config, seed)?;
     let explained: Vec<(usize, Explanation)> = border.iter().copied().zip(exps).collect();
-    let union = build_union(
-        &explained,
-        &settings.policy,
-        train,
-        explainer.n_features(),
-    )?;
+    let union = build_union(&explained, &settings.policy, train, explainer.n_features())?;
     Ok(BorderAnchors { explained, union })
 }
 

@@ -11,9 +11,14 @@ use pipeline::results::{Construction, Method, violation_rate};
 #[test]
 fn compliant_rule_beats_the_papers_and_calibrated_boxes_keep_their_bound() {
     let published = Published::resolve(&Source::Embedded).unwrap();
-    let prepared =
-        load_published(&published, vocab::Compat::Correct, 10_000, false, &pipeline::Silent)
-            .unwrap();
+    let prepared = load_published(
+        &published,
+        vocab::Compat::Correct,
+        10_000,
+        false,
+        &pipeline::Silent,
+    )
+    .unwrap();
     let p = prepared
         .iter()
         .find(|p| p.spec.target == vocab::Outcome::Compliant)
@@ -21,7 +26,10 @@ fn compliant_rule_beats_the_papers_and_calibrated_boxes_keep_their_bound() {
     let a = compliant_analysis(p);
 
     let paper = a.paper_rule.as_ref().unwrap().counts;
-    assert_eq!((paper.tp, paper.fp, paper.tn, paper.fn_), (260, 97, 564, 79));
+    assert_eq!(
+        (paper.tp, paper.fp, paper.tn, paper.fn_),
+        (260, 97, 564, 79)
+    );
     let cov = |c: &vocab::Confusion| c.tp as f64 / (c.tp + c.fn_) as f64;
     let err = |c: &vocab::Confusion| c.fp as f64 / (c.fp + c.tp) as f64;
 

@@ -169,7 +169,9 @@ fn precision_holds_on_fresh_samples() {
     let mut sum = 0.0;
     let mut n = 0;
     for e in exps.iter().filter(|e| e.valid && !e.rule.is_empty()) {
-        let v = e.validation.expect("the default settings check every anchor");
+        let v = e
+            .validation
+            .expect("the default settings check every anchor");
         assert!(v.lower_bound >= cfg.threshold && v.samples == 2000, "{v:?}");
         let p = fresh_precision(&train, 3, &e.rule, e.label, disc);
         assert!(
@@ -196,7 +198,9 @@ fn validity_is_the_check() {
     let train = grid_train(11);
     let ex = AnchorExplainer::new(names(), &train).unwrap();
     let points = [200.0, 350.0, 10.0, 60.0, 60.0, 60.0];
-    let paper = ex.explain_many(&points, &disc, &AnchorConfig::paper(), 5).unwrap();
+    let paper = ex
+        .explain_many(&points, &disc, &AnchorConfig::paper(), 5)
+        .unwrap();
     assert!(paper.iter().all(|e| e.validation.is_none()));
     // A threshold no anchor can reach on fresh samples: every point is invalid, with its check.
     let strict = AnchorConfig {

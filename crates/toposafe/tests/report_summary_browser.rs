@@ -3,7 +3,6 @@
 //! was found, and the summary's numbers are those of the tables it summarises (read back from the
 //! CSV files the same run wrote, rounded as the summary prints them).
 
-
 use std::collections::HashMap;
 use std::path::Path;
 use std::process::Command;
@@ -75,7 +74,9 @@ fn report_opens_with_a_summary_whose_numbers_match_its_tables() {
         .take(10)
         .map(|p| {
             let p = &p[..p.find("</p>").unwrap()];
-            p.replace("&lt;", "<").replace("&#39;", "'").replace("&quot;", "\"")
+            p.replace("&lt;", "<")
+                .replace("&#39;", "'")
+                .replace("&quot;", "\"")
         })
         .collect();
     // The summary comes first: at most ten lines before the first table.
@@ -99,8 +100,14 @@ fn report_opens_with_a_summary_whose_numbers_match_its_tables() {
             .unwrap()["this run"])
     };
     let collisions = find("Collisions:");
-    assert!(collisions.contains(&format!("{} %", acc("topological"))), "{collisions}");
-    assert!(collisions.contains(&format!("{} %", acc("behaviour parameters"))), "{collisions}");
+    assert!(
+        collisions.contains(&format!("{} %", acc("topological"))),
+        "{collisions}"
+    );
+    assert!(
+        collisions.contains(&format!("{} %", acc("behaviour parameters"))),
+        "{collisions}"
+    );
 
     let boxes = rows(&tables.join("compliant_box.csv"));
     let compliant = find("Compliant (no collision, no deadlock):");
@@ -123,7 +130,10 @@ fn report_opens_with_a_summary_whose_numbers_match_its_tables() {
         )),
         "{compliant}"
     );
-    let ps = boxes.iter().find(|r| r["how"].contains("set by PS")).unwrap();
+    let ps = boxes
+        .iter()
+        .find(|r| r["how"].contains("set by PS"))
+        .unwrap();
     assert!(
         compliant.contains(&format!("measured {} %", pct(&ps["violation (FP/n)"]))),
         "{compliant}"

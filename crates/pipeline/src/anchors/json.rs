@@ -54,7 +54,8 @@ pub(super) fn document(
                 p["fallback"] = serde_json::Value::Null;
                 if !e.valid {
                     // No valid anchor: the search's best candidate is shown, never used.
-                    p["fallback"] = json!({"anchor": p["anchor"].take(), "conditions": p["conditions"].take()});
+                    p["fallback"] =
+                        json!({"anchor": p["anchor"].take(), "conditions": p["conditions"].take()});
                 }
             }
             p

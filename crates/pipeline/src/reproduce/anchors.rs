@@ -123,10 +123,15 @@ pub fn anchors_experiment(
         let validity = match &union.simplified {
             None => None,
             Some(s) => {
-                let full = rules::RuleSet::new(union.anchors.iter().map(|a| a.rule.clone()).collect());
-                let full_truth = evaluate(&full, &test_flat, nf, &p.data.test.y).map_err(classify)?;
-                let texts: Vec<String> =
-                    union.anchors.iter().map(|a| a.rule.display_with(decimals)).collect();
+                let full =
+                    rules::RuleSet::new(union.anchors.iter().map(|a| a.rule.clone()).collect());
+                let full_truth =
+                    evaluate(&full, &test_flat, nf, &p.data.test.y).map_err(classify)?;
+                let texts: Vec<String> = union
+                    .anchors
+                    .iter()
+                    .map(|a| a.rule.display_with(decimals))
+                    .collect();
                 Some(res::AnchorsValidity {
                     grid: settings.config.discretization.to_string(),
                     threshold: settings.config.threshold,

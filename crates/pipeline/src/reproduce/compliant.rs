@@ -177,8 +177,7 @@ fn box_rule(data: &SplitData) -> Result<(safety::boxes::FeatureBox, BoxRule), Mi
 fn paper_rule(data: &SplitData) -> Option<BoxRule> {
     let [a, b] = box_features(data).ok()?;
     let (lo, hi) = PAPER_COMPLIANT_BOX;
-    let inside =
-        |r: &[f64]| (lo[0]..=hi[0]).contains(&r[a]) && (lo[1]..=hi[1]).contains(&r[b]);
+    let inside = |r: &[f64]| (lo[0]..=hi[0]).contains(&r[a]) && (lo[1]..=hi[1]).contains(&r[b]);
     Some(BoxRule {
         features: BOX_FEATURES.iter().map(|s| s.to_string()).collect(),
         lo: lo.to_vec(),

@@ -316,7 +316,10 @@ pub fn analyse(req: &Request, st: &mut Stages) -> Result<Analysis> {
             Stage::NotRun("--compat paper: the paper builds its compliant rule from the collision and deadlock anchors".into()),
         )
     } else {
-        match prepared.iter().find(|p| p.spec.target == crate::results::Target::Compliant) {
+        match prepared
+            .iter()
+            .find(|p| p.spec.target == crate::results::Target::Compliant)
+        {
             Some(p) => {
                 let a = st.run("compliant regions and box rule", 1, |pb| {
                     let a = compliant::compliant_analysis(p);

@@ -124,12 +124,17 @@ impl BoxRule {
         self.features
             .iter()
             .zip(self.lo.iter().zip(&self.hi))
-            .filter_map(|(name, (&lo, &hi))| match (lo.is_finite(), hi.is_finite()) {
-                (true, true) => Some(format!("{lo:.d$} {lo_op} {name} <= {hi:.d$}")),
-                (true, false) => Some(format!("{name} {} {lo:.d$}", if self.closed { ">=" } else { ">" })),
-                (false, true) => Some(format!("{name} <= {hi:.d$}")),
-                (false, false) => None,
-            })
+            .filter_map(
+                |(name, (&lo, &hi))| match (lo.is_finite(), hi.is_finite()) {
+                    (true, true) => Some(format!("{lo:.d$} {lo_op} {name} <= {hi:.d$}")),
+                    (true, false) => Some(format!(
+                        "{name} {} {lo:.d$}",
+                        if self.closed { ">=" } else { ">" }
+                    )),
+                    (false, true) => Some(format!("{name} <= {hi:.d$}")),
+                    (false, false) => None,
+                },
+            )
             .collect::<Vec<_>>()
             .join(" AND ")
     }

@@ -22,10 +22,21 @@ pub(super) fn analysis_tables(s: &mut Section, a: &CompliantAnalysis) {
     let eps = a.epsilon;
     let mut t = Table::new(
         "compliant_regions",
-        format!("Compliant regions with a guarantee: P(not compliant and x in S) <= ε = {eps}, on test"),
+        format!(
+            "Compliant regions with a guarantee: P(not compliant and x in S) <= ε = {eps}, on test"
+        ),
         &[
-            "construction", "method", "guarantee", "kept", "TP", "FP", "TN", "FN", "coverage",
-            "error (FP/(FP+TP))", "violation (FP/n)",
+            "construction",
+            "method",
+            "guarantee",
+            "kept",
+            "TP",
+            "FP",
+            "TN",
+            "FN",
+            "coverage",
+            "error (FP/(FP+TP))",
+            "violation (FP/n)",
         ],
     );
     match &a.regions {
@@ -48,7 +59,11 @@ pub(super) fn analysis_tables(s: &mut Section, a: &CompliantAnalysis) {
                     Cell::text(r.construction.name()),
                     Cell::text(r.method.label()),
                     Cell::text(guarantee),
-                    Cell::text(if r.kept { "yes" } else { "measured alternative" }),
+                    Cell::text(if r.kept {
+                        "yes"
+                    } else {
+                        "measured alternative"
+                    }),
                 ];
                 row.extend(count_cells(&r.counts));
                 row.extend(rate_cells(&r.counts));
@@ -70,8 +85,16 @@ pub(super) fn analysis_tables(s: &mut Section, a: &CompliantAnalysis) {
         "compliant_box",
         "Compliant box rules on test: fitted on the training part, the paper's rule, and the box calibrated by PS and CP",
         &[
-            "rule", "how", "TP", "FP", "TN", "FN", "coverage", "error (FP/(FP+TP))",
-            "violation (FP/n)", "violation bound",
+            "rule",
+            "how",
+            "TP",
+            "FP",
+            "TN",
+            "FN",
+            "coverage",
+            "error (FP/(FP+TP))",
+            "violation (FP/n)",
+            "violation bound",
         ],
     );
     let mut push = |rule: &BoxRule, how: String, bound: Cell| {

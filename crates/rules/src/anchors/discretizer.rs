@@ -162,7 +162,11 @@ impl Discretizer {
     /// let two: Vec<f64> = (0..400).map(f64::from).collect();
     /// assert!(Discretizer::fit(&two, 2, Discretization::Quantiles(200)).is_err());
     /// ```
-    pub fn fit(train: &[f64], n_features: usize, grid: Discretization) -> Result<Self, AnchorError> {
+    pub fn fit(
+        train: &[f64],
+        n_features: usize,
+        grid: Discretization,
+    ) -> Result<Self, AnchorError> {
         grid.validate()?;
         let n_rows = train.len() / n_features;
         let percentiles = grid.percentiles();

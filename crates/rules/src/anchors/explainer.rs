@@ -372,11 +372,7 @@ impl AnchorExplainer {
         let label = out[0];
         let disc = &fitted.disc;
         let preds = instance_predicates(disc, x);
-        let x_bins: Vec<u8> = x
-            .iter()
-            .enumerate()
-            .map(|(j, &v)| disc.bin(j, v))
-            .collect();
+        let x_bins: Vec<u8> = x.iter().enumerate().map(|(j, &v)| disc.bin(j, v)).collect();
         let search = Search::new(
             &fitted.pool,
             &preds,

@@ -144,7 +144,8 @@ pub fn label_batch<C: Classifier>(
     buf.rows.clear();
     for (i, l) in labels.iter().enumerate() {
         if l.is_none() {
-            buf.rows.extend_from_slice(&batch.values[i * f..(i + 1) * f]);
+            buf.rows
+                .extend_from_slice(&batch.values[i * f..(i + 1) * f]);
         }
     }
     let n_missing = buf.rows.len() / f;
@@ -168,5 +169,8 @@ pub fn label_batch<C: Classifier>(
             }
         }
     }
-    Ok(labels.into_iter().map(|l| l.expect("every sample labelled")).collect())
+    Ok(labels
+        .into_iter()
+        .map(|l| l.expect("every sample labelled"))
+        .collect())
 }

@@ -27,12 +27,8 @@ pub fn box_contains(outer: &Rule, inner: &Rule) -> bool {
         let Some(i) = inner_iv.iter().find(|i| i.feature == o.feature) else {
             return false;
         };
-        let lower_ok = o
-            .lower
-            .is_none_or(|ol| i.lower.is_some_and(|il| il >= ol));
-        let upper_ok = o
-            .upper
-            .is_none_or(|ou| i.upper.is_some_and(|iu| iu <= ou));
+        let lower_ok = o.lower.is_none_or(|ol| i.lower.is_some_and(|il| il >= ol));
+        let upper_ok = o.upper.is_none_or(|ou| i.upper.is_some_and(|iu| iu <= ou));
         lower_ok && upper_ok
     })
 }
@@ -135,9 +131,7 @@ pub fn simplify(
         .collect::<Result<_, _>>()?;
     let n_rows = train.len() / n_features.max(1);
     let mut covered = vec![false; n_rows];
-    let covered_full = (0..n_rows)
-        .filter(|&r| fired.iter().any(|f| f[r]))
-        .count();
+    let covered_full = (0..n_rows).filter(|&r| fired.iter().any(|f| f[r])).count();
     let mut order: Vec<(usize, usize)> = Vec::new(); // (position in maximal, rows added)
     loop {
         let gain = |k: usize| (0..n_rows).filter(|&r| fired[k][r] && !covered[r]).count();

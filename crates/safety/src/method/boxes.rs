@@ -132,7 +132,11 @@ pub fn fit_box(
                         };
                         if best.as_ref().is_none_or(|(k, _)| key.better_than(k)) {
                             let side = |c: &[f64], i0: usize, i1: usize| {
-                                let lo = if i0 == 0 { f64::NEG_INFINITY } else { c[i0 - 1] };
+                                let lo = if i0 == 0 {
+                                    f64::NEG_INFINITY
+                                } else {
+                                    c[i0 - 1]
+                                };
                                 let hi = if i1 == c.len() { f64::INFINITY } else { c[i1] };
                                 (lo, hi)
                             };
@@ -168,8 +172,11 @@ struct Key {
 
 impl Key {
     fn better_than(&self, o: &Key) -> bool {
-        (self.tp, std::cmp::Reverse(self.fp), std::cmp::Reverse(self.cells))
-            > (o.tp, std::cmp::Reverse(o.fp), std::cmp::Reverse(o.cells))
+        (
+            self.tp,
+            std::cmp::Reverse(self.fp),
+            std::cmp::Reverse(self.cells),
+        ) > (o.tp, std::cmp::Reverse(o.fp), std::cmp::Reverse(o.cells))
             || ((self.tp, self.fp, self.cells) == (o.tp, o.fp, o.cells) && self.order < o.order)
     }
 }
@@ -271,9 +278,7 @@ impl GrownBox {
     /// assert!(GrownBox::new(open, vec![1.0]).is_err());
     /// ```
     pub fn new(boxed: FeatureBox, unit: Vec<f64>) -> Result<Self> {
-        if unit.len() != boxed.features.len()
-            || unit.iter().any(|w| !(w.is_finite() && *w > 0.0))
-        {
+        if unit.len() != boxed.features.len() || unit.iter().any(|w| !(w.is_finite() && *w > 0.0)) {
             return Err(Error::Parameter {
                 name: "unit".into(),
                 value: format!("{unit:?}"),
@@ -380,10 +385,19 @@ mod tests {
                 for b0 in 0..=cb.len() {
                     for b1 in b0..=cb.len() {
                         let inside = |r: &Vec<f64>| {
-                            (a0..=a1).contains(&bin(&ca, r[0])) && (b0..=b1).contains(&bin(&cb, r[1]))
+                            (a0..=a1).contains(&bin(&ca, r[0]))
+                                && (b0..=b1).contains(&bin(&cb, r[1]))
                         };
-                        let good = x.iter().zip(&y).filter(|(r, l)| **l > 0 && inside(r)).count();
-                        let bad = x.iter().zip(&y).filter(|(r, l)| **l < 0 && inside(r)).count();
+                        let good = x
+                            .iter()
+                            .zip(&y)
+                            .filter(|(r, l)| **l > 0 && inside(r))
+                            .count();
+                        let bad = x
+                            .iter()
+                            .zip(&y)
+                            .filter(|(r, l)| **l < 0 && inside(r))
+                            .count();
                         assert_eq!(c.sum(a0, a1, b0, b1), (good, bad));
                     }
                 }

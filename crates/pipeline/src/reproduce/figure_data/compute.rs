@@ -331,7 +331,10 @@ fn compliant_boxes(results: &crate::results::Results) -> Vec<PlaneBox> {
     }
     if let Stage::Done(list) = &a.calibrated {
         for c in list {
-            out.push(plane(format!("box calibrated by {}", c.method.label()), &c.rule));
+            out.push(plane(
+                format!("box calibrated by {}", c.method.label()),
+                &c.rule,
+            ));
         }
     }
     out
