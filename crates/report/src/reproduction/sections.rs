@@ -245,7 +245,17 @@ pub(super) fn rules_found(results: &Results) -> Section {
                         .collect();
                     lines.push(format!("union: {}", a.union));
                     s.rules(
-                        format!("Anchors, {what}, {} region: {} border points, {} distinct anchors with output +1", a.method.label(), a.border_points, a.anchors.len()),
+                        format!(
+                            "Anchors, {what}, {} region: {} border points, {} {} with output +1",
+                            a.method.label(),
+                            a.border_points,
+                            a.anchors.len(),
+                            if a.validity.is_some() {
+                                "valid anchors in the simplified union"
+                            } else {
+                                "distinct anchors"
+                            }
+                        ),
                         lines,
                     );
                 }
@@ -284,6 +294,9 @@ pub(super) fn rules_found(results: &Results) -> Section {
         }
     }
     s.table(found);
+    if let Some(t) = validity_table(results) {
+        s.table(t);
+    }
     let mut printed = Table::new(
         "paper_anchors",
         "The anchors the paper prints",
@@ -299,4 +312,74 @@ pub(super) fn rules_found(results: &Results) -> Section {
     printed.note("Paper: §5.3 text after Table 3 and after the deadlock regions.");
     s.table(printed);
     s
+}
+
+/// The default mode's validity check and union simplification, one row per explained region, and
+/// the anchors left out of the unions with the reason (None under `--compat paper`: no check).
+fn validity_table(results: &Results) -> Option<Table> {
+    let mut t = Table::new(
+        "anchors_validity",
+        "Anchors: validity on fresh samples and the simplified union, this run",
+        &[
+            "target",
+            "features",
+            "method",
+            "grid",
+            "border points",
+            "valid anchors",
+            "no valid anchor",
+            "distinct valid",
+            "in the union",
+            "left out",
+            "full union coverage (ground truth)",
+            "full union error (ground truth)",
+        ],
+    );
+    let mut notes = Vec::new();
+    let mut threshold = None;
+    for e in &results.experiments {
+        let Stage::Done(list) = &e.anchors else {
+            continue;
+        };
+        for a in list {
+            let Some(v) = &a.validity else { continue };
+            threshold = Some((v.threshold, v.validation_samples));
+            let _ = t.push(vec![
+                Cell::text(e.target.name()),
+                Cell::text(e.features.name()),
+                Cell::text(a.method.label()),
+                Cell::text(v.grid.clone()),
+                Cell::Int(a.border_points as i64),
+                Cell::Int(v.valid_points as i64),
+                Cell::Int(v.no_valid_anchor as i64),
+                Cell::Int(v.distinct_valid as i64),
+                Cell::Int(a.anchors.len() as i64),
+                Cell::Int(v.dropped.len() as i64),
+                Cell::Num {
+                    value: 100.0 * res::covering(&v.full_union_vs_truth),
+                    decimals: 1,
+                },
+                Cell::Num {
+                    value: 100.0 * res::error_fdr(&v.full_union_vs_truth),
+                    decimals: 1,
+                },
+            ]);
+            for (rule, n, why) in &v.dropped {
+                notes.push(format!(
+                    "{} {} {}: {rule} ({n} points) left out: {why}.",
+                    e.target.name(),
+                    e.features.name(),
+                    a.method.label()
+                ));
+            }
+        }
+    }
+    let (threshold, samples) = threshold?;
+    t.note(format!(
+        "An anchor is valid when the one-sided Clopper-Pearson lower bound of its precision on {samples} fresh samples of its own D(z|A) reaches {threshold} (95 % confidence, split over the candidates a point checks); a border point without a valid anchor is counted, never explained by a weaker one. The union keeps at most 5 anchors: contained anchors are dropped and the rest greedily cover the training rows the full union covers. See docs/rules-anchors.md."
+    ));
+    for n in notes {
+        t.note(n);
+    }
+    Some(t)
 }
