@@ -147,8 +147,9 @@ pub fn run(req: &AnchorsRequest) -> Result<Vec<(&'static str, Vec<u8>)>> {
             "--safe-anchors/--efficient-anchors combine rules for --label compliant only".into(),
         ));
     }
-    let settings = AnchorSettings::new(req.compat, args.threshold, args.beam_size, args.grid)
-        .map_err(|e| Error::BadInput(format!("--threshold/--beam-size/--grid: {e}")))?;
+    let mut settings =
+        AnchorSettings::new(req.compat, args.threshold, args.beam_size, args.grid)
+            .map_err(|e| Error::BadInput(format!("--threshold/--beam-size/--grid: {e}")))?;
     let anchor_seed = args.anchor_seed.or(args.data.seed).unwrap_or(0);
 
     let (_, data) = args.data.load(mapping)?;
@@ -202,6 +203,7 @@ pub fn run(req: &AnchorsRequest) -> Result<Vec<(&'static str, Vec<u8>)>> {
     let test: Vec<f64> = data.test.x.iter().flatten().copied().collect();
     let explainer =
         AnchorExplainer::new(data.feature_names.clone(), &train).map_err(Error::bad_input)?;
+    settings.for_features(nf);
     explainer
         .discretizer(settings.config.discretization)
         .map_err(|e| Error::BadInput(format!("--grid: {e}")))?;

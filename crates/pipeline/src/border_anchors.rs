@@ -2,7 +2,7 @@
 //! one procedure `toposafe rules anchors` ([`crate::anchors`]) and `toposafe reproduce`
 //! ([`crate::reproduce::anchors`]) share, with the settings of the compat profile.
 //!
-//! Default (correct) mode: deciles, every anchor checked on 2000 fresh samples (valid iff the
+//! Default (correct) mode: 20 quantiles per feature (deciles beyond 6 features), every anchor checked on 2000 fresh samples (valid iff the
 //! one-sided 95 % Clopper-Pearson lower bound of its precision reaches the threshold), only valid
 //! anchors in the union, which is simplified (contained anchors dropped, greedy cover of the
 //! training rows, at most 5 anchors). `--compat paper`: anchor-exp's quartiles, no check, every
@@ -37,7 +37,14 @@ pub struct AnchorSettings {
     pub config: AnchorConfig,
     /// How the anchors become the union.
     pub policy: UnionPolicy,
+    /// Whether the grid is the caller's (else [`AnchorSettings::for_features`] picks it).
+    pub grid_given: bool,
 }
+
+/// Bins per feature of the default grid when it fits the 128 predicates (measured on the paper's
+/// six border sets at threshold 0.95: every border point gets a valid anchor with 20 bins, against
+/// 3 of 6 sets with deciles and 0 with quartiles; see docs/rules-anchors.md).
+pub const DEFAULT_BINS: u16 = 20;
 
 impl AnchorSettings {
     /// The settings of `compat`, with the flags' overrides.
@@ -62,7 +69,44 @@ impl AnchorSettings {
             config.discretization = g;
         }
         config.validate()?;
-        Ok(AnchorSettings { config, policy })
+        Ok(AnchorSettings {
+            config,
+            policy,
+            grid_given: grid.is_some(),
+        })
+    }
+
+    /// Picks the default grid for `n_features` features unless the caller gave one or the paper's
+    /// quartiles apply: [`DEFAULT_BINS`] quantiles when they fit the 128 predicates
+    /// (n_features ≤ 6), else deciles (≤ 14 features), else quartiles.
+    ///
+    /// ```
+    /// use pipeline::border_anchors::AnchorSettings;
+    /// use rules::anchors::Discretization;
+    /// use vocab::Compat;
+    /// let grid = |compat, given, nf| {
+    ///     let mut s = AnchorSettings::new(compat, None, None, given).unwrap();
+    ///     s.for_features(nf);
+    ///     s.config.discretization
+    /// };
+    /// assert_eq!(grid(Compat::Correct, None, 4), Discretization::Quantiles(20));
+    /// assert_eq!(grid(Compat::Correct, None, 12), Discretization::Deciles);
+    /// assert_eq!(grid(Compat::Correct, None, 40), Discretization::Quartiles);
+    /// assert_eq!(grid(Compat::Paper, None, 4), Discretization::Quartiles);
+    /// assert_eq!(grid(Compat::Correct, Some(Discretization::Deciles), 4), Discretization::Deciles);
+    /// ```
+    pub fn for_features(&mut self, n_features: usize) {
+        if self.grid_given || !self.config.strict() {
+            return;
+        }
+        let fits = |bins: usize| (bins - 1) * n_features <= 128;
+        self.config.discretization = if fits(DEFAULT_BINS as usize) {
+            Discretization::Quantiles(DEFAULT_BINS)
+        } else if fits(10) {
+            Discretization::Deciles
+        } else {
+            Discretization::Quartiles
+        };
     }
 }
 

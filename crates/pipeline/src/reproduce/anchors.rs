@@ -47,7 +47,7 @@ fn counts_of(c: &rules::Confusion) -> Counts {
 }
 
 /// Border points (inside the region, margin < 0.05 in score units), their anchors (the paper's
-/// anchor-exp settings under --compat paper, else the beam search with threshold 0.95 on deciles,
+/// anchor-exp settings under --compat paper, else the beam search with threshold 0.95 on 20 quantiles per feature,
 /// checked on fresh samples, see [`crate::border_anchors`]), the distinct +1 anchors and their
 /// union (simplified, valid anchors only, in the default mode), evaluated on test against the
 /// region's labels and the ground truth; for the PS and CP regions. Not run by design when no border point (or no +1
@@ -78,7 +78,8 @@ pub fn anchors_experiment(
     let nf = names.len();
     let train_flat = flat(&p.data.train.x);
     let explainer = AnchorExplainer::new(names, &train_flat).map_err(classify)?;
-    let settings = AnchorSettings::new(compat, None, None, None).map_err(classify)?;
+    let mut settings = AnchorSettings::new(compat, None, None, None).map_err(classify)?;
+    settings.for_features(nf);
     let test_flat = flat(&p.data.test.x);
     let mut out = Vec::new();
     for e in &f.regions.evaluations {
