@@ -138,6 +138,26 @@ fn report_opens_with_a_summary_whose_numbers_match_its_tables() {
         compliant.contains(&format!("measured {} %", pct(&ps["violation (FP/n)"]))),
         "{compliant}"
     );
+    let validity = rows(&tables.join("anchors_validity.csv"));
+    let count = |col: &str| -> usize {
+        validity
+            .iter()
+            .map(|r| r[col].parse::<usize>().unwrap())
+            .sum()
+    };
+    let valid = count("valid anchors");
+    let anchors = find("Anchors:");
+    assert!(
+        anchors.starts_with(&format!(
+            "Anchors: {valid} of {} border points have a valid anchor",
+            valid + count("no valid anchor")
+        )),
+        "{anchors}"
+    );
+    assert!(
+        anchors.contains(&format!("the {} unions", validity.len())),
+        "{anchors}"
+    );
     find("Regions:");
     find("Differs from the paper:");
     let png = std::fs::read(&shot).unwrap();

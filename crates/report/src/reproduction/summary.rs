@@ -20,11 +20,15 @@ fn violation_line(results: &Results) -> Option<String> {
             .iter()
             .filter_map(|&m| r.method(m))
             .map(|m| {
-                format!(
-                    "{} {:.1} %",
-                    m.method.label(),
-                    100.0 * res::violation_rate(&m.counts)
-                )
+                if m.counts.tp + m.counts.fp == 0 {
+                    format!("{} empty", m.method.label())
+                } else {
+                    format!(
+                        "{} {:.1} %",
+                        m.method.label(),
+                        100.0 * res::violation_rate(&m.counts)
+                    )
+                }
             })
             .collect();
         if !v.is_empty() {
@@ -69,8 +73,8 @@ fn compliant_line(results: &Results) -> Option<String> {
             .and_then(|l| l.iter().find(|c| c.method == Method::Ps))
         {
             line += &format!(
-                "; calibrated by PS it guarantees a violation rate ≤ ε = {} (measured {:.1} %, \
-                 sampling allowance {:.1} %), coverage {:.1} %",
+                "; calibrated by PS it guarantees a violation rate ≤ ε = {} on the deadlock \
+                 configuration's runs (measured {:.1} %, sampling allowance {:.1} %), coverage {:.1} %",
                 a.epsilon,
                 100.0 * res::violation_rate(&ps.rule.counts),
                 100.0 * ps.bound,
@@ -89,6 +93,45 @@ fn compliant_line(results: &Results) -> Option<String> {
         r.rule,
         100.0 * res::covering(&r.vs_truth),
         100.0 * res::error_fdr(&r.vs_truth)
+    ))
+}
+
+/// The default mode's anchors: how many border points have a valid anchor, the unions' sizes and
+/// their error on the ground truth (None under the paper's settings, which check nothing).
+fn anchors_line(results: &Results) -> Option<String> {
+    let (mut valid, mut border, mut sizes, mut errors) = (0, 0, Vec::new(), Vec::new());
+    let mut check = None;
+    for e in &results.experiments {
+        let Stage::Done(list) = &e.anchors else {
+            continue;
+        };
+        for a in list {
+            let Some(v) = &a.validity else { continue };
+            valid += v.valid_points;
+            border += v.valid_points + v.no_valid_anchor;
+            sizes.push(a.anchors.len());
+            errors.push(100.0 * res::error_fdr(&a.vs_truth));
+            check = Some((v.threshold, v.validation_samples));
+        }
+    }
+    let (threshold, samples) = check?;
+    let span = |lo: f64, hi: f64, d: usize| {
+        if (hi - lo).abs() < 1e-12 {
+            format!("{lo:.d$}")
+        } else {
+            format!("{lo:.d$}–{hi:.d$}")
+        }
+    };
+    let (smin, smax) = (sizes.iter().min()?, sizes.iter().max()?);
+    let emin = errors.iter().copied().fold(f64::INFINITY, f64::min);
+    let emax = errors.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    Some(format!(
+        "Anchors: {valid} of {border} border points have a valid anchor (precision lower bound ≥ \
+         {threshold} on {samples} fresh samples); the {} unions have {} anchors and an error \
+         FP/(FP+TP) of {} % on the ground truth.",
+        sizes.len(),
+        span(*smin as f64, *smax as f64, 0),
+        span(emin, emax, 1)
     ))
 }
 
@@ -133,7 +176,7 @@ fn paper_difference_line(results: &Results) -> Option<String> {
     ))
 }
 
-/// At most six lines of findings with their numbers, for the top of the report.
+/// At most seven lines of findings with their numbers, for the top of the report.
 pub(super) fn findings(results: &Results) -> Vec<String> {
     let mut out = Vec::new();
     let topo = classic_acc(results, Target::Safe, Features::Topological);
@@ -155,6 +198,7 @@ pub(super) fn findings(results: &Results) -> Vec<String> {
         ));
     }
     out.extend(violation_line(results));
+    out.extend(anchors_line(results));
     out.extend(compliant_line(results));
     out.extend(paper_difference_line(results));
     out
