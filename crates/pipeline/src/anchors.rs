@@ -77,7 +77,7 @@ pub struct AnchorsRequest {
     pub threshold: Option<f64>,
     /// Beam width (default 4; 1 under the paper).
     pub beam_size: Option<usize>,
-    /// Candidate cuts per feature (default deciles; quartiles under the paper).
+    /// Candidate cuts per feature (default 20 bins up to 6 features, else deciles; quartiles under the paper).
     pub grid: Option<Discretization>,
     /// Correct method or the paper's.
     pub compat: Compat,

@@ -288,6 +288,41 @@ fn bad_input_exits_2_without_output() {
         &out,
     );
 
+    // Default mode: a grid or threshold that leaves nothing to explain names the reason and a fix.
+    let dataset = paper("repo_csv/ExpTopologicalCollision/dataset.csv");
+    let split = paper("repo_csv/ExpTopologicalCollision");
+    let default_run = |extra: &[&str]| {
+        let mut args = vec![
+            "--dataset",
+            &dataset,
+            "--split-dir",
+            &split,
+            "--label",
+            "safe",
+        ];
+        args.extend_from_slice(extra);
+        args.extend_from_slice(&["--out", out.to_str().unwrap()]);
+        toposafe(&args, None)
+    };
+    // Measured: at quartile resolution none of the 15 PS border points has an anchor whose
+    // precision bound reaches 0.95 (docs/rules-anchors.md).
+    let o = default_run(&["--grid", "quartiles"]);
+    assert_bad_input(
+        &o,
+        &[
+            "none of the 15 border points got a valid anchor",
+            "a finer --grid",
+        ],
+        &out,
+    );
+    let o = default_run(&["--grid", "1"]);
+    assert_bad_input(&o, &["one bin has no cut", "--grid deciles"], &out);
+    // 4 features x 199 cuts = 796 predicates; at most 32 cuts per feature fit in 128.
+    let o = default_run(&["--grid", "200"]);
+    assert_bad_input(&o, &["796 candidate predicates", "e.g. --grid 33"], &out);
+    let o = default_run(&["--threshold", "1.5"]);
+    assert_bad_input(&o, &["`threshold` = 1.5"], &out);
+
     let bogus = tmp.join("bogus.json");
     std::fs::write(
         &bogus,

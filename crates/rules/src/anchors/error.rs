@@ -56,7 +56,7 @@ pub enum AnchorError {
     },
     /// Too many predicates for the bit-set representation.
     #[error(
-        "the {grid} grid gives {predicates} candidate predicates over {n_features} features, more than the supported 128; use a coarser --grid (at most 128 / {n_features} cuts per feature) or fewer features"
+        "the {grid} grid gives {predicates} candidate predicates over {n_features} features, more than the supported 128; use a coarser --grid (at most {} cuts per feature, e.g. --grid {}) or fewer features", 128 / .n_features.max(&1), (128 / .n_features.max(&1)).min(255) + 1
     )]
     TooManyPredicates {
         /// Number of distinct cuts over all features.

@@ -1,5 +1,5 @@
 //! Anchors: local rules for tabular data (Ribeiro et al. 2018), with anchor-exp 0.0.2.0 semantics
-//! (quartile discretiser, sampling from the training rows conditioned on the anchor, KL-LUCB,
+//! (a quantile discretiser: quartiles as anchor-exp or a finer grid, sampling from the training rows conditioned on the anchor, KL-LUCB,
 //! beam search with sample sharing) and an own seeded RNG: every point has its own PCG stream of
 //! (seed, point index), so results are bit-identical for any thread count.
 //!

@@ -38,7 +38,7 @@ pub struct Args {
     #[arg(long)]
     pub beam_size: Option<usize>,
     /// Candidate cuts per feature: quartiles, deciles or a number of equal-mass bins N (default
-    /// deciles; quartiles with --compat paper).
+    /// 20 bins up to 6 features, else deciles; quartiles with --compat paper).
     #[arg(long, value_name = "quartiles|deciles|N", value_parser = parse_grid)]
     pub grid: Option<pipeline::Discretization>,
     /// `--compat paper`: the paper's settings (labels, regions, threshold 0.5, greedy search,
