@@ -8,14 +8,15 @@
 //! feature that satisfy them. They are labelled by the region's own classifier (the black box being
 //! explained), so the reference is the sampling definition, not the explainer's estimate.
 //!
-//! Set `TOPOSAFE_ANCHORS_DIR` to a folder in the published layout (e.g. the `data/` of a full
-//! `reproduce` run) to check that instead of the embedded data.
+//! Set `TOPOSAFE_ANCHORS_DIR` to a folder in the published layout, or `TOPOSAFE_ANCHORS_RUNS` to
+//! the output folder of a full default `toposafe reproduce --out DIR` (its `data/*/runs.csv`, split
+//! seed 0 as the run's), to check those instead of the embedded data.
 
 use pipeline::published::{Published, Source};
 use pipeline::region_classifier::RegionClassifier;
-use pipeline::reproduce::{
-    anchors::anchors_experiment, data::load_published, regions::fit_regions,
-};
+use pipeline::reproduce::anchors::anchors_experiment;
+use pipeline::reproduce::data::{SimSets, load_published, prepare_simulated};
+use pipeline::reproduce::regions::fit_regions;
 use rules::Rule;
 use rules::anchors::Classifier;
 
@@ -79,13 +80,30 @@ fn fresh_precision<C: Classifier>(train: &[Vec<f64>], rule: &Rule, clf: &C, n: u
 // 20 000 samples has 3 sd = 0.0046 at 0.95.
 #[test]
 fn every_reported_anchor_holds_its_precision_on_fresh_samples() {
-    let source = match std::env::var_os("TOPOSAFE_ANCHORS_DIR") {
-        Some(dir) => Source::Dir(dir.into()),
-        None => Source::Embedded,
-    };
-    let published = Published::resolve(&source).unwrap();
     let compat = vocab::Compat::Correct;
-    let prepared = load_published(&published, compat, 10_000, false, &pipeline::Silent).unwrap();
+    let prepared = if let Some(out) = std::env::var_os("TOPOSAFE_ANCHORS_RUNS") {
+        let out = std::path::PathBuf::from(out);
+        let load = |name: &str| {
+            std::sync::Arc::new(
+                safety::Dataset::load(&out.join("data").join(name).join("runs.csv")).unwrap(),
+            )
+        };
+        let collision = load("collision");
+        let sets = SimSets {
+            collision: collision.clone(),
+            deadlock: load("deadlock"),
+            baseline: collision,
+            baseline_steps: 2000,
+        };
+        prepare_simulated(&sets, compat, 0, &pipeline::Silent).unwrap()
+    } else {
+        let source = match std::env::var_os("TOPOSAFE_ANCHORS_DIR") {
+            Some(dir) => Source::Dir(dir.into()),
+            None => Source::Embedded,
+        };
+        let published = Published::resolve(&source).unwrap();
+        load_published(&published, compat, 10_000, false, &pipeline::Silent).unwrap()
+    };
     let mut checked = 0;
     let mut unions = 0;
     let mut lowest = 1.0f64;

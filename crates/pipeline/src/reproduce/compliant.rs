@@ -25,8 +25,10 @@ use safety::{
 /// Quantile steps of the box search: cuts at the 2.5 % percentiles of the training columns.
 pub const BOX_GRID: usize = 40;
 
-/// The features the box is drawn on: the paper's rule bounds these two.
-pub const BOX_FEATURES: [&str; 2] = ["meanEntropy", "medianEntropy"];
+/// The features the box is drawn on: the paper's rule bounds these two (found under either the
+/// paper's column names, `meanEntropy`, or toposafe's, `mean_entropy`).
+pub const BOX_FEATURES: [vocab::Feature; 2] =
+    [vocab::Feature::MeanEntropy, vocab::Feature::MedianEntropy];
 
 /// Runs the compliant analysis on the compliant experiment's data (its dataset must carry both
 /// counts). Not run by design when a part lacks a class or the calibration set is too small.
@@ -130,20 +132,25 @@ fn regions(p: &Prepared) -> Result<Vec<CompliantRegion>, Missing> {
 }
 
 fn box_features(data: &SplitData) -> Result<[usize; 2], Missing> {
-    let find = |name: &str| {
+    let find = |f: vocab::Feature| {
         data.feature_names
             .iter()
-            .position(|n| n == name)
+            .position(|n| vocab::Feature::from_column(n) == Some(f))
             .ok_or_else(|| {
                 Missing::NotRun(format!(
                     "the box rule bounds {} and {}; these data have {}",
-                    BOX_FEATURES[0],
-                    BOX_FEATURES[1],
+                    BOX_FEATURES[0].toposafe_name(),
+                    BOX_FEATURES[1].toposafe_name(),
                     data.feature_names.join(", ")
                 ))
             })
     };
     Ok([find(BOX_FEATURES[0])?, find(BOX_FEATURES[1])?])
+}
+
+/// The data's own names of the box features (at `idx`).
+fn box_names(data: &SplitData, idx: [usize; 2]) -> Vec<String> {
+    idx.iter().map(|&j| data.feature_names[j].clone()).collect()
 }
 
 fn counts_in(x: &[Vec<f64>], y: &[i8], inside: impl Fn(&[f64]) -> bool) -> Counts {
@@ -158,14 +165,14 @@ fn box_rule(data: &SplitData) -> Result<(safety::boxes::FeatureBox, BoxRule), Mi
         .ok_or_else(|| {
             Missing::NotRun(format!(
                 "no box on {} and {} holds a compliant training run with at most ε = {EPSILON} of the {} training runs bad inside",
-                BOX_FEATURES[0],
-                BOX_FEATURES[1],
+                data.feature_names[a],
+                data.feature_names[b],
                 data.train.len()
             ))
         })?;
     let bx = fit.boxed;
     let rule = BoxRule {
-        features: BOX_FEATURES.iter().map(|s| s.to_string()).collect(),
+        features: box_names(data, [a, b]),
         lo: bx.lo.clone(),
         hi: bx.hi.clone(),
         closed: false,
@@ -179,7 +186,7 @@ fn paper_rule(data: &SplitData) -> Option<BoxRule> {
     let (lo, hi) = PAPER_COMPLIANT_BOX;
     let inside = |r: &[f64]| (lo[0]..=hi[0]).contains(&r[a]) && (lo[1]..=hi[1]).contains(&r[b]);
     Some(BoxRule {
-        features: BOX_FEATURES.iter().map(|s| s.to_string()).collect(),
+        features: box_names(data, [a, b]),
         lo: lo.to_vec(),
         hi: hi.to_vec(),
         closed: true,
@@ -189,6 +196,7 @@ fn paper_rule(data: &SplitData) -> Option<BoxRule> {
 
 fn calibrated(data: &SplitData) -> Result<Vec<CalibratedBox>, Missing> {
     let (bx, _) = box_rule(data)?;
+    let names = box_names(data, box_features(data)?);
     let unit: Vec<f64> = bx
         .features
         .iter()
@@ -209,7 +217,7 @@ fn calibrated(data: &SplitData) -> Result<Vec<CalibratedBox>, Missing> {
                 t: -e.region.rho,
                 unit: unit.clone(),
                 rule: BoxRule {
-                    features: BOX_FEATURES.iter().map(|s| s.to_string()).collect(),
+                    features: names.clone(),
                     lo: b.lo,
                     hi: b.hi,
                     closed: false,
