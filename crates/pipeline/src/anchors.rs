@@ -94,11 +94,11 @@ pub struct AnchorsRequest {
 /// ```
 /// let dir = tempfile::tempdir().unwrap();
 /// let dataset = dir.path().join("runs.csv");
-/// // 300 runs: a collision whenever the safety margin is below 0.2 m, or for every 7th run.
+/// // 300 runs: a collision whenever the safety margin is below 0.2 m.
 /// let mut csv = String::from("seed,safety_margin,eta,tau,collisions\n");
 /// for i in 0..300 {
 ///     let sigma = 0.5 * i as f64 / 300.0;
-///     let collisions = u32::from(sigma < 0.2 || i % 7 == 0);
+///     let collisions = u32::from(sigma < 0.2);
 ///     csv += &format!("{i},{sigma},{},{},{collisions}\n", 0.3 + 0.05 * (i % 9) as f64, 0.2 + 0.1 * (i % 5) as f64);
 /// }
 /// std::fs::write(&dataset, csv).unwrap();

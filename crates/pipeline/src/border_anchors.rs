@@ -149,7 +149,7 @@ impl BorderAnchors {
 /// let b = explain_border(&explainer, &test, &[0, 1], &clf, &s, &train, 0).unwrap();
 /// assert_eq!(b.valid_points(), 2);
 /// // Deciles of 0..99 include 49.5: the anchor x > 49.5 is exact; one anchor covers both points.
-/// assert_eq!(b.union.set.to_string(), "x > 49.5");
+/// assert_eq!(b.union.set.to_string(), "(x > 49.5)");
 /// ```
 pub fn explain_border<C: Classifier>(
     explainer: &AnchorExplainer,

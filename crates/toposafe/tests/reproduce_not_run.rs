@@ -35,7 +35,10 @@ fn too_few_runs_is_not_run_by_design_and_exits_0() {
         e.contains("SVM / PS / CP regions (safe / topological): failed: calibration set too small"),
         "{e}"
     );
-    assert!(e.contains("compliant rule: anchors missing"), "{e}");
+    assert!(
+        e.contains("compliant rule: failed: calibration set too small"),
+        "{e}"
+    );
     assert!(
         !e.contains("stage(s) failed") && !e.contains("error:"),
         "{e}"

@@ -269,7 +269,7 @@ pub struct BuiltUnion {
 /// let train = [0.5, 1.5, 2.5];
 /// let u = build_union(&explained, &UnionPolicy::default(), &train, 1).unwrap();
 /// assert_eq!(u.invalid_points, [2]); // never enters the union
-/// assert_eq!(u.set.to_string(), "x > 1.0"); // x > 2 lies inside x > 1
+/// assert_eq!(u.set.to_string(), "(x > 1.0)"); // x > 2 lies inside x > 1
 /// let paper = build_union(&explained, &UnionPolicy::paper(), &train, 1).unwrap();
 /// assert_eq!(paper.set.len(), 3);
 /// ```
