@@ -302,13 +302,7 @@ impl World {
                 if pen > 0.0 {
                     continue;
                 }
-                let ux = dx / nn;
-                let uy = dy / nn;
-                let k = (-(pen as f64) * 0.5 + 1e-3) as f32;
-                corr[i][0] += k * ux;
-                corr[i][1] += k * uy;
-                corr[j][0] -= k * ux;
-                corr[j][1] -= k * uy;
+                let (ux, uy) = push_apart(corr, i, j, [dx, dy], nn, pen);
                 let vi = self.agents[i].vel;
                 let d = vi[0] * -ux + vi[1] * -uy;
                 if d > 0.0 {
@@ -393,4 +387,31 @@ impl World {
             .iter()
             .all(|a| a.stuck_since >= 0.0 && a.stuck_since < lim)
     }
+}
+
+/// navground's overlap resolution for one pair of discs: `i` and `j` (centres `d = p_i − p_j` apart,
+/// distance `nn`, penetration `pen` ≤ 0, m) are each pushed by half the penetration plus 1 mm
+/// along the unit vector, accumulated into `corr`; returns that unit vector (from `j` to `i`).
+/// The operations, their order and the f64 step are navground's (bit-exact positions).
+///
+/// ```text
+/// k = f32(−f64(pen)/2 + 1e-3);  corr[i] += k·u;  corr[j] −= k·u;  u = d / nn
+/// ```
+#[inline]
+pub(crate) fn push_apart(
+    corr: &mut [[f32; 2]],
+    i: usize,
+    j: usize,
+    d: [f32; 2],
+    nn: f32,
+    pen: f32,
+) -> (f32, f32) {
+    let ux = d[0] / nn;
+    let uy = d[1] / nn;
+    let k = (-(pen as f64) * 0.5 + 1e-3) as f32;
+    corr[i][0] += k * ux;
+    corr[i][1] += k * uy;
+    corr[j][0] -= k * ux;
+    corr[j][1] -= k * uy;
+    (ux, uy)
 }

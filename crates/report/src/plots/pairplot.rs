@@ -168,7 +168,9 @@ fn draw_panel<DB: DrawingBackend>(
     let (bottom, left) = (row + 1 == k, col == 0);
     let xr = p.ranges[col];
     let xdec = tick_decimals(xr.1 - xr.0);
-    if row == col {
+    // Diagonal panels show the KDE of the column (density axis from 0), the others a scatter.
+    let diagonal = row == col;
+    let (y0, y1, ydec, ylabels, ydesc) = if diagonal {
         let ymax = p.kde[col]
             .iter()
             .flatten()
@@ -176,30 +178,41 @@ fn draw_panel<DB: DrawingBackend>(
             .fold(0.0f64, f64::max)
             .max(1e-12)
             * 1.08;
-        let mut chart = ChartBuilder::on(area)
-            .margin(6)
-            .x_label_area_size(if bottom { 42 } else { 20 })
-            .y_label_area_size(if left { 62 } else { 44 })
-            .build_cartesian_2d(xr.0..xr.1, 0.0..ymax)
-            .msg()?;
-        let ddec = tick_decimals(ymax);
-        let xf = |v: &f64| format!("{v:.xdec$}");
-        let yf = |v: &f64| format!("{v:.ddec$}");
-        let mut mesh = chart.configure_mesh();
-        mesh.disable_mesh()
-            .x_labels(4)
-            .y_labels(3)
-            .label_style(text(13.0))
-            .axis_desc_style(text(14.0))
-            .x_label_formatter(&xf)
-            .y_label_formatter(&yf);
-        if bottom {
-            mesh.x_desc(p.names[col].as_str());
-        }
-        if left {
-            mesh.y_desc("density");
-        }
-        mesh.draw().msg()?;
+        (0.0, ymax, tick_decimals(ymax), 3, "density")
+    } else {
+        let yr = p.ranges[row];
+        (
+            yr.0,
+            yr.1,
+            tick_decimals(yr.1 - yr.0),
+            4,
+            p.names[row].as_str(),
+        )
+    };
+    let mut chart = ChartBuilder::on(area)
+        .margin(6)
+        .x_label_area_size(if bottom { 42 } else { 20 })
+        .y_label_area_size(if left { 62 } else { 44 })
+        .build_cartesian_2d(xr.0..xr.1, y0..y1)
+        .msg()?;
+    let xf = |v: &f64| format!("{v:.xdec$}");
+    let yf = |v: &f64| format!("{v:.ydec$}");
+    let mut mesh = chart.configure_mesh();
+    mesh.disable_mesh()
+        .x_labels(4)
+        .y_labels(ylabels)
+        .label_style(text(13.0))
+        .axis_desc_style(text(14.0))
+        .x_label_formatter(&xf)
+        .y_label_formatter(&yf);
+    if bottom {
+        mesh.x_desc(p.names[col].as_str());
+    }
+    if left {
+        mesh.y_desc(ydesc);
+    }
+    mesh.draw().msg()?;
+    if diagonal {
         for (curve, color) in p.kde[col].iter().zip([GOOD, BAD]) {
             if let Some(curve) = curve {
                 chart
@@ -215,31 +228,6 @@ fn draw_panel<DB: DrawingBackend>(
             .msg()?;
         return Ok(());
     }
-    let yr = p.ranges[row];
-    let ydec = tick_decimals(yr.1 - yr.0);
-    let mut chart = ChartBuilder::on(area)
-        .margin(6)
-        .x_label_area_size(if bottom { 42 } else { 20 })
-        .y_label_area_size(if left { 62 } else { 44 })
-        .build_cartesian_2d(xr.0..xr.1, yr.0..yr.1)
-        .msg()?;
-    let xf = |v: &f64| format!("{v:.xdec$}");
-    let yf = |v: &f64| format!("{v:.ydec$}");
-    let mut mesh = chart.configure_mesh();
-    mesh.disable_mesh()
-        .x_labels(4)
-        .y_labels(4)
-        .label_style(text(13.0))
-        .axis_desc_style(text(14.0))
-        .x_label_formatter(&xf)
-        .y_label_formatter(&yf);
-    if bottom {
-        mesh.x_desc(p.names[col].as_str());
-    }
-    if left {
-        mesh.y_desc(p.names[row].as_str());
-    }
-    mesh.draw().msg()?;
     let (xs, ys) = (&p.cols[col], &p.cols[row]);
     for (rows, color) in p.shown.iter().zip([GOOD, BAD]).rev() {
         chart

@@ -7,7 +7,7 @@ use crate::semantics::Semantics;
 use crate::sim::agents::{Action, AgentState};
 use crate::sim::rng::WorldRng;
 use crate::sim::sampling::{SampledParams, Sampler, make_params};
-use crate::sim::world::World;
+use crate::sim::world::{World, push_apart};
 use crate::yaml::ExperimentConfig;
 
 /// Agent order of navground's single-leaf STR-tree: ascending y, stable.
@@ -41,13 +41,7 @@ fn space_apart(pos: &mut [[f32; 2]], radius: &[f32], margin: &[f32]) {
                     continue;
                 }
                 hit = true;
-                let ux = dx / nn;
-                let uy = dy / nn;
-                let k = (-(pen as f64) * 0.5 + 1e-3) as f32;
-                corr[i][0] += k * ux;
-                corr[i][1] += k * uy;
-                corr[j][0] -= k * ux;
-                corr[j][1] -= k * uy;
+                push_apart(&mut corr, i, j, [dx, dy], nn, pen);
             }
         }
         for (p, c) in pos.iter_mut().zip(&corr) {
