@@ -337,41 +337,35 @@ fn validity_table(results: &Results) -> Option<Table> {
     );
     let mut notes = Vec::new();
     let mut threshold = None;
-    for e in &results.experiments {
-        let Stage::Done(list) = &e.anchors else {
-            continue;
-        };
-        for a in list {
-            let Some(v) = &a.validity else { continue };
-            threshold = Some((v.threshold, v.validation_samples));
-            let _ = t.push(vec![
-                Cell::text(e.target.name()),
-                Cell::text(e.features.name()),
-                Cell::text(a.method.label()),
-                Cell::text(v.grid.clone()),
-                Cell::Int(a.border_points as i64),
-                Cell::Int(v.valid_points as i64),
-                Cell::Int(v.no_valid_anchor as i64),
-                Cell::Int(v.distinct_valid as i64),
-                Cell::Int(a.anchors.len() as i64),
-                Cell::Int(v.dropped.len() as i64),
-                Cell::Num {
-                    value: 100.0 * res::covering(&v.full_union_vs_truth),
-                    decimals: 1,
-                },
-                Cell::Num {
-                    value: 100.0 * res::error_fdr(&v.full_union_vs_truth),
-                    decimals: 1,
-                },
-            ]);
-            for (rule, n, why) in &v.dropped {
-                notes.push(format!(
-                    "{} {} {}: {rule} ({n} points) left out: {why}.",
-                    e.target.name(),
-                    e.features.name(),
-                    a.method.label()
-                ));
-            }
+    for (e, a, v) in validated_anchors(results) {
+        threshold = Some((v.threshold, v.validation_samples));
+        let _ = t.push(vec![
+            Cell::text(e.target.name()),
+            Cell::text(e.features.name()),
+            Cell::text(a.method.label()),
+            Cell::text(v.grid.clone()),
+            Cell::Int(a.border_points as i64),
+            Cell::Int(v.valid_points as i64),
+            Cell::Int(v.no_valid_anchor as i64),
+            Cell::Int(v.distinct_valid as i64),
+            Cell::Int(a.anchors.len() as i64),
+            Cell::Int(v.dropped.len() as i64),
+            Cell::Num {
+                value: 100.0 * res::covering(&v.full_union_vs_truth),
+                decimals: 1,
+            },
+            Cell::Num {
+                value: 100.0 * res::error_fdr(&v.full_union_vs_truth),
+                decimals: 1,
+            },
+        ]);
+        for (rule, n, why) in &v.dropped {
+            notes.push(format!(
+                "{} {} {}: {rule} ({n} points) left out: {why}.",
+                e.target.name(),
+                e.features.name(),
+                a.method.label()
+            ));
         }
     }
     let (threshold, samples) = threshold?;

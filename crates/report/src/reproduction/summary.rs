@@ -101,18 +101,12 @@ fn compliant_line(results: &Results) -> Option<String> {
 fn anchors_line(results: &Results) -> Option<String> {
     let (mut valid, mut border, mut sizes, mut errors) = (0, 0, Vec::new(), Vec::new());
     let mut check = None;
-    for e in &results.experiments {
-        let Stage::Done(list) = &e.anchors else {
-            continue;
-        };
-        for a in list {
-            let Some(v) = &a.validity else { continue };
-            valid += v.valid_points;
-            border += v.valid_points + v.no_valid_anchor;
-            sizes.push(a.anchors.len());
-            errors.push(100.0 * res::error_fdr(&a.vs_truth));
-            check = Some((v.threshold, v.validation_samples));
-        }
+    for (_, a, v) in super::tables::validated_anchors(results) {
+        valid += v.valid_points;
+        border += v.valid_points + v.no_valid_anchor;
+        sizes.push(a.anchors.len());
+        errors.push(100.0 * res::error_fdr(&a.vs_truth));
+        check = Some((v.threshold, v.validation_samples));
     }
     let (threshold, samples) = check?;
     let span = |lo: f64, hi: f64, d: usize| {

@@ -178,6 +178,28 @@ pub(super) fn region_counts(results: &Results) -> Table {
     k.finish()
 }
 
+/// Every Anchors result that carries the default mode's validity check, with its experiment (none
+/// under `--compat paper`).
+pub(super) fn validated_anchors(
+    results: &Results,
+) -> Vec<(
+    &crate::results::Experiment,
+    &crate::results::AnchorsResult,
+    &crate::results::AnchorsValidity,
+)> {
+    let mut out = Vec::new();
+    for e in &results.experiments {
+        if let Stage::Done(list) = &e.anchors {
+            for a in list {
+                if let Some(v) = &a.validity {
+                    out.push((e, a, v));
+                }
+            }
+        }
+    }
+    out
+}
+
 pub(super) fn anchors_of(
     results: &Results,
     target: Target,
