@@ -5,7 +5,9 @@ set -euo pipefail
 name=${1:?usage: pyenv.sh NAME}
 root=$(cd "$(dirname "$0")/.." && pwd)
 req="$root/scripts/requirements-$name.txt"
-[ -f "$req" ] || { echo "no $req" >&2; exit 2; }
+# Bench-only peers live in scripts/bench/ (CI and the tests never create them).
+[ -f "$req" ] || req="$root/scripts/bench/requirements-$name.txt"
+[ -f "$req" ] || { echo "no scripts/requirements-$name.txt or $req" >&2; exit 2; }
 dir="$root/target/pyenv/$name"
 mkdir -p "$root/target/pyenv"
 exec 9>"$root/target/pyenv/.$name.lock"
