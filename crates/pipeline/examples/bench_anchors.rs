@@ -21,7 +21,11 @@ use vocab::Compat;
 
 fn main() {
     let a: Vec<String> = std::env::args().collect();
-    assert_eq!(a.len(), 8, "usage: bench_anchors SPLIT_DIR SVM_JSON LABEL FEATURES METHOD COMPAT REPEATS");
+    assert_eq!(
+        a.len(),
+        8,
+        "usage: bench_anchors SPLIT_DIR SVM_JSON LABEL FEATURES METHOD COMPAT REPEATS"
+    );
     let label = match a[3].as_str() {
         "safe" => Outcome::Safe,
         "efficient" => Outcome::Efficient,
@@ -68,8 +72,16 @@ fn main() {
         // A fresh explainer each repeat: its grid is fitted inside the timed call, as in a run.
         let explainer = explainer.clone();
         let t = Instant::now();
-        let found = explain_border(&explainer, &data.test.x, &border, &clf, &settings, &train, 0)
-            .expect("anchors");
+        let found = explain_border(
+            &explainer,
+            &data.test.x,
+            &border,
+            &clf,
+            &settings,
+            &train,
+            0,
+        )
+        .expect("anchors");
         let s = t.elapsed().as_secs_f64();
         println!("repeat {r} points {} seconds {s:.6}", found.explained.len());
     }
