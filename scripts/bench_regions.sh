@@ -16,4 +16,7 @@ echo "$ours"
 echo "$peer"
 t_ours=$(echo "$ours" | sed -E 's/.*median ([0-9.]+) s.*/\1/')
 t_peer=$(echo "$peer" | sed -E 's/.*median ([0-9.]+) s.*/\1/')
-awk -v a="$t_ours" -v b="$t_peer" 'BEGIN { printf "ratio toposafe / sklearn = %.2f (threads: RAYON_NUM_THREADS=%s)\n", a / b, ENVIRON["RAYON_NUM_THREADS"] }'
+m_ours=$(echo "$ours" | sed -E 's/.* min ([0-9.]+) s.*/\1/')
+m_peer=$(echo "$peer" | sed -E 's/.* min ([0-9.]+) s.*/\1/')
+echo "load average: $(cut -d' ' -f1-3 /proc/loadavg)"
+awk -v a="$t_ours" -v b="$t_peer" -v c="$m_ours" -v d="$m_peer" 'BEGIN { printf "ratio toposafe / sklearn = %.2f median, %.2f min (threads: RAYON_NUM_THREADS=%s)\n", a / b, c / d, ENVIRON["RAYON_NUM_THREADS"] }'

@@ -37,7 +37,7 @@ def main():
         times.append(time.perf_counter() - t)
         fits.append(fit)
     print(
-        f"sklearn  fit+calibrate median {np.median(times):.4f} s (fit {np.median(fits):.4f} s) "
+        f"sklearn  fit+calibrate median {np.median(times):.4f} s min {min(times):.4f} s (fit {np.median(fits):.4f} s) "
         f"over {repeats}; rho_ps {rho_ps:.5f} rho_cp {rho_cp:.5f}"
     )
 

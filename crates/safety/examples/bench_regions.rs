@@ -44,8 +44,9 @@ fn main() {
     times.sort_by(f64::total_cmp);
     fit_times.sort_by(f64::total_cmp);
     println!(
-        "toposafe fit+calibrate median {:.4} s (fit {:.4} s) over {repeats}; rho_ps {:.5} rho_cp {:.5}",
+        "toposafe fit+calibrate median {:.4} s min {:.4} s (fit {:.4} s) over {repeats}; rho_ps {:.5} rho_cp {:.5}",
         times[repeats / 2],
+        times[0],
         fit_times[repeats / 2],
         rho.0,
         rho.1
