@@ -14,7 +14,7 @@
 #   --no-build      do not run `cargo build --release -p toposafe` (use the existing binary)
 #   --navground-only / --toposafe-only   measure one side only
 # Environment: TOPOSAFE_BIN = toposafe binary to time (default target/release/toposafe).
-# Prints (best of R) wall seconds, seconds per run (wall / N) and world steps/s for each, the ratio
+# Prints (min and median of R) wall seconds, seconds per run (wall / N) and world steps/s for each, the ratio
 # navground / toposafe (> 1 = toposafe faster) and the 1 -> 2 thread scaling.
 # Timing covers navground's Experiment.run only (no Python start-up) and toposafe's whole process
 # (start-up, YAML parsing, writing its output), so the ratio is conservative for toposafe.
@@ -46,10 +46,14 @@ done
 config=$(cd "$(dirname "$config")" && pwd)/$(basename "$config")
 
 declare -A per_run   # key "impl/threads" -> seconds per run (min over repetitions)
-declare -A best_wall best_sps
+declare -A best_wall best_sps all_walls
 order=()
+median_of() {  # space-separated numbers -> their median
+  echo "$1" | tr ' ' '\n' | sort -g | awk '{ v[NR] = $1 } END { if (NR % 2) print v[(NR + 1) / 2]; else printf "%.3f\n", (v[NR / 2] + v[NR / 2 + 1]) / 2 }'
+}
 record() {  # impl threads wall steps_per_s
   local key="$1/$2"
+  all_walls[$key]="${all_walls[$key]:-}${all_walls[$key]:+ }$3"
   if [ -z "${best_wall[$key]:-}" ]; then
     order+=("$key")
     best_wall[$key]=$3; best_sps[$key]=$4
@@ -118,11 +122,14 @@ for rep in $(seq "$repeat"); do
   done
 done
 
-echo "config: $config (best of $repeat)"
-printf '%-16s %7s %5s %9s %9s %12s\n' impl threads runs wall_s s/run steps/s
+echo "config: $config (min and median of $repeat; load average $(cut -d' ' -f1-3 /proc/loadavg))"
+printf '%-16s %7s %5s %9s %9s %9s %12s\n' impl threads runs wall_s median_s s/run steps/s
+declare -A med_run
 for key in "${order[@]}"; do
-  printf '%-16s %7s %5s %9.3f %9s %12s\n' "${key%/*}" "${key#*/}" "$runs" "${best_wall[$key]}" \
-    "${per_run[$key]}" "${best_sps[$key]}"
+  med=$(median_of "${all_walls[$key]}")
+  med_run[$key]=$(awk -v w="$med" -v n="$runs" 'BEGIN { printf "%.4f", w / n }')
+  printf '%-16s %7s %5s %9.3f %9.3f %9s %12s\n' "${key%/*}" "${key#*/}" "$runs" "${best_wall[$key]}" \
+    "$med" "${per_run[$key]}" "${best_sps[$key]}"
 done
 [ -n "$ts_status" ] && echo "$ts_status"
 for t in $threads; do
@@ -130,8 +137,9 @@ for t in $threads; do
     v=${pair%%:*}; ts=${pair#*:}
     a=${per_run["$v/$t"]:-}; b=${per_run["$ts/$t"]:-}
     if [ -n "$a" ] && [ -n "$b" ]; then
-      awk -v a="$a" -v b="$b" -v v="$v" -v ts="$ts" -v t="$t" \
-        'BEGIN { printf "ratio %s / %s, %s thread(s): %.2f (toposafe %s)\n", v, ts, t, a / b, (a > b ? "faster" : "slower") }'
+      c=${med_run["$v/$t"]}; d=${med_run["$ts/$t"]}
+      awk -v a="$a" -v b="$b" -v c="$c" -v d="$d" -v v="$v" -v ts="$ts" -v t="$t" \
+        'BEGIN { printf "ratio %s / %s, %s thread(s): %.2f on the minima, %.2f on the medians (toposafe %s)\n", v, ts, t, a / b, c / d, (a > b ? "faster" : "slower") }'
     fi
   done
 done

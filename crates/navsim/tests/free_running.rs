@@ -6,7 +6,23 @@ mod common;
 use common::*;
 use navsim::{World, run_with};
 
+/// [`check_on`] on every vector width this CPU has (4-lane SSE always, 8-lane AVX when
+/// available): each one must reproduce navground's recorded run bit for bit.
 fn check(ver: &str, sm: &str, seed: u32) {
+    use navsim::core::simd::{SimdPath, avx_available, force};
+    let mut paths = vec![SimdPath::Sse];
+    if avx_available() {
+        paths.push(SimdPath::Avx);
+    }
+    for path in paths {
+        force(Some(path));
+        assert_eq!(navsim::core::simd::active(), path);
+        check_on(ver, sm, seed);
+        force(None);
+    }
+}
+
+fn check_on(ver: &str, sm: &str, seed: u32) {
     let arr = load_npz(&ref_dir(ver, sm).join(format!("poses/run_{seed}.npz")));
     let pose = &arr["pose_f32"];
     let twist = &arr["twist_f32"];

@@ -5,6 +5,7 @@
 //! (m/s); directions are unit vectors `(ex, ey)` in the world frame.
 
 use crate::core::f32math::norm2;
+use crate::core::simd::{self, Lanes8, SimdPath};
 use crate::semantics::Semantics;
 use wide::f32x4;
 
@@ -66,6 +67,9 @@ pub struct Neighbours {
     pub list: Vec<Neighbour>,
     /// `list` in chunks of [`LANES`], as of the last [`Neighbours::pack`].
     pub lanes: Vec<Lanes>,
+    /// `list` in chunks of [`crate::core::simd::LANES8`] for the AVX path, as of the last pack;
+    /// never filled on a CPU without AVX (private: [`free_distance`] relies on that).
+    lanes8: Vec<Lanes8>,
 }
 
 impl Neighbours {
@@ -83,6 +87,7 @@ impl Neighbours {
     pub fn clear(&mut self) {
         self.list.clear();
         self.lanes.clear();
+        self.lanes8.clear();
     }
 
     /// Adds a neighbour to the list; call [`Neighbours::pack`] when the list is complete.
@@ -119,6 +124,42 @@ impl Neighbours {
     /// assert_eq!(ns.lanes.len(), 3);
     /// ```
     pub fn pack(&mut self) {
+        self.pack_lanes8(simd::avx_available());
+        self.pack_lanes();
+    }
+
+    /// Rebuilds only the lanes `path` uses (the simulation's per-step packing): the 8-lane ones
+    /// for AVX (on a CPU that has it), else the 4-lane ones. [`free_distance`] then runs that path.
+    ///
+    /// ```
+    /// use navsim::core::collision_computation::{Neighbour, Neighbours, free_distance};
+    /// use navsim::core::simd::SimdPath;
+    /// let mut ns = Neighbours::default();
+    /// ns.push(Neighbour { dx: 2.0, dy: 0.0, vx: 0.0, vy: 0.0, c: 3.75 });
+    /// for path in [SimdPath::Sse, SimdPath::Avx] {
+    ///     ns.pack_for(path);
+    ///     assert_eq!(free_distance(&ns, 1.0, 5.0, 0.0, 1.0, 0.0), 1.5);
+    /// }
+    /// ```
+    pub fn pack_for(&mut self, path: SimdPath) {
+        if path == SimdPath::Avx && simd::avx_available() {
+            self.lanes.clear();
+            self.pack_lanes8(true);
+        } else {
+            self.lanes8.clear();
+            self.pack_lanes();
+        }
+    }
+
+    fn pack_lanes8(&mut self, build: bool) {
+        self.lanes8.clear();
+        if build {
+            self.lanes8
+                .extend(self.list.chunks(simd::LANES8).map(Lanes8::pack));
+        }
+    }
+
+    fn pack_lanes(&mut self) {
         self.lanes.clear();
         for chunk in self.list.chunks(LANES) {
             let mut a = [[0.0f32; LANES]; 6];
@@ -242,6 +283,36 @@ pub fn dynamic_free_distance(
         }
     }
     free
+}
+
+/// [`dynamic_free_distance`] of `ns` on the path its last pack prepared: AVX when the 8-lane
+/// lanes were built (only ever on a CPU with AVX), else the 4-lane lanes. The same bits either way.
+///
+/// ```
+/// use navsim::core::collision_computation::{Neighbour, Neighbours, free_distance};
+/// let mut ns = Neighbours::default();
+/// ns.push(Neighbour { dx: 2.0, dy: 0.0, vx: 0.0, vy: 0.0, c: 3.75 });
+/// ns.pack();
+/// assert_eq!(free_distance(&ns, 1.0, 5.0, 0.0, 1.0, 0.0), 1.5);
+/// ```
+#[inline]
+pub fn free_distance(
+    ns: &Neighbours,
+    speed: f32,
+    horizon: f32,
+    cos_barrier: f32,
+    ex: f32,
+    ey: f32,
+) -> f32 {
+    #[cfg(target_arch = "x86_64")]
+    if !ns.lanes8.is_empty() {
+        // SAFETY: `lanes8` is private and filled only when `simd::avx_available()` (see
+        // `pack_lanes8`'s callers), so the CPU has AVX.
+        return unsafe {
+            simd::dynamic_free_distance_avx(&ns.lanes8, speed, horizon, cos_barrier, ex, ey)
+        };
+    }
+    dynamic_free_distance(&ns.lanes, speed, horizon, cos_barrier, ex, ey)
 }
 
 /// Static free distance (m) along absolute direction `a` (rad, world frame; unit vector

@@ -6,3 +6,4 @@ pub mod behaviors;
 pub mod collision_computation;
 pub mod f32math;
 pub mod kinematics;
+pub mod simd;

@@ -139,7 +139,9 @@ impl World {
                     .push(hl.neighbour(p, r, b.pos, rj, b.vel));
             }
         }
-        self.scratch.neighbours.pack();
+        self.scratch
+            .neighbours
+            .pack_for(crate::core::simd::active());
     }
 
     /// One `World::update(dt)`: control of every agent on the state at the start of the step,

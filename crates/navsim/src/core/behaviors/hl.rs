@@ -2,7 +2,7 @@
 //! distances, static free distance speed limit, in navground's f32 operation order.
 
 use crate::core::collision_computation::{
-    Lanes, Neighbour, Neighbours, dynamic_free_distance, static_free_distance,
+    Neighbour, Neighbours, free_distance, static_free_distance,
 };
 use crate::core::f32math::{cpp_clamp, cpp_min, norm2, rotate};
 use crate::core::kinematics::TwoWheels;
@@ -206,8 +206,26 @@ impl Hl {
 
     /// [`dynamic_free_distance`] with this agent's target speed, horizon and barrier angle.
     #[inline]
-    fn dynamic_free_distance(&self, ex: f32, ey: f32, ns: &[Lanes]) -> f32 {
-        dynamic_free_distance(ns, self.speed, self.horizon, self.cos_barrier, ex, ey)
+    #[cfg(test)]
+    fn dynamic_free_distance(
+        &self,
+        ex: f32,
+        ey: f32,
+        ns: &[crate::core::collision_computation::Lanes],
+    ) -> f32 {
+        crate::core::collision_computation::dynamic_free_distance(
+            ns,
+            self.speed,
+            self.horizon,
+            self.cos_barrier,
+            ex,
+            ey,
+        )
+    }
+
+    /// [`free_distance`] with this agent's target speed, horizon and barrier angle.
+    fn free_distance(&self, ex: f32, ey: f32, ns: &Neighbours) -> f32 {
+        free_distance(ns, self.speed, self.horizon, self.cos_barrier, ex, ey)
     }
 
     /// Desired absolute velocity (m/s, world frame) towards `target` from pose `(p, theta)`
@@ -279,7 +297,7 @@ impl Hl {
                 if inside {
                     let a = start + off;
                     let (ex, ey) = (a.cos(), a.sin());
-                    let f = self.dynamic_free_distance(ex, ey, &ns.lanes);
+                    let f = self.free_distance(ex, ey, ns);
                     let d = if t.cos * h < f {
                         (t.sin * h).abs()
                     } else {
@@ -471,6 +489,19 @@ mod tests {
                 r.to_bits(),
                 "trial {trial}: lanes {v} scalar {r}"
             );
+            // Each vector width the CPU has gives the scalar loop's bits.
+            for path in [
+                crate::core::simd::SimdPath::Sse,
+                crate::core::simd::SimdPath::Avx,
+            ] {
+                ns.pack_for(path);
+                let w = hl.free_distance(ex, ey, &ns);
+                assert_eq!(
+                    w.to_bits(),
+                    r.to_bits(),
+                    "trial {trial} {path:?}: {w} vs {r}"
+                );
+            }
         }
     }
 }
