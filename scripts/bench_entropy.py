@@ -21,6 +21,7 @@ import numpy as np
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "scripts"))
 import gudhi_ref  # noqa: E402
+from bench_clouds import write_clouds  # noqa: E402
 
 
 def main():
@@ -29,17 +30,8 @@ def main():
     ap.add_argument("--repeats", type=int, default=3)
     args = ap.parse_args()
 
-    # Robot-like clouds: 20 float32 positions in a 4 x 4 m square, seeded.
-    rng = np.random.default_rng(2025)
-    pts = rng.uniform(-2.0, 2.0, size=(args.clouds, 20, 2)).astype(np.float32)
-    out_dir = ROOT / "target" / "bench-entropy"
-    out_dir.mkdir(parents=True, exist_ok=True)
-    path = out_dir / "clouds.csv"
-    with open(path, "w") as f:
-        f.write("cloud,x,y\n")
-        for i, cloud in enumerate(pts):
-            for x, y in cloud:
-                f.write(f"c{i},{float(x)!r},{float(y)!r}\n")
+    path = ROOT / "target" / "bench-entropy" / "clouds.csv"
+    pts = write_clouds(args.clouds, path)
 
     env = dict(os.environ, TOPO_BENCH_CLOUDS=str(path))
     subprocess.run(

@@ -20,6 +20,7 @@ import os
 import pathlib
 import statistics
 import subprocess
+import sys
 import time
 
 import numpy as np
@@ -27,6 +28,8 @@ from gph import ripser_parallel
 from ripser import ripser
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT / "scripts"))
+from bench_clouds import write_clouds  # noqa: E402
 
 
 def entropy_from_h0(dgm, diameter):
@@ -67,18 +70,10 @@ def main():
     ap.add_argument("--clouds", type=int, default=2000)
     ap.add_argument("--repeats", type=int, default=5)
     args = ap.parse_args()
-    rng = np.random.default_rng(2025)
     # float32 positions, as the simulator's; the peers get them widened to float64 exactly.
-    pts32 = rng.uniform(-2.0, 2.0, size=(args.clouds, 20, 2)).astype(np.float32)
+    path = ROOT / "target" / "bench-entropy" / "clouds-peers.csv"
+    pts32 = write_clouds(args.clouds, path)
     clouds = [c.astype(np.float64) for c in pts32]
-    out = ROOT / "target" / "bench-entropy"
-    out.mkdir(parents=True, exist_ok=True)
-    path = out / "clouds-peers.csv"
-    with open(path, "w") as f:
-        f.write("cloud,x,y\n")
-        for i, cloud in enumerate(pts32):
-            for x, y in cloud:
-                f.write(f"c{i},{float(x)!r},{float(y)!r}\n")
     subprocess.run(["cargo", "build", "--release", "-q", "-p", "toposafe"], cwd=ROOT, check=True)
     exe = str(ROOT / "target" / "release" / "toposafe")
 
