@@ -4,7 +4,7 @@
 //!
 //! Default (correct) mode: 20 quantiles per feature (deciles beyond 6 features), every anchor checked on 2000 fresh samples (valid iff the
 //! one-sided 95 % Clopper-Pearson lower bound of its precision reaches the threshold), only valid
-//! anchors in the union, which is simplified (contained anchors dropped, greedy cover of the
+//! anchors in the union, which is simplified (contained anchors dropped, the smallest cover of the
 //! training rows, at most 5 anchors). `--compat paper`: anchor-exp's quartiles, no check, every
 //! distinct anchor (fallbacks included) with 2-decimal thresholds, as the paper.
 

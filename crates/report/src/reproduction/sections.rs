@@ -370,7 +370,7 @@ fn validity_table(results: &Results) -> Option<Table> {
     }
     let (threshold, samples) = threshold?;
     t.note(format!(
-        "An anchor is valid when the one-sided Clopper-Pearson lower bound of its precision on {samples} fresh samples of its own D(z|A) reaches {threshold} (95 % confidence, split over the candidates a point checks); a border point without a valid anchor is counted, never explained by a weaker one. The union keeps at most 5 anchors: contained anchors are dropped and the rest greedily cover the training rows the full union covers. See docs/rules-anchors.md."
+        "An anchor is valid when the one-sided Clopper-Pearson lower bound of its precision on {samples} fresh samples of its own D(z|A) reaches {threshold} (95 % confidence, split over the candidates a point checks); a border point without a valid anchor is counted, never explained by a weaker one. The union keeps at most 5 anchors: contained anchors are dropped, then the fewest of the rest that cover the training rows the full union covers are kept (when more than 5 are needed, the 5 that cover the most). See docs/rules-anchors.md."
     ));
     for n in notes {
         t.note(n);

@@ -1,5 +1,5 @@
 //! The union of the border points' anchors, simplified: only valid anchors, no anchor that another
-//! contains, and the smallest greedy set that covers the training rows the full union covers,
+//! contains, and the smallest set that covers the training rows the full union covers (exact search, greedy beyond a budget),
 //! capped (the rest reported, never silently lost).
 
 use super::error::AnchorError;
@@ -156,6 +156,9 @@ pub fn simplify(
         order.push((0, 0));
     }
     let cap = max_anchors.unwrap_or(usize::MAX);
+    if let Some(best) = exact_cover(&fired, covered_full, order.len(), cap) {
+        order = greedy_order(&fired, &best);
+    }
     for (k, &i) in maximal.iter().enumerate() {
         if !order.iter().any(|(o, _)| *o == k) {
             dropped.push((i, DropReason::Redundant));
@@ -176,6 +179,146 @@ pub fn simplify(
         covered_full,
         covered_kept,
     })
+}
+
+/// Bit sets of the training rows each anchor fires on.
+fn bitsets(fired: &[Vec<bool>]) -> Vec<Vec<u64>> {
+    fired
+        .iter()
+        .map(|f| {
+            let mut b = vec![0u64; f.len().div_ceil(64)];
+            for (r, &on) in f.iter().enumerate() {
+                if on {
+                    b[r / 64] |= 1 << (r % 64);
+                }
+            }
+            b
+        })
+        .collect()
+}
+
+/// Calls `visit` on every k-subset of 0..n in lexicographic order until it returns true.
+fn each_subset(n: usize, k: usize, visit: &mut impl FnMut(&[usize]) -> bool) -> bool {
+    let mut idx: Vec<usize> = (0..k).collect();
+    if k > n {
+        return false;
+    }
+    loop {
+        if visit(&idx) {
+            return true;
+        }
+        let Some(i) = (0..k).rev().find(|&i| idx[i] != i + n - k) else {
+            return false;
+        };
+        idx[i] += 1;
+        for j in i + 1..k {
+            idx[j] = idx[j - 1] + 1;
+        }
+    }
+}
+
+fn binomial(n: usize, k: usize) -> f64 {
+    (0..k).fold(1.0, |acc, i| acc * (n - i) as f64 / (i + 1) as f64)
+}
+
+/// Subsets searched at most by [`exact_cover`] (beyond, the greedy cover stands).
+const EXACT_BUDGET: f64 = 2e6;
+
+/// The exact answer where the greedy cover may not be it: the fewest anchors covering all
+/// `covered_full` rows when fewer than `greedy_len` can (the greedy cover is only a ln n
+/// approximation), or, when every cover needs more than `cap`, the `cap` anchors that cover the
+/// most rows. None when the greedy result is already optimal or the search would exceed
+/// [`EXACT_BUDGET`] subsets. Ties: the lexicographically first subset (deterministic).
+fn exact_cover(
+    fired: &[Vec<bool>],
+    covered_full: usize,
+    greedy_len: usize,
+    cap: usize,
+) -> Option<Vec<usize>> {
+    let n = fired.len();
+    let sets = bitsets(fired);
+    let words = sets.first().map_or(0, Vec::len);
+    let count = |idx: &[usize]| -> usize {
+        (0..words)
+            .map(|w| {
+                idx.iter()
+                    .fold(0u64, |acc, &k| acc | sets[k][w])
+                    .count_ones() as usize
+            })
+            .sum()
+    };
+    let budget: f64 = (1..greedy_len.min(cap + 1)).map(|k| binomial(n, k)).sum();
+    if budget > EXACT_BUDGET {
+        return None;
+    }
+    for k in 1..greedy_len.min(cap + 1) {
+        let mut found = None;
+        each_subset(n, k, &mut |idx| {
+            let full = count(idx) == covered_full;
+            if full {
+                found = Some(idx.to_vec());
+            }
+            full
+        });
+        if found.is_some() {
+            return found;
+        }
+    }
+    if greedy_len <= cap || binomial(n, cap) > EXACT_BUDGET {
+        return None;
+    }
+    // No cover within the cap: the cap-subset covering the most rows.
+    let mut best: Option<(usize, Vec<usize>)> = None;
+    each_subset(n, cap, &mut |idx| {
+        let c = count(idx);
+        if best.as_ref().is_none_or(|(b, _)| c > *b) {
+            best = Some((c, idx.to_vec()));
+        }
+        false
+    });
+    best.map(|(_, idx)| idx)
+}
+
+/// `members` (positions into `fired`) in greedy order, each with the rows it adds to those before,
+/// then the other anchors greedily while they add rows (those are the ones over the cap).
+fn greedy_order(fired: &[Vec<bool>], members: &[usize]) -> Vec<(usize, usize)> {
+    let n_rows = fired.first().map_or(0, Vec::len);
+    let mut covered = vec![false; n_rows];
+    let mut order = Vec::new();
+    greedy_from(fired, members.to_vec(), &mut covered, &mut order, false);
+    let rest: Vec<usize> = (0..fired.len()).filter(|k| !members.contains(k)).collect();
+    greedy_from(fired, rest, &mut covered, &mut order, true);
+    order
+}
+
+fn greedy_from(
+    fired: &[Vec<bool>],
+    mut left: Vec<usize>,
+    covered: &mut [bool],
+    order: &mut Vec<(usize, usize)>,
+    stop_at_zero: bool,
+) {
+    let n_rows = covered.len();
+    while !left.is_empty() {
+        let gain = |k: usize| (0..n_rows).filter(|&r| fired[k][r] && !covered[r]).count();
+        let (pos, g) = left
+            .iter()
+            .enumerate()
+            .map(|(p, &k)| (p, gain(k)))
+            .fold(None::<(usize, usize)>, |best, (p, g)| match best {
+                Some((_, bg)) if bg >= g => best,
+                _ => Some((p, g)),
+            })
+            .expect("non-empty");
+        if stop_at_zero && g == 0 {
+            break;
+        }
+        let k = left.remove(pos);
+        for (r, c) in covered.iter_mut().enumerate() {
+            *c |= fired[k][r];
+        }
+        order.push((k, g));
+    }
 }
 
 /// How the border points' anchors become one union.
@@ -308,4 +451,36 @@ pub fn build_union(
         invalid_points,
         set,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    // Hand-made set-cover instance where greedy is not optimal. Rows (x, y): r1 (1, 1), r2 (2, 1),
+    // r3 (3, 2), r4 (4, 2), r5 (5, 1), r6 (6, 2). A = x <= 4 covers r1-r4 (4 rows), B = y <= 1
+    // covers r1, r2, r5, C = y > 1 covers r3, r4, r6. Greedy takes A, then B and C (3 anchors);
+    // B and C alone cover all six rows.
+    #[test]
+    fn the_smallest_cover_not_the_greedy_one() {
+        let names = ["x", "y"];
+        let r = |s: &str| Rule::parse(s, &names).unwrap();
+        let rules = [r("x <= 4"), r("y <= 1"), r("y > 1")];
+        let train = [1.0, 1.0, 2.0, 1.0, 3.0, 2.0, 4.0, 2.0, 5.0, 1.0, 6.0, 2.0];
+        let s = simplify(&rules, &train, 2, Some(5)).unwrap();
+        assert_eq!(s.kept.len(), 2, "{s:?}");
+        let mut kept = s.kept.clone();
+        kept.sort();
+        assert_eq!(kept, [1, 2]);
+        assert_eq!((s.covered_full, s.covered_kept), (6, 6));
+        assert_eq!(s.dropped, [(0, DropReason::Redundant)]);
+        // Capped at 1: the single anchor covering most rows (A, 4 rows); the cover needs 2 more.
+        let one = simplify(&rules, &train, 2, Some(1)).unwrap();
+        assert_eq!((one.kept.clone(), one.covered_kept), (vec![0], 4));
+        assert!(
+            one.dropped
+                .iter()
+                .all(|(_, d)| matches!(d, DropReason::OverCap { .. }))
+        );
+    }
 }
