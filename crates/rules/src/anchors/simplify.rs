@@ -130,28 +130,10 @@ pub fn simplify(
         .map(|&i| rules[i].evaluate(&rows))
         .collect::<Result<_, _>>()?;
     let n_rows = train.len() / n_features.max(1);
-    let mut covered = vec![false; n_rows];
     let covered_full = (0..n_rows).filter(|&r| fired.iter().any(|f| f[r])).count();
-    let mut order: Vec<(usize, usize)> = Vec::new(); // (position in maximal, rows added)
-    loop {
-        let gain = |k: usize| (0..n_rows).filter(|&r| fired[k][r] && !covered[r]).count();
-        let best = (0..maximal.len())
-            .filter(|k| !order.iter().any(|(o, _)| o == k))
-            .map(|k| (k, gain(k)))
-            .fold(None::<(usize, usize)>, |best, (k, g)| match best {
-                Some((_, bg)) if bg >= g => best,
-                _ => Some((k, g)),
-            });
-        match best {
-            Some((k, g)) if g > 0 => {
-                for (r, c) in covered.iter_mut().enumerate() {
-                    *c |= fired[k][r];
-                }
-                order.push((k, g));
-            }
-            _ => break,
-        }
-    }
+    // The greedy cover (most uncovered rows first, ties to the earlier): the exact search below
+    // replaces it where it is not the smallest.
+    let mut order: Vec<(usize, usize)> = greedy_order(&fired, &[]);
     if order.is_empty() && !maximal.is_empty() {
         order.push((0, 0));
     }
