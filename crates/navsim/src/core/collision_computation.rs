@@ -162,17 +162,7 @@ impl Neighbours {
     fn pack_lanes(&mut self) {
         self.lanes.clear();
         for chunk in self.list.chunks(LANES) {
-            let mut a = [[0.0f32; LANES]; 6];
-            a[4] = [1.0; LANES];
-            for (k, n) in chunk.iter().enumerate() {
-                a[0][k] = n.dx;
-                a[1][k] = n.dy;
-                a[2][k] = n.vx;
-                a[3][k] = n.vy;
-                a[4][k] = n.c;
-                a[5][k] = norm2(n.dx, n.dy);
-            }
-            let [dx, dy, vx, vy, c, nd] = a.map(f32x4::from);
+            let [dx, dy, vx, vy, c, nd] = soa::<LANES>(chunk).map(f32x4::from);
             self.lanes.push(Lanes {
                 dx,
                 dy,
@@ -183,6 +173,22 @@ impl Neighbours {
             });
         }
     }
+}
+
+/// Up to `N` neighbours as the six lane arrays `[dx, dy, vx, vy, c, |δ|]` shared by every vector
+/// width; unused slots never constrain (`δ = 0`, `C = 1`).
+pub(crate) fn soa<const N: usize>(chunk: &[Neighbour]) -> [[f32; N]; 6] {
+    let mut a = [[0.0f32; N]; 6];
+    a[4] = [1.0; N];
+    for (k, n) in chunk.iter().enumerate() {
+        a[0][k] = n.dx;
+        a[1][k] = n.dy;
+        a[2][k] = n.vx;
+        a[3][k] = n.vy;
+        a[4][k] = n.c;
+        a[5][k] = norm2(n.dx, n.dy);
+    }
+    a
 }
 
 const ZERO: f32x4 = f32x4::ZERO;

@@ -10,7 +10,7 @@
 //! callgrind instructions per 2000-step collision run and `bench_sim.sh` times are in
 //! docs/simulator.md.
 
-use crate::core::collision_computation::Neighbour;
+use crate::core::collision_computation::{Neighbour, soa};
 use std::cell::Cell;
 
 /// Neighbours per AVX register.
@@ -105,23 +105,15 @@ pub struct Lanes8 {
 impl Lanes8 {
     /// Packs up to [`LANES8`] neighbours.
     pub fn pack(chunk: &[Neighbour]) -> Self {
-        let mut l = Lanes8 {
-            dx: [0.0; LANES8],
-            dy: [0.0; LANES8],
-            vx: [0.0; LANES8],
-            vy: [0.0; LANES8],
-            c: [1.0; LANES8],
-            nd: [0.0; LANES8],
-        };
-        for (k, n) in chunk.iter().enumerate() {
-            l.dx[k] = n.dx;
-            l.dy[k] = n.dy;
-            l.vx[k] = n.vx;
-            l.vy[k] = n.vy;
-            l.c[k] = n.c;
-            l.nd[k] = crate::core::f32math::norm2(n.dx, n.dy);
+        let [dx, dy, vx, vy, c, nd] = soa::<LANES8>(chunk);
+        Lanes8 {
+            dx,
+            dy,
+            vx,
+            vy,
+            c,
+            nd,
         }
-        l
     }
 }
 
