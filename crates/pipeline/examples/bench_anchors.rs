@@ -10,11 +10,9 @@
 //! Prints one line per repeat, `repeat R points N seconds S`, then the border points as CSV rows
 //! `point,<features...>` (for the peer).
 
-use pipeline::border_anchors::{AnchorSettings, explain_border};
-use pipeline::region_classifier::RegionClassifier;
+use pipeline::border_anchors::{AnchorSettings, explain_border, region_border};
 use pipeline::regions::{ModelSource, model_for, region_config};
 use rules::anchors::AnchorExplainer;
-use rules::anchors::border::border_points;
 use safety::{FeatureSet, Method, Outcome, SplitData};
 use std::time::Instant;
 use vocab::Compat;
@@ -56,14 +54,16 @@ fn main() {
         Method::Ps => regions.ps.rho_eps,
         _ => regions.cp.rho_eps,
     };
-    let clf = RegionClassifier::new(&model, rho, compat.is_paper(), &data.train.x);
-    let margins: Vec<f64> = regions.test_scores.iter().map(|s| s - rho).collect();
-    let labels: Vec<i8> = regions
-        .test_scores
-        .iter()
-        .map(|&s| clf.label_of_score(s))
-        .collect();
-    let border = border_points(&margins, &labels, 0.05).expect("border points");
+    let region = region_border(
+        &model,
+        rho,
+        compat.is_paper(),
+        &data.train.x,
+        &regions.test_scores,
+        0.05,
+    )
+    .expect("border points");
+    let (clf, border) = (region.classifier, region.border);
     let train: Vec<f64> = data.train.x.iter().flatten().copied().collect();
     let explainer = AnchorExplainer::new(data.feature_names.clone(), &train).expect("explainer");
     let mut settings = AnchorSettings::new(compat, None, None, None).expect("settings");

@@ -5,12 +5,12 @@
 //! rule (lower bounds of the safe anchors, upper bounds of the efficient ones) and evaluates it
 //! next to the compliant region. Formats: docs/rules-anchors.md.
 
-use crate::border_anchors::{AnchorSettings, BorderAnchors, explain_border};
+use crate::border_anchors::{
+    AnchorSettings, BorderAnchors, RegionBorder, explain_border, region_border,
+};
 use crate::data::DataSelection;
 use crate::error::{Error, Result};
-use crate::region_classifier::RegionClassifier;
 use crate::regions::{ModelSource, model_for, region_config};
-use rules::anchors::border::border_points;
 use rules::anchors::union::{UnionMetrics, compliant_rule, evaluate};
 use rules::anchors::{AnchorExplainer, Discretization};
 use rules::{Condition, Op, Rule, RuleSet};
@@ -189,14 +189,20 @@ pub fn run(req: &AnchorsRequest) -> Result<Vec<(&'static str, Vec<u8>)>> {
             ));
         }
     };
-    let classifier = RegionClassifier::new(&model, rho, paper, &data.train.x);
-    let margins: Vec<f64> = regions.test_scores.iter().map(|s| s - rho).collect();
-    let region_labels: Vec<i8> = regions
-        .test_scores
-        .iter()
-        .map(|&s| classifier.label_of_score(s))
-        .collect();
-    let border = border_points(&margins, &region_labels, args.border).map_err(Error::bad_input)?;
+    let RegionBorder {
+        classifier,
+        labels: region_labels,
+        margins,
+        border,
+    } = region_border(
+        &model,
+        rho,
+        paper,
+        &data.train.x,
+        &regions.test_scores,
+        args.border,
+    )
+    .map_err(Error::bad_input)?;
 
     let nf = data.feature_names.len();
     let train: Vec<f64> = data.train.x.iter().flatten().copied().collect();

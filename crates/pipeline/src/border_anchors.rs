@@ -8,9 +8,12 @@
 //! training rows, at most 5 anchors). `--compat paper`: anchor-exp's quartiles, no check, every
 //! distinct anchor (fallbacks included) with 2-decimal thresholds, as the paper.
 
+use crate::region_classifier::RegionClassifier;
+use rules::anchors::border::border_points;
 use rules::anchors::simplify::{BuiltUnion, DropReason, UnionPolicy, build_union};
 use rules::anchors::{AnchorConfig, AnchorError, AnchorExplainer, Classifier, Discretization};
 use rules::anchors::{Explanation, Validation};
+use safety::KernelModel;
 use serde_json::json;
 use vocab::Compat;
 
@@ -108,6 +111,65 @@ impl AnchorSettings {
             Discretization::Quartiles
         };
     }
+}
+
+/// A calibrated region seen on the test rows: the classifier that Anchors explains, its labels
+/// of the test rows, their margins `rho_bar(x) − rho` (score units) and the border points.
+///
+/// Built by [`region_border`]; see its example.
+pub struct RegionBorder {
+    /// sign(rho_bar(x) − rho): a tie is 0 under the paper, −1 otherwise (the region is open).
+    pub classifier: RegionClassifier,
+    /// The classifier's label of each test row.
+    pub labels: Vec<i8>,
+    /// `rho_bar(x) − rho` of each test row.
+    pub margins: Vec<f64>,
+    /// Test rows labelled +1 with a margin below `band` (see `border_points`).
+    pub border: Vec<usize>,
+}
+
+/// The region `{rho_bar > rho}` of `model` on the test rows whose scores are `test_scores`, with
+/// its border points within `band` score units; `train_x` bounds the classifier's fast path.
+///
+/// ```
+/// use pipeline::border_anchors::region_border;
+/// use safety::KernelModel;
+/// // rho_bar(x) = exp(-x²): the region {rho_bar > 0.5} is |x| < 0.83.
+/// let model = KernelModel {
+///     source: "hand".into(),
+///     feature_names: vec!["x".into()],
+///     gamma: 1.0,
+///     b: 0.0,
+///     scale: 1.0,
+///     support: vec![vec![0.0]],
+///     coef: vec![1.0],
+/// };
+/// let scores = [0.9, 0.52, 0.3];
+/// let r = region_border(&model, 0.5, false, &[vec![-2.0], vec![2.0]], &scores, 0.05).unwrap();
+/// assert_eq!(r.labels, [1, 1, -1]);
+/// assert_eq!(r.border, [1]); // inside, 0.02 from the border
+/// ```
+pub fn region_border(
+    model: &KernelModel,
+    rho: f64,
+    paper: bool,
+    train_x: &[Vec<f64>],
+    test_scores: &[f64],
+    band: f64,
+) -> Result<RegionBorder, AnchorError> {
+    let classifier = RegionClassifier::new(model, rho, paper, train_x);
+    let margins: Vec<f64> = test_scores.iter().map(|s| s - rho).collect();
+    let labels: Vec<i8> = test_scores
+        .iter()
+        .map(|&s| classifier.label_of_score(s))
+        .collect();
+    let border = border_points(&margins, &labels, band)?;
+    Ok(RegionBorder {
+        classifier,
+        labels,
+        margins,
+        border,
+    })
 }
 
 /// The border points' explanations and their union.

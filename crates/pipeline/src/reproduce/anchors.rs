@@ -70,9 +70,8 @@ pub fn anchors_experiment(
     f: &Fitted,
     compat: Compat,
 ) -> Result<Vec<AnchorsOut>, Missing> {
-    use crate::border_anchors::{AnchorSettings, explain_border};
+    use crate::border_anchors::{AnchorSettings, RegionBorder, explain_border, region_border};
     use rules::anchors::AnchorExplainer;
-    use rules::anchors::border::border_points;
     use rules::anchors::union::evaluate;
     let names = p.data.feature_names.clone();
     let nf = names.len();
@@ -87,23 +86,21 @@ pub fn anchors_experiment(
         if method == Method::Classic {
             continue;
         }
-        let rho = e.region.rho;
-        let margins: Vec<f64> = f.regions.test_scores.iter().map(|s| s - rho).collect();
-        // The same classifier as `rules anchors` (exact, with the fast path; a tie is 0 under
-        // the paper, -1 otherwise: the region is open).
-        let clf = crate::region_classifier::RegionClassifier::new(
+        // The same classifier and border as `rules anchors`.
+        let RegionBorder {
+            classifier: clf,
+            labels,
+            border,
+            ..
+        } = region_border(
             &f.model,
-            rho,
+            e.region.rho,
             compat.is_paper(),
             &p.data.train.x,
-        );
-        let labels: Vec<i8> = f
-            .regions
-            .test_scores
-            .iter()
-            .map(|&s| clf.label_of_score(s))
-            .collect();
-        let border = border_points(&margins, &labels, 0.05).map_err(classify)?;
+            &f.regions.test_scores,
+            0.05,
+        )
+        .map_err(classify)?;
         let found = explain_border(
             &explainer,
             &p.data.test.x,
