@@ -45,6 +45,10 @@ pub const BOX_FEATURES: [vocab::Feature; 2] =
 /// ```
 pub fn compliant_analysis(p: &Prepared) -> CompliantAnalysis {
     let data = &p.data;
+    let fitted = box_rule(data);
+    let calibrated = fitted
+        .clone()
+        .and_then(|(bx, rule)| calibrated(data, bx, &rule.features));
     CompliantAnalysis {
         epsilon: EPSILON,
         delta: DELTA,
@@ -56,9 +60,9 @@ pub fn compliant_analysis(p: &Prepared) -> CompliantAnalysis {
             data.test.len()
         ),
         regions: Stage::from_result(regions(p)),
-        box_rule: Stage::from_result(box_rule(data).map(|(_, b)| b)),
+        box_rule: Stage::from_result(fitted.map(|(_, b)| b)),
         paper_rule: paper_rule(data),
-        calibrated: Stage::from_result(calibrated(data)),
+        calibrated: Stage::from_result(calibrated),
     }
 }
 
@@ -84,22 +88,23 @@ fn regions(p: &Prepared) -> Result<Vec<CompliantRegion>, Missing> {
     let (safe, efficient) = (relabel(Outcome::Safe)?, relabel(Outcome::Efficient)?);
     let half = region_config(vocab::Compat::Correct, EPSILON / 2.0, DELTA);
     let full = region_config(vocab::Compat::Correct, EPSILON, DELTA);
-    let calibrate = |d: &SplitData, config| -> Result<RegionsResult, Missing> {
-        let m = fit(d, &SvmParams::PAPER)?;
+    let calibrate = |d: &SplitData, params: &SvmParams, config| -> Result<RegionsResult, Missing> {
+        let m = fit(d, params)?;
         calibrate_and_evaluate(&m, d, config).map_err(classify)
     };
-    let (rs, re) = (calibrate(&safe, &half)?, calibrate(&efficient, &half)?);
+    let paper = SvmParams::PAPER;
+    let (rs, re) = (
+        calibrate(&safe, &paper, &half)?,
+        calibrate(&efficient, &paper, &half)?,
+    );
     let share = data.train.n_positive() as f64 / data.train.len() as f64;
     let balanced = SvmParams::Adjustable {
         sigma: 0.5,
         eta: 0.3,
         tau: share,
     };
-    let rb = calibrate(data, &full)?;
-    let rp = {
-        let m = fit(data, &balanced)?;
-        calibrate_and_evaluate(&m, data, &full).map_err(classify)?
-    };
+    let paper_cost = calibrate(data, &paper, &full)?;
+    let balanced_cost = calibrate(data, &balanced, &full)?;
     let mut out = Vec::new();
     for method in [Method::Ps, Method::Cp] {
         let inside: Vec<bool> = rs
@@ -118,13 +123,13 @@ fn regions(p: &Prepared) -> Result<Vec<CompliantRegion>, Missing> {
         out.push(CompliantRegion {
             construction: Construction::BalancedSvm,
             method,
-            counts: rp.evaluation(method).confusion,
+            counts: balanced_cost.evaluation(method).confusion,
             kept: false,
         });
         out.push(CompliantRegion {
             construction: Construction::PaperCostSvm,
             method,
-            counts: rb.evaluation(method).confusion,
+            counts: paper_cost.evaluation(method).confusion,
             kept: false,
         });
     }
@@ -194,9 +199,12 @@ fn paper_rule(data: &SplitData) -> Option<BoxRule> {
     })
 }
 
-fn calibrated(data: &SplitData) -> Result<Vec<CalibratedBox>, Missing> {
-    let (bx, _) = box_rule(data)?;
-    let names = box_names(data, box_features(data)?);
+/// The PS / CP calibrated versions of the fitted box `bx` (on the features `names`).
+fn calibrated(
+    data: &SplitData,
+    bx: safety::boxes::FeatureBox,
+    names: &[String],
+) -> Result<Vec<CalibratedBox>, Missing> {
     let unit: Vec<f64> = bx
         .features
         .iter()
@@ -217,7 +225,7 @@ fn calibrated(data: &SplitData) -> Result<Vec<CalibratedBox>, Missing> {
                 t: -e.region.rho,
                 unit: unit.clone(),
                 rule: BoxRule {
-                    features: names.clone(),
+                    features: names.to_vec(),
                     lo: b.lo,
                     hi: b.hi,
                     closed: false,
