@@ -5,6 +5,17 @@ use crate::document::Section;
 use crate::results::{self as res, BoxRule, CompliantAnalysis, Counts, Stage};
 use crate::table::{Cell, Table};
 
+/// The column names of [`count_cells`] followed by those of [`rate_cells`].
+const COUNT_RATE_COLUMNS: [&str; 7] = [
+    "TP",
+    "FP",
+    "TN",
+    "FN",
+    "coverage",
+    "error (FP/(FP+TP))",
+    "violation (FP/n)",
+];
+
 fn rate_cells(c: &Counts) -> [Cell; 3] {
     [
         Cell::num(100.0 * res::covering(c), 1),
@@ -26,18 +37,10 @@ pub(super) fn analysis_tables(s: &mut Section, a: &CompliantAnalysis) {
             "Compliant regions with a guarantee: P(not compliant and x in S) <= ε = {eps}, on test"
         ),
         &[
-            "construction",
-            "method",
-            "guarantee",
-            "kept",
-            "TP",
-            "FP",
-            "TN",
-            "FN",
-            "coverage",
-            "error (FP/(FP+TP))",
-            "violation (FP/n)",
-        ],
+            &["construction", "method", "guarantee", "kept"][..],
+            &COUNT_RATE_COLUMNS,
+        ]
+        .concat(),
     );
     match &a.regions {
         Stage::Done(list) => {
@@ -85,17 +88,11 @@ pub(super) fn analysis_tables(s: &mut Section, a: &CompliantAnalysis) {
         "compliant_box",
         "Compliant box rules on test: fitted on the training part, the paper's rule, and the box calibrated by PS and CP",
         &[
-            "rule",
-            "how",
-            "TP",
-            "FP",
-            "TN",
-            "FN",
-            "coverage",
-            "error (FP/(FP+TP))",
-            "violation (FP/n)",
-            "violation bound",
-        ],
+            &["rule", "how"][..],
+            &COUNT_RATE_COLUMNS,
+            &["violation bound"],
+        ]
+        .concat(),
     );
     let mut push = |rule: &BoxRule, how: String, bound: Cell| {
         let mut row = vec![Cell::text(rule.display()), Cell::text(how)];

@@ -234,16 +234,15 @@ fn exact_cover(
         return None;
     }
     for k in 1..greedy_len.min(cap + 1) {
-        let mut found = None;
-        each_subset(n, k, &mut |idx| {
+        let mut found = Vec::new();
+        if each_subset(n, k, &mut |idx| {
             let full = count(idx) == covered_full;
             if full {
-                found = Some(idx.to_vec());
+                found = idx.to_vec();
             }
             full
-        });
-        if found.is_some() {
-            return found;
+        }) {
+            return Some(found);
         }
     }
     if greedy_len <= cap || binomial(n, cap) > EXACT_BUDGET {
