@@ -10,6 +10,7 @@ pub mod data;
 pub mod error;
 pub mod exact;
 pub mod features;
+pub mod in_memory;
 pub mod inputs;
 pub mod limits;
 pub mod outdir;

@@ -175,6 +175,10 @@ pub enum Preset {
 /// std::fs::write(&path, navsim::config::COLLISION_YAML.replace("horizon:", "horizom:")).unwrap();
 /// let err = load_experiment(&ConfigSource::File(path.clone()), Overrides::default()).unwrap_err();
 /// assert!(err.is_bad_input() && err.to_string().starts_with(&format!("{}: key `", path.display())));
+/// // Text is named as asked.
+/// let text = ConfigSource::Text { yaml: "runs: [".into(), name: "<yaml string>".into() };
+/// let err = load_experiment(&text, Overrides::default()).unwrap_err().to_string();
+/// assert!(err.starts_with("<yaml string>: "), "{err}");
 /// ```
 #[derive(Clone, Debug)]
 pub enum ConfigSource {
@@ -182,6 +186,13 @@ pub enum ConfigSource {
     File(PathBuf),
     /// One of the paper's embedded configs.
     Preset(Preset),
+    /// YAML text in navground's schema, named `name` in messages (e.g. `<yaml string>`).
+    Text {
+        /// The YAML (JSON is YAML too).
+        yaml: String,
+        /// What messages call it.
+        name: String,
+    },
 }
 
 /// Overrides of the config's sweep keys (the CLI's `--runs`, `--run-index`, `--steps`).
@@ -263,6 +274,7 @@ pub fn load_experiment(source: &ConfigSource, over: Overrides) -> Result<Experim
             navsim::config::COLLISION_YAML.to_string(),
             "<preset collision>".into(),
         ),
+        ConfigSource::Text { yaml, name } => (yaml.clone(), name.clone()),
     };
     let (mut cfg, warnings) =
         navsim::parse(&text).map_err(|e| Error::BadInput(format!("{name}: {e}")))?;

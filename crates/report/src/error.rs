@@ -43,6 +43,9 @@ pub enum Error {
     /// Serialising provenance.json failed.
     #[error("serialising provenance: {0}")]
     Json(#[from] serde_json::Error),
+    /// A pipeline step of a reproduction failed (bad options, the analysis, the staging folder).
+    #[error(transparent)]
+    Pipeline(pipeline::Error),
     /// Writing a report file failed (the pipeline's crash-safe writer).
     #[error("writing the report: {0}")]
     Write(#[from] pipeline::Error),

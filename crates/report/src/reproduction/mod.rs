@@ -9,10 +9,12 @@ use crate::provenance::Provenance;
 use crate::results::{Features, Results, Stage, Target, Unfinished};
 
 mod compliant;
+mod run;
 mod sections;
 mod summary;
 mod tables;
 mod write;
+pub use run::{Options, Reproduced, reproduce};
 use sections::*;
 use tables::*;
 pub use write::{

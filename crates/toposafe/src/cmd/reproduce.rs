@@ -3,8 +3,9 @@
 //! (self-contained), `DIR/report.md`, `DIR/tables/*.csv`, `DIR/figures/*.png|svg`,
 //! `DIR/provenance.json`, `DIR/results.json`, `DIR/figure_data.json` (the saved results the report
 //! can be rebuilt from) and, for simulated data, `DIR/data/<experiment>/runs.csv`.
-//! The method is `pipeline::reproduce`, the report and its provenance `report::reproduction`;
-//! this file holds the flags, the output folder, the bars, the summary and the exit codes.
+//! The method is `pipeline::reproduce`, the report, its provenance and the staging folder's life
+//! `report::reproduction::reproduce` (shared with the Python package); this file holds the flags,
+//! the bars, the summary and the exit codes.
 //!
 //! Output is built in a hidden sibling folder `.<DIR>.staging` (see `pipeline::outdir`) and renamed
 //! to DIR only when complete, so an interrupted run never leaves a complete-looking report; rerun,
@@ -13,12 +14,8 @@
 //! not run by design) keeps the report, marked incomplete, unpublished in the staging folder: exit 1.
 
 use crate::progress::StageBars;
-use anyhow::{Context, Result};
-use pipeline::outdir::Staging;
-use pipeline::published::Published;
-use pipeline::reproduce::{Request, Stages};
-use report::RunInfo;
-use report::reproduction::{self, Written};
+use anyhow::Result;
+use report::reproduction::{self, Options};
 use std::path::PathBuf;
 
 /// Arguments of `toposafe reproduce`.
@@ -60,79 +57,29 @@ pub struct Args {
 /// Runs `toposafe reproduce`: exit 0 when the report was published (stages not run by design are
 /// listed on stderr), an error (exit 1) when a stage failed, exit 2 on bad input.
 pub fn run(args: Args) -> Result<()> {
-    let compat = args.compat.profile();
-    let runs = args.runs.unwrap_or(10_000);
-    pipeline::reproduce::check_runs(runs)?;
-    let threads = pipeline::limits::resolve_threads(args.threads)?;
-    let published = Published::from_flag(args.from_published.as_ref())?;
-    pipeline::outdir::check_replaceable(&args.out, args.force, &reproduction::OWNED)?;
-    let fingerprint =
-        pipeline::reproduce::fingerprint(compat, runs, published.as_ref(), args.split_seed);
-    let staging = Staging::open(&args.out, &fingerprint)?;
-    if staging.resumed {
-        eprintln!(
-            "reproduce: resuming the interrupted run in {}",
-            staging.dir().display()
-        );
-    }
-    let req = Request {
-        compat,
-        runs,
-        subset: args.runs.is_some(),
-        published: published.as_ref(),
+    let opts = Options {
+        compat: args.compat.profile(),
+        runs: args.runs,
+        threads: args.threads,
+        out: args.out.clone(),
+        from_published: args.from_published.clone(),
+        force: args.force,
         split_seed: args.split_seed,
-        staging: staging.dir(),
+        command: std::env::args().collect::<Vec<_>>().join(" "),
     };
-    let command = std::env::args().collect::<Vec<_>>().join(" ");
-    let run = RunInfo::now(command, req.config_json(), req.seeds_note(), threads);
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(threads)
-        .build()
-        .context("starting the thread pool")?;
-    let written = match pool.install(|| analyse_and_write(&req, &run)) {
-        Ok(w) => w,
-        Err(e) => {
-            eprintln!(
-                "reproduce: stopped; its partial work stays in {} (rerun the same command to resume)",
-                staging.dir().display()
-            );
-            return Err(e);
-        }
-    };
-    for line in written.summary_lines(run.started.elapsed().as_secs_f64()) {
+    let done = reproduction::reproduce(&opts, &StageBars::new())?;
+    for line in done.written.summary_lines(done.seconds) {
         eprintln!("{line}");
     }
-    if written.failed() {
+    if !done.published {
         eprintln!(
             "reproduce: the partial report (marked incomplete) is in {}; it was not published to {}",
-            staging.dir().join("report.html").display(),
+            done.report_dir.join("report.html").display(),
             args.out.display()
         );
-        let failed = written.failed_stages();
+        let failed = done.written.failed_stages();
         anyhow::bail!("{} stage(s) failed: {}", failed.len(), failed.join(", "));
     }
-    staging.publish()?;
     eprintln!("report: {}", args.out.join("report.html").display());
     Ok(())
-}
-
-/// The analysis, the figures and the report written into the staging folder, each stage with a bar.
-fn analyse_and_write(req: &Request, run: &RunInfo) -> Result<Written> {
-    let bars = StageBars::new();
-    let mut st = Stages::new(&bars);
-    let analysis = pipeline::reproduce::analyse(req, &mut st)?;
-    let (data, figures) = st.run("figures", 9, |pb| {
-        let data = pipeline::reproduce::figure_data::figure_data(&analysis, pb);
-        let figures = report::reproduce_figures::figures(&data);
-        Ok((data, figures))
-    })?;
-    let (results, timings) = (&analysis.results, st.timings.clone());
-    Ok(reproduction::write(
-        req.staging,
-        results,
-        &data,
-        figures,
-        run,
-        timings,
-    )?)
 }
