@@ -8,6 +8,7 @@ pub mod anchors;
 pub mod border_anchors;
 pub mod data;
 pub mod error;
+pub mod estimators;
 pub mod exact;
 pub mod features;
 pub mod in_memory;
