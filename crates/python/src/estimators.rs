@@ -244,7 +244,7 @@ pub struct SkopeModel(est::SkopeRules);
 impl SkopeModel {
     /// Fits on X and the target flags (the class the rules describe).
     #[staticmethod]
-    #[pyo3(signature = (x, target, names, precision_min, recall_min, n_estimators, max_samples, max_depth, max_features, min_samples_split, bootstrap, random_state, compat_name))]
+    #[pyo3(signature = (x, target, names, precision_min, recall_min, n_estimators, max_samples, max_depth, max_depth_duplication, max_features, min_samples_split, bootstrap, random_state, compat_name))]
     #[allow(clippy::too_many_arguments)]
     fn fit(
         py: Python<'_>,
@@ -256,6 +256,7 @@ impl SkopeModel {
         n_estimators: usize,
         max_samples: f64,
         max_depth: Vec<Option<usize>>,
+        max_depth_duplication: Option<usize>,
         max_features: f64,
         min_samples_split: usize,
         bootstrap: bool,
@@ -268,6 +269,7 @@ impl SkopeModel {
             n_estimators,
             max_samples: est::MaxSamples::Fraction(max_samples),
             max_depths: max_depth,
+            max_depth_duplication,
             max_features,
             min_samples_split,
             bootstrap,

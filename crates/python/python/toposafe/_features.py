@@ -32,6 +32,8 @@ def entropy(points, infinite_bar="cap", round=None, threads=0, progress=False):
     if single:
         if arr.shape[-1] != 2:
             raise ValueError(f"points: shape {arr.shape}; expected (n, 2)")
+        if arr.shape[0] == 0:
+            raise ValueError("points: an empty cloud; expected at least one point")
         arr = arr[np.newaxis]
     out = _progress.run(
         progress,

@@ -96,6 +96,14 @@ class AdjustableSVM:
     @classmethod
     def from_json(cls, text):
         """A model saved by `to_json` (or a `toposafe regions` model.json)."""
+        import json
+
+        try:
+            d = json.loads(text)
+        except ValueError as e:
+            raise ValueError(f"model JSON: {e}") from None
+        if isinstance(d, dict) and "model" in d:  # a `toposafe regions` model.json
+            text = json.dumps(d["model"])
         svm = cls()
         svm._set_model(_native.KernelModel.from_json(text))
         return svm

@@ -78,6 +78,7 @@ class SkopeRules:
         n_estimators=10,
         max_samples=0.8,
         max_depth=3,
+        max_depth_duplication=None,
         max_features=1.0,
         min_samples_split=2,
         bootstrap=False,
@@ -89,6 +90,7 @@ class SkopeRules:
         self.n_estimators = n_estimators
         self.max_samples = max_samples
         self.max_depth = max_depth
+        self.max_depth_duplication = max_depth_duplication
         self.max_features = max_features
         self.min_samples_split = min_samples_split
         self.bootstrap = bootstrap
@@ -97,7 +99,7 @@ class SkopeRules:
 
     _PARAMS = (
         "precision_min", "recall_min", "n_estimators", "max_samples", "max_depth",
-        "max_features", "min_samples_split", "bootstrap", "random_state", "compat",
+        "max_depth_duplication", "max_features", "min_samples_split", "bootstrap", "random_state", "compat",
     )
 
     def get_params(self, deep=True):
@@ -117,6 +119,7 @@ class SkopeRules:
         self.model_ = _native.SkopeModel.fit(
             m, target, names, float(self.precision_min), float(self.recall_min),
             int(self.n_estimators), float(self.max_samples), list(depths),
+            self.max_depth_duplication,
             float(self.max_features), int(self.min_samples_split), bool(self.bootstrap),
             int(self.random_state), self.compat or "correct",
         )
@@ -134,7 +137,8 @@ class SkopeRules:
 
     def decision_function(self, X):
         """skope-rules' score: the sum of the precisions of the rules covering each row."""
-        return self.model_.decision_function(self._rows(X))
+        rows = self._rows(X)
+        return self.model_.decision_function(rows)
 
     def predict(self, X):
         """1 where at least one rule covers the row, else 0."""

@@ -1,0 +1,90 @@
+"""toposafe.simulate against `toposafe simulate` on the same inputs (identical runs table),
+with its config forms, positions, options and bad inputs."""
+
+import numpy as np
+import pandas as pd
+import pytest
+import yaml
+
+import toposafe
+
+SMALL = dict(runs=6, steps=120, progress=False)
+
+
+def cli_table(cli, tmp_path, *args):
+    out = tmp_path / "runs"
+    cli("simulate", *args, "--out", out, "--quiet")
+    return pd.read_csv(out / "runs.csv", float_precision="round_trip")
+
+
+@pytest.mark.parametrize("semantics", [None, "navground-0.7"])
+def test_same_runs_table_as_the_cli(cli, tmp_path, semantics):
+    extra = [] if semantics is None else ["--semantics", semantics]
+    theirs = cli_table(cli, tmp_path, "--preset", "deadlock", "--runs", 30, "--run-index", 5, "--steps", 300, *extra)
+    ours = toposafe.simulate("deadlock", runs=30, run_index=5, steps=300, semantics=semantics, progress=False)
+    assert list(ours.columns) == list(toposafe.RUNS_COLUMNS) == list(theirs.columns)
+    pd.testing.assert_frame_equal(ours, theirs, check_exact=True)
+
+
+def test_config_forms_give_the_same_table(tmp_path, root):
+    path = root / "crates/navsim/configs/collision.yaml"
+    text = path.read_text()
+    reference = toposafe.simulate("collision", **SMALL)
+    pd.testing.assert_frame_equal(toposafe.simulate(None, **SMALL), reference, check_exact=True)
+    pd.testing.assert_frame_equal(toposafe.simulate(str(path), **SMALL), reference, check_exact=True)
+    pd.testing.assert_frame_equal(toposafe.simulate(path, **SMALL), reference, check_exact=True)
+    pd.testing.assert_frame_equal(toposafe.simulate(text, **SMALL), reference, check_exact=True)
+    pd.testing.assert_frame_equal(toposafe.simulate(yaml.safe_load(text), **SMALL), reference, check_exact=True)
+
+
+def test_threads_do_not_change_the_table():
+    one = toposafe.simulate("collision", runs=8, steps=100, threads=1, progress=False)
+    two = toposafe.simulate("collision", runs=8, steps=100, threads=2, progress=False)
+    pd.testing.assert_frame_equal(one, two, check_exact=True)
+
+
+def test_positions_reproduce_the_rows_features():
+    df, positions = toposafe.simulate("collision", runs=3, steps=80, record_positions=True, progress=False)
+    assert len(positions) == 3
+    for (_, row), pos in zip(df.iterrows(), positions):
+        assert pos.shape == (80, 20, 2) and pos.dtype == np.float32
+        # The runs table's statistics are the features of the run's own positions (f32 -> f64
+        # exactly, 4 decimals per step, as the paper).
+        stats = toposafe.features(pos.astype(np.float64)).stats
+        for name in ("mean_entropy", "std_entropy", "iqr_entropy", "p90_entropy"):
+            assert stats[name] == row[name], name
+
+
+def test_arrow_table():
+    import pyarrow as pa
+
+    t = toposafe.simulate("collision", as_arrow=True, **SMALL)
+    assert isinstance(t, pa.Table) and t.column_names == list(toposafe.RUNS_COLUMNS)
+    assert t.schema.field("seed").type == pa.int64() and t.schema.field("eta").type == pa.float64()
+
+
+def test_ignored_keys_warn(root):
+    text = (root / "crates/navsim/configs/collision.yaml").read_text()
+    with pytest.warns(UserWarning, match="key `record_twist`: known to navground but not used by toposafe"):
+        toposafe.simulate("record_twist: true\n" + text, **SMALL)
+
+
+def test_bad_configs(tmp_path, root):
+    text = (root / "crates/navsim/configs/collision.yaml").read_text()
+    with pytest.raises(ValueError) as e:
+        toposafe.simulate(text.replace("horizon:", "horizom:"), **SMALL)
+    assert str(e.value).startswith("<yaml string>: key `"), str(e.value)
+    assert "horizom" in str(e.value)
+    with pytest.raises(ValueError, match=r"^<config dict>: key `"):
+        d = yaml.safe_load(text)
+        d["scenario"]["groups"][0]["behavior"]["horizom"] = 5.0
+        toposafe.simulate(d, **SMALL)
+    missing = tmp_path / "nope.yaml"
+    with pytest.raises(FileNotFoundError, match="nope.yaml: cannot read: No such file or directory"):
+        toposafe.simulate(str(missing), **SMALL)
+    with pytest.raises(ValueError, match='unknown semantics `navground-9`'):
+        toposafe.simulate("collision", semantics="navground-9", **SMALL)
+    with pytest.raises(TypeError, match="config: int"):
+        toposafe.simulate(3, **SMALL)
+    with pytest.raises(ValueError, match="exceeds the 32-bit seed range"):
+        toposafe.simulate("collision", runs=2, run_index=2**32 - 1, steps=10, progress=False)
