@@ -419,6 +419,9 @@ type Part<'py> = (
     Bound<'py, PyArray1<u64>>,
 );
 
+/// The feature names and the named parts of a split.
+type Loaded<'py> = (Vec<String>, Vec<(&'static str, Part<'py>)>);
+
 /// The train / test / calibration parts of a runs table, as `toposafe regions` loads them
 /// (`--dataset`, `--split-dir` or `--seed` / `--stratify`, `--label`, `--features`).
 #[pyfunction]
@@ -431,7 +434,7 @@ pub fn load_split<'py>(
     stratify: bool,
     label: &str,
     features: &str,
-) -> PyResult<(Vec<String>, Vec<(&'static str, Part<'py>)>)> {
+) -> PyResult<Loaded<'py>> {
     let label = match label {
         "safe" => vocab::Outcome::Safe,
         "efficient" => vocab::Outcome::Efficient,

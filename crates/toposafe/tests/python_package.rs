@@ -21,7 +21,15 @@ fn install_wheel(python: &Path, root: &Path) {
     testkit::run_ok(
         Command::new(venv_bin.join("maturin"))
             .current_dir(root.join("crates/python"))
-            .args(["build", "--locked", "--profile", "dev", "--strip", "--quiet", "-o"])
+            .args([
+                "build",
+                "--locked",
+                "--profile",
+                "dev",
+                "--strip",
+                "--quiet",
+                "-o",
+            ])
             .arg(&wheels)
             .env("CARGO_PROFILE_DEV_OPT_LEVEL", "2"),
     );
@@ -32,7 +40,14 @@ fn install_wheel(python: &Path, root: &Path) {
         .expect("maturin wrote a wheel");
     testkit::run_ok(
         Command::new(python)
-            .args(["-m", "pip", "install", "--quiet", "--no-deps", "--force-reinstall"])
+            .args([
+                "-m",
+                "pip",
+                "install",
+                "--quiet",
+                "--no-deps",
+                "--force-reinstall",
+            ])
             .args(["--disable-pip-version-check"])
             .arg(&wheel),
     );
