@@ -32,7 +32,8 @@ class _Bars:
         if stage != self._stage or self._bar is None:
             self.close()
             self._stage = stage
-            self._bar = self._tqdm(total=total or None, desc=stage, leave=False)
+            # disable=None: no bar when stderr is not a terminal (a log gets no \r spam).
+            self._bar = self._tqdm(total=total or None, desc=stage, leave=False, disable=None)
         if total and self._bar.total != total:
             self._bar.total = total
         self._bar.n = done

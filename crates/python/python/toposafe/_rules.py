@@ -11,9 +11,9 @@ class Rule:
     (`mean_entropy > 2.9 and std_entropy <= 0.04`; the empty rule covers everything).
 
     >>> import pandas as pd, toposafe
-    >>> r = toposafe.Rule.parse("x <= 1.5 and y > 2", ["x", "y"])
+    >>> r = toposafe.Rule.parse("x <= 1.5 and y > 2.5", ["x", "y"])
     >>> str(r), r.evaluate(pd.DataFrame({"x": [1, 2], "y": [3, 3]})).tolist()
-    ('x <= 1.5 and y > 2', [True, False])
+    ('x <= 1.5 and y > 2.5', [True, False])
     """
 
     def __init__(self, native):
