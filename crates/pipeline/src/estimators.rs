@@ -76,8 +76,10 @@ pub struct Calibration {
 /// let scores: Vec<f64> = (0..100).map(f64::from).collect();
 /// let y: Vec<i8> = (0..100).map(|i| if i < 10 { -1 } else { 1 }).collect();
 /// let cp = calibrate(&scores, &y, Method::Cp, vocab::Compat::Correct, 0.1, 1e-6).unwrap();
-/// // Every bad point lies at or below rho: none is inside {score > rho}.
-/// assert!(cp.rho >= 9.0, "{}", cp.rho);
+/// // By hand: the non-conformity scores -y s are -99..-10 (good) and 0..9 (bad); CP takes the
+/// // ceil(101 * 0.9) = 91st smallest, 0. The region {s > 0} keeps the bad points scored 1..9
+/// // inside: 9 of 100, within epsilon.
+/// assert_eq!(cp.rho, 0.0);
 /// let classic = calibrate(&scores, &y, Method::Classic, vocab::Compat::Correct, 0.1, 1e-6).unwrap();
 /// assert_eq!(classic.rho, 0.0);
 /// ```

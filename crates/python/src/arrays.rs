@@ -27,11 +27,23 @@ pub fn options(infinite_bar: &str, round: Option<u32>) -> PyResult<pipeline::Ent
     })
 }
 
-/// The coordinates of a C-contiguous float64 array of shape (.., n, 2) (checked by the package).
-fn coordinates<'a>(points: &'a PyReadonlyArrayDyn<'_, f64>, what: &str) -> PyResult<&'a [f64]> {
-    points
+/// The (outer, inner) sizes and the coordinates of a C-contiguous float64 array of shape
+/// (outer, inner, 2); `expected` says the shape in the error.
+fn coordinates<'a>(
+    points: &'a PyReadonlyArrayDyn<'_, f64>,
+    what: &str,
+    expected: &str,
+) -> PyResult<((usize, usize), &'a [f64])> {
+    let shape = points.shape();
+    if shape.len() != 3 || shape[2] != 2 {
+        return Err(errors::value(format!(
+            "{what} of shape {shape:?}; expected {expected}"
+        )));
+    }
+    let xy = points
         .as_slice()
-        .map_err(|_| errors::value(format!("{what} must be a C-contiguous float64 array")))
+        .map_err(|_| errors::value(format!("{what} must be a C-contiguous float64 array")))?;
+    Ok(((shape[0], shape[1]), xy))
 }
 
 /// Entropy (nats) of `clouds` clouds of `n` points each, given as an array of shape
@@ -47,16 +59,13 @@ pub fn entropy_batch<'py>(
     callback: Option<Bound<'py, PyAny>>,
 ) -> PyResult<Bound<'py, PyArray1<f64>>> {
     let opts = options(infinite_bar, round)?;
-    let shape = points.shape().to_vec();
-    if shape.len() != 3 || shape[2] != 2 {
-        return Err(errors::value(format!(
-            "points of shape {shape:?}; expected (n, 2) for one cloud or (clouds, n, 2) for a batch"
-        )));
-    }
-    let xy = coordinates(&points, "points")?;
+    let ((clouds, n), xy) = coordinates(
+        &points,
+        "points",
+        "(n, 2) for one cloud or (clouds, n, 2) for a batch",
+    )?;
     let values = bridge::run(py, threads, callback.as_ref(), |p| {
-        pipeline::in_memory::entropy_batch(xy, shape[0], shape[1], &opts, p)
-            .map_err(errors::pipeline)
+        pipeline::in_memory::entropy_batch(xy, clouds, n, &opts, p).map_err(errors::pipeline)
     })?;
     Ok(PyArray1::from_vec(py, values))
 }
@@ -72,33 +81,19 @@ pub fn features<'py>(
     round: Option<u32>,
 ) -> PyResult<(Bound<'py, PyArray1<f64>>, Bound<'py, PyDict>)> {
     let opts = options(infinite_bar, round)?;
-    let shape = positions.shape().to_vec();
-    if shape.len() != 3 || shape[2] != 2 {
-        return Err(errors::value(format!(
-            "positions of shape {shape:?}; expected (steps, agents, 2)"
-        )));
-    }
-    let xy = coordinates(&positions, "positions")?;
+    let ((steps, agents), xy) = coordinates(&positions, "positions", "(steps, agents, 2)")?;
     let (series, s) = bridge::run(py, 1, None, |_| {
-        pipeline::in_memory::features_of(xy, shape[0], shape[1], &opts).map_err(errors::pipeline)
+        pipeline::in_memory::features_of(xy, steps, agents, &opts).map_err(errors::pipeline)
     })?;
     let stats = PyDict::new(py);
     stats.set_item("steps", s.steps)?;
-    for (name, v) in [
-        ("mean_entropy", s.mean),
-        ("median_entropy", s.median),
-        ("std_entropy", s.std),
-        ("iqr_entropy", s.iqr),
-        ("range_entropy", s.range),
-        ("p10_entropy", s.p10),
-        ("p25_entropy", s.p25),
-        ("p75_entropy", s.p75),
-        ("p90_entropy", s.p90),
-        ("kurtosis_entropy", s.kurtosis),
-        ("skewness_entropy", s.skewness),
-        ("acf1_entropy", s.acf1),
-    ] {
-        stats.set_item(name, v)?;
+    // The statistics in the runs table's order and names (its columns from mean_entropy on).
+    let values = [
+        s.mean, s.median, s.std, s.iqr, s.range, s.p10, s.p25, s.p75, s.p90, s.kurtosis,
+        s.skewness, s.acf1,
+    ];
+    for (name, v) in vocab::schema::RUNS_COLUMNS[7..].iter().zip(values) {
+        stats.set_item(*name, v)?;
     }
     Ok((PyArray1::from_vec(py, series), stats))
 }

@@ -68,6 +68,18 @@ pub enum Error {
 }
 
 impl Error {
+    /// True when the error is the user's input (a pipeline bad-input error): exit 2 in the CLI,
+    /// `ValueError` in the Python package.
+    ///
+    /// ```
+    /// let e = report::Error::Pipeline(pipeline::Error::BadInput("--runs 0".into()));
+    /// assert!(e.is_bad_input());
+    /// assert!(!report::Error::Pipeline(pipeline::Error::Cancelled).is_bad_input());
+    /// ```
+    pub fn is_bad_input(&self) -> bool {
+        matches!(self, Error::Pipeline(p) | Error::Write(p) if p.is_bad_input())
+    }
+
     pub(crate) fn data(what: impl Into<String>, message: impl Into<String>) -> Self {
         Error::Data {
             what: what.into(),

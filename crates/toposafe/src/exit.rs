@@ -1,7 +1,7 @@
 //! Error reporting and exit codes.
 //!
 //! Commands return `anyhow::Error`. An error is *bad input* (exit 2) when it is, or wraps, a
-//! [`BadInput`] or a [`pipeline::Error::BadInput`]; anything else is an internal error (exit 1). Either way one line goes to stderr:
+//! [`BadInput`], a [`pipeline::Error::BadInput`] or a report error wrapping one; anything else is an internal error (exit 1). Either way one line goes to stderr:
 //! `error: <message>` with the causes joined by `: `.
 
 use std::fmt;
@@ -46,6 +46,8 @@ pub fn report(err: &anyhow::Error) -> i32 {
         c.downcast_ref::<BadInput>().is_some()
             || c.downcast_ref::<pipeline::Error>()
                 .is_some_and(pipeline::Error::is_bad_input)
+            || c.downcast_ref::<report::Error>()
+                .is_some_and(report::Error::is_bad_input)
     });
     eprintln!("error: {}", one_line(err));
     if bad { 2 } else { 1 }

@@ -79,3 +79,21 @@ def flags(y, name="y", n=None):
     if n is not None and out.shape[0] != n:
         raise ValueError(f"{name}: {out.shape[0]} values for {n} rows")
     return np.ascontiguousarray(out)
+
+
+class Params:
+    """scikit-learn's parameter protocol over the names in `_PARAMS` (the constructor's)."""
+
+    _PARAMS = ()
+
+    def get_params(self, deep=True):
+        return {k: getattr(self, k) for k in self._PARAMS}
+
+    def set_params(self, **params):
+        for k, v in params.items():
+            if k not in self._PARAMS:
+                raise ValueError(
+                    f"{type(self).__name__} has no parameter {k!r}; expected one of {', '.join(self._PARAMS)}"
+                )
+            setattr(self, k, v)
+        return self

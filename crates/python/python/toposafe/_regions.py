@@ -10,7 +10,7 @@ import numpy as np
 import pandas as pd
 
 from . import _native
-from ._checks import pm1, table
+from ._checks import Params, pm1, table
 
 Part = namedtuple("Part", ["X", "y", "run_ids"])
 Split = namedtuple("Split", ["feature_names", "train", "test", "calib"])
@@ -36,7 +36,7 @@ def load_split(dataset, label, features="topological", seed=None, split_dir=None
     return Split(names, built["train"], built["test"], built["calib"])
 
 
-class AdjustableSVM:
+class AdjustableSVM(Params):
     """The paper's adjustable RBF-SVM (libsvm's SMO, as scikit-learn's SVC): kernel width sigma
     (gamma = 1 / (2 sigma^2)), C+ = eta (1 - tau) for the good class and C- = eta tau for the
     bad one. With C and gamma given it is the plain SVC (class weights weight_pos, weight_neg).
@@ -62,15 +62,6 @@ class AdjustableSVM:
         self.tol = tol
         self.cache_mb = cache_mb
 
-    def get_params(self, deep=True):
-        return {k: getattr(self, k) for k in self._PARAMS}
-
-    def set_params(self, **params):
-        for k, v in params.items():
-            if k not in self._PARAMS:
-                raise ValueError(f"AdjustableSVM has no parameter {k!r}; expected one of {', '.join(self._PARAMS)}")
-            setattr(self, k, v)
-        return self
 
     def fit(self, X, y):
         m, names = table(X)
@@ -137,7 +128,7 @@ class AdjustableSVM:
         return self._native_model().n_support
 
 
-class SafetyRegion:
+class SafetyRegion(Params):
     """A safety region S = {x : score(x) > rho} of a fitted classifier with rho calibrated so
     that the rate of bad outcomes inside is at most epsilon: "ps" (probabilistic scaling; the
     guarantee holds with probability 1 - delta over the calibration draw), "cp" (conformal
@@ -156,15 +147,6 @@ class SafetyRegion:
         self.delta = delta
         self.compat = compat
 
-    def get_params(self, deep=True):
-        return {k: getattr(self, k) for k in self._PARAMS}
-
-    def set_params(self, **params):
-        for k, v in params.items():
-            if k not in self._PARAMS:
-                raise ValueError(f"SafetyRegion has no parameter {k!r}; expected one of {', '.join(self._PARAMS)}")
-            setattr(self, k, v)
-        return self
 
     def calibrate(self, X, y):
         """Sets rho_ from the calibration part (X, y); returns self."""

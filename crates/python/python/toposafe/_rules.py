@@ -3,7 +3,7 @@
 import numpy as np
 
 from . import _native
-from ._checks import flags, float_array, table
+from ._checks import Params, flags, float_array, table
 
 
 class Rule:
@@ -55,7 +55,7 @@ class Rule:
         return hash(str(self))
 
 
-class SkopeRules:
+class SkopeRules(Params):
     """SkopeRules (skope-rules 1.0.1's algorithm, bit for bit under compat="paper"): bagged
     decision trees whose paths become rules, kept when their out-of-bag precision and recall
     reach the thresholds, deduplicated, best first.
@@ -102,15 +102,6 @@ class SkopeRules:
         "max_depth_duplication", "max_features", "min_samples_split", "bootstrap", "random_state", "compat",
     )
 
-    def get_params(self, deep=True):
-        return {k: getattr(self, k) for k in self._PARAMS}
-
-    def set_params(self, **params):
-        for k, v in params.items():
-            if k not in self._PARAMS:
-                raise ValueError(f"SkopeRules has no parameter {k!r}; expected one of {', '.join(self._PARAMS)}")
-            setattr(self, k, v)
-        return self
 
     def fit(self, X, y):
         m, names = table(X)
