@@ -99,3 +99,19 @@ def test_anchors_of_a_region(split):
         explainer.explain([1.0, 2.0])
     with pytest.raises(ValueError, match="grid"):
         toposafe.AnchorsExplainer(region, split.train.X, grid="octiles")
+
+
+def test_same_rules_as_the_cli(cli, sim_runs, split, tmp_path):
+    # `toposafe rules skope` searches the hyper-parameters, then refits with the best ones on the
+    # training part: SkopeRules with those parameters must find the same rules, precisions,
+    # recalls and supports (both models: rules of collisions and of their absence).
+    out = tmp_path / "skope"
+    cli("rules", "skope", "--dataset", sim_runs, "--label", "safe", "--seed", 1, "--n-iter", 2, "--out", out)
+    result = json.loads((out / "skope_rules.json").read_text())
+    assert result["oob"] == "out_of_bag"
+    for model in result["models"]:
+        target = split.train.y == (-1 if model["model"] == "bad_outcome" else 1)
+        ours = toposafe.SkopeRules(random_state=result["random_state"], **model["best_params"]).fit(split.train.X, target)
+        theirs = [(r["rule"], r["precision"], r["recall"], r["support"]) for r in model["rules"]]
+        assert [(str(r), p, rec, n) for r, (p, rec, n) in ours.rules_] == theirs, model["model"]
+        assert theirs
