@@ -42,9 +42,11 @@ mod barcode;
 mod distance;
 mod entropy;
 mod mst;
+pub mod order;
 mod rips;
 mod scale;
 mod stats;
+pub mod stream;
 
 pub use barcode::{Bar, Barcode, InfiniteBar};
 pub use distance::{euclidean_distance, squared_distance};

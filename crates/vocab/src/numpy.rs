@@ -114,8 +114,14 @@ pub fn round(x: f64, decimals: u32) -> f64 {
     (x * f).round_ties_even() / f
 }
 
-/// numpy's `_lerp(a, b, t)`: `a + (b-a)*t` for `t < 0.5`, else `b - (b-a)*(1-t)`.
-fn lerp(a: f64, b: f64, t: f64) -> f64 {
+/// numpy's `_lerp(a, b, t)`: `a + (b-a)*t` for `t < 0.5`, else `b - (b-a)*(1-t)` (how
+/// `np.quantile`'s linear method interpolates between two order statistics).
+///
+/// ```
+/// assert_eq!(vocab::numpy::lerp(1.0, 3.0, 0.25), 1.5); // 1 + 2 * 0.25
+/// assert_eq!(vocab::numpy::lerp(1.0, 3.0, 0.75), 2.5); // 3 - 2 * 0.25
+/// ```
+pub fn lerp(a: f64, b: f64, t: f64) -> f64 {
     let diff = b - a;
     if t >= 0.5 {
         b - diff * (1.0 - t)
