@@ -1,7 +1,7 @@
 //! `toposafe._native`: the compiled half of the `toposafe` Python package. Each function wraps
 //! one pipeline entry point; the package (`python/toposafe`) adds the DataFrames, the
 //! scikit-learn-shaped classes and the tqdm bar. Long calls release the GIL and stop on Ctrl-C
-//! ([`bridge`]); errors are Python exceptions with the CLI's one-line message ([`errors`]).
+//! (`bridge.rs`); errors are Python exceptions with the CLI's one-line message (`errors.rs`).
 
 mod arrays;
 mod bridge;
