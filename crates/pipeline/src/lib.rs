@@ -14,6 +14,7 @@ pub mod features;
 pub mod in_memory;
 pub mod inputs;
 pub mod limits;
+pub mod monitor;
 pub mod outdir;
 pub mod output;
 pub mod progress;

@@ -107,6 +107,26 @@ pub fn simulate_one(
     sem: Semantics,
     keep_positions: bool,
 ) -> Result<(RunRow, Option<Positions>)> {
+    let (outcome, series, pos) = simulate_series(cfg, seed, sem, keep_positions)?;
+    let stats = topo::series_stats(&series);
+    Ok((RunRow { outcome, stats }, pos))
+}
+
+/// [`simulate_one`] before the statistics: the run's outcome, its per-step entropy series (nats,
+/// one value per recorded step, the paper's options) and, with `keep_positions`, its positions.
+///
+/// ```
+/// let mut cfg = navsim::ExperimentConfig::paper_collision();
+/// cfg.steps = 20;
+/// let (outcome, series, _) = pipeline::runs::simulate_series(&cfg, 0, navsim::Semantics::default(), false).unwrap();
+/// assert_eq!((outcome.steps as usize, series.len()), (20, 20));
+/// ```
+pub fn simulate_series(
+    cfg: &ExperimentConfig,
+    seed: u32,
+    sem: Semantics,
+    keep_positions: bool,
+) -> Result<(navsim::RunOutcome, Vec<f64>, Option<Positions>)> {
     let n = cfg.agents();
     let opts = topo::EntropyOptions::paper();
     let mut ws = topo::EntropyWorkspace::new();
@@ -133,8 +153,7 @@ pub fn simulate_one(
             "run {seed}: step {step}: agent {agent}'s position is not a finite 32-bit number; the config's sizes, speeds or time step are too large together (scale them down)"
         )));
     }
-    let stats = topo::series_stats(&series);
-    Ok((RunRow { outcome, stats }, pos))
+    Ok((outcome, series, pos))
 }
 
 /// The paper's embedded experiments.

@@ -26,6 +26,8 @@ enum Command {
     Regions(cmd::regions::Args),
     /// Global (SkopeRules) and local (Anchors) rules explaining safety regions.
     Rules(cmd::rules::Args),
+    /// Online safety monitor: fit an early-warning model with a calibrated miss rate, evaluate it.
+    Monitor(cmd::monitor::Args),
     /// The whole paper end to end, with a report.
     Reproduce(cmd::reproduce::Args),
 }
@@ -61,6 +63,7 @@ fn main() {
         Command::Merge(a) => cmd::merge::run(a),
         Command::Regions(a) => cmd::regions::run(a),
         Command::Rules(a) => cmd::rules::run(a),
+        Command::Monitor(a) => cmd::monitor::run(a),
         Command::Reproduce(a) => cmd::reproduce::run(a),
     };
     if let Err(err) = result {

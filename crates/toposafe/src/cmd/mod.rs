@@ -4,6 +4,7 @@ pub mod args;
 pub mod entropy;
 pub mod features;
 pub mod merge;
+pub mod monitor;
 pub mod regions;
 pub mod reproduce;
 pub mod rules;

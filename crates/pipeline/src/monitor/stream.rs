@@ -1,0 +1,226 @@
+//! Replaying a run through the monitor, checkpoint by checkpoint, with the same incremental
+//! statistics an online monitor keeps ([`topo::stream::SeriesStream`]), and evaluating a model
+//! on runs at a sweep of epsilons.
+
+use super::data::MonitoredRun;
+use super::model::{MonitorModel, Threshold};
+use safety::ScoreModel;
+use topo::stream::SeriesStream;
+
+/// One checkpoint of a run: the step count so far, the time (s), the features
+/// ([`super::CHECKPOINT_FEATURES`] order, unscaled) and the model's score (larger = safer).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Checkpoint {
+    /// Steps seen.
+    pub steps: usize,
+    /// Simulated seconds so far (steps * time step).
+    pub time: f64,
+    /// The features.
+    pub features: Vec<f64>,
+    /// The score; None when the model is not given (feature extraction only).
+    pub score: Option<f64>,
+}
+
+/// The checkpoints of a series: every `every_s` seconds (at steps round(j every_s / dt), j >= 1)
+/// while the series lasts, each with the running and windowed statistics of the steps so far,
+/// and the score of `model` when given.
+pub fn checkpoints(
+    series: &[f64],
+    time_step: f64,
+    every_s: f64,
+    window: usize,
+    max_steps: usize,
+    model: Option<&MonitorModel>,
+) -> Vec<Checkpoint> {
+    let mut s = SeriesStream::new(window);
+    let mut out = Vec::new();
+    let mut j = 1usize;
+    let mut next = (every_s / time_step).round().max(1.0) as usize;
+    for &v in series {
+        s.push(v);
+        if s.len() == next {
+            let (r, w) = (s.running().unwrap_or(NAN4), s.windowed().unwrap_or(NAN4));
+            let features = vec![
+                s.len() as f64 / max_steps.max(1) as f64,
+                r.mean,
+                r.median,
+                r.std,
+                r.iqr,
+                w.mean,
+                w.median,
+                w.std,
+                w.iqr,
+            ];
+            let score = model.map(|m| m.score(&features));
+            out.push(Checkpoint {
+                steps: s.len(),
+                time: s.len() as f64 * time_step,
+                features,
+                score,
+            });
+            j += 1;
+            next = ((j as f64) * every_s / time_step).round() as usize;
+        }
+    }
+    out
+}
+
+const NAN4: topo::stream::Four = topo::stream::Four {
+    mean: f64::NAN,
+    median: f64::NAN,
+    std: f64::NAN,
+    iqr: f64::NAN,
+};
+
+impl MonitorModel {
+    /// The score of unscaled checkpoint features.
+    pub fn score(&self, features: &[f64]) -> f64 {
+        let z: Vec<f64> = features
+            .iter()
+            .zip(&self.scale)
+            .map(|(&x, &(m, s))| (x - m) / s)
+            .collect();
+        self.svm.score(&z)
+    }
+}
+
+/// A run replayed through a model: its checkpoints, its extreme score before its event (None for
+/// a good run, or when no checkpoint came before the event) and the time of the first alarm at
+/// `threshold`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RunReplay {
+    /// The checkpoints with their scores.
+    pub checkpoints: Vec<Checkpoint>,
+    /// The run's event time (s), None for a good run.
+    pub event: Option<f64>,
+    /// The minimum score over the checkpoints strictly before the event.
+    pub extreme_before_event: Option<f64>,
+}
+
+/// Replays `run` through `model`.
+pub fn replay(model: &MonitorModel, run: &MonitoredRun) -> RunReplay {
+    let checkpoints = checkpoints(
+        &run.series,
+        run.time_step,
+        model.every_s,
+        model.window_steps,
+        model.max_steps,
+        Some(model),
+    );
+    let extreme_before_event = run.event.and_then(|t| {
+        checkpoints
+            .iter()
+            .filter(|c| c.time < t)
+            .filter_map(|c| c.score)
+            .reduce(f64::min)
+    });
+    RunReplay {
+        checkpoints,
+        event: run.event,
+        extreme_before_event,
+    }
+}
+
+impl RunReplay {
+    /// Time (s) of the first checkpoint that alarms at `threshold`.
+    pub fn first_alarm(&self, threshold: Threshold) -> Option<f64> {
+        self.checkpoints
+            .iter()
+            .find(|c| c.score.is_some_and(|s| threshold.alarms(s)))
+            .map(|c| c.time)
+    }
+}
+
+/// The monitor's record on a set of runs at one epsilon.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct Evaluation {
+    /// The target miss rate.
+    pub epsilon: f64,
+    /// The threshold used ("never", "always" or the value).
+    pub threshold: String,
+    /// Runs evaluated.
+    pub runs: usize,
+    /// Runs with an event.
+    pub events: usize,
+    /// Runs with an event and no alarm strictly before it.
+    pub missed: usize,
+    /// missed / runs: what epsilon bounds.
+    pub miss_rate: f64,
+    /// The binomial bound the miss rate may reach by chance: eps + 2.33 sqrt(eps (1 - eps) / n).
+    pub miss_bound: f64,
+    /// Runs without event that alarmed.
+    pub false_alarm_runs: usize,
+    /// false_alarm_runs / runs without event (0 when there is none).
+    pub false_alarm_rate: f64,
+    /// False alarms per hour of simulated time of the runs without event.
+    pub false_alarms_per_hour: f64,
+    /// Median time (s) from the first alarm to the event, over detected events (None if none).
+    pub median_lead_s: Option<f64>,
+    /// 10th percentile of the lead time (s).
+    pub p10_lead_s: Option<f64>,
+}
+
+/// Evaluates `model` on `runs` (replayed once) at each epsilon, thresholds from the model's own
+/// calibration.
+pub fn evaluate(model: &MonitorModel, runs: &[MonitoredRun], epsilons: &[f64]) -> Vec<Evaluation> {
+    use rayon::prelude::*;
+    let replays: Vec<RunReplay> = runs.par_iter().map(|r| replay(model, r)).collect();
+    epsilons
+        .iter()
+        .map(|&eps| {
+            let th = model.calibration.threshold(eps, model.delta);
+            let mut leads = Vec::new();
+            let (mut events, mut missed, mut false_alarms, mut good, mut good_hours) =
+                (0, 0, 0, 0, 0.0);
+            for (r, run) in replays.iter().zip(runs) {
+                let alarm = r.first_alarm(th);
+                match r.event {
+                    Some(t) => {
+                        events += 1;
+                        match alarm.filter(|&a| a < t) {
+                            Some(a) => leads.push(t - a),
+                            None => missed += 1,
+                        }
+                    }
+                    None => {
+                        good += 1;
+                        good_hours += run.series.len() as f64 * run.time_step / 3600.0;
+                        if alarm.is_some() {
+                            false_alarms += 1;
+                        }
+                    }
+                }
+            }
+            leads.sort_by(f64::total_cmp);
+            let n = runs.len().max(1) as f64;
+            Evaluation {
+                epsilon: eps,
+                threshold: match th {
+                    Threshold::Never => "never".into(),
+                    Threshold::Always => "always".into(),
+                    Threshold::At(v) => format!("{v}"),
+                },
+                runs: runs.len(),
+                events,
+                missed,
+                miss_rate: missed as f64 / n,
+                miss_bound: eps + 2.33 * (eps * (1.0 - eps) / n).sqrt(),
+                false_alarm_runs: false_alarms,
+                false_alarm_rate: if good == 0 {
+                    0.0
+                } else {
+                    false_alarms as f64 / good as f64
+                },
+                false_alarms_per_hour: if good_hours > 0.0 {
+                    false_alarms as f64 / good_hours
+                } else {
+                    0.0
+                },
+                median_lead_s: (!leads.is_empty())
+                    .then(|| vocab::numpy::percentile_sorted(&leads, 50.0)),
+                p10_lead_s: (!leads.is_empty())
+                    .then(|| vocab::numpy::percentile_sorted(&leads, 10.0)),
+            }
+        })
+        .collect()
+}

@@ -1,0 +1,206 @@
+//! `toposafe monitor`: the online safety monitor (beyond the paper). `fit` simulates training and
+//! calibration runs of an experiment and writes a versioned model directory; `eval` replays fresh
+//! runs of the same experiment and reports, per epsilon, the miss rate against its guarantee, the
+//! false alarms and the lead times. The method is `pipeline::monitor`.
+
+use super::args::LabelArg;
+use crate::progress::StageBars;
+use anyhow::Result;
+use clap::Subcommand;
+use pipeline::monitor::{ExperimentFit, MonitorModel, evaluate_experiment, fit_experiment};
+use pipeline::outdir::write_result;
+use pipeline::runs::{ConfigSource, Preset};
+use std::path::PathBuf;
+
+/// Arguments of `toposafe monitor`.
+#[derive(clap::Args)]
+pub struct Args {
+    #[command(subcommand)]
+    command: MonitorCommand,
+}
+
+#[derive(Subcommand)]
+enum MonitorCommand {
+    /// Fit a monitor on simulated runs and calibrate its alarm threshold.
+    Fit(FitArgs),
+    /// Evaluate a monitor on fresh simulated runs at a sweep of epsilons.
+    Eval(EvalArgs),
+}
+
+/// Arguments of `toposafe monitor fit`.
+#[derive(clap::Args)]
+pub struct FitArgs {
+    /// Experiment in navground's YAML schema (default: the paper's collision config).
+    #[arg(long, conflicts_with = "preset")]
+    config: Option<PathBuf>,
+    /// One of the paper's configs: collision or deadlock.
+    #[arg(long, value_enum)]
+    preset: Option<super::simulate::Preset>,
+    /// The outcome whose failure is the event: safe (collision), efficient (deadlock), compliant.
+    #[arg(long, value_enum)]
+    label: LabelArg,
+    /// Training runs (seeds 0..N-1).
+    #[arg(long, default_value_t = 500)]
+    train: u32,
+    /// Calibration runs (the seeds after the training ones).
+    #[arg(long, default_value_t = 500)]
+    calib: u32,
+    /// Seconds of simulated time between checkpoints.
+    #[arg(long, default_value_t = 10.0)]
+    every: f64,
+    /// Steps of the sliding window of the windowed statistics.
+    #[arg(long, default_value_t = 100)]
+    window: usize,
+    /// Target run-level miss rate: P(event and no alarm before it) <= epsilon.
+    #[arg(long, default_value_t = 0.1)]
+    epsilon: f64,
+    /// Confidence: the miss guarantee holds with probability >= 1 - delta over the calibration runs.
+    #[arg(long, default_value_t = 0.05)]
+    delta: f64,
+    /// Maximal steps per run (overrides the config's).
+    #[arg(long)]
+    steps: Option<u32>,
+    /// Worker threads (0 = one per CPU).
+    #[arg(long, default_value_t = 0)]
+    threads: usize,
+    /// Output model directory (model.json); refused if not empty unless --force.
+    #[arg(long)]
+    out: PathBuf,
+    /// Replace an earlier model in --out.
+    #[arg(long)]
+    force: bool,
+}
+
+/// Arguments of `toposafe monitor eval`.
+#[derive(clap::Args)]
+pub struct EvalArgs {
+    /// A model directory written by `monitor fit`.
+    #[arg(long)]
+    model: PathBuf,
+    /// Fresh runs to evaluate on.
+    #[arg(long, default_value_t = 1000)]
+    runs: u32,
+    /// First seed of the fresh runs (default: right after the model's calibration seeds).
+    #[arg(long)]
+    run_index: Option<u32>,
+    /// Epsilons to evaluate (comma-separated).
+    #[arg(long, value_delimiter = ',', default_value = "0.05,0.1,0.2")]
+    epsilon: Vec<f64>,
+    /// Worker threads (0 = one per CPU).
+    #[arg(long, default_value_t = 0)]
+    threads: usize,
+    /// Output directory (eval.json, eval.csv); refused if not empty unless --force.
+    #[arg(long)]
+    out: PathBuf,
+    /// Replace an earlier evaluation in --out.
+    #[arg(long)]
+    force: bool,
+}
+
+pub fn run(args: Args) -> Result<()> {
+    match args.command {
+        MonitorCommand::Fit(a) => fit(a),
+        MonitorCommand::Eval(a) => eval(a),
+    }
+}
+
+fn pool(threads: usize) -> Result<rayon::ThreadPool> {
+    pipeline::limits::check_threads(threads)?;
+    Ok(rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()?)
+}
+
+fn fit(a: FitArgs) -> Result<()> {
+    let source = match (&a.config, a.preset) {
+        (Some(p), _) => ConfigSource::File(p.clone()),
+        (None, Some(super::simulate::Preset::Deadlock)) => ConfigSource::Preset(Preset::Deadlock),
+        (None, _) => ConfigSource::Preset(Preset::Collision),
+    };
+    let opts = ExperimentFit {
+        source,
+        steps: a.steps,
+        semantics: None,
+        label: a.label.into(),
+        train: a.train,
+        calib: a.calib,
+        every_s: a.every,
+        window_steps: a.window,
+        epsilon: a.epsilon,
+        delta: a.delta,
+    };
+    let pool = pool(a.threads)?;
+    let bars = StageBars::new();
+    write_result(&a.out, a.force, &["model.json"], || {
+        let model = pool.install(|| fit_experiment(&opts, &bars))?;
+        let th = model.calibration.threshold(model.epsilon, model.delta);
+        eprintln!(
+            "monitor fit: {} support vectors; {} calibration runs ({} with an event); threshold at epsilon {}: {th:?}",
+            model.svm.support.len(),
+            model.calibration.n(),
+            model.calibration.bad_extremes.len(),
+            model.epsilon
+        );
+        let mut json = serde_json::to_string_pretty(&model)?;
+        json.push('\n');
+        Ok(vec![("model.json", json.into_bytes())])
+    })?;
+    eprintln!("model: {}", a.out.join("model.json").display());
+    Ok(())
+}
+
+fn eval(a: EvalArgs) -> Result<()> {
+    let model = MonitorModel::load(&a.model)?;
+    let run_index = a.run_index.unwrap_or(model.calib_seeds.1);
+    let pool = pool(a.threads)?;
+    let bars = StageBars::new();
+    write_result(&a.out, a.force, &["eval.json", "eval.csv"], || {
+        let evals =
+            pool.install(|| evaluate_experiment(&model, a.runs, run_index, &a.epsilon, &bars))?;
+        let mut csv = String::from(
+            "epsilon,threshold,runs,events,missed,miss_rate,miss_bound,false_alarm_runs,false_alarm_rate,false_alarms_per_hour,median_lead_s,p10_lead_s\n",
+        );
+        for e in &evals {
+            let opt = |v: Option<f64>| v.map(|x| x.to_string()).unwrap_or_default();
+            csv.push_str(&format!(
+                "{},{},{},{},{},{},{},{},{},{},{},{}\n",
+                e.epsilon,
+                e.threshold,
+                e.runs,
+                e.events,
+                e.missed,
+                e.miss_rate,
+                e.miss_bound,
+                e.false_alarm_runs,
+                e.false_alarm_rate,
+                e.false_alarms_per_hour,
+                opt(e.median_lead_s),
+                opt(e.p10_lead_s)
+            ));
+            eprintln!(
+                "epsilon {}: missed {}/{} runs ({:.3}, bound {:.3}), false alarms {}/{} good runs, median lead {} s",
+                e.epsilon,
+                e.missed,
+                e.runs,
+                e.miss_rate,
+                e.miss_bound,
+                e.false_alarm_runs,
+                e.runs - e.events,
+                opt(e.median_lead_s)
+            );
+        }
+        let mut json = serde_json::to_string_pretty(&serde_json::json!({
+            "model": a.model.display().to_string(),
+            "run_index": run_index,
+            "runs": a.runs,
+            "evaluations": evals,
+        }))?;
+        json.push('\n');
+        Ok(vec![
+            ("eval.json", json.into_bytes()),
+            ("eval.csv", csv.into_bytes()),
+        ])
+    })?;
+    eprintln!("evaluation: {}", a.out.join("eval.csv").display());
+    Ok(())
+}

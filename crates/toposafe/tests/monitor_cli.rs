@@ -1,0 +1,152 @@
+//! `toposafe monitor fit` / `eval` end to end on a small experiment (the statistical guarantee
+//! itself is crates/pipeline/tests/monitor_guarantee.rs), and its bad input: exit 2, one line,
+//! nothing written. Expected values: the file formats documented in pipeline::monitor::model.
+
+mod common;
+use common::assert_bad_input;
+use std::process::{Command, Output};
+
+fn toposafe(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_toposafe"))
+        .arg("monitor")
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+#[test]
+fn fit_then_eval_and_bad_input() {
+    let dir = testkit::temp_dir("monitor-cli");
+    let model = dir.join("model");
+    let out = toposafe(&[
+        "fit",
+        "--preset",
+        "collision",
+        "--label",
+        "safe",
+        "--train",
+        "80",
+        "--calib",
+        "80",
+        "--steps",
+        "300",
+        "--every",
+        "5",
+        "--window",
+        "50",
+        "--out",
+        model.to_str().unwrap(),
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(model.join("model.json")).unwrap()).unwrap();
+    assert_eq!(
+        (json["format"].as_str(), json["version"].as_u64()),
+        (Some("toposafe-monitor"), Some(1))
+    );
+    assert_eq!(json["calib_seeds"], serde_json::json!([80, 160]));
+    let n_calib = json["calibration"]["n_good"].as_u64().unwrap()
+        + json["calibration"]["bad_extremes"]
+            .as_array()
+            .unwrap()
+            .len() as u64;
+    assert_eq!(n_calib, 80);
+
+    let eval = dir.join("eval");
+    let out = toposafe(&[
+        "eval",
+        "--model",
+        model.to_str().unwrap(),
+        "--runs",
+        "60",
+        "--epsilon",
+        "0.1,0.3",
+        "--out",
+        eval.to_str().unwrap(),
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let csv = std::fs::read_to_string(eval.join("eval.csv")).unwrap();
+    let lines: Vec<&str> = csv.lines().collect();
+    assert!(lines[0].starts_with("epsilon,threshold,runs,events,missed,miss_rate,miss_bound,"));
+    assert_eq!(lines.len(), 3);
+    assert!(lines[1].starts_with("0.1,") && lines[2].starts_with("0.3,"));
+    assert!(lines[1].split(',').nth(2) == Some("60"));
+
+    // Fresh runs only: the model's own seeds are refused.
+    let out = toposafe(&[
+        "eval",
+        "--model",
+        model.to_str().unwrap(),
+        "--run-index",
+        "100",
+        "--runs",
+        "10",
+        "--out",
+        dir.join("e2").to_str().unwrap(),
+    ]);
+    assert_bad_input(
+        &out,
+        &["overlaps the model's training and calibration seeds 0..160"],
+        &dir.join("e2"),
+    );
+    // A model of another version.
+    let old = dir.join("old");
+    std::fs::create_dir_all(&old).unwrap();
+    let text = std::fs::read_to_string(model.join("model.json")).unwrap();
+    std::fs::write(
+        old.join("model.json"),
+        text.replacen("\"version\": 1", "\"version\": 0", 1),
+    )
+    .unwrap();
+    let out = toposafe(&[
+        "eval",
+        "--model",
+        old.to_str().unwrap(),
+        "--out",
+        dir.join("e3").to_str().unwrap(),
+    ]);
+    assert_bad_input(
+        &out,
+        &["expected a toposafe-monitor model of version 1"],
+        &dir.join("e3"),
+    );
+    // Bad options, before any simulation.
+    let out = toposafe(&[
+        "fit",
+        "--label",
+        "safe",
+        "--epsilon",
+        "1.5",
+        "--train",
+        "4",
+        "--calib",
+        "4",
+        "--steps",
+        "20",
+        "--out",
+        dir.join("m2").to_str().unwrap(),
+    ]);
+    assert_bad_input(&out, &["epsilon"], &dir.join("m2"));
+    let out = toposafe(&[
+        "fit",
+        "--label",
+        "safe",
+        "--train",
+        "1",
+        "--out",
+        dir.join("m3").to_str().unwrap(),
+    ]);
+    assert_bad_input(
+        &out,
+        &["expected at least 2 training runs"],
+        &dir.join("m3"),
+    );
+}
