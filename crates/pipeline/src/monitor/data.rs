@@ -35,9 +35,9 @@ pub struct MonitoredRun {
 ///     stuck_since: vec![-1.0, 42.5, 180.0, 12.0],
 ///     deadlocks: 2,
 /// };
-/// // Collision: step 300 of 0.1 s = 30 s. Deadlock: agents stuck before 200 - 5 s are 42.5 and
+/// // Collision: step 300 of 0.1 s = 30 s (300 x 0.1 rounds to exactly 30 in f64). Deadlock: agents stuck before 200 - 5 s are 42.5 and
 /// // 12 (180 is counted too: 180 < 195), the earliest 12 s. Compliant: the first, 12 s.
-/// assert_eq!(pipeline::monitor::events(&o, Outcome::Safe, 0.1, 2000), Some(30.000000000000004));
+/// assert_eq!(pipeline::monitor::events(&o, Outcome::Safe, 0.1, 2000), Some(30.0));
 /// assert_eq!(pipeline::monitor::events(&o, Outcome::Efficient, 0.1, 2000), Some(12.0));
 /// assert_eq!(pipeline::monitor::events(&o, Outcome::Compliant, 0.1, 2000), Some(12.0));
 /// ```

@@ -66,11 +66,11 @@ impl Calibration {
     /// let mut bad: Vec<Option<f64>> = (0..38).map(|i| Some(-(i as f64) / 100.0)).collect();
     /// bad.extend([None, None]);
     /// let c = Calibration { n_good: 60, bad_extremes: bad };
-    /// // Binomial(100, 0.2): CDF(11) = 0.0126 <= 0.05 < CDF(12) = 0.0253? No: CDF(12) = 0.0253 <=
-    /// // 0.05 < CDF(13) = 0.0469? The rule's r is computed by safety::scaling::binomial_index.
-    /// let r = safety::scaling::binomial_index(100, 0.2, 0.05).unwrap();
-    /// // Worst first: 2 unavoidable, then 0.00, -0.01, ...: the r-th worst is -(r - 3) / 100.
-    /// assert_eq!(c.threshold(0.2, 0.05), Threshold::At(-((r - 3) as f64) / 100.0));
+    /// // Binomial(100, 0.2): CDF(13) = 0.0469 <= 0.05 < CDF(14) = 0.0804, so r = 14 (hand
+    /// // calculation with the binomial pmf).
+    /// assert_eq!(safety::scaling::binomial_index(100, 0.2, 0.05).unwrap(), 14);
+    /// // Worst first: 2 unavoidable, then 0.00, -0.01, ...: the 14th worst is -0.11.
+    /// assert_eq!(c.threshold(0.2, 0.05), Threshold::At(-0.11));
     /// // 100 runs are too few for eps 0.01 at delta 0.05 (0.99^100 = 0.37 > 0.05): alarm always.
     /// assert_eq!(c.threshold(0.01, 0.05), Threshold::Always);
     /// // eps 0.5: r exceeds the 40 runs with events: no alarm is needed.

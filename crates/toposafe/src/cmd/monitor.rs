@@ -60,13 +60,21 @@ pub struct FitArgs {
     /// Maximal steps per run (overrides the config's).
     #[arg(long)]
     steps: Option<u32>,
+    #[command(flatten)]
+    output: Output,
+}
+
+/// The threads and the output directory of both subcommands.
+#[derive(clap::Args)]
+struct Output {
     /// Worker threads (0 = one per CPU).
     #[arg(long, default_value_t = 0)]
     threads: usize,
-    /// Output model directory (model.json); refused if not empty unless --force.
+    /// Output directory (fit: model.json; eval: eval.json, eval.csv); refused if not empty
+    /// unless --force.
     #[arg(long)]
     out: PathBuf,
-    /// Replace an earlier model in --out.
+    /// Replace an earlier result in --out (only its own files).
     #[arg(long)]
     force: bool,
 }
@@ -86,15 +94,8 @@ pub struct EvalArgs {
     /// Epsilons to evaluate (comma-separated).
     #[arg(long, value_delimiter = ',', default_value = "0.05,0.1,0.2")]
     epsilon: Vec<f64>,
-    /// Worker threads (0 = one per CPU).
-    #[arg(long, default_value_t = 0)]
-    threads: usize,
-    /// Output directory (eval.json, eval.csv); refused if not empty unless --force.
-    #[arg(long)]
-    out: PathBuf,
-    /// Replace an earlier evaluation in --out.
-    #[arg(long)]
-    force: bool,
+    #[command(flatten)]
+    output: Output,
 }
 
 pub fn run(args: Args) -> Result<()> {
@@ -129,9 +130,9 @@ fn fit(a: FitArgs) -> Result<()> {
         epsilon: a.epsilon,
         delta: a.delta,
     };
-    let pool = pool(a.threads)?;
+    let pool = pool(a.output.threads)?;
     let bars = StageBars::new();
-    write_result(&a.out, a.force, &["model.json"], || {
+    write_result(&a.output.out, a.output.force, &["model.json"], || {
         let model = pool.install(|| fit_experiment(&opts, &bars))?;
         let th = model.calibration.threshold(model.epsilon, model.delta);
         eprintln!(
@@ -145,62 +146,67 @@ fn fit(a: FitArgs) -> Result<()> {
         json.push('\n');
         Ok(vec![("model.json", json.into_bytes())])
     })?;
-    eprintln!("model: {}", a.out.join("model.json").display());
+    eprintln!("model: {}", a.output.out.join("model.json").display());
     Ok(())
 }
 
 fn eval(a: EvalArgs) -> Result<()> {
     let model = MonitorModel::load(&a.model)?;
     let run_index = a.run_index.unwrap_or(model.calib_seeds.1);
-    let pool = pool(a.threads)?;
+    let pool = pool(a.output.threads)?;
     let bars = StageBars::new();
-    write_result(&a.out, a.force, &["eval.json", "eval.csv"], || {
-        let evals =
-            pool.install(|| evaluate_experiment(&model, a.runs, run_index, &a.epsilon, &bars))?;
-        let mut csv = String::from(
-            "epsilon,threshold,runs,events,missed,miss_rate,miss_bound,false_alarm_runs,false_alarm_rate,false_alarms_per_hour,median_lead_s,p10_lead_s\n",
-        );
-        for e in &evals {
-            let opt = |v: Option<f64>| v.map(|x| x.to_string()).unwrap_or_default();
-            csv.push_str(&format!(
-                "{},{},{},{},{},{},{},{},{},{},{},{}\n",
-                e.epsilon,
-                e.threshold,
-                e.runs,
-                e.events,
-                e.missed,
-                e.miss_rate,
-                e.miss_bound,
-                e.false_alarm_runs,
-                e.false_alarm_rate,
-                e.false_alarms_per_hour,
-                opt(e.median_lead_s),
-                opt(e.p10_lead_s)
-            ));
-            eprintln!(
-                "epsilon {}: missed {}/{} runs ({:.3}, bound {:.3}), false alarms {}/{} good runs, median lead {} s",
-                e.epsilon,
-                e.missed,
-                e.runs,
-                e.miss_rate,
-                e.miss_bound,
-                e.false_alarm_runs,
-                e.runs - e.events,
-                opt(e.median_lead_s)
+    write_result(
+        &a.output.out,
+        a.output.force,
+        &["eval.json", "eval.csv"],
+        || {
+            let evals =
+                pool.install(|| evaluate_experiment(&model, a.runs, run_index, &a.epsilon, &bars))?;
+            let mut csv = String::from(
+                "epsilon,threshold,runs,events,missed,miss_rate,miss_bound,false_alarm_runs,false_alarm_rate,false_alarms_per_hour,median_lead_s,p10_lead_s\n",
             );
-        }
-        let mut json = serde_json::to_string_pretty(&serde_json::json!({
-            "model": a.model.display().to_string(),
-            "run_index": run_index,
-            "runs": a.runs,
-            "evaluations": evals,
-        }))?;
-        json.push('\n');
-        Ok(vec![
-            ("eval.json", json.into_bytes()),
-            ("eval.csv", csv.into_bytes()),
-        ])
-    })?;
-    eprintln!("evaluation: {}", a.out.join("eval.csv").display());
+            for e in &evals {
+                let opt = |v: Option<f64>| v.map(|x| x.to_string()).unwrap_or_default();
+                csv.push_str(&format!(
+                    "{},{},{},{},{},{},{},{},{},{},{},{}\n",
+                    e.epsilon,
+                    e.threshold,
+                    e.runs,
+                    e.events,
+                    e.missed,
+                    e.miss_rate,
+                    e.miss_bound,
+                    e.false_alarm_runs,
+                    e.false_alarm_rate,
+                    e.false_alarms_per_hour,
+                    opt(e.median_lead_s),
+                    opt(e.p10_lead_s)
+                ));
+                eprintln!(
+                    "epsilon {}: missed {}/{} runs ({:.3}, bound {:.3}), false alarms {}/{} good runs, median lead {} s",
+                    e.epsilon,
+                    e.missed,
+                    e.runs,
+                    e.miss_rate,
+                    e.miss_bound,
+                    e.false_alarm_runs,
+                    e.runs - e.events,
+                    opt(e.median_lead_s)
+                );
+            }
+            let mut json = serde_json::to_string_pretty(&serde_json::json!({
+                "model": a.model.display().to_string(),
+                "run_index": run_index,
+                "runs": a.runs,
+                "evaluations": evals,
+            }))?;
+            json.push('\n');
+            Ok(vec![
+                ("eval.json", json.into_bytes()),
+                ("eval.csv", csv.into_bytes()),
+            ])
+        },
+    )?;
+    eprintln!("evaluation: {}", a.output.out.join("eval.csv").display());
     Ok(())
 }
