@@ -80,6 +80,75 @@ fn fit_then_eval_and_bad_input() {
     assert!(lines[1].starts_with("0.1,") && lines[2].starts_with("0.3,"));
     assert!(lines[1].split(',').nth(2) == Some("60"));
 
+    // Online: a recorded run's positions streamed through the model: one JSON line per checkpoint
+    // (300 steps of 0.1 s, every 5 s: 6), plus one line at the first alarm if any.
+    let sim = dir.join("sim");
+    let s = Command::new(env!("CARGO_BIN_EXE_toposafe"))
+        .args([
+            "simulate",
+            "--preset",
+            "collision",
+            "--runs",
+            "1",
+            "--run-index",
+            "500",
+            "--steps",
+            "300",
+        ])
+        .args([
+            "--record-positions",
+            "csv",
+            "--quiet",
+            "--out",
+            sim.to_str().unwrap(),
+        ])
+        .output()
+        .unwrap();
+    assert!(s.status.success(), "{}", String::from_utf8_lossy(&s.stderr));
+    let pos = sim.join("positions/run_500.csv");
+    let out = toposafe(&[
+        "run",
+        "--model",
+        model.to_str().unwrap(),
+        "--input",
+        pos.to_str().unwrap(),
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let lines: Vec<serde_json::Value> = String::from_utf8(out.stdout)
+        .unwrap()
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect();
+    let checkpoints: Vec<&serde_json::Value> =
+        lines.iter().filter(|l| l.get("score").is_some()).collect();
+    assert_eq!(checkpoints.len(), 6);
+    assert_eq!(checkpoints[0]["step"], 49);
+    assert!(lines.iter().filter(|l| l.get("event").is_some()).count() <= 1);
+    // A truncated stream: step 1 has 5 of the 20 agents.
+    let text = std::fs::read_to_string(&pos).unwrap();
+    let cut: Vec<&str> = text.lines().take(1 + 20 + 5).collect();
+    std::fs::write(dir.join("cut.csv"), cut.join("\n") + "\n").unwrap();
+    let out = toposafe(&[
+        "run",
+        "--model",
+        model.to_str().unwrap(),
+        "--input",
+        dir.join("cut.csv").to_str().unwrap(),
+    ]);
+    assert_eq!(
+        out.status.code(),
+        Some(2),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(
+        String::from_utf8_lossy(&out.stderr).contains("step 1: 5 agents; expected 20 as in step 0")
+    );
+
     // Fresh runs only: the model's own seeds are refused.
     let out = toposafe(&[
         "eval",

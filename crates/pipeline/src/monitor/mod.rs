@@ -24,13 +24,19 @@
 mod data;
 mod experiment;
 mod fit;
+mod input;
 pub mod model;
+mod online;
 mod stream;
 
 pub use data::{MonitoredRun, events, simulate_monitored};
 pub use experiment::{ExperimentFit, evaluate_experiment, fit_experiment};
 pub use fit::{FitRequest, fit};
+pub use input::StepReader;
 pub use model::{
     CHECKPOINT_FEATURES, Calibration, MODEL_FORMAT, MODEL_VERSION, MonitorModel, Threshold,
 };
-pub use stream::{Checkpoint, Evaluation, RunReplay, checkpoints, evaluate, replay};
+pub use online::{Online, OnlineRecord};
+pub use stream::{
+    Checkpoint, CheckpointClock, Evaluation, RunReplay, checkpoints, evaluate, replay,
+};

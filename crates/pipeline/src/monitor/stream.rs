@@ -21,9 +21,71 @@ pub struct Checkpoint {
     pub score: Option<f64>,
 }
 
-/// The checkpoints of a series: every `every_s` seconds (at steps round(j every_s / dt), j >= 1)
-/// while the series lasts, each with the running and windowed statistics of the steps so far,
-/// and the score of `model` when given.
+/// The checkpoint clock over a growing series: push one entropy value per step; every
+/// `every_s` seconds (at steps round(j every_s / dt), j >= 1) it returns the checkpoint with the
+/// running and windowed statistics of the steps so far. The offline replay ([`checkpoints`]) and
+/// the online monitor ([`super::Online`]) both use it, so they give the same features.
+#[derive(Debug, Clone)]
+pub struct CheckpointClock {
+    stream: SeriesStream,
+    time_step: f64,
+    every_s: f64,
+    max_steps: usize,
+    j: usize,
+    next: usize,
+}
+
+impl CheckpointClock {
+    /// A clock for steps of `time_step` s, checkpoints every `every_s` s, a window of `window`
+    /// steps and runs of `max_steps` steps (the time feature's scale).
+    pub fn new(time_step: f64, every_s: f64, window: usize, max_steps: usize) -> Self {
+        CheckpointClock {
+            stream: SeriesStream::new(window),
+            time_step,
+            every_s,
+            max_steps,
+            j: 1,
+            next: (every_s / time_step).round().max(1.0) as usize,
+        }
+    }
+
+    /// Adds the next step's entropy; the checkpoint (without score) when one falls on this step.
+    pub fn push(&mut self, value: f64) -> Option<Checkpoint> {
+        let s = &mut self.stream;
+        s.push(value);
+        if s.len() != self.next {
+            return None;
+        }
+        let (r, w) = (s.running().unwrap_or(NAN4), s.windowed().unwrap_or(NAN4));
+        let features = vec![
+            s.len() as f64 / self.max_steps.max(1) as f64,
+            r.mean,
+            r.median,
+            r.std,
+            r.iqr,
+            w.mean,
+            w.median,
+            w.std,
+            w.iqr,
+        ];
+        let c = Checkpoint {
+            steps: s.len(),
+            time: s.len() as f64 * self.time_step,
+            features,
+            score: None,
+        };
+        self.j += 1;
+        self.next = ((self.j as f64) * self.every_s / self.time_step).round() as usize;
+        Some(c)
+    }
+
+    /// Steps pushed so far.
+    pub fn steps(&self) -> usize {
+        self.stream.len()
+    }
+}
+
+/// The checkpoints of a whole series ([`CheckpointClock`]), each scored by `model` when given.
 pub fn checkpoints(
     series: &[f64],
     time_step: f64,
@@ -32,37 +94,15 @@ pub fn checkpoints(
     max_steps: usize,
     model: Option<&MonitorModel>,
 ) -> Vec<Checkpoint> {
-    let mut s = SeriesStream::new(window);
-    let mut out = Vec::new();
-    let mut j = 1usize;
-    let mut next = (every_s / time_step).round().max(1.0) as usize;
-    for &v in series {
-        s.push(v);
-        if s.len() == next {
-            let (r, w) = (s.running().unwrap_or(NAN4), s.windowed().unwrap_or(NAN4));
-            let features = vec![
-                s.len() as f64 / max_steps.max(1) as f64,
-                r.mean,
-                r.median,
-                r.std,
-                r.iqr,
-                w.mean,
-                w.median,
-                w.std,
-                w.iqr,
-            ];
-            let score = model.map(|m| m.score(&features));
-            out.push(Checkpoint {
-                steps: s.len(),
-                time: s.len() as f64 * time_step,
-                features,
-                score,
-            });
-            j += 1;
-            next = ((j as f64) * every_s / time_step).round() as usize;
-        }
-    }
-    out
+    let mut clock = CheckpointClock::new(time_step, every_s, window, max_steps);
+    series
+        .iter()
+        .filter_map(|&v| clock.push(v))
+        .map(|mut c| {
+            c.score = model.map(|m| m.score(&c.features));
+            c
+        })
+        .collect()
 }
 
 const NAN4: topo::stream::Four = topo::stream::Four {

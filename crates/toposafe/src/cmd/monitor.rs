@@ -25,6 +25,26 @@ enum MonitorCommand {
     Fit(FitArgs),
     /// Evaluate a monitor on fresh simulated runs at a sweep of epsilons.
     Eval(EvalArgs),
+    /// Monitor one run online: positions in (CSV `step,agent,x,y` or JSON lines), one JSON line
+    /// per checkpoint and per state change out.
+    Run(RunArgs),
+}
+
+/// Arguments of `toposafe monitor run`.
+#[derive(clap::Args)]
+pub struct RunArgs {
+    /// A model directory written by `monitor fit`.
+    #[arg(long)]
+    model: PathBuf,
+    /// Positions file, or `-` for stdin.
+    #[arg(long, default_value = "-")]
+    input: PathBuf,
+    /// Target miss rate of the alarm threshold (default: the model's).
+    #[arg(long)]
+    epsilon: Option<f64>,
+    /// A malformed line is an error (exit 2) instead of being reported and skipped.
+    #[arg(long)]
+    strict: bool,
 }
 
 /// Arguments of `toposafe monitor fit`.
@@ -102,6 +122,7 @@ pub fn run(args: Args) -> Result<()> {
     match args.command {
         MonitorCommand::Fit(a) => fit(a),
         MonitorCommand::Eval(a) => eval(a),
+        MonitorCommand::Run(a) => run_online(a),
     }
 }
 
@@ -208,5 +229,55 @@ fn eval(a: EvalArgs) -> Result<()> {
         },
     )?;
     eprintln!("evaluation: {}", a.output.out.join("eval.csv").display());
+    Ok(())
+}
+
+fn run_online(a: RunArgs) -> Result<()> {
+    use std::io::{BufRead, Write};
+    let model = MonitorModel::load(&a.model)?;
+    let mut online = pipeline::monitor::Online::new(&model, a.epsilon)?;
+    let (input, name): (Box<dyn BufRead>, String) = if a.input.as_os_str() == "-" {
+        (Box::new(std::io::stdin().lock()), "<stdin>".into())
+    } else {
+        let f = std::fs::File::open(&a.input).map_err(|e| {
+            crate::exit::bad_input_msg(format!("{}: cannot read: {e}", a.input.display()))
+        })?;
+        (
+            Box::new(std::io::BufReader::new(f)),
+            a.input.display().to_string(),
+        )
+    };
+    let mut reader = pipeline::monitor::StepReader::new(input, &name, a.strict);
+    let mut out = std::io::stdout().lock();
+    while let Some(points) = reader.next_step()? {
+        for msg in reader.skipped.drain(..) {
+            eprintln!("warning: {msg}");
+        }
+        let step = online.steps();
+        if let Some(r) = online.push_step(&points)? {
+            let c = &r.checkpoint;
+            let mut line = serde_json::json!({
+                "step": step,
+                "time": c.time,
+                "score": c.score,
+                "alarm": r.alarm,
+            });
+            for (name, v) in model.features.iter().zip(&c.features) {
+                line[name] = serde_json::json!(v);
+            }
+            writeln!(out, "{line}")?;
+            if r.first_alarm {
+                writeln!(
+                    out,
+                    "{}",
+                    serde_json::json!({"event": "alarm", "step": step, "time": c.time})
+                )?;
+            }
+            out.flush()?;
+        }
+    }
+    for msg in reader.skipped.drain(..) {
+        eprintln!("warning: {msg}");
+    }
     Ok(())
 }
