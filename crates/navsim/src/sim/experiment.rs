@@ -107,7 +107,7 @@ pub fn run_with<F: FnMut(u32, &World)>(
     let t_max = cfg.steps as f64 * cfg.time_step as f64;
     let deadlocks = stuck_since
         .iter()
-        .filter(|&&t| t > 0.0 && (t as f64) < t_max - 5.0)
+        .filter(|&&t| is_deadlocked(t, t_max))
         .count() as u32;
     RunOutcome {
         seed,
@@ -117,6 +117,20 @@ pub fn run_with<F: FnMut(u32, &World)>(
         stuck_since,
         deadlocks,
     }
+}
+
+/// The paper's deadlock rule: an agent stuck since `stuck_since` s (navground's -1 = not stuck)
+/// is deadlocked in a run of `t_max` s (max steps x time step, even after early termination) when
+/// 0 < stuck_since < t_max - 5 s.
+///
+/// ```
+/// use navsim::is_deadlocked;
+/// assert!(is_deadlocked(12.0, 200.0));
+/// assert!(!is_deadlocked(-1.0, 200.0)); // never stuck
+/// assert!(!is_deadlocked(196.0, 200.0)); // stuck for less than the last 5 s
+/// ```
+pub fn is_deadlocked(stuck_since: f32, t_max: f64) -> bool {
+    stuck_since > 0.0 && (stuck_since as f64) < t_max - 5.0
 }
 
 /// [`run_with`] without an observer.

@@ -52,8 +52,8 @@ pub fn events(o: &RunOutcome, label: Outcome, time_step: f64, max_steps: u32) ->
     let deadlock = o
         .stuck_since
         .iter()
+        .filter(|&&t| navsim::is_deadlocked(t, t_max))
         .map(|&t| t as f64)
-        .filter(|&t| t > 0.0 && t < t_max - 5.0)
         .reduce(f64::min);
     match label {
         Outcome::Safe => collision,
