@@ -111,20 +111,40 @@ pub fn simulate_runs(
             keep_positions,
         ),
     )?;
-    let seeds: Vec<u32> = (0..cfg.runs).map(|i| cfg.run_index + i).collect();
-    progress.start("simulate", n);
+    // Seeds run_index + i: the last may be u32::MAX, so no exclusive end is formed.
+    let seeds = (0..cfg.runs).map(|i| cfg.run_index + i);
+    per_seed(seeds, progress, |seed| {
+        simulate_one(cfg, seed, sem, keep_positions)
+    })
+}
+
+/// `run(seed)` for every seed, in parallel on the current rayon pool, results in seed order: a
+/// unit "simulate" on `progress`, one step per seed, cancellation checked between blocks of
+/// [`CHUNK_RUNS`] seeds; the first error in seed order is returned (whatever the thread count).
+///
+/// ```
+/// let squares = pipeline::in_memory::per_seed(0..5, &pipeline::Silent, |s| Ok(s * s)).unwrap();
+/// assert_eq!(squares, [0, 1, 4, 9, 16]);
+/// ```
+pub fn per_seed<T: Send>(
+    seeds: impl IntoIterator<Item = u32>,
+    progress: &dyn Progress,
+    run: impl Fn(u32) -> Result<T> + Sync,
+) -> Result<Vec<T>> {
+    let seeds: Vec<u32> = seeds.into_iter().collect();
+    progress.start("simulate", seeds.len() as u64);
     let mut out = Vec::with_capacity(seeds.len());
     for block in seeds.chunks(CHUNK_RUNS) {
         progress::check(progress)?;
-        let rows: Vec<Result<(RunRow, Option<Positions>)>> = block
+        let done: Vec<Result<T>> = block
             .par_iter()
             .map(|&seed| {
-                let r = simulate_one(cfg, seed, sem, keep_positions);
+                let r = run(seed);
                 progress.inc(1);
                 r
             })
             .collect();
-        for r in rows {
+        for r in done {
             out.push(r?);
         }
     }

@@ -1,9 +1,8 @@
 //! The monitor's data: simulated runs with their per-step entropy series and event times.
 
 use crate::error::Result;
-use crate::progress::{self, Progress};
+use crate::progress::Progress;
 use navsim::{ExperimentConfig, RunOutcome, Semantics};
-use rayon::prelude::*;
 use vocab::Outcome;
 
 /// One run as the monitor sees it: its entropy series (nats, one value per recorded step), the
@@ -81,28 +80,13 @@ pub fn simulate_monitored(
     label: Outcome,
     progress: &dyn Progress,
 ) -> Result<Vec<MonitoredRun>> {
-    let seeds: Vec<u32> = seeds.collect();
-    progress.start("simulate", seeds.len() as u64);
-    let mut out = Vec::with_capacity(seeds.len());
-    for block in seeds.chunks(crate::runs::CHUNK_RUNS) {
-        progress::check(progress)?;
-        let runs: Vec<Result<MonitoredRun>> = block
-            .par_iter()
-            .map(|&seed| {
-                let (o, series, _) = crate::runs::simulate_series(cfg, seed, sem, false)?;
-                progress.inc(1);
-                Ok(MonitoredRun {
-                    seed,
-                    series,
-                    time_step: cfg.time_step as f64,
-                    event: events(&o, label, cfg.time_step as f64, cfg.steps),
-                })
-            })
-            .collect();
-        for r in runs {
-            out.push(r?);
-        }
-    }
-    progress.finish("ok");
-    Ok(out)
+    crate::in_memory::per_seed(seeds, progress, |seed| {
+        let (o, series, _) = crate::runs::simulate_series(cfg, seed, sem, false)?;
+        Ok(MonitoredRun {
+            seed,
+            series,
+            time_step: cfg.time_step as f64,
+            event: events(&o, label, cfg.time_step as f64, cfg.steps),
+        })
+    })
 }
