@@ -96,12 +96,11 @@ impl SeriesStream {
 }
 
 fn four(values: &[f64], order: &OrderStats) -> Four {
-    let mean = numpy::mean(values);
-    let sq: Vec<f64> = values.iter().map(|&x| (x - mean) * (x - mean)).collect();
+    let (mean, std) = numpy::mean_std(values);
     Four {
         mean,
         median: order.median(),
-        std: (numpy::sum(&sq) / values.len() as f64).sqrt(),
+        std,
         iqr: order.quantile(0.75) - order.quantile(0.25),
     }
 }

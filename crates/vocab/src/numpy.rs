@@ -97,6 +97,19 @@ fn power_of_ten(decimals: u32) -> f64 {
     }
 }
 
+/// `(np.mean(a), np.std(a))` (population std, ddof 0): the mean, then the square root of
+/// `np.sum((a - mean)**2) / n` (NaN for an empty slice, as numpy).
+///
+/// ```
+/// use vocab::numpy::mean_std;
+/// assert_eq!(mean_std(&[1.0, 3.0]), (2.0, 1.0)); // deviations -1, 1: sqrt(2 / 2)
+/// ```
+pub fn mean_std(a: &[f64]) -> (f64, f64) {
+    let m = mean(a);
+    let sq: Vec<f64> = a.iter().map(|&x| (x - m) * (x - m)).collect();
+    (m, (sum(&sq) / a.len() as f64).sqrt())
+}
+
 /// `np.round(x, decimals)` (also what Python's `round(np.float64, k)` does):
 /// `rint(x * 10^k) / 10^k`, ties to even on the binary product. Not the correctly rounded decimal
 /// rounding of Python floats: e.g. 2.67445 -> numpy 2.6744 vs Python `round(2.67445, 4)`.

@@ -79,9 +79,7 @@ pub fn fit(req: &FitRequest) -> Result<MonitorModel> {
     let scale: Vec<(f64, f64)> = (0..nf)
         .map(|j| {
             let col: Vec<f64> = x.iter().map(|r| r[j]).collect();
-            let mean = vocab::numpy::mean(&col);
-            let sq: Vec<f64> = col.iter().map(|v| (v - mean) * (v - mean)).collect();
-            let sd = (vocab::numpy::sum(&sq) / col.len() as f64).sqrt();
+            let (mean, sd) = vocab::numpy::mean_std(&col);
             (mean, if sd > 0.0 { sd } else { 1.0 })
         })
         .collect();

@@ -56,7 +56,10 @@ impl CheckpointClock {
         if s.len() != self.next {
             return None;
         }
-        let (r, w) = (s.running().unwrap_or(NAN4), s.windowed().unwrap_or(NAN4));
+        // Both are Some: a value was just pushed.
+        let (Some(r), Some(w)) = (s.running(), s.windowed()) else {
+            return None;
+        };
         let features = vec![
             s.len() as f64 / self.max_steps.max(1) as f64,
             r.mean,
@@ -104,13 +107,6 @@ pub fn checkpoints(
         })
         .collect()
 }
-
-const NAN4: topo::stream::Four = topo::stream::Four {
-    mean: f64::NAN,
-    median: f64::NAN,
-    std: f64::NAN,
-    iqr: f64::NAN,
-};
 
 impl MonitorModel {
     /// The score of unscaled checkpoint features.
