@@ -14,6 +14,8 @@ pub struct StepReader<R: BufRead> {
     strict: bool,
     line: usize,
     json: Option<bool>,
+    /// The first JSON line, read to choose the format and not yet parsed.
+    peeked: Option<String>,
     pending: Option<(u64, usize, [f64; 2])>,
     expected: u64,
     /// Messages about skipped lines (`line N: ...`), for the caller to show.
@@ -29,6 +31,7 @@ impl<R: BufRead> StepReader<R> {
             strict,
             line: 0,
             json: None,
+            peeked: None,
             pending: None,
             expected: 0,
             skipped: Vec::new(),
@@ -36,6 +39,9 @@ impl<R: BufRead> StepReader<R> {
     }
 
     fn read_line(&mut self) -> Result<Option<String>> {
+        if let Some(l) = self.peeked.take() {
+            return Ok(Some(l));
+        }
         let mut s = String::new();
         let n = self
             .input
@@ -91,7 +97,8 @@ impl<R: BufRead> StepReader<R> {
             }
             if l.starts_with('{') {
                 self.json = Some(true);
-                return self.parse_json(&l).map(Some);
+                self.peeked = Some(l);
+                continue;
             }
             if l.replace(' ', "") != "step,agent,x,y" {
                 return Err(Error::BadInput(format!(
@@ -114,17 +121,6 @@ impl<R: BufRead> StepReader<R> {
             match self.parse_json_line(&l) {
                 Ok(r) => return self.accept_json(r).map(Some),
                 Err(what) => self.malformed(what)?,
-            }
-        }
-    }
-
-    fn parse_json(&mut self, l: &str) -> Result<Vec<[f64; 2]>> {
-        match self.parse_json_line(l) {
-            Ok(r) => self.accept_json(r),
-            Err(what) => {
-                self.malformed(what)?;
-                self.next_json()?
-                    .ok_or_else(|| Error::BadInput(format!("{}: no valid step", self.name)))
             }
         }
     }
