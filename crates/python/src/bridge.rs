@@ -49,7 +49,7 @@ impl pipeline::Progress for Shared {
 }
 
 impl Shared {
-    fn report(&self, py: Python<'_>, callback: Option<&Bound<'_, PyAny>>) -> PyResult<()> {
+    fn report(&self, callback: Option<&Bound<'_, PyAny>>) -> PyResult<()> {
         let Some(cb) = callback else { return Ok(()) };
         let stage = self.stage.lock().map(|s| s.clone()).unwrap_or_default();
         let notes: Vec<String> = self
@@ -57,7 +57,6 @@ impl Shared {
             .lock()
             .map(|mut n| std::mem::take(&mut *n))
             .unwrap_or_default();
-        let _ = py;
         cb.call1((
             stage,
             self.done.load(Ordering::Relaxed),
@@ -78,18 +77,27 @@ pub fn run<T: Send>(
     work: impl FnOnce(&Shared) -> Result<T, PyErr> + Send,
 ) -> PyResult<T> {
     pipeline::limits::check_threads(threads).map_err(crate::errors::pipeline)?;
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(threads)
-        .build()
-        .map_err(|e| crate::errors::value(format!("starting the thread pool: {e}")))?;
+    // 0 = one per CPU: rayon's global pool, built once per process, not a pool per call.
+    let pool = match threads {
+        0 => None,
+        n => Some(
+            rayon::ThreadPoolBuilder::new()
+                .num_threads(n)
+                .build()
+                .map_err(|e| crate::errors::value(format!("starting the thread pool: {e}")))?,
+        ),
+    };
     let shared = Shared::default();
     let mut interrupt: Option<PyErr> = None;
     let result = std::thread::scope(|scope| {
         let shared = &shared;
         let handle = scope.spawn(move || {
-            let r = pool.install(|| {
-                std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| work(shared)))
-            });
+            let guarded =
+                || std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| work(shared)));
+            let r = match &pool {
+                Some(pool) => pool.install(guarded),
+                None => guarded(),
+            };
             shared.finished.store(true, Ordering::Release);
             r
         });
@@ -107,7 +115,7 @@ pub fn run<T: Send>(
                 if let Err(e) = py.check_signals() {
                     shared.cancel.store(true, Ordering::Relaxed);
                     interrupt = Some(e);
-                } else if let Err(e) = shared.report(py, callback) {
+                } else if let Err(e) = shared.report(callback) {
                     shared.cancel.store(true, Ordering::Relaxed);
                     interrupt = Some(e);
                 }
@@ -121,7 +129,7 @@ pub fn run<T: Send>(
     if let Some(e) = interrupt {
         return Err(e);
     }
-    let _ = shared.report(py, callback);
+    let _ = shared.report(callback);
     match result {
         Ok(Ok(r)) => r,
         Ok(Err(panic)) | Err(panic) => {

@@ -435,26 +435,16 @@ pub fn load_split<'py>(
     label: &str,
     features: &str,
 ) -> PyResult<Loaded<'py>> {
-    let label = match label {
-        "safe" => vocab::Outcome::Safe,
-        "efficient" => vocab::Outcome::Efficient,
-        "compliant" => vocab::Outcome::Compliant,
-        other => {
-            return Err(errors::value(format!(
-                "label {other:?}; expected \"safe\", \"efficient\" or \"compliant\""
-            )));
-        }
-    };
-    let features = match features {
-        "topological" => vocab::FeatureSet::Topological,
-        "topological-extended" => vocab::FeatureSet::TopologicalExtended,
-        "behavior" => vocab::FeatureSet::Behavior,
-        other => {
-            return Err(errors::value(format!(
-                "features {other:?}; expected \"topological\", \"topological-extended\" or \"behavior\""
-            )));
-        }
-    };
+    let label = vocab::Outcome::from_name(label).ok_or_else(|| {
+        errors::value(format!(
+            "label {label:?}; expected \"safe\", \"efficient\" or \"compliant\""
+        ))
+    })?;
+    let features = vocab::FeatureSet::from_name(features).ok_or_else(|| {
+        errors::value(format!(
+            "features {features:?}; expected \"topological\", \"topological-extended\" or \"behavior\""
+        ))
+    })?;
     let selection = pipeline::data::DataSelection {
         dataset,
         split_dir,

@@ -42,8 +42,8 @@ pub fn reproduce<'py>(
         split_seed,
         command: "toposafe.reproduce (Python)".into(),
     };
-    // The reproduction builds its own pool of `threads`; the bridge's pool only runs it.
-    let done = bridge::run(py, 1, callback.as_ref(), |p| {
+    // The reproduction builds its own pool of `threads`.
+    let done = bridge::run(py, 0, callback.as_ref(), |p| {
         run_reproduce(&opts, p).map_err(errors::report)
     })?;
     let d = PyDict::new(py);

@@ -71,7 +71,7 @@ pub fn simulate<'py>(
     let results = bridge::run(py, threads, callback.as_ref(), |p| {
         simulate_runs(cfg, sem, record_positions, p).map_err(errors::pipeline)
     })?;
-    let rows: Vec<_> = results.iter().map(|(r, _)| r.clone()).collect();
+    let (rows, positions): (Vec<_>, Vec<_>) = results.into_iter().unzip();
     let columns = runs_columns(&rows)
         .into_iter()
         .map(|(name, col)| {
@@ -84,8 +84,7 @@ pub fn simulate<'py>(
         .collect();
     let positions = if record_positions {
         let list = PyList::empty(py);
-        for (_, pos) in results {
-            let Some(pos) = pos else { continue };
+        for pos in positions.into_iter().flatten() {
             let (steps, agents) = (pos.steps(), pos.agents);
             let flat: Vec<f32> = pos.xy.into_iter().flatten().collect();
             list.append(PyArray1::from_vec(py, flat).reshape([steps, agents, 2])?)?;
