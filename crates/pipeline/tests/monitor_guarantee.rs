@@ -35,11 +35,35 @@ fn miss_rate_within_binomial_error_on_held_out_runs() {
         semantics: sem.to_string(),
     })
     .unwrap();
+    // The entropy monitor and both baselines (same threshold rule): every certified threshold
+    // keeps its miss rate within the binomial error.
     let evals = evaluate(&model, test, &[0.05, 0.1, 0.2]);
+    let names: Vec<&str> = evals.iter().map(|e| e.monitor.as_str()).collect();
+    assert_eq!(
+        names,
+        [
+            "entropy",
+            "entropy",
+            "entropy",
+            "min_distance",
+            "min_distance",
+            "min_distance",
+            "params",
+            "params",
+            "params"
+        ]
+    );
     for e in &evals {
-        println!("{e:?}");
-        assert!(e.miss_rate <= e.miss_bound, "{e:?}");
+        println!(
+            "{} eps {}: missed {}/{} (bound {:.3}), false alarms {}, guaranteed {}",
+            e.monitor, e.epsilon, e.missed, e.runs, e.miss_bound, e.false_alarm_runs, e.guaranteed
+        );
+        if e.guaranteed {
+            assert!(e.miss_rate <= e.miss_bound, "{e:?}");
+        }
     }
+    // The entropy monitor certifies all three epsilons here (the test is not vacuous).
+    assert!(evals[..3].iter().all(|e| e.guaranteed));
     // Useful, not only valid: at eps 0.2 some events are caught before they happen.
     assert!(evals[2].missed < evals[2].events, "{:?}", evals[2]);
 }

@@ -45,6 +45,12 @@ fn streamed_runs_score_as_the_offline_replay() {
         runs.push(MonitoredRun {
             seed,
             series,
+            min_distance: Vec::new(),
+            params: [
+                o.params.safety_margin as f64,
+                o.params.eta as f64,
+                o.params.tau as f64,
+            ],
             time_step: dt,
             event: events(&o, Outcome::Safe, dt, cfg.steps),
         });

@@ -22,6 +22,7 @@ mod figure;
 mod font;
 mod html;
 mod markdown;
+pub mod monitor_figures;
 mod output;
 pub mod paper;
 pub mod plots;

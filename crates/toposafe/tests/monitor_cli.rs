@@ -46,7 +46,7 @@ fn fit_then_eval_and_bad_input() {
         serde_json::from_str(&std::fs::read_to_string(model.join("model.json")).unwrap()).unwrap();
     assert_eq!(
         (json["format"].as_str(), json["version"].as_u64()),
-        (Some("toposafe-monitor"), Some(1))
+        (Some("toposafe-monitor"), Some(2))
     );
     assert_eq!(json["calib_seeds"], serde_json::json!([80, 160]));
     let n_calib = json["calibration"]["n_good"].as_u64().unwrap()
@@ -75,10 +75,32 @@ fn fit_then_eval_and_bad_input() {
     );
     let csv = std::fs::read_to_string(eval.join("eval.csv")).unwrap();
     let lines: Vec<&str> = csv.lines().collect();
-    assert!(lines[0].starts_with("epsilon,threshold,runs,events,missed,miss_rate,miss_bound,"));
-    assert_eq!(lines.len(), 3);
-    assert!(lines[1].starts_with("0.1,") && lines[2].starts_with("0.3,"));
-    assert!(lines[1].split(',').nth(2) == Some("60"));
+    assert!(lines[0].starts_with(
+        "monitor,epsilon,threshold,guaranteed,runs,events,missed,miss_rate,miss_bound,"
+    ));
+    // Ours and the two baselines, at both epsilons, on the same 60 runs.
+    let keys: Vec<String> = lines[1..]
+        .iter()
+        .map(|l| l.split(',').take(2).collect::<Vec<_>>().join(","))
+        .collect();
+    assert_eq!(
+        keys,
+        [
+            "entropy,0.1",
+            "entropy,0.3",
+            "min_distance,0.1",
+            "min_distance,0.3",
+            "params,0.1",
+            "params,0.3"
+        ]
+    );
+    assert!(lines[1..].iter().all(|l| l.split(',').nth(4) == Some("60")));
+    for f in ["tradeoff.png", "tradeoff.svg"] {
+        assert!(std::fs::metadata(eval.join(f)).unwrap().len() > 1000, "{f}");
+    }
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(eval.join("eval.json")).unwrap()).unwrap();
+    assert_eq!(json["evaluations"].as_array().unwrap().len(), 6);
 
     // Online: a recorded run's positions streamed through the model: one JSON line per checkpoint
     // (300 steps of 0.1 s, every 5 s: 6), plus one line at the first alarm if any.
@@ -172,7 +194,7 @@ fn fit_then_eval_and_bad_input() {
     let text = std::fs::read_to_string(model.join("model.json")).unwrap();
     std::fs::write(
         old.join("model.json"),
-        text.replacen("\"version\": 1", "\"version\": 0", 1),
+        text.replacen("\"version\": 2", "\"version\": 1", 1),
     )
     .unwrap();
     let out = toposafe(&[
@@ -184,7 +206,7 @@ fn fit_then_eval_and_bad_input() {
     ]);
     assert_bad_input(
         &out,
-        &["expected a toposafe-monitor model of version 1"],
+        &["version 1; expected a toposafe-monitor model of version 2"],
         &dir.join("e3"),
     );
     // Bad options, before any simulation.

@@ -6,13 +6,19 @@ use navsim::{ExperimentConfig, RunOutcome, Semantics};
 use vocab::Outcome;
 
 /// One run as the monitor sees it: its entropy series (nats, one value per recorded step), the
-/// time step (s), and its event time (s) for the label, None when the run has no event.
+/// time step (s), and its event time (s) for the label, None when the run has no event; for the
+/// baselines also its per-step minimum pairwise distance and its behaviour parameters.
 #[derive(Debug, Clone, PartialEq)]
 pub struct MonitoredRun {
     /// The run's seed.
     pub seed: u32,
-    /// Per-step persistent entropy (nats).
+    /// Per-step persistent entropy (nats); value k is the state after k + 1 updates.
     pub series: Vec<f64>,
+    /// Per-step minimum distance (m) between two agents' centres, aligned with `series` (empty
+    /// when not recorded: the distance baseline then cannot be fitted or evaluated).
+    pub min_distance: Vec<f64>,
+    /// The run's sampled behaviour parameters (σ m, η s, τ s).
+    pub params: [f64; 3],
     /// Seconds per step.
     pub time_step: f64,
     /// When the event happened (s from the start), None for a good run.
@@ -81,12 +87,43 @@ pub fn simulate_monitored(
     progress: &dyn Progress,
 ) -> Result<Vec<MonitoredRun>> {
     crate::in_memory::per_seed(seeds, progress, |seed| {
-        let (o, series, _) = crate::runs::simulate_series(cfg, seed, sem, false)?;
+        let (o, series, pos) = crate::runs::simulate_series(cfg, seed, sem, true)?;
+        let min_distance = pos
+            .map(|p| {
+                (0..p.steps())
+                    .map(|k| min_pair_distance(p.step(k)))
+                    .collect()
+            })
+            .unwrap_or_default();
+        let sp = &o.params;
         Ok(MonitoredRun {
             seed,
             series,
+            min_distance,
+            params: [sp.safety_margin as f64, sp.eta as f64, sp.tau as f64],
             time_step: cfg.time_step as f64,
             event: events(&o, label, cfg.time_step as f64, cfg.steps),
         })
     })
+}
+
+/// The minimum distance (m) between two of `points` (f32 positions, computed in f64); +inf for
+/// fewer than two points.
+///
+/// ```
+/// // A 3-4-5 triangle and a far point: the closest pair is 3 m apart (hand calculation).
+/// let d = pipeline::monitor::min_pair_distance(&[[0.0, 0.0], [3.0, 0.0], [3.0, 4.0], [40.0, 0.0]]);
+/// assert_eq!(d, 3.0);
+/// assert_eq!(pipeline::monitor::min_pair_distance(&[[1.0, 1.0]]), f64::INFINITY);
+/// ```
+pub fn min_pair_distance(points: &[[f32; 2]]) -> f64 {
+    let mut best = f64::INFINITY;
+    for (i, a) in points.iter().enumerate() {
+        for b in &points[i + 1..] {
+            let dx = a[0] as f64 - b[0] as f64;
+            let dy = a[1] as f64 - b[1] as f64;
+            best = best.min(dx * dx + dy * dy);
+        }
+    }
+    best.sqrt()
 }

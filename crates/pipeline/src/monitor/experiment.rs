@@ -3,7 +3,8 @@
 use super::data::simulate_monitored;
 use super::fit::{FitRequest, fit};
 use super::model::MonitorModel;
-use super::stream::{Evaluation, evaluate};
+use super::scored::Evaluation;
+use super::stream::evaluate;
 use crate::error::{Error, Result};
 use crate::progress::Progress;
 use crate::runs::{ConfigSource, Overrides, load_experiment};

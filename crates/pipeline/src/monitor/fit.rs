@@ -1,8 +1,10 @@
 //! Fitting a monitor: the SVM on the training runs' checkpoints before their events, then the
 //! calibration runs' extreme scores.
 
+use super::baselines::Baselines;
 use super::data::MonitoredRun;
 use super::model::{CHECKPOINT_FEATURES, Calibration, MODEL_FORMAT, MODEL_VERSION, MonitorModel};
+use super::scored::Scored;
 use super::stream::{checkpoints, replay};
 use crate::error::{Error, Result};
 
@@ -33,9 +35,9 @@ pub struct FitRequest<'a> {
     pub semantics: String,
 }
 
-/// Fits and calibrates a monitor. The SVM: RBF on z-scored features, gamma = 1 / (number of
-/// features) (scikit-learn's "scale" on standardised data), C = 1, the bad class weighted by
-/// good / bad training rows (balanced).
+/// Fits and calibrates a monitor (an RBF-SVM on the z-scored training checkpoints before each
+/// run's event, the threshold's extremes from the calibration runs) and its two baselines
+/// ([`Baselines::fit`]).
 pub fn fit(req: &FitRequest) -> Result<MonitorModel> {
     check_options(req.epsilon, req.delta, req.every_s, req.window_steps)?;
     let Some(dt) = req.train.first().map(|r| r.time_step) else {
@@ -75,32 +77,8 @@ pub fn fit(req: &FitRequest) -> Result<MonitorModel> {
             req.label.name()
         )));
     }
-    let nf = CHECKPOINT_FEATURES.len();
-    let scale: Vec<(f64, f64)> = (0..nf)
-        .map(|j| {
-            let col: Vec<f64> = x.iter().map(|r| r[j]).collect();
-            let (mean, sd) = vocab::numpy::mean_std(&col);
-            (mean, if sd > 0.0 { sd } else { 1.0 })
-        })
-        .collect();
-    let z: Vec<Vec<f64>> = x
-        .iter()
-        .map(|r| {
-            r.iter()
-                .zip(&scale)
-                .map(|(&v, &(m, s))| (v - m) / s)
-                .collect()
-        })
-        .collect();
-    let params = safety::SvmParams::Plain {
-        c: 1.0,
-        gamma: 1.0 / nf as f64,
-        weight_pos: 1.0,
-        weight_neg: n_pos as f64 / n_neg as f64,
-    };
     let names: Vec<String> = CHECKPOINT_FEATURES.iter().map(|s| s.to_string()).collect();
-    let svm = safety::fit_svm(&z, &y, &names, &params, &safety::SolverOptions::default())
-        .map_err(Error::bad_input)?;
+    let (scale, svm) = fit_scaled_svm(&x, &y, &names)?;
     let mut model = MonitorModel {
         format: MODEL_FORMAT.into(),
         version: MODEL_VERSION,
@@ -112,10 +90,8 @@ pub fn fit(req: &FitRequest) -> Result<MonitorModel> {
         features: names,
         scale,
         svm,
-        calibration: Calibration {
-            n_good: 0,
-            bad_extremes: Vec::new(),
-        },
+        calibration: Calibration::default(),
+        baselines: Baselines::default(),
         epsilon: req.epsilon,
         delta: req.delta,
         experiment_yaml: req.experiment_yaml.clone(),
@@ -124,14 +100,55 @@ pub fn fit(req: &FitRequest) -> Result<MonitorModel> {
         calib_seeds: seed_range(req.calib),
     };
     use rayon::prelude::*;
-    let replays: Vec<_> = req.calib.par_iter().map(|r| replay(&model, r)).collect();
-    for r in replays {
-        match r.event {
-            None => model.calibration.n_good += 1,
-            Some(_) => model.calibration.bad_extremes.push(r.extreme_before_event),
-        }
-    }
+    let scored: Vec<Scored> = req
+        .calib
+        .par_iter()
+        .map(|r| Scored::of_replay(&replay(&model, r), r))
+        .collect();
+    model.calibration = Calibration::of(&scored);
+    model.baselines = Baselines::fit(req.train, req.calib)?;
     Ok(model)
+}
+
+/// An RBF-SVM on z-scored rows: the per-column (mean, sd) of `x` (sd 1 for a constant column)
+/// and the model, gamma = 1 / columns (scikit-learn's "scale" on standardised data), C = 1, the
+/// bad class (-1) weighted by good / bad rows (balanced). `y` holds +1 (good) and -1 (bad), both
+/// present.
+pub(super) fn fit_scaled_svm(
+    x: &[Vec<f64>],
+    y: &[i8],
+    names: &[String],
+) -> Result<(Vec<(f64, f64)>, safety::KernelModel)> {
+    let nf = names.len();
+    let (n_pos, n_neg) = (
+        y.iter().filter(|&&v| v > 0).count(),
+        y.iter().filter(|&&v| v < 0).count(),
+    );
+    let scale: Vec<(f64, f64)> = (0..nf)
+        .map(|j| {
+            let col: Vec<f64> = x.iter().map(|r| r[j]).collect();
+            let (mean, sd) = vocab::numpy::mean_std(&col);
+            (mean, if sd > 0.0 { sd } else { 1.0 })
+        })
+        .collect();
+    let z: Vec<Vec<f64>> = x.iter().map(|r| z_score(r, &scale)).collect();
+    let params = safety::SvmParams::Plain {
+        c: 1.0,
+        gamma: 1.0 / nf as f64,
+        weight_pos: 1.0,
+        weight_neg: n_pos as f64 / n_neg.max(1) as f64,
+    };
+    let svm = safety::fit_svm(&z, y, names, &params, &safety::SolverOptions::default())
+        .map_err(Error::bad_input)?;
+    Ok((scale, svm))
+}
+
+/// `(x - mean) / sd` per column.
+pub(super) fn z_score(x: &[f64], scale: &[(f64, f64)]) -> Vec<f64> {
+    x.iter()
+        .zip(scale)
+        .map(|(&v, &(m, s))| (v - m) / s)
+        .collect()
 }
 
 /// The options' ranges: 0 < epsilon, delta < 1, every > 0 s, window >= 1 step.

@@ -21,15 +21,18 @@
 //! one set gave a 9.7 % miss rate on itself and 14 % on fresh runs at eps 0.1.) With too few
 //! calibration runs for eps the threshold is +inf: every run alarms at its first checkpoint.
 
+mod baselines;
 mod data;
 mod experiment;
 mod fit;
 mod input;
 pub mod model;
 mod online;
+mod scored;
 mod stream;
 
-pub use data::{MonitoredRun, events, simulate_monitored};
+pub use baselines::{Baselines, DistanceBaseline, PARAM_FEATURES, ParamsBaseline, distance_scored};
+pub use data::{MonitoredRun, events, min_pair_distance, simulate_monitored};
 pub use experiment::{ExperimentFit, evaluate_experiment, fit_experiment};
 pub use fit::{FitRequest, fit};
 pub use input::StepReader;
@@ -37,6 +40,5 @@ pub use model::{
     CHECKPOINT_FEATURES, Calibration, MODEL_FORMAT, MODEL_VERSION, MonitorModel, Threshold,
 };
 pub use online::{Online, OnlineRecord};
-pub use stream::{
-    Checkpoint, CheckpointClock, Evaluation, RunReplay, checkpoints, evaluate, replay,
-};
+pub use scored::{Evaluation, Scored, evaluate_scored, evaluations_csv};
+pub use stream::{Checkpoint, CheckpointClock, RunReplay, checkpoints, evaluate, replay};

@@ -1,5 +1,6 @@
-//! The monitor's model directory format: `model.json`, versioned, holding the scaler, the SVM and
-//! the calibration runs' extreme scores (so an evaluation can sweep epsilon without refitting).
+//! The monitor's model directory format: `model.json`, versioned, holding the scaler, the SVM,
+//! the calibration runs' extreme scores (so an evaluation can sweep epsilon without refitting)
+//! and the two baselines. Version 1 had no baselines; version 2 reads only version 2.
 
 use crate::error::{Error, Result};
 use safety::KernelModel;
@@ -9,7 +10,7 @@ use std::path::Path;
 /// `format` of a monitor model.
 pub const MODEL_FORMAT: &str = "toposafe-monitor";
 /// `version` this build reads and writes.
-pub const MODEL_VERSION: u32 = 1;
+pub const MODEL_VERSION: u32 = 2;
 
 /// The features of a checkpoint, in the model's column order (times in s, entropies in nats).
 pub const CHECKPOINT_FEATURES: [&str; 9] = [
@@ -27,7 +28,7 @@ pub const CHECKPOINT_FEATURES: [&str; 9] = [
 /// The calibration runs' extreme scores: for each run with an event, the minimum score over its
 /// checkpoints before the event (None: its event came before the first checkpoint, a miss
 /// whatever the threshold); runs without event cannot be missed and are only counted.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
 pub struct Calibration {
     /// Calibration runs with no event.
     pub n_good: usize,
@@ -129,6 +130,8 @@ pub struct MonitorModel {
     pub svm: KernelModel,
     /// The calibration runs' extreme scores.
     pub calibration: Calibration,
+    /// The baselines fitted on the same runs (version 2).
+    pub baselines: super::baselines::Baselines,
     /// The epsilon the model was fitted for (an evaluation may sweep others).
     pub epsilon: f64,
     /// Confidence parameter of the threshold: the miss guarantee holds with probability

@@ -74,6 +74,12 @@ impl<'a> Online<'a> {
         })
     }
 
+    /// The alarm threshold in use; [`Threshold::Always`] means the model's calibration could not
+    /// certify the epsilon (every checkpoint alarms, no miss guarantee).
+    pub fn threshold(&self) -> Threshold {
+        self.threshold
+    }
+
     /// Steps seen so far (the next step's expected number).
     pub fn steps(&self) -> usize {
         self.clock.steps()

@@ -2,8 +2,10 @@
 //! statistics an online monitor keeps ([`topo::stream::SeriesStream`]), and evaluating a model
 //! on runs at a sweep of epsilons.
 
+use super::baselines::distance_scored;
 use super::data::MonitoredRun;
 use super::model::{MonitorModel, Threshold};
+use super::scored::{Evaluation, Scored, evaluate_scored};
 use safety::ScoreModel;
 use topo::stream::SeriesStream;
 
@@ -167,96 +169,36 @@ impl RunReplay {
     }
 }
 
-/// The monitor's record on a set of runs at one epsilon.
-#[derive(Debug, Clone, PartialEq, serde::Serialize)]
-pub struct Evaluation {
-    /// The target miss rate.
-    pub epsilon: f64,
-    /// The threshold used ("never", "always" or the value).
-    pub threshold: String,
-    /// Runs evaluated.
-    pub runs: usize,
-    /// Runs with an event.
-    pub events: usize,
-    /// Runs with an event and no alarm strictly before it.
-    pub missed: usize,
-    /// missed / runs: what epsilon bounds.
-    pub miss_rate: f64,
-    /// The binomial bound the miss rate may reach by chance: eps + 2.33 sqrt(eps (1 - eps) / n).
-    pub miss_bound: f64,
-    /// Runs without event that alarmed.
-    pub false_alarm_runs: usize,
-    /// false_alarm_runs / runs without event (0 when there is none).
-    pub false_alarm_rate: f64,
-    /// False alarms per hour of simulated time of the runs without event.
-    pub false_alarms_per_hour: f64,
-    /// Median time (s) from the first alarm to the event, over detected events (None if none).
-    pub median_lead_s: Option<f64>,
-    /// 10th percentile of the lead time (s).
-    pub p10_lead_s: Option<f64>,
-}
-
-/// Evaluates `model` on `runs` (replayed once) at each epsilon, thresholds from the model's own
-/// calibration.
+/// Evaluates `model` and its baselines on `runs` at each epsilon, each with thresholds from its
+/// own calibration: the entropy monitor's rows first, then `min_distance`, then `params` (a
+/// baseline the model does not hold is left out).
 pub fn evaluate(model: &MonitorModel, runs: &[MonitoredRun], epsilons: &[f64]) -> Vec<Evaluation> {
     use rayon::prelude::*;
-    let replays: Vec<RunReplay> = runs.par_iter().map(|r| replay(model, r)).collect();
-    epsilons
-        .iter()
-        .map(|&eps| {
-            let th = model.calibration.threshold(eps, model.delta);
-            let mut leads = Vec::new();
-            let (mut events, mut missed, mut false_alarms, mut good, mut good_hours) =
-                (0, 0, 0, 0, 0.0);
-            for (r, run) in replays.iter().zip(runs) {
-                let alarm = r.first_alarm(th);
-                match r.event {
-                    Some(t) => {
-                        events += 1;
-                        match alarm.filter(|&a| a < t) {
-                            Some(a) => leads.push(t - a),
-                            None => missed += 1,
-                        }
-                    }
-                    None => {
-                        good += 1;
-                        good_hours += run.series.len() as f64 * run.time_step / 3600.0;
-                        if alarm.is_some() {
-                            false_alarms += 1;
-                        }
-                    }
-                }
-            }
-            leads.sort_by(f64::total_cmp);
-            let n = runs.len().max(1) as f64;
-            Evaluation {
-                epsilon: eps,
-                threshold: match th {
-                    Threshold::Never => "never".into(),
-                    Threshold::Always => "always".into(),
-                    Threshold::At(v) => format!("{v}"),
-                },
-                runs: runs.len(),
-                events,
-                missed,
-                miss_rate: missed as f64 / n,
-                miss_bound: eps + 2.33 * (eps * (1.0 - eps) / n).sqrt(),
-                false_alarm_runs: false_alarms,
-                false_alarm_rate: if good == 0 {
-                    0.0
-                } else {
-                    false_alarms as f64 / good as f64
-                },
-                false_alarms_per_hour: if good_hours > 0.0 {
-                    false_alarms as f64 / good_hours
-                } else {
-                    0.0
-                },
-                median_lead_s: (!leads.is_empty())
-                    .then(|| vocab::numpy::percentile_sorted(&leads, 50.0)),
-                p10_lead_s: (!leads.is_empty())
-                    .then(|| vocab::numpy::percentile_sorted(&leads, 10.0)),
-            }
-        })
-        .collect()
+    let ours: Vec<Scored> = runs
+        .par_iter()
+        .map(|r| Scored::of_replay(&replay(model, r), r))
+        .collect();
+    let mut out = evaluate_scored("entropy", &model.calibration, model.delta, &ours, epsilons);
+    drop(ours);
+    if let Some(b) = &model.baselines.min_distance {
+        let scored: Vec<Scored> = runs.par_iter().map(distance_scored).collect();
+        out.extend(evaluate_scored(
+            "min_distance",
+            &b.calibration,
+            model.delta,
+            &scored,
+            epsilons,
+        ));
+    }
+    if let Some(b) = &model.baselines.params {
+        let scored: Vec<Scored> = runs.iter().map(|r| b.scored(r)).collect();
+        out.extend(evaluate_scored(
+            "params",
+            &b.calibration,
+            model.delta,
+            &scored,
+            epsilons,
+        ));
+    }
+    out
 }

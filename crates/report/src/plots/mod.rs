@@ -4,6 +4,7 @@
 mod barcode;
 pub mod contour;
 pub mod kde;
+mod monitor;
 mod pairplot;
 mod rates;
 mod regions;
@@ -11,6 +12,7 @@ mod series;
 mod style;
 
 pub use barcode::cloud_barcode;
+pub use monitor::{Labelled, lead_time_histogram, miss_vs_false_alarms};
 pub use pairplot::{PairPlot, pair_plot};
 pub use rates::{BinRate, Outcome, binned_rates, rates_vs_params};
 pub use regions::{Boundary, Rect, RegionPlane, region_plane};

@@ -7,7 +7,9 @@ use super::args::LabelArg;
 use crate::progress::StageBars;
 use anyhow::Result;
 use clap::Subcommand;
-use pipeline::monitor::{ExperimentFit, MonitorModel, evaluate_experiment, fit_experiment};
+use pipeline::monitor::{
+    ExperimentFit, MonitorModel, evaluate_experiment, evaluations_csv, fit_experiment,
+};
 use pipeline::outdir::write_result;
 use pipeline::runs::{ConfigSource, Preset};
 use std::path::PathBuf;
@@ -80,6 +82,10 @@ pub struct FitArgs {
     /// Maximal steps per run (overrides the config's).
     #[arg(long)]
     steps: Option<u32>,
+    /// navground semantics of the simulated runs: navground-0.2 (default) or navground-0.7 (to
+    /// monitor runs of navground 0.7, e.g. with the Python probe `toposafe.navground.Monitor`).
+    #[arg(long)]
+    semantics: Option<pipeline::Semantics>,
     #[command(flatten)]
     output: Output,
 }
@@ -112,7 +118,7 @@ pub struct EvalArgs {
     #[arg(long)]
     run_index: Option<u32>,
     /// Epsilons to evaluate (comma-separated).
-    #[arg(long, value_delimiter = ',', default_value = "0.05,0.1,0.2")]
+    #[arg(long, value_delimiter = ',', default_value = "0.02,0.05,0.1,0.2,0.3")]
     epsilon: Vec<f64>,
     #[command(flatten)]
     output: Output,
@@ -142,7 +148,7 @@ fn fit(a: FitArgs) -> Result<()> {
     let opts = ExperimentFit {
         source,
         steps: a.steps,
-        semantics: None,
+        semantics: a.semantics,
         label: a.label.into(),
         train: a.train,
         calib: a.calib,
@@ -176,43 +182,43 @@ fn eval(a: EvalArgs) -> Result<()> {
     let run_index = a.run_index.unwrap_or(model.calib_seeds.1);
     let pool = pool(a.output.threads)?;
     let bars = StageBars::new();
+    let what = match model.label.as_str() {
+        "safe" => "collision",
+        "efficient" => "deadlock",
+        _ => "collision or deadlock",
+    };
     write_result(
         &a.output.out,
         a.output.force,
-        &["eval.json", "eval.csv"],
+        &[
+            "eval.json",
+            "eval.csv",
+            "lead_time.png",
+            "lead_time.svg",
+            "tradeoff.png",
+            "tradeoff.svg",
+        ],
         || {
             let evals =
                 pool.install(|| evaluate_experiment(&model, a.runs, run_index, &a.epsilon, &bars))?;
-            let mut csv = String::from(
-                "epsilon,threshold,runs,events,missed,miss_rate,miss_bound,false_alarm_runs,false_alarm_rate,false_alarms_per_hour,median_lead_s,p10_lead_s\n",
-            );
             for e in &evals {
-                let opt = |v: Option<f64>| v.map(|x| x.to_string()).unwrap_or_default();
-                csv.push_str(&format!(
-                    "{},{},{},{},{},{},{},{},{},{},{},{}\n",
-                    e.epsilon,
-                    e.threshold,
-                    e.runs,
-                    e.events,
-                    e.missed,
-                    e.miss_rate,
-                    e.miss_bound,
-                    e.false_alarm_runs,
-                    e.false_alarm_rate,
-                    e.false_alarms_per_hour,
-                    opt(e.median_lead_s),
-                    opt(e.p10_lead_s)
-                ));
                 eprintln!(
-                    "epsilon {}: missed {}/{} runs ({:.3}, bound {:.3}), false alarms {}/{} good runs, median lead {} s",
+                    "{:>12} epsilon {}: missed {}/{} runs ({:.3}, {}), false alarms {}/{} good runs, median lead {} s",
+                    e.monitor,
                     e.epsilon,
                     e.missed,
                     e.runs,
                     e.miss_rate,
-                    e.miss_bound,
+                    if e.guaranteed {
+                        format!("bound {:.3}", e.miss_bound)
+                    } else {
+                        "NO GUARANTEE: too few calibration runs or too many early events for this epsilon".into()
+                    },
                     e.false_alarm_runs,
                     e.runs - e.events,
-                    opt(e.median_lead_s)
+                    e.median_lead_s
+                        .map(|v| format!("{v:.1}"))
+                        .unwrap_or("-".into())
                 );
             }
             let mut json = serde_json::to_string_pretty(&serde_json::json!({
@@ -222,10 +228,21 @@ fn eval(a: EvalArgs) -> Result<()> {
                 "evaluations": evals,
             }))?;
             json.push('\n');
-            Ok(vec![
+            let mut files = vec![
                 ("eval.json", json.into_bytes()),
-                ("eval.csv", csv.into_bytes()),
-            ])
+                ("eval.csv", evaluations_csv(&evals).into_bytes()),
+            ];
+            let figs = report::monitor_figures::evaluation_figures(&evals, what, model.epsilon)
+                .map_err(|e| pipeline::Error::Internal(format!("drawing the figures: {e}")))?;
+            for f in figs {
+                let (png, svg): (&'static str, &'static str) = match f.id.as_str() {
+                    "lead_time" => ("lead_time.png", "lead_time.svg"),
+                    _ => ("tradeoff.png", "tradeoff.svg"),
+                };
+                files.push((png, f.png));
+                files.push((svg, f.svg.into_bytes()));
+            }
+            Ok(files)
         },
     )?;
     eprintln!("evaluation: {}", a.output.out.join("eval.csv").display());
@@ -236,6 +253,12 @@ fn run_online(a: RunArgs) -> Result<()> {
     use std::io::{BufRead, Write};
     let model = MonitorModel::load(&a.model)?;
     let mut online = pipeline::monitor::Online::new(&model, a.epsilon)?;
+    if online.threshold() == pipeline::monitor::Threshold::Always {
+        eprintln!(
+            "warning: the model's calibration cannot certify epsilon {} (too few calibration runs, or too many events before the first checkpoint): every checkpoint alarms and the miss rate is not bounded",
+            a.epsilon.unwrap_or(model.epsilon)
+        );
+    }
     let (input, name): (Box<dyn BufRead>, String) = if a.input.as_os_str() == "-" {
         (Box::new(std::io::stdin().lock()), "<stdin>".into())
     } else {
