@@ -7,6 +7,7 @@ mod arrays;
 mod bridge;
 mod errors;
 mod estimators;
+mod monitor;
 mod reproduce;
 mod simulate;
 
@@ -23,6 +24,9 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(estimators::load_split, m)?)?;
     m.add_function(wrap_pyfunction!(estimators::confusion, m)?)?;
     m.add_function(wrap_pyfunction!(reproduce::reproduce, m)?)?;
+    m.add_function(wrap_pyfunction!(monitor::fit_monitor, m)?)?;
+    m.add_class::<monitor::MonitorModel>()?;
+    m.add_class::<monitor::Online>()?;
     m.add_class::<estimators::KernelModel>()?;
     m.add_class::<estimators::Rule>()?;
     m.add_class::<estimators::SkopeModel>()?;

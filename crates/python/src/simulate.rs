@@ -11,7 +11,7 @@ use pyo3::types::PyList;
 
 /// The config source of the package's (kind, value): `"path"`, `"yaml"` (a YAML or JSON string,
 /// named `name`) or `"preset"`.
-fn source(kind: &str, value: &str, name: &str) -> PyResult<ConfigSource> {
+pub(crate) fn source(kind: &str, value: &str, name: &str) -> PyResult<ConfigSource> {
     Ok(match kind {
         "path" => ConfigSource::File(value.into()),
         "yaml" => ConfigSource::Text {

@@ -148,6 +148,23 @@ pub struct MonitorModel {
 }
 
 impl MonitorModel {
+    /// `model.json`'s text (pretty JSON, a final newline).
+    pub fn to_json(&self) -> Result<String> {
+        let mut json = serde_json::to_string_pretty(self)
+            .map_err(|e| Error::Internal(format!("writing the model: {e}")))?;
+        json.push('\n');
+        Ok(json)
+    }
+
+    /// Writes `dir/model.json` (refused if `dir` holds other files unless `force`, replaced only
+    /// once complete: [`crate::outdir::write_result`]).
+    pub fn save(&self, dir: &Path, force: bool) -> Result<()> {
+        let json = self.to_json()?;
+        crate::outdir::write_result(dir, force, &["model.json"], || {
+            Ok(vec![("model.json", json.into_bytes())])
+        })
+    }
+
     /// Reads `dir/model.json`, refusing another format, version or feature list.
     pub fn load(dir: &Path) -> Result<MonitorModel> {
         let path = dir.join("model.json");

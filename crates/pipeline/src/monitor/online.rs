@@ -6,6 +6,7 @@
 use super::model::{MonitorModel, Threshold};
 use super::stream::{Checkpoint, CheckpointClock};
 use crate::error::{Error, Result};
+use std::borrow::Borrow;
 
 /// What one streamed step produced: a checkpoint (with its score and whether it alarms), and
 /// whether this is the first alarm of the run.
@@ -44,9 +45,12 @@ pub struct OnlineRecord {
 /// assert_eq!(records.len(), 8);
 /// assert_eq!(records[0].checkpoint.steps, 50);
 /// ```
+///
+/// `M` is how the monitor holds its model: `&MonitorModel` (a borrow, as above) or an owned
+/// handle such as `Arc<MonitorModel>` (the Python package's).
 #[derive(Debug, Clone)]
-pub struct Online<'a> {
-    model: &'a MonitorModel,
+pub struct Online<M: Borrow<MonitorModel>> {
+    model: M,
     threshold: Threshold,
     clock: CheckpointClock,
     entropy: topo::EntropyWorkspace,
@@ -54,20 +58,18 @@ pub struct Online<'a> {
     alarmed: bool,
 }
 
-impl<'a> Online<'a> {
+impl<M: Borrow<MonitorModel>> Online<M> {
     /// A monitor of `model` with its threshold for `epsilon` (the model's own when None).
-    pub fn new(model: &'a MonitorModel, epsilon: Option<f64>) -> Result<Self> {
-        let eps = epsilon.unwrap_or(model.epsilon);
+    pub fn new(model: M, epsilon: Option<f64>) -> Result<Self> {
+        let m = model.borrow();
+        let eps = epsilon.unwrap_or(m.epsilon);
         crate::data::check_open_unit("epsilon", eps)?;
+        let threshold = m.calibration.threshold(eps, m.delta);
+        let clock = CheckpointClock::new(m.time_step, m.every_s, m.window_steps, m.max_steps);
         Ok(Online {
             model,
-            threshold: model.calibration.threshold(eps, model.delta),
-            clock: CheckpointClock::new(
-                model.time_step,
-                model.every_s,
-                model.window_steps,
-                model.max_steps,
-            ),
+            threshold,
+            clock,
             entropy: topo::EntropyWorkspace::new(),
             agents: None,
             alarmed: false,
@@ -117,7 +119,7 @@ impl<'a> Online<'a> {
         let Some(mut c) = self.clock.push(pe) else {
             return Ok(None);
         };
-        let score = self.model.score(&c.features);
+        let score = self.model.borrow().score(&c.features);
         c.score = Some(score);
         let alarm = self.threshold.alarms(score);
         let first_alarm = alarm && !self.alarmed;

@@ -3,7 +3,8 @@
 The Python face of the toposafe Rust toolkit (Toscano-Duran et al., XAI 2025): simulate navground
 experiments (Cross scenario, HL behaviour), compute H0 persistent-entropy features, learn safety
 regions with controlled error (RBF-SVM, probabilistic scaling, conformal prediction) and explain
-them with SkopeRules and Anchors; every function runs the same code as the `toposafe` CLI.
+them with SkopeRules and Anchors, and warn online with a calibrated monitor
+(`fit_monitor`, `MonitorModel`, `toposafe.navground.Monitor`); every function runs the same code as the `toposafe` CLI.
 
 Conventions: +1 = the good outcome (safe / efficient / compliant); lengths in m, times in s,
 entropies in nats. Long calls release the GIL, show a tqdm bar when tqdm is installed and stop
@@ -13,6 +14,7 @@ wrong dtype) with the CLI's one-line message.
 
 from . import _native
 from ._features import Features, entropy, features
+from ._monitor import MonitorModel, OnlineMonitor, fit_monitor
 from ._regions import AdjustableSVM, Part, SafetyRegion, Split, load_split
 from ._reproduce import Results, reproduce
 from ._rules import Anchor, AnchorsExplainer, Rule, SkopeRules
@@ -27,6 +29,8 @@ __all__ = [
     "Anchor",
     "AnchorsExplainer",
     "Features",
+    "MonitorModel",
+    "OnlineMonitor",
     "Part",
     "Results",
     "Rule",
@@ -35,6 +39,7 @@ __all__ = [
     "Split",
     "entropy",
     "features",
+    "fit_monitor",
     "load_split",
     "reproduce",
     "simulate",

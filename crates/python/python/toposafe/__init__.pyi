@@ -156,3 +156,42 @@ def reproduce(out: Union[str, os.PathLike[str]], runs: Optional[int] = ...,
               from_published: Union[None, bool, str, os.PathLike[str]] = ..., compat: Compat = ...,
               force: bool = ..., threads: Optional[int] = ..., split_seed: int = ...,
               progress: bool = ...) -> Results: ...
+
+Label = Literal["safe", "efficient", "compliant"]
+
+class MonitorModel:
+    label: str
+    every_s: float
+    window_steps: int
+    time_step: float
+    max_steps: int
+    epsilon: float
+    delta: float
+    semantics: str
+    features: List[str]
+    train_seeds: Tuple[int, int]
+    calib_seeds: Tuple[int, int]
+    baselines: List[str]
+    @classmethod
+    def load(cls, path: Union[str, os.PathLike[str]]) -> "MonitorModel": ...
+    def save(self, path: Union[str, os.PathLike[str]], force: bool = ...) -> None: ...
+    def threshold(self, epsilon: Optional[float] = ...) -> float: ...
+    def score(self, features: Sequence[float]) -> float: ...
+    def evaluate(self, runs: int = ..., run_index: Optional[int] = ...,
+                 epsilons: Sequence[float] = ..., threads: int = ...,
+                 progress: bool = ...) -> pd.DataFrame: ...
+    def online(self, epsilon: Optional[float] = ...) -> "OnlineMonitor": ...
+
+class OnlineMonitor:
+    model: MonitorModel
+    @property
+    def steps(self) -> int: ...
+    @property
+    def threshold(self) -> float: ...
+    def push(self, positions: ArrayLike) -> Optional[Dict[str, Any]]: ...
+
+def fit_monitor(config: Union[None, str, os.PathLike[str], Dict[str, Any]] = ...,
+                label: Label = ..., train: int = ..., calib: int = ..., every: float = ...,
+                window: int = ..., epsilon: float = ..., delta: float = ...,
+                steps: Optional[int] = ..., semantics: Optional[str] = ..., threads: int = ...,
+                progress: bool = ...) -> MonitorModel: ...

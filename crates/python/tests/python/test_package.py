@@ -10,7 +10,7 @@ import pytest
 
 import toposafe
 
-MODULES = ["_features", "_simulate", "_regions", "_rules", "_reproduce", "_checks", "_progress"]
+MODULES = ["_features", "_monitor", "_simulate", "_regions", "_rules", "_reproduce", "_checks", "_progress"]
 
 
 @pytest.mark.parametrize("name", MODULES)

@@ -169,9 +169,7 @@ fn fit(a: FitArgs) -> Result<()> {
             model.calibration.bad_extremes.len(),
             model.epsilon
         );
-        let mut json = serde_json::to_string_pretty(&model)?;
-        json.push('\n');
-        Ok(vec![("model.json", json.into_bytes())])
+        Ok(vec![("model.json", model.to_json()?.into_bytes())])
     })?;
     eprintln!("model: {}", a.output.out.join("model.json").display());
     Ok(())
