@@ -14,6 +14,15 @@ use std::path::Path;
 /// let path = dir.path().join("a/b.txt");
 /// pipeline::output::write_atomic(&path, b"hello").unwrap();
 /// assert_eq!(std::fs::read(&path).unwrap(), b"hello");
+/// // An ordinary file's permissions (0666 less the umask), not a temporary file's 0600.
+/// #[cfg(unix)]
+/// {
+///     use std::os::unix::fs::PermissionsExt;
+///     let plain = dir.path().join("plain.txt");
+///     std::fs::write(&plain, b"x").unwrap();
+///     let mode = |p: &std::path::Path| std::fs::metadata(p).unwrap().permissions().mode() & 0o777;
+///     assert_eq!(mode(&path), mode(&plain));
+/// }
 /// ```
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
     write_atomic_with(path, |w| {
@@ -62,8 +71,14 @@ where
         .file_name()
         .map(|n| n.to_string_lossy().into_owned())
         .unwrap_or_default();
-    let tmp = tempfile::Builder::new()
-        .prefix(&format!(".{name}.tmp-"))
+    let prefix = format!(".{name}.tmp-");
+    let mut builder = tempfile::Builder::new();
+    builder.prefix(&prefix);
+    // tempfile creates 0600 files; a result is an ordinary file: 0666 less the umask, as
+    // `fs::write` would make it (0644 under the usual umask 022).
+    #[cfg(unix)]
+    builder.permissions(std::os::unix::fs::PermissionsExt::from_mode(0o666));
+    let tmp = builder
         .tempfile_in(parent)
         .with_context(|| format!("creating a temporary file in {}", parent.display()))?;
     let (file, tmp_path) = tmp.into_parts();
