@@ -209,6 +209,25 @@ fn fit_then_eval_and_bad_input() {
         &["version 1; expected a toposafe-monitor model of version 2"],
         &dir.join("e3"),
     );
+    // A model with other features, for eval and for run.
+    let other = dir.join("other");
+    std::fs::create_dir_all(&other).unwrap();
+    std::fs::write(
+        other.join("model.json"),
+        text.replacen("\"time_fraction\"", "\"time_s\"", 1),
+    )
+    .unwrap();
+    let out = toposafe(&[
+        "eval",
+        "--model",
+        other.to_str().unwrap(),
+        "--out",
+        dir.join("e4").to_str().unwrap(),
+    ]);
+    assert_bad_input(&out, &["features", "time_s", "expected"], &dir.join("e4"));
+    let out = toposafe(&["run", "--model", other.to_str().unwrap(), "--input", "-"]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("time_s"));
     // Bad options, before any simulation.
     let out = toposafe(&[
         "fit",
