@@ -163,12 +163,20 @@ pub struct Online(mon::Online<Arc<mon::MonitorModel>>);
 
 #[pymethods]
 impl Online {
+    /// `regions`: a `toposafe regions --features topological` output directory to follow.
     #[new]
-    #[pyo3(signature = (model, epsilon=None))]
-    fn new(model: &MonitorModel, epsilon: Option<f64>) -> PyResult<Self> {
-        mon::Online::new(model.0.clone(), epsilon)
-            .map(Online)
-            .map_err(errors::pipeline)
+    #[pyo3(signature = (model, epsilon=None, regions=None))]
+    fn new(
+        model: &MonitorModel,
+        epsilon: Option<f64>,
+        regions: Option<std::path::PathBuf>,
+    ) -> PyResult<Self> {
+        let mut online = mon::Online::new(model.0.clone(), epsilon).map_err(errors::pipeline)?;
+        if let Some(dir) = regions {
+            let r = mon::StreamRegions::load(&dir).map_err(errors::pipeline)?;
+            online = online.with_regions(r);
+        }
+        Ok(Online(online))
     }
 
     /// Steps pushed so far.
@@ -184,7 +192,8 @@ impl Online {
     }
 
     /// The next step's positions, a C-contiguous float64 array (agents, 2) in m; a dict (step,
-    /// time, score, alarm, first_alarm, features) when a checkpoint falls on it, else None.
+    /// time, score, alarm, first_alarm, features, regions: method -> inside) when a checkpoint
+    /// falls on it, else None.
     fn push<'py>(
         &mut self,
         py: Python<'py>,
@@ -211,6 +220,11 @@ impl Online {
         d.set_item("alarm", r.alarm)?;
         d.set_item("first_alarm", r.first_alarm)?;
         d.set_item("features", r.checkpoint.features.clone())?;
+        let regions = PyDict::new(py);
+        for (m, inside) in &r.regions {
+            regions.set_item(m, inside)?;
+        }
+        d.set_item("regions", regions)?;
         Ok(Some(d))
     }
 }

@@ -28,6 +28,7 @@ mod fit;
 mod input;
 pub mod model;
 mod online;
+mod regions;
 mod scored;
 mod stream;
 
@@ -40,5 +41,6 @@ pub use model::{
     CHECKPOINT_FEATURES, Calibration, MODEL_FORMAT, MODEL_VERSION, MonitorModel, Threshold,
 };
 pub use online::{Online, OnlineRecord};
+pub use regions::{REGION_FEATURES, StreamRegions};
 pub use scored::{Evaluation, Scored, evaluate_scored, evaluations_csv};
 pub use stream::{Checkpoint, CheckpointClock, RunReplay, checkpoints, evaluate, replay};

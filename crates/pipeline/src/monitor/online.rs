@@ -4,6 +4,7 @@
 //! same scores as [`super::replay`] of the same run.
 
 use super::model::{MonitorModel, Threshold};
+use super::regions::StreamRegions;
 use super::stream::{Checkpoint, CheckpointClock};
 use crate::error::{Error, Result};
 use std::borrow::Borrow;
@@ -18,6 +19,10 @@ pub struct OnlineRecord {
     pub alarm: bool,
     /// It is the run's first alarm (the state changed).
     pub first_alarm: bool,
+    /// Inside (true) or outside each followed region ([`Online::with_regions`]), by method.
+    pub regions: Vec<(String, bool)>,
+    /// The regions whose membership changed since the previous checkpoint (none at the first).
+    pub region_changes: Vec<(String, bool)>,
 }
 
 /// A running monitor for one run.
@@ -56,6 +61,8 @@ pub struct Online<M: Borrow<MonitorModel>> {
     entropy: topo::EntropyWorkspace,
     agents: Option<usize>,
     alarmed: bool,
+    regions: Option<StreamRegions>,
+    last_inside: Option<Vec<(String, bool)>>,
 }
 
 impl<M: Borrow<MonitorModel>> Online<M> {
@@ -73,7 +80,16 @@ impl<M: Borrow<MonitorModel>> Online<M> {
             entropy: topo::EntropyWorkspace::new(),
             agents: None,
             alarmed: false,
+            regions: None,
+            last_inside: None,
         })
+    }
+
+    /// Also follows the safety regions of a `toposafe regions` output: each record says whether
+    /// the running statistics are inside each region, and which ones changed.
+    pub fn with_regions(mut self, regions: StreamRegions) -> Self {
+        self.regions = Some(regions);
+        self
     }
 
     /// The alarm threshold in use; [`Threshold::Always`] means the model's calibration could not
@@ -124,10 +140,26 @@ impl<M: Borrow<MonitorModel>> Online<M> {
         let alarm = self.threshold.alarms(score);
         let first_alarm = alarm && !self.alarmed;
         self.alarmed |= alarm;
+        let regions = match &self.regions {
+            Some(r) => r.inside(&[c.features[1], c.features[2], c.features[3], c.features[4]]),
+            None => Vec::new(),
+        };
+        let region_changes = match &self.last_inside {
+            Some(last) => regions
+                .iter()
+                .zip(last)
+                .filter(|(now, before)| now.1 != before.1)
+                .map(|(now, _)| now.clone())
+                .collect(),
+            None => Vec::new(),
+        };
+        self.last_inside = Some(regions.clone());
         Ok(Some(OnlineRecord {
             checkpoint: c,
             alarm,
             first_alarm,
+            regions,
+            region_changes,
         }))
     }
 }

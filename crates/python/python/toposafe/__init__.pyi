@@ -180,7 +180,8 @@ class MonitorModel:
     def evaluate(self, runs: int = ..., run_index: Optional[int] = ...,
                  epsilons: Sequence[float] = ..., threads: int = ...,
                  progress: bool = ...) -> pd.DataFrame: ...
-    def online(self, epsilon: Optional[float] = ...) -> "OnlineMonitor": ...
+    def online(self, epsilon: Optional[float] = ...,
+               regions: Union[None, str, os.PathLike[str]] = ...) -> "OnlineMonitor": ...
 
 class OnlineMonitor:
     model: MonitorModel

@@ -77,15 +77,18 @@ class MonitorModel:
         )
         return pd.DataFrame(json.loads(text))
 
-    def online(self, epsilon=None):
-        """An `OnlineMonitor` for one run at epsilon (default: the model's)."""
-        return OnlineMonitor(self, epsilon)
+    def online(self, epsilon=None, regions=None):
+        """An `OnlineMonitor` for one run at epsilon (default: the model's); regions: a
+        `toposafe regions --features topological` output directory whose regions to follow."""
+        return OnlineMonitor(self, epsilon, regions)
 
 
 class OnlineMonitor:
     """One run, one step at a time: `push(positions)` with the agents' (x, y) in m returns a
-    dict (step, time, score, alarm, first_alarm, features) at each checkpoint, else None. The
-    per-step entropy and the statistics are exactly those of the offline replay.
+    dict (step, time, score, alarm, first_alarm, features, regions) at each checkpoint, else
+    None. The per-step entropy and the statistics are exactly those of the offline replay;
+    `regions` maps each followed region (classic, ps, cp) to whether the running statistics are
+    inside it (empty unless regions were given).
 
     >>> import numpy as np, toposafe
     >>> m = toposafe.fit_monitor("collision", label="safe", train=30, calib=20, steps=200,
@@ -98,9 +101,11 @@ class OnlineMonitor:
     [49, 99, 149, 199]
     """
 
-    def __init__(self, model, epsilon=None):
+    def __init__(self, model, epsilon=None, regions=None):
         self.model = model
-        self._native = _native.Online(model._native, epsilon)
+        self._native = _native.Online(
+            model._native, epsilon, None if regions is None else os.fspath(regions)
+        )
 
     @property
     def steps(self):

@@ -68,6 +68,25 @@ def test_online_equals_monitor_run(model, cli, tmp_path):
         assert (a["step"], a["time"], a["score"], a["alarm"]) == (b["step"], b["time"], b["score"], b["alarm"])
         assert a["features"] == [b[f] for f in model.features]
     assert mon.steps == 300
+    assert all(r["regions"] == {} for r in ours)
+
+
+def test_online_follows_regions_as_the_cli(model, cli, tmp_path):
+    model.save(tmp_path / "m")
+    cli("simulate", "--preset", "collision", "--runs", 120, "--steps", 300, "--record-positions",
+        "csv", "--quiet", "--out", tmp_path / "sim")
+    cli("regions", "--dataset", tmp_path / "sim" / "runs.csv", "--label", "safe", "--epsilon", 0.3,
+        "--out", tmp_path / "reg")
+    path = tmp_path / "sim" / "positions" / "run_7.csv"
+    out = cli("monitor", "run", "--model", tmp_path / "m", "--regions", tmp_path / "reg",
+              "--input", path).stdout
+    theirs = [r["regions"] for r in map(json.loads, out.splitlines()) if "score" in r]
+    pos = pd.read_csv(path, float_precision="round_trip").sort_values(["step", "agent"])
+    steps = pos[["x", "y"]].to_numpy().reshape(300, 20, 2)
+    mon = model.online(regions=tmp_path / "reg")
+    ours = [r["regions"] for r in (mon.push(s) for s in steps) if r is not None]
+    assert ours == theirs and len(ours) == 6
+    assert set(ours[0]) == {"classic", "ps", "cp"}
 
 
 def test_bad_input(model, tmp_path):

@@ -47,6 +47,11 @@ pub struct RunArgs {
     /// A malformed line is an error (exit 2) instead of being reported and skipped.
     #[arg(long)]
     strict: bool,
+    /// Also follow the safety regions of a `toposafe regions --features topological` output
+    /// directory: each checkpoint line says whether the running statistics are inside each
+    /// region, and a line is written when one changes.
+    #[arg(long)]
+    regions: Option<PathBuf>,
 }
 
 /// Arguments of `toposafe monitor fit`.
@@ -251,6 +256,13 @@ fn run_online(a: RunArgs) -> Result<()> {
     use std::io::{BufRead, Write};
     let model = MonitorModel::load(&a.model)?;
     let mut online = pipeline::monitor::Online::new(&model, a.epsilon)?;
+    if let Some(dir) = &a.regions {
+        let regions = pipeline::monitor::StreamRegions::load(dir)?;
+        for msg in &regions.skipped {
+            eprintln!("warning: {msg}");
+        }
+        online = online.with_regions(regions);
+    }
     if online.threshold() == pipeline::monitor::Threshold::Always {
         eprintln!(
             "warning: the model's calibration cannot certify epsilon {} (too few calibration runs, or too many events before the first checkpoint): every checkpoint alarms and the miss rate is not bounded",
@@ -286,7 +298,22 @@ fn run_online(a: RunArgs) -> Result<()> {
             for (name, v) in model.features.iter().zip(&c.features) {
                 line[name] = serde_json::json!(v);
             }
+            if a.regions.is_some() {
+                line["regions"] = r
+                    .regions
+                    .iter()
+                    .map(|(m, inside)| (m.clone(), serde_json::json!(inside)))
+                    .collect::<serde_json::Map<_, _>>()
+                    .into();
+            }
             writeln!(out, "{line}")?;
+            for (m, inside) in &r.region_changes {
+                writeln!(
+                    out,
+                    "{}",
+                    serde_json::json!({"event": "region", "region": m, "inside": inside, "step": step, "time": c.time})
+                )?;
+            }
             if r.first_alarm {
                 writeln!(
                     out,
