@@ -7,11 +7,10 @@
 use std::process::{Command, Output};
 
 fn toposafe(args: &[&str]) -> Output {
-    let out = Command::new(env!("CARGO_BIN_EXE_toposafe"))
+    Command::new(env!("CARGO_BIN_EXE_toposafe"))
         .args(args)
         .output()
-        .unwrap();
-    out
+        .unwrap()
 }
 
 fn ok(args: &[&str]) -> Output {
