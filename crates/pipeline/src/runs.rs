@@ -209,6 +209,54 @@ pub fn write_positions(dir: &Path, seed: u32, fmt: PositionsFormat, p: &Position
     })
 }
 
+/// `format` of a run's events file.
+pub const EVENTS_FORMAT: &str = "toposafe-run-events";
+
+/// Writes a run's events next to its positions, `dir/positions/run_<seed>.events.json`
+/// (atomically): what the monitor needs to label a recorded run, in navground's own terms
+/// (`collisions`: one `[step, i, j]` per overlapping pair per step, step = world updates done;
+/// `stuck_since`: per agent, s, -1 = not stuck; as navground's `run.collisions` /
+/// `run.deadlocks`), with the sampled parameters (σ m, η s, τ s), the time step (s) and the
+/// maximal steps (T_max / time step).
+///
+/// ```
+/// use pipeline::runs::{simulate_one, write_events};
+/// let mut cfg = navsim::ExperimentConfig::paper_collision();
+/// cfg.steps = 5;
+/// let (row, _) = simulate_one(&cfg, 3, navsim::Semantics::default(), false).unwrap();
+/// let dir = tempfile::tempdir().unwrap();
+/// write_events(dir.path(), &row.outcome, &cfg).unwrap();
+/// let text = std::fs::read_to_string(dir.path().join("positions/run_3.events.json")).unwrap();
+/// let v: serde_json::Value = serde_json::from_str(&text).unwrap();
+/// assert_eq!((v["seed"].as_u64(), v["max_steps"].as_u64()), (Some(3), Some(5)));
+/// assert_eq!(v["stuck_since"].as_array().unwrap().len(), 20);
+/// ```
+pub fn write_events(dir: &Path, o: &navsim::RunOutcome, cfg: &ExperimentConfig) -> Result<()> {
+    let collisions: Vec<[u32; 3]> = o
+        .collisions
+        .iter()
+        .map(|c| [c.step, c.i as u32, c.j as u32])
+        .collect();
+    let p = &o.params;
+    let v = serde_json::json!({
+        "format": EVENTS_FORMAT,
+        "version": 1,
+        "seed": o.seed,
+        "time_step": cfg.time_step as f64,
+        "max_steps": cfg.steps,
+        "steps": o.steps,
+        "params": [p.safety_margin as f64, p.eta as f64, p.tau as f64],
+        "collisions": collisions,
+        "stuck_since": o.stuck_since.iter().map(|&t| t as f64).collect::<Vec<f64>>(),
+    });
+    let path = dir
+        .join("positions")
+        .join(format!("run_{}.events.json", o.seed));
+    let mut text = v.to_string();
+    text.push('\n');
+    crate::output::write_atomic(&path, text.as_bytes())
+}
+
 /// A sweep to run into a resumable run directory.
 ///
 /// ```
@@ -407,6 +455,7 @@ pub fn run_sweep(req: &SweepRequest, progress: &dyn Progress) -> Result<SweepSum
                     let (row, pos) = simulate_one(cfg, seed, sem, req.positions.is_some())?;
                     if let (Some(fmt), Some(pos)) = (req.positions, pos) {
                         write_positions(dir, seed, fmt, &pos)?;
+                        write_events(dir, &row.outcome, cfg)?;
                     }
                     progress.inc(1);
                     Ok(row)

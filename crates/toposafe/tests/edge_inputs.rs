@@ -43,12 +43,8 @@ fn compact_and_csv_positions_give_the_runs_table_features() {
                 .args(["--record-positions", fmt, "--out"])
                 .arg(&out),
         );
-        let pos = std::fs::read_dir(out.join("positions"))
-            .unwrap()
-            .next()
-            .unwrap()
-            .unwrap()
-            .path();
+        // The positions file (its run_7.events.json sits beside it).
+        let pos = out.join("positions").join(format!("run_7.{fmt}"));
         let feat = testkit::run_ok(
             Command::new(BIN)
                 .args(["features", "--positions"])
@@ -103,7 +99,11 @@ fn large_but_computable_configs_simulate_with_finite_output() {
                 .arg(&out),
         );
         for entry in std::fs::read_dir(out.join("positions")).unwrap() {
-            let text = std::fs::read_to_string(entry.unwrap().path()).unwrap();
+            let path = entry.unwrap().path();
+            if path.extension().is_none_or(|e| e != "csv") {
+                continue; // run_<seed>.events.json
+            }
+            let text = std::fs::read_to_string(path).unwrap();
             for line in text.lines().skip(1) {
                 for v in line.split(',').skip(2) {
                     let x: f32 = v.parse().unwrap();

@@ -111,3 +111,104 @@ pub fn evaluate_experiment(
     let fresh = simulate_monitored(&cfg, sem, run_index..end, label, progress)?;
     Ok(evaluate(model, &fresh, epsilons))
 }
+
+/// Options of `toposafe monitor fit --dataset DIR`: recorded runs instead of simulated ones.
+#[derive(Debug, Clone)]
+pub struct DatasetFit {
+    /// A `simulate --record-positions` run directory.
+    pub dir: std::path::PathBuf,
+    /// The label whose bad outcome is the event.
+    pub label: Outcome,
+    /// The first `train` runs (in seed order) train, the rest calibrate (None: half, rounded
+    /// down).
+    pub train: Option<u32>,
+    /// Seconds between checkpoints.
+    pub every_s: f64,
+    /// Steps of the sliding window.
+    pub window_steps: usize,
+    /// Target miss rate.
+    pub epsilon: f64,
+    /// Confidence parameter of the threshold.
+    pub delta: f64,
+}
+
+/// Fits the monitor on recorded runs: the same model as [`fit_experiment`] on the same
+/// experiment and seeds, without simulating.
+pub fn fit_dataset(opts: &DatasetFit, progress: &dyn Progress) -> Result<MonitorModel> {
+    super::fit::check_options(opts.epsilon, opts.delta, opts.every_s, opts.window_steps)?;
+    let rec = super::recorded::load_recorded(&opts.dir, opts.label, progress)?;
+    let n = rec.runs.len();
+    let train = opts.train.map_or(n / 2, |t| t as usize);
+    if train < 2 || n < train + 1 {
+        return Err(Error::BadInput(format!(
+            "{}: {n} recorded runs, --train {train}: expected at least 2 training runs and 1 calibration run after them",
+            opts.dir.display()
+        )));
+    }
+    let (train, calib) = rec.runs.split_at(train);
+    let (yaml_cfg, _) = navsim::parse(&rec.experiment_yaml)
+        .map_err(|e| Error::BadInput(format!("{}: config.yaml: {e}", opts.dir.display())))?;
+    let mut yaml = rec.experiment_yaml.clone();
+    if yaml_cfg.steps != rec.config.steps {
+        yaml = format!("# steps overridden to {}\n{yaml}", rec.config.steps);
+    }
+    fit(&FitRequest {
+        train,
+        calib,
+        label: opts.label,
+        every_s: opts.every_s,
+        window_steps: opts.window_steps,
+        max_steps: rec.config.steps as usize,
+        epsilon: opts.epsilon,
+        delta: opts.delta,
+        max_rows: 6000,
+        experiment_yaml: yaml,
+        semantics: rec.semantics.to_string(),
+    })
+}
+
+/// Evaluates `model` on the recorded runs of `dir` (all of them). Refused: runs of another
+/// time step or length than the model's, and, when they are of the model's own experiment,
+/// seeds it was trained or calibrated on.
+pub fn evaluate_dataset(
+    model: &MonitorModel,
+    dir: &std::path::Path,
+    epsilons: &[f64],
+    progress: &dyn Progress,
+) -> Result<Vec<Evaluation>> {
+    for &eps in epsilons {
+        crate::data::check_open_unit("epsilon", eps)?;
+    }
+    let label = Outcome::from_name(&model.label)
+        .ok_or_else(|| Error::BadInput(format!("the model's label {:?}", model.label)))?;
+    let rec = super::recorded::load_recorded(dir, label, progress)?;
+    if rec.config.time_step as f64 != model.time_step
+        || rec.config.steps as usize != model.max_steps
+    {
+        return Err(Error::BadInput(format!(
+            "{}: runs of {} steps of {} s; the model is for {} steps of {} s",
+            dir.display(),
+            rec.config.steps,
+            rec.config.time_step,
+            model.max_steps,
+            model.time_step
+        )));
+    }
+    let same_experiment = navsim::parse(&model.experiment_yaml)
+        .map(|(mut c, _)| {
+            c.steps = model.max_steps as u32;
+            c == rec.config && model.semantics == rec.semantics.to_string()
+        })
+        .unwrap_or(false);
+    let (lo, hi) = (model.train_seeds.0, model.calib_seeds.1);
+    if same_experiment {
+        if let Some(r) = rec.runs.iter().find(|r| (lo..hi).contains(&r.seed)) {
+            return Err(Error::BadInput(format!(
+                "{}: run {} is one of the model's training and calibration seeds {lo}..{hi}; evaluate on other runs",
+                dir.display(),
+                r.seed
+            )));
+        }
+    }
+    Ok(evaluate(model, &rec.runs, epsilons))
+}

@@ -28,19 +28,23 @@ mod fit;
 mod input;
 pub mod model;
 mod online;
+mod recorded;
 mod regions;
 mod scored;
 mod stream;
 
 pub use baselines::{Baselines, DistanceBaseline, PARAM_FEATURES, ParamsBaseline, distance_scored};
 pub use data::{MonitoredRun, events, min_pair_distance, simulate_monitored};
-pub use experiment::{ExperimentFit, evaluate_experiment, fit_experiment};
+pub use experiment::{
+    DatasetFit, ExperimentFit, evaluate_dataset, evaluate_experiment, fit_dataset, fit_experiment,
+};
 pub use fit::{FitRequest, fit};
 pub use input::StepReader;
 pub use model::{
     CHECKPOINT_FEATURES, Calibration, MODEL_FORMAT, MODEL_VERSION, MonitorModel, Threshold,
 };
 pub use online::{Online, OnlineRecord};
+pub use recorded::{Recorded, load_recorded};
 pub use regions::{REGION_FEATURES, StreamRegions};
 pub use scored::{Evaluation, Scored, evaluate_scored, evaluations_csv};
 pub use stream::{Checkpoint, CheckpointClock, RunReplay, checkpoints, evaluate, replay};

@@ -8,7 +8,8 @@ use crate::progress::StageBars;
 use anyhow::Result;
 use clap::Subcommand;
 use pipeline::monitor::{
-    ExperimentFit, MonitorModel, evaluate_experiment, evaluations_csv, fit_experiment,
+    DatasetFit, ExperimentFit, MonitorModel, evaluate_dataset, evaluate_experiment,
+    evaluations_csv, fit_dataset, fit_experiment,
 };
 use pipeline::outdir::write_result;
 use pipeline::runs::{ConfigSource, Preset};
@@ -58,20 +59,24 @@ pub struct RunArgs {
 #[derive(clap::Args)]
 pub struct FitArgs {
     /// Experiment in navground's YAML schema (default: the paper's collision config).
-    #[arg(long, conflicts_with = "preset")]
+    #[arg(long, conflicts_with_all = ["preset", "dataset"])]
     config: Option<PathBuf>,
+    /// Recorded runs instead of simulated ones: a `toposafe simulate --record-positions` run
+    /// directory; the first --train runs (default: half) train, the rest calibrate.
+    #[arg(long, conflicts_with_all = ["preset", "calib", "steps", "semantics"])]
+    dataset: Option<PathBuf>,
     /// One of the paper's configs: collision or deadlock.
     #[arg(long, value_enum)]
     preset: Option<super::simulate::Preset>,
     /// The outcome whose failure is the event: safe (collision), efficient (deadlock), compliant.
     #[arg(long, value_enum)]
     label: LabelArg,
-    /// Training runs (seeds 0..N-1).
-    #[arg(long, default_value_t = 500)]
-    train: u32,
-    /// Calibration runs (the seeds after the training ones).
-    #[arg(long, default_value_t = 500)]
-    calib: u32,
+    /// Training runs (seeds 0..N-1; default 500, with --dataset half of the recorded runs).
+    #[arg(long)]
+    train: Option<u32>,
+    /// Calibration runs (the seeds after the training ones; default 500).
+    #[arg(long)]
+    calib: Option<u32>,
     /// Seconds of simulated time between checkpoints.
     #[arg(long, default_value_t = 10.0)]
     every: f64,
@@ -122,6 +127,10 @@ pub struct EvalArgs {
     /// First seed of the fresh runs (default: right after the model's calibration seeds).
     #[arg(long)]
     run_index: Option<u32>,
+    /// Replay recorded runs instead of simulating fresh ones: a `toposafe simulate
+    /// --record-positions` run directory (all its runs).
+    #[arg(long, conflicts_with_all = ["runs", "run_index"])]
+    dataset: Option<PathBuf>,
     /// Epsilons to evaluate (comma-separated).
     #[arg(long, value_delimiter = ',', default_value = "0.02,0.05,0.1,0.2,0.3")]
     epsilon: Vec<f64>,
@@ -155,17 +164,29 @@ fn fit(a: FitArgs) -> Result<()> {
         steps: a.steps,
         semantics: a.semantics,
         label: a.label.into(),
-        train: a.train,
-        calib: a.calib,
+        train: a.train.unwrap_or(500),
+        calib: a.calib.unwrap_or(500),
         every_s: a.every,
         window_steps: a.window,
         epsilon: a.epsilon,
         delta: a.delta,
     };
+    let dataset = a.dataset.as_ref().map(|dir| DatasetFit {
+        dir: dir.clone(),
+        label: a.label.into(),
+        train: a.train,
+        every_s: a.every,
+        window_steps: a.window,
+        epsilon: a.epsilon,
+        delta: a.delta,
+    });
     let pool = pool(a.output.threads)?;
     let bars = StageBars::new();
     write_result(&a.output.out, a.output.force, &["model.json"], || {
-        let model = pool.install(|| fit_experiment(&opts, &bars))?;
+        let model = pool.install(|| match &dataset {
+            Some(d) => fit_dataset(d, &bars),
+            None => fit_experiment(&opts, &bars),
+        })?;
         let th = model.calibration.threshold(model.epsilon, model.delta);
         eprintln!(
             "monitor fit: {} support vectors; {} calibration runs ({} with an event); threshold at epsilon {}: {th:?}",
@@ -202,8 +223,10 @@ fn eval(a: EvalArgs) -> Result<()> {
             "tradeoff.svg",
         ],
         || {
-            let evals =
-                pool.install(|| evaluate_experiment(&model, a.runs, run_index, &a.epsilon, &bars))?;
+            let evals = pool.install(|| match &a.dataset {
+                Some(dir) => evaluate_dataset(&model, dir, &a.epsilon, &bars),
+                None => evaluate_experiment(&model, a.runs, run_index, &a.epsilon, &bars),
+            })?;
             for e in &evals {
                 eprintln!(
                     "{:>12} epsilon {}: missed {}/{} runs ({:.3}, {}), false alarms {}/{} good runs, median lead {} s",
@@ -226,8 +249,9 @@ fn eval(a: EvalArgs) -> Result<()> {
             }
             let mut json = serde_json::to_string_pretty(&serde_json::json!({
                 "model": a.model.display().to_string(),
-                "run_index": run_index,
-                "runs": a.runs,
+                "run_index": if a.dataset.is_some() { serde_json::Value::Null } else { run_index.into() },
+                "runs": if a.dataset.is_some() { serde_json::Value::Null } else { a.runs.into() },
+                "dataset": a.dataset.as_ref().map(|d| d.display().to_string()),
                 "evaluations": evals,
             }))?;
             json.push('\n');

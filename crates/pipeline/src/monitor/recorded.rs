@@ -1,0 +1,225 @@
+//! Recorded runs for the monitor: a `toposafe simulate --record-positions` run directory
+//! (`runs.csv`, `config.yaml`, `positions/run_<seed>.{csv,bin}` and `run_<seed>.events.json`)
+//! read back as [`MonitoredRun`]s, so `monitor fit --dataset` and `monitor eval --dataset` work
+//! on runs recorded once (on a cluster, say) instead of simulating them again. The per-step
+//! entropy is recomputed from the positions with the simulator's own code and options; the
+//! positions of a toposafe run are f32 values, so CSV coordinates (written as the shortest f32
+//! decimal) are rounded back to f32 before use, which recovers them exactly.
+
+use super::data::{MonitoredRun, events, min_pair_distance};
+use crate::error::{Error, Result};
+use crate::progress::Progress;
+use navsim::{CollisionRecord, ExperimentConfig, RunOutcome, SampledParams, Semantics};
+use std::path::{Path, PathBuf};
+use vocab::Outcome;
+
+/// A recorded run directory: its experiment and its runs in seed order.
+#[derive(Debug, Clone)]
+pub struct Recorded {
+    /// The experiment's YAML as `simulate` recorded it (without its header comment).
+    pub experiment_yaml: String,
+    /// The experiment, `steps` set to the run length used.
+    pub config: ExperimentConfig,
+    /// Semantics the runs were simulated with.
+    pub semantics: Semantics,
+    /// The runs, labelled for the label asked.
+    pub runs: Vec<MonitoredRun>,
+}
+
+fn bad(path: &Path, what: impl std::fmt::Display) -> Error {
+    Error::BadInput(format!("{}: {what}", path.display()))
+}
+
+/// Reads `dir` (see the module documentation), labelling each run's event for `label`.
+pub fn load_recorded(dir: &Path, label: Outcome, progress: &dyn Progress) -> Result<Recorded> {
+    let runs_csv = dir.join("runs.csv");
+    if !runs_csv.is_file() {
+        return Err(bad(
+            dir,
+            "no runs.csv; expected a complete `toposafe simulate --record-positions` run directory",
+        ));
+    }
+    let rows = crate::inputs::read_csv(&runs_csv, &vocab::schema::RUNS_COLUMNS)?;
+    let seeds: Vec<u32> = rows
+        .iter()
+        .map(|r| {
+            crate::inputs::parse_index(&runs_csv, r, 0, "seed").and_then(|s| {
+                u32::try_from(s).map_err(|_| {
+                    bad(
+                        &runs_csv,
+                        format!("line {}: seed {s} exceeds 32 bits", r.line),
+                    )
+                })
+            })
+        })
+        .collect::<Result<_>>()?;
+    let cfg_path = dir.join("config.yaml");
+    let text = crate::inputs::read_text(&cfg_path, crate::inputs::InputKind::Text)?;
+    let (header, yaml) = text.split_once('\n').unwrap_or((&text, ""));
+    let field = |key: &str| -> Option<&str> {
+        header
+            .strip_prefix("# toposafe simulate: ")?
+            .split(", ")
+            .find_map(|kv| kv.strip_prefix(key)?.strip_prefix(' '))
+    };
+    let (Some(sem), Some(steps)) = (field("semantics"), field("steps")) else {
+        return Err(bad(
+            &cfg_path,
+            "line 1: expected the header `# toposafe simulate: semantics S, runs N, run_index I, steps T` that `simulate` writes",
+        ));
+    };
+    let semantics: Semantics = sem
+        .parse()
+        .map_err(|e: String| bad(&cfg_path, format!("line 1: semantics: {e}")))?;
+    let steps: u32 = steps.parse().map_err(|_| {
+        bad(
+            &cfg_path,
+            format!("line 1: steps {steps:?}: expected a count"),
+        )
+    })?;
+    let (mut config, _) = navsim::parse(yaml).map_err(|e| bad(&cfg_path, e))?;
+    config.steps = steps;
+    let runs =
+        crate::in_memory::per_seed(seeds, progress, |seed| load_run(dir, seed, &config, label))?;
+    Ok(Recorded {
+        experiment_yaml: yaml.to_string(),
+        config,
+        semantics,
+        runs,
+    })
+}
+
+fn positions_path(dir: &Path, seed: u32) -> Result<PathBuf> {
+    for ext in ["bin", "csv"] {
+        let p = dir.join("positions").join(format!("run_{seed}.{ext}"));
+        if p.is_file() {
+            return Ok(p);
+        }
+    }
+    Err(bad(
+        &dir.join("positions"),
+        format!(
+            "no run_{seed}.bin or run_{seed}.csv; record the runs with `simulate --record-positions`"
+        ),
+    ))
+}
+
+fn load_run(dir: &Path, seed: u32, cfg: &ExperimentConfig, label: Outcome) -> Result<MonitoredRun> {
+    let ev_path = dir
+        .join("positions")
+        .join(format!("run_{seed}.events.json"));
+    let text =
+        crate::inputs::read_text(&ev_path, crate::inputs::InputKind::Binary).map_err(|e| {
+            Error::BadInput(format!(
+                "{e} (the events of a recorded run; `simulate --record-positions` writes them)"
+            ))
+        })?;
+    let v: serde_json::Value =
+        serde_json::from_str(&text).map_err(|e| bad(&ev_path, format!("not JSON: {e}")))?;
+    if v["format"].as_str() != Some(crate::runs::EVENTS_FORMAT) || v["version"].as_u64() != Some(1)
+    {
+        return Err(bad(
+            &ev_path,
+            format!(
+                "expected a {} file of version 1",
+                crate::runs::EVENTS_FORMAT
+            ),
+        ));
+    }
+    let num = |key: &str| {
+        v[key]
+            .as_f64()
+            .ok_or_else(|| bad(&ev_path, format!("{key}: expected a number")))
+    };
+    if v["seed"].as_u64() != Some(seed as u64) {
+        return Err(bad(
+            &ev_path,
+            format!("seed {}: expected {seed}", v["seed"]),
+        ));
+    }
+    if num("time_step")? != cfg.time_step as f64
+        || v["max_steps"].as_u64() != Some(cfg.steps as u64)
+    {
+        return Err(bad(
+            &ev_path,
+            format!(
+                "time_step {} / max_steps {}: expected {} / {} as in config.yaml",
+                v["time_step"], v["max_steps"], cfg.time_step, cfg.steps
+            ),
+        ));
+    }
+    let params: Vec<f64> = v["params"]
+        .as_array()
+        .map(|a| a.iter().filter_map(|x| x.as_f64()).collect())
+        .unwrap_or_default();
+    let collisions: Option<Vec<CollisionRecord>> = v["collisions"].as_array().and_then(|a| {
+        a.iter()
+            .map(|c| {
+                let c = c.as_array()?;
+                Some(CollisionRecord {
+                    step: c.first()?.as_u64()?.try_into().ok()?,
+                    i: c.get(1)?.as_u64()?.try_into().ok()?,
+                    j: c.get(2)?.as_u64()?.try_into().ok()?,
+                })
+            })
+            .collect()
+    });
+    let stuck: Option<Vec<f32>> = v["stuck_since"]
+        .as_array()
+        .and_then(|a| a.iter().map(|x| x.as_f64().map(|t| t as f32)).collect());
+    let (Some(collisions), Some(stuck_since), &[sm, eta, tau]) = (collisions, stuck, &params[..])
+    else {
+        return Err(bad(
+            &ev_path,
+            "expected params [sigma, eta, tau], collisions [[step, i, j], ...] and stuck_since [s, ...]",
+        ));
+    };
+    let pos_path = positions_path(dir, seed)?;
+    let steps = crate::features::load_positions(&pos_path)?;
+    if steps.first().map(Vec::len) != Some(stuck_since.len()) {
+        return Err(bad(
+            &pos_path,
+            format!(
+                "{} agents per step; expected {} as in {}",
+                steps.first().map_or(0, Vec::len),
+                stuck_since.len(),
+                ev_path.display()
+            ),
+        ));
+    }
+    let outcome = RunOutcome {
+        seed,
+        params: SampledParams {
+            safety_margin: sm as f32,
+            eta: eta as f32,
+            tau: tau as f32,
+        },
+        steps: steps.len() as u32,
+        collisions,
+        stuck_since,
+        deadlocks: 0,
+    };
+    let opts = topo::EntropyOptions::paper();
+    let mut ws = topo::EntropyWorkspace::new();
+    let mut series = Vec::with_capacity(steps.len());
+    let mut min_distance = Vec::with_capacity(steps.len());
+    let mut f32s = Vec::new();
+    let mut f64s = Vec::new();
+    for step in &steps {
+        f32s.clear();
+        f32s.extend(step.iter().map(|p| [p[0] as f32, p[1] as f32]));
+        f64s.clear();
+        f64s.extend(f32s.iter().map(|p| [p[0] as f64, p[1] as f64]));
+        series.push(ws.persistent_entropy(&f64s, &opts));
+        min_distance.push(min_pair_distance(&f32s));
+    }
+    let dt = cfg.time_step as f64;
+    Ok(MonitoredRun {
+        seed,
+        series,
+        min_distance,
+        params: [sm, eta, tau],
+        time_step: dt,
+        event: events(&outcome, label, dt, cfg.steps),
+    })
+}
