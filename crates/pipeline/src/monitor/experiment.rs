@@ -201,14 +201,16 @@ pub fn evaluate_dataset(
         })
         .unwrap_or(false);
     let (lo, hi) = (model.train_seeds.0, model.calib_seeds.1);
-    if same_experiment {
-        if let Some(r) = rec.runs.iter().find(|r| (lo..hi).contains(&r.seed)) {
-            return Err(Error::BadInput(format!(
-                "{}: run {} is one of the model's training and calibration seeds {lo}..{hi}; evaluate on other runs",
-                dir.display(),
-                r.seed
-            )));
-        }
+    if let Some(r) = rec
+        .runs
+        .iter()
+        .find(|r| same_experiment && (lo..hi).contains(&r.seed))
+    {
+        return Err(Error::BadInput(format!(
+            "{}: run {} is one of the model's training and calibration seeds {lo}..{hi}; evaluate on other runs",
+            dir.display(),
+            r.seed
+        )));
     }
     Ok(evaluate(model, &rec.runs, epsilons))
 }
