@@ -25,6 +25,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(estimators::confusion, m)?)?;
     m.add_function(wrap_pyfunction!(reproduce::reproduce, m)?)?;
     m.add_function(wrap_pyfunction!(monitor::fit_monitor, m)?)?;
+    m.add_function(wrap_pyfunction!(monitor::fit_monitor_dataset, m)?)?;
     m.add_class::<monitor::MonitorModel>()?;
     m.add_class::<monitor::Online>()?;
     m.add_class::<estimators::KernelModel>()?;

@@ -92,13 +92,16 @@ impl MonitorModel {
     }
 
     /// Evaluates the monitor and its baselines on `runs` fresh runs (seeds from `run_index`,
-    /// default right after the calibration seeds): the evaluations as JSON text.
-    #[pyo3(signature = (runs, run_index, epsilons, threads, callback))]
+    /// default right after the calibration seeds), or on the recorded runs of `dataset` (a
+    /// `simulate --record-positions` directory): the evaluations as JSON text.
+    #[pyo3(signature = (runs, run_index, dataset, epsilons, threads, callback))]
+    #[allow(clippy::too_many_arguments)]
     fn evaluate(
         &self,
         py: Python<'_>,
         runs: u32,
         run_index: Option<u32>,
+        dataset: Option<std::path::PathBuf>,
         epsilons: Vec<f64>,
         threads: usize,
         callback: Option<Bound<'_, PyAny>>,
@@ -106,7 +109,11 @@ impl MonitorModel {
         let m = self.0.clone();
         let start = run_index.unwrap_or(m.calib_seeds.1);
         let evals = bridge::run(py, threads, callback.as_ref(), |p| {
-            mon::evaluate_experiment(&m, runs, start, &epsilons, p).map_err(errors::pipeline)
+            match &dataset {
+                Some(dir) => mon::evaluate_dataset(&m, dir, &epsilons, p),
+                None => mon::evaluate_experiment(&m, runs, start, &epsilons, p),
+            }
+            .map_err(errors::pipeline)
         })?;
         serde_json::to_string(&evals).map_err(|e| errors::value(e.to_string()))
     }
@@ -139,11 +146,7 @@ pub fn fit_monitor(
         semantics: semantics
             .map(|s| s.parse::<pipeline::Semantics>().map_err(errors::value))
             .transpose()?,
-        label: vocab::Outcome::from_name(label).ok_or_else(|| {
-            errors::value(format!(
-                "label {label:?}; expected \"safe\", \"efficient\" or \"compliant\""
-            ))
-        })?,
+        label: outcome(label)?,
         train,
         calib,
         every_s,
@@ -155,6 +158,46 @@ pub fn fit_monitor(
         mon::fit_experiment(&opts, p).map_err(errors::pipeline)
     })?;
     Ok(MonitorModel(Arc::new(model)))
+}
+
+/// Fits a monitor on the recorded runs of a `simulate --record-positions` directory: the
+/// first `train` (default half) train, the rest calibrate.
+#[pyfunction]
+#[pyo3(signature = (dir, label, train, every_s, window_steps, epsilon, delta, threads, callback))]
+#[allow(clippy::too_many_arguments)]
+pub fn fit_monitor_dataset(
+    py: Python<'_>,
+    dir: std::path::PathBuf,
+    label: &str,
+    train: Option<u32>,
+    every_s: f64,
+    window_steps: usize,
+    epsilon: f64,
+    delta: f64,
+    threads: usize,
+    callback: Option<Bound<'_, PyAny>>,
+) -> PyResult<MonitorModel> {
+    let opts = mon::DatasetFit {
+        dir,
+        label: outcome(label)?,
+        train,
+        every_s,
+        window_steps,
+        epsilon,
+        delta,
+    };
+    let model = bridge::run(py, threads, callback.as_ref(), |p| {
+        mon::fit_dataset(&opts, p).map_err(errors::pipeline)
+    })?;
+    Ok(MonitorModel(Arc::new(model)))
+}
+
+fn outcome(label: &str) -> PyResult<vocab::Outcome> {
+    vocab::Outcome::from_name(label).ok_or_else(|| {
+        errors::value(format!(
+            "label {label:?}; expected \"safe\", \"efficient\" or \"compliant\""
+        ))
+    })
 }
 
 /// A running monitor for one run: push one step of positions at a time.

@@ -31,7 +31,7 @@ fn fit_then_eval_and_bad_input() {
         "--steps",
         "300",
         "--every",
-        "5",
+        "5s", // seconds, with or without the unit
         "--window",
         "50",
         "--out",

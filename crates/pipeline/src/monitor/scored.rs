@@ -134,11 +134,12 @@ pub struct Evaluation {
 ///     // A good run whose score never reaches 0.4.
 ///     Scored { scores: vec![(10.0, 0.5), (20.0, 0.6)], event: None, hours: 0.01 },
 /// ];
-/// // eps 0.5, delta 0.5 on n = 10: r = 5 > the 2 runs with events, so no alarm is needed.
-/// let e = &evaluate_scored("toy", &cal, 0.5, &runs, &[0.5])[0];
+/// // eps 0.5, delta 0.2 on n = 10: BinomialCDF(3; 10, 0.5) = 0.172 <= 0.2 < CDF(4) = 0.377,
+/// // so r = 4 > the 2 runs with events: no alarm is needed (hand calculation).
+/// let e = &evaluate_scored("toy", &cal, 0.2, &runs, &[0.5])[0];
 /// assert_eq!((e.threshold.as_str(), e.missed, e.false_alarm_runs), ("never", 1, 0));
-/// // eps 0.2: BinomialCDF(0; 10, 0.2) = 0.107 <= 0.5 < CDF(1) = 0.376, r = 1: the worst, 0.4.
-/// let e = &evaluate_scored("toy", &cal, 0.5, &runs, &[0.2])[0];
+/// // eps 0.2: BinomialCDF(0; 10, 0.2) = 0.107 <= 0.2 < CDF(1) = 0.376, r = 1: the worst, 0.4.
+/// let e = &evaluate_scored("toy", &cal, 0.2, &runs, &[0.2])[0];
 /// assert_eq!((e.threshold.as_str(), e.missed, e.lead_times_s.clone()), ("0.4", 0, vec![20.0]));
 /// ```
 pub fn evaluate_scored(

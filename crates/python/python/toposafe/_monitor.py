@@ -64,15 +64,17 @@ class MonitorModel:
         return self._native.score([float(v) for v in features])
 
     def evaluate(self, runs=1000, run_index=None, epsilons=(0.02, 0.05, 0.1, 0.2, 0.3),
-                 threads=0, progress=True):
+                 threads=0, progress=True, dataset=None):
         """Replays `runs` fresh simulated runs of the model's experiment (seeds from
-        run_index, default right after the calibration seeds) through the monitor and its two
-        baselines (min_distance, params); one row per monitor and epsilon, as `monitor eval`'s
-        eval.csv, plus `lead_times_s` (every detected event's lead time)."""
+        run_index, default right after the calibration seeds), or the recorded runs of
+        `dataset` (a `toposafe simulate --record-positions` directory), through the monitor and
+        its two baselines (min_distance, params); one row per monitor and epsilon, as
+        `monitor eval`'s eval.csv, plus `lead_times_s` (every detected event's lead time)."""
+        ds = None if dataset is None else os.fspath(dataset)
         text = _progress.run(
             progress,
             lambda cb: self._native.evaluate(
-                int(runs), run_index, [float(e) for e in epsilons], threads, cb
+                int(runs), run_index, ds, [float(e) for e in epsilons], threads, cb
             ),
         )
         return pd.DataFrame(json.loads(text))
@@ -125,13 +127,30 @@ class OnlineMonitor:
         return self._native.push(p)
 
 
-def fit_monitor(config=None, label="safe", train=500, calib=500, every=10.0, window=100,
-                epsilon=0.1, delta=0.05, steps=None, semantics=None, threads=0, progress=True):
-    """Simulates training runs (seeds 0..train-1) and calibration runs (the next calib seeds) of
-    a config (as `simulate`: path, YAML string, dict or preset) and fits a monitor, as
-    `toposafe monitor fit`. label: "safe", "efficient" or "compliant"; every: seconds between
-    checkpoints; window: steps of the sliding window; semantics: "navground-0.2" (default) or
-    "navground-0.7" (to monitor navground 0.7 runs, see `toposafe.navground.Monitor`)."""
+def fit_monitor(config=None, label="safe", train=None, calib=None, every=10.0, window=100,
+                epsilon=0.1, delta=0.05, steps=None, semantics=None, threads=0, progress=True,
+                dataset=None):
+    """Simulates training runs (seeds 0..train-1, default 500) and calibration runs (the next
+    calib seeds, default 500) of a config (as `simulate`: path, YAML string, dict or preset) and
+    fits a monitor, as `toposafe monitor fit`. label: "safe", "efficient" or "compliant";
+    every: seconds between checkpoints; window: steps of the sliding window; semantics:
+    "navground-0.2" (default) or "navground-0.7" (to monitor navground 0.7 runs, see
+    `toposafe.navground.Monitor`). dataset: fit on the recorded runs of a `toposafe simulate
+    --record-positions` directory instead (the first `train`, default half, train; the rest
+    calibrate; config, calib, steps and semantics must then be None)."""
+    if dataset is not None:
+        if config is not None or calib is not None or steps is not None or semantics is not None:
+            raise ValueError("dataset: config, calib, steps and semantics come from the recorded runs")
+        native = _progress.run(
+            progress,
+            lambda cb: _native.fit_monitor_dataset(
+                os.fspath(dataset), label, None if train is None else int(train), float(every),
+                int(window), float(epsilon), float(delta), threads, cb,
+            ),
+        )
+        return MonitorModel(native)
+    train = 500 if train is None else train
+    calib = 500 if calib is None else calib
     kind, value, name = _config_source(config)
     native = _progress.run(
         progress,

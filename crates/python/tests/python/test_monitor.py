@@ -89,6 +89,26 @@ def test_online_follows_regions_as_the_cli(model, cli, tmp_path):
     assert set(ours[0]) == {"classic", "ps", "cp"}
 
 
+def test_recorded_runs_as_the_cli(model, cli, tmp_path):
+    cli("simulate", "--preset", "collision", "--runs", 100, "--steps", 300, "--record-positions",
+        "bin", "--quiet", "--out", tmp_path / "rec")
+    cli("simulate", "--preset", "collision", "--runs", 40, "--run-index", 100, "--steps", 300,
+        "--record-positions", "csv", "--quiet", "--out", tmp_path / "fresh")
+    ours = toposafe.fit_monitor(dataset=tmp_path / "rec", label="safe", train=60, every=5.0,
+                                window=30, epsilon=0.3, progress=False)
+    ours.save(tmp_path / "py")
+    # The fixture's model simulated the same experiment and seeds (0..59 train, 60..99
+    # calibrate): the same model, byte for byte.
+    assert (tmp_path / "py" / "model.json").read_text() == model._native.to_json()
+    ev = ours.evaluate(dataset=tmp_path / "fresh", epsilons=(0.3,), progress=False)
+    cli("monitor", "eval", "--model", tmp_path / "py", "--dataset", tmp_path / "fresh",
+        "--epsilon", 0.3, "--out", tmp_path / "e")
+    theirs = pd.read_csv(tmp_path / "e" / "eval.csv", float_precision="round_trip")
+    assert list(ev["missed"]) == list(theirs["missed"]) and list(ev["runs"]) == [40, 40, 40]
+    with pytest.raises(ValueError, match="dataset"):
+        toposafe.fit_monitor("collision", dataset=tmp_path / "rec", progress=False)
+
+
 def test_bad_input(model, tmp_path):
     mon = model.online()
     with pytest.raises(ValueError, match="expected \\(agents, 2\\)"):

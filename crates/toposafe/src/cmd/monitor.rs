@@ -77,8 +77,8 @@ pub struct FitArgs {
     /// Calibration runs (the seeds after the training ones; default 500).
     #[arg(long)]
     calib: Option<u32>,
-    /// Seconds of simulated time between checkpoints.
-    #[arg(long, default_value_t = 10.0)]
+    /// Simulated time between checkpoints, in s (`10`, `10s` or `2.5s`).
+    #[arg(long, default_value = "10", value_parser = parse_seconds)]
     every: f64,
     /// Steps of the sliding window of the windowed statistics.
     #[arg(long, default_value_t = 100)]
@@ -136,6 +136,15 @@ pub struct EvalArgs {
     epsilon: Vec<f64>,
     #[command(flatten)]
     output: Output,
+}
+
+/// `10`, `10s`, `2.5 s` -> seconds (the checks on the value are the pipeline's).
+fn parse_seconds(text: &str) -> std::result::Result<f64, String> {
+    let t = text.trim();
+    let number = t.strip_suffix('s').unwrap_or(t).trim_end();
+    number
+        .parse::<f64>()
+        .map_err(|_| format!("{text:?}: expected seconds, e.g. 10 or 10s"))
 }
 
 pub fn run(args: Args) -> Result<()> {
