@@ -344,6 +344,8 @@ pub struct SweepSummary {
     pub manifest: sweep::Manifest,
     /// Runs found already done (resumed) when it started.
     pub resumed: usize,
+    /// The directory already held this complete run (verified): nothing was done.
+    pub already_complete: bool,
 }
 
 /// Finished runs are stored in chunks of this many runs; a resumed sweep redoes at most one.
@@ -412,6 +414,11 @@ pub fn run_sweep(req: &SweepRequest, progress: &dyn Progress) -> Result<SweepSum
         "semantics {sem}, steps {}, positions {positions}",
         cfg.steps
     ));
+    if !req.force {
+        if let Some(summary) = already_complete(req, &manifest)? {
+            return Ok(summary);
+        }
+    }
     let mut redo = Vec::new();
     let fresh = !req.out.exists();
     let (run, mut done) = sweep::open_run_dir(req.out, &manifest, req.force, &mut redo)?;
@@ -483,5 +490,54 @@ pub fn run_sweep(req: &SweepRequest, progress: &dyn Progress) -> Result<SweepSum
     simulated?;
     progress.finish("ok");
     run.finish(&manifest, RUNS_HEADER, &done)?;
-    Ok(SweepSummary { manifest, resumed })
+    Ok(SweepSummary {
+        manifest,
+        resumed,
+        already_complete: false,
+    })
+}
+
+/// The rerun of a finished request: `out` holds the complete run of the same experiment, seeds
+/// and options, its runs.csv matches the manifest's checksum and every positions / events file
+/// asked for is there -> the summary of a no-op. A complete run that fails those checks is bad
+/// input naming what is wrong (`--force` redoes it); anything else is left to `open_run_dir`.
+fn already_complete(req: &SweepRequest, wanted: &sweep::Manifest) -> Result<Option<SweepSummary>> {
+    let Ok(Some(found)) = sweep::Manifest::load(req.out) else {
+        return Ok(None);
+    };
+    if !found.complete || found.difference(wanted).is_some() {
+        return Ok(None);
+    }
+    let out = req.out.display();
+    if sweep::verified_runs_csv(req.out, &found).is_none() {
+        return Err(Error::BadInput(format!(
+            "{out}: runs.csv does not match the checksum in its manifest.json (edited or truncated); pass --force to redo the run"
+        )));
+    }
+    if let Some(fmt) = req.positions {
+        let ext = match fmt {
+            PositionsFormat::Csv => "csv",
+            PositionsFormat::Bin => "bin",
+        };
+        for seed in found.seeds() {
+            for name in [
+                format!("run_{seed}.{ext}"),
+                format!("run_{seed}.events.json"),
+            ] {
+                let path = req.out.join("positions").join(&name);
+                if !path.is_file() {
+                    return Err(Error::BadInput(format!(
+                        "{}: missing from the complete run; pass --force to redo the run",
+                        path.display()
+                    )));
+                }
+            }
+        }
+    }
+    let resumed = (found.seed_end - found.seed_start) as usize;
+    Ok(Some(SweepSummary {
+        manifest: found,
+        resumed,
+        already_complete: true,
+    }))
 }

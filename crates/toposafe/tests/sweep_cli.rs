@@ -284,3 +284,69 @@ fn deployment_files_are_well_formed() {
     assert!(containerfile.contains("cargo build --release --locked -p toposafe"));
     assert!(containerfile.contains("ENTRYPOINT [\"/usr/local/bin/entrypoint.sh\"]"));
 }
+
+/// The rerun rule for a finished run directory (a requeued cluster job that had finished): the
+/// same command again is a successful no-op that says so and touches nothing; an edited runs.csv
+/// or a missing positions file of the complete run is exit 2 naming it; another request is exit
+/// 2 naming the difference.
+#[test]
+fn rerunning_a_finished_run_is_a_verified_no_op() {
+    let dir = testkit::temp_dir("sweep-rerun");
+    let out = dir.join("run");
+    let cmd = |extra: &[&str]| {
+        let mut c = Command::new(BIN);
+        c.args([
+            "simulate",
+            "--preset",
+            "collision",
+            "--runs",
+            "70",
+            "--steps",
+            "40",
+            "--quiet",
+        ])
+        .args(extra)
+        .arg("--out")
+        .arg(&out);
+        c.output().unwrap()
+    };
+    let pos = ["--record-positions", "bin"];
+    assert!(cmd(&pos).status.success());
+    let csv = read(out.join("runs.csv"));
+    let modified = std::fs::metadata(out.join("runs.csv"))
+        .unwrap()
+        .modified()
+        .unwrap();
+    let again = cmd(&pos);
+    assert_eq!(again.status.code(), Some(0));
+    let err = String::from_utf8_lossy(&again.stderr);
+    assert!(
+        err.contains("already holds this complete run") && err.contains("nothing to do"),
+        "{err}"
+    );
+    assert_eq!(read(out.join("runs.csv")), csv);
+    assert_eq!(
+        std::fs::metadata(out.join("runs.csv"))
+            .unwrap()
+            .modified()
+            .unwrap(),
+        modified
+    );
+    // Another request into the same directory: refused, naming the difference.
+    let other = cmd(&["--record-positions", "csv"]);
+    assert_eq!(other.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&other.stderr).contains("different run"));
+    // A positions file of the complete run is gone.
+    std::fs::remove_file(out.join("positions/run_69.bin")).unwrap();
+    let gone = cmd(&pos);
+    assert_eq!(gone.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&gone.stderr).contains("run_69.bin: missing"));
+    // runs.csv edited after the run.
+    let mut edited = csv.clone();
+    edited.extend_from_slice(b"\n");
+    std::fs::write(out.join("runs.csv"), edited).unwrap();
+    let bad = cmd(&pos);
+    assert_eq!(bad.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&bad.stderr);
+    assert!(err.contains("does not match the checksum"), "{err}");
+}

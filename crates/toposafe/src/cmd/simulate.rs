@@ -125,6 +125,13 @@ fn run_resumable(
     let out = &args.out;
     let summary = pool.install(|| runs::run_sweep(&req, &bar.for_dir(out)))?;
     let m = &summary.manifest;
+    if summary.already_complete {
+        eprintln!(
+            "simulate: {} already holds this complete run (same experiment, seeds and options; runs.csv verified against its manifest): nothing to do",
+            args.out.display()
+        );
+        return Ok(());
+    }
     eprintln!(
         "simulate: shard {}/{} seeds {}..{} ({sem}) -> {}",
         shard.index,
