@@ -26,7 +26,7 @@ use std::path::{Path, PathBuf};
 mod manifest;
 mod merge;
 pub use manifest::{MANIFEST, Manifest, ShardSpec};
-pub use merge::merge_dirs;
+pub use merge::{Merged, merge_dirs};
 
 /// Top-level entries a run directory may hold (what `--force` may replace).
 pub const RUN_DIR_ENTRIES: [&str; 6] = [

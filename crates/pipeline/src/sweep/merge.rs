@@ -8,6 +8,16 @@ use std::collections::BTreeMap;
 use std::fs;
 use std::path::{Path, PathBuf};
 
+/// What [`merge_dirs`] did.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Merged {
+    /// The merged directory's manifest (complete).
+    pub manifest: Manifest,
+    /// `out` already held this very merge (same sweep, runs.csv identical to the merge of these
+    /// shards and matching its manifest): nothing was written.
+    pub already_complete: bool,
+}
+
 /// ```
 /// use pipeline::runs::*;
 /// use pipeline::sweep::{ShardSpec, merge_dirs};
@@ -26,10 +36,13 @@ use std::path::{Path, PathBuf};
 /// sweep(ShardSpec::parse("1/2").unwrap(), &a);
 /// sweep(ShardSpec::parse("2/2").unwrap(), &b);
 /// let merged = tmp.path().join("merged");
-/// let m = merge_dirs(&[b.clone(), a], &merged, false).unwrap();
-/// assert_eq!((m.seed_start, m.seed_end, m.complete), (0, 3, true));
+/// let m = merge_dirs(&[b.clone(), a.clone()], &merged, false).unwrap();
+/// assert_eq!((m.manifest.seed_start, m.manifest.seed_end, m.manifest.complete), (0, 3, true));
 /// let csv = |d: &Path| std::fs::read(d.join("runs.csv")).unwrap();
 /// assert_eq!(csv(&merged), csv(&whole));
+/// // The same merge again (a requeued job): a verified no-op.
+/// let again = merge_dirs(&[a.clone(), b.clone()], &merged, false).unwrap();
+/// assert!(again.already_complete && !m.already_complete);
 /// // Shard 2/2 alone leaves seeds missing: refused as bad input.
 /// assert!(merge_dirs(&[b], &tmp.path().join("m2"), false).unwrap_err().is_bad_input());
 /// ```
@@ -41,7 +54,7 @@ use std::path::{Path, PathBuf};
 /// its lock: refused when not empty unless `force` (and then only a run directory's own entries),
 /// built in its staging folder and swapped in only once complete, so an interrupted merge leaves
 /// an old `out` as it was.
-pub fn merge_dirs(inputs: &[PathBuf], out: &Path, force: bool) -> Result<Manifest> {
+pub fn merge_dirs(inputs: &[PathBuf], out: &Path, force: bool) -> Result<Merged> {
     crate::outdir::check_out_path(out)?;
     if inputs.is_empty() {
         return Err(Error::BadInput("merge: no input directories given".into()));
@@ -131,15 +144,6 @@ pub fn merge_dirs(inputs: &[PathBuf], out: &Path, force: bool) -> Result<Manifes
     }
     // Checked and written under `out`'s lock (a second process on it is refused).
     let lock = crate::outdir::Lock::acquire(out)?;
-    if is_non_empty(out)? {
-        if !force {
-            return Err(Error::BadInput(format!(
-                "{} exists and is not empty; choose another --out or pass --force",
-                out.display()
-            )));
-        }
-        crate::outdir::check_replaceable(out, true, &RUN_DIR_ENTRIES)?;
-    }
     let mut merged = Manifest::new(
         first.config_sha256.clone(),
         first.sweep_run_index,
@@ -159,16 +163,40 @@ pub fn merge_dirs(inputs: &[PathBuf], out: &Path, force: bool) -> Result<Manifes
             )
         })
         .collect();
+    let header = header.unwrap_or_default();
+    if is_non_empty(out)? {
+        if !force {
+            let expected = sha256_hex(
+                super::runs_csv_text(&header, rows.values().map(String::as_str)).as_bytes(),
+            );
+            if let Ok(Some(found)) = Manifest::load(out) {
+                let same = found.complete
+                    && found.difference(&merged).is_none()
+                    && found.runs_csv_sha256.as_deref() == Some(expected.as_str())
+                    && super::verified_runs_csv(out, &found).is_some();
+                if same {
+                    return Ok(Merged {
+                        manifest: found,
+                        already_complete: true,
+                    });
+                }
+            }
+            return Err(Error::BadInput(format!(
+                "{} exists and is not empty; choose another --out or pass --force",
+                out.display()
+            )));
+        }
+        crate::outdir::check_replaceable(out, true, &RUN_DIR_ENTRIES)?;
+    }
     // Built in the output's staging folder; the old directory (which --force allowed) is moved
     // aside only once the new one is complete (see `outdir::Staging::publish`).
     let staging = crate::outdir::Staging::open_with(lock, "merge")?;
-    finish_run_dir(
-        staging.dir(),
-        &merged,
-        header.as_deref().unwrap_or_default(),
-        &rows,
-    )?;
+    finish_run_dir(staging.dir(), &merged, &header, &rows)?;
     staging.publish()?;
     merged.complete = true;
-    Ok(merged)
+    merged.rows = Some(rows.len() as u64);
+    Ok(Merged {
+        manifest: merged,
+        already_complete: false,
+    })
 }

@@ -17,7 +17,15 @@ pub struct Args {
 }
 
 pub fn run(args: Args) -> anyhow::Result<()> {
-    let merged = crate::sweep::merge_dirs(&args.dirs, &args.out, args.force)?;
+    let done = crate::sweep::merge_dirs(&args.dirs, &args.out, args.force)?;
+    let merged = &done.manifest;
+    if done.already_complete {
+        eprintln!(
+            "merge: {} already holds this merge (same sweep, runs.csv verified): nothing to do",
+            args.out.display()
+        );
+        return Ok(());
+    }
     eprintln!(
         "merged {} shard(s): seeds {}..{} -> {}",
         args.dirs.len(),
