@@ -414,10 +414,12 @@ pub fn run_sweep(req: &SweepRequest, progress: &dyn Progress) -> Result<SweepSum
         "semantics {sem}, steps {}, positions {positions}",
         cfg.steps
     ));
-    if !req.force {
-        if let Some(summary) = already_complete(req, &manifest)? {
-            return Ok(summary);
-        }
+    if let Some(summary) = (!req.force)
+        .then(|| already_complete(req, &manifest))
+        .transpose()?
+        .flatten()
+    {
+        return Ok(summary);
     }
     let mut redo = Vec::new();
     let fresh = !req.out.exists();
