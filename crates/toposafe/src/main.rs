@@ -1,12 +1,20 @@
 //! `toposafe`: the command-line front end. It wires the library crates together and owns argument
 //! parsing, progress bars, file output and exit codes (0 success, 1 internal error, 2 bad input).
 
-use clap::{Parser, Subcommand};
+use clap::{CommandFactory, Parser, Subcommand};
 use toposafe::{cmd, exit};
+
+/// `--version`: the crate version and the git commit it was built from (build.rs).
+const VERSION: &str = concat!(
+    env!("CARGO_PKG_VERSION"),
+    " (",
+    env!("TOPOSAFE_GIT_COMMIT"),
+    ")"
+);
 
 /// Topological features and explainable safety regions for multi-robot navigation.
 #[derive(Parser)]
-#[command(name = "toposafe", version, about, long_about = None)]
+#[command(name = "toposafe", version = VERSION, about, long_about = None)]
 struct Cli {
     #[command(subcommand)]
     command: Command,
@@ -30,6 +38,13 @@ enum Command {
     Monitor(cmd::monitor::Args),
     /// The whole paper end to end, with a report.
     Reproduce(cmd::reproduce::Args),
+    /// Shell completions on stdout: `toposafe completions bash > ~/.local/share/bash-completion/completions/toposafe`.
+    Completions {
+        /// bash, zsh, fish, elvish or powershell.
+        shell: clap_complete::Shell,
+    },
+    /// The man page (roff) on stdout: `toposafe man > toposafe.1; man ./toposafe.1`.
+    Man,
 }
 
 fn main() {
@@ -65,6 +80,18 @@ fn main() {
         Command::Rules(a) => cmd::rules::run(a),
         Command::Monitor(a) => cmd::monitor::run(a),
         Command::Reproduce(a) => cmd::reproduce::run(a),
+        Command::Completions { shell } => {
+            clap_complete::generate(
+                shell,
+                &mut Cli::command(),
+                "toposafe",
+                &mut std::io::stdout(),
+            );
+            Ok(())
+        }
+        Command::Man => clap_mangen::Man::new(Cli::command())
+            .render(&mut std::io::stdout())
+            .map_err(anyhow::Error::from),
     };
     if let Err(err) = result {
         std::process::exit(exit::report(&err));
