@@ -13,10 +13,9 @@ fn main() {
         "cargo:rerun-if-changed={}",
         git.join("packed-refs").display()
     );
-    if let Ok(head) = std::fs::read_to_string(git.join("HEAD")) {
-        if let Some(r) = head.trim().strip_prefix("ref: ") {
-            println!("cargo:rerun-if-changed={}", git.join(r).display());
-        }
+    let head = std::fs::read_to_string(git.join("HEAD")).unwrap_or_default();
+    if let Some(r) = head.trim().strip_prefix("ref: ") {
+        println!("cargo:rerun-if-changed={}", git.join(r).display());
     }
     let commit = Command::new("git")
         .args(["rev-parse", "--short=12", "HEAD"])
