@@ -16,6 +16,12 @@ const VERSION: &str = concat!(
 #[derive(Parser)]
 #[command(name = "toposafe", version = VERSION, about, long_about = None)]
 struct Cli {
+    /// Warnings and errors only: no progress, no result lines.
+    #[arg(short, long, global = true, conflicts_with = "verbose")]
+    quiet: bool,
+    /// Also each stage's start and time.
+    #[arg(short, long, global = true)]
+    verbose: bool,
     #[command(subcommand)]
     command: Command,
 }
@@ -71,6 +77,11 @@ fn main() {
             std::process::exit(2);
         }
     };
+    toposafe::progress::set_verbosity(match (cli.quiet, cli.verbose) {
+        (true, _) => toposafe::progress::Verbosity::Quiet,
+        (_, true) => toposafe::progress::Verbosity::Verbose,
+        _ => toposafe::progress::Verbosity::Normal,
+    });
     let result = match cli.command {
         Command::Entropy(a) => cmd::entropy::run(a),
         Command::Features(a) => cmd::features::run(a),

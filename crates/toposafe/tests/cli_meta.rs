@@ -78,3 +78,49 @@ fn completions_and_man_page() {
         .unwrap();
     assert_eq!(bad.status.code(), Some(2));
 }
+
+/// Without a terminal (a Slurm log) progress is plain lines: the start, every 10 %, the end;
+/// `-q` leaves stderr empty on success; the result is the same either way.
+#[test]
+fn progress_lines_in_a_log_and_quiet() {
+    let dir = testkit::temp_dir("cli-progress");
+    let run = |flag: Option<&str>, out: &str| {
+        let mut c = Command::new(BIN);
+        c.args([
+            "simulate",
+            "--preset",
+            "collision",
+            "--runs",
+            "200",
+            "--steps",
+            "20",
+        ]);
+        if let Some(f) = flag {
+            c.arg(f);
+        }
+        c.arg("--out").arg(dir.join(out));
+        let o = c.output().unwrap();
+        assert!(o.status.success());
+        String::from_utf8(o.stderr).unwrap()
+    };
+    let log = run(None, "a");
+    let lines: Vec<&str> = log.lines().collect();
+    assert_eq!(lines[0], "simulate: started (200 to do)", "{log}");
+    // A line at each 10 %: 20/200, 40/200, ... (the runs are fast: no 30 s line).
+    for k in 1..10 {
+        let want = format!("simulate: {}/200 ({} %), ", 20 * k, 10 * k);
+        assert!(lines.iter().any(|l| l.starts_with(&want)), "{want}: {log}");
+    }
+    assert!(
+        lines
+            .iter()
+            .any(|l| l.starts_with("simulate: done, 200/200 in ")),
+        "{log}"
+    );
+    assert!(log.contains("simulate: shard 1/1 seeds 0..200"), "{log}");
+    assert_eq!(run(Some("-q"), "b"), "");
+    assert_eq!(
+        std::fs::read(dir.join("a/runs.csv")).unwrap(),
+        std::fs::read(dir.join("b/runs.csv")).unwrap()
+    );
+}

@@ -20,18 +20,18 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     let done = crate::sweep::merge_dirs(&args.dirs, &args.out, args.force)?;
     let merged = &done.manifest;
     if done.already_complete {
-        eprintln!(
+        crate::progress::info(&format!(
             "merge: {} already holds this merge (same sweep, runs.csv verified): nothing to do",
             args.out.display()
-        );
+        ));
         return Ok(());
     }
-    eprintln!(
+    crate::progress::info(&format!(
         "merged {} shard(s): seeds {}..{} -> {}",
         args.dirs.len(),
         merged.seed_start,
         merged.seed_end,
         args.out.display()
-    );
+    ));
     Ok(())
 }

@@ -197,16 +197,19 @@ fn fit(a: FitArgs) -> Result<()> {
             None => fit_experiment(&opts, &bars),
         })?;
         let th = model.calibration.threshold(model.epsilon, model.delta);
-        eprintln!(
+        crate::progress::info(&format!(
             "monitor fit: {} support vectors; {} calibration runs ({} with an event); threshold at epsilon {}: {th:?}",
             model.svm.support.len(),
             model.calibration.n(),
             model.calibration.bad_extremes.len(),
             model.epsilon
-        );
+        ));
         Ok(vec![("model.json", model.to_json()?.into_bytes())])
     })?;
-    eprintln!("model: {}", a.output.out.join("model.json").display());
+    crate::progress::info(&format!(
+        "model: {}",
+        a.output.out.join("model.json").display()
+    ));
     Ok(())
 }
 
@@ -237,7 +240,7 @@ fn eval(a: EvalArgs) -> Result<()> {
                 None => evaluate_experiment(&model, a.runs, run_index, &a.epsilon, &bars),
             })?;
             for e in &evals {
-                eprintln!(
+                crate::progress::info(&format!(
                     "{:>12} epsilon {}: missed {}/{} runs ({:.3}, {}), false alarms {}/{} good runs, median lead {} s",
                     e.monitor,
                     e.epsilon,
@@ -254,7 +257,7 @@ fn eval(a: EvalArgs) -> Result<()> {
                     e.median_lead_s
                         .map(|v| format!("{v:.1}"))
                         .unwrap_or("-".into())
-                );
+                ));
             }
             let mut json = serde_json::to_string_pretty(&serde_json::json!({
                 "model": a.model.display().to_string(),
@@ -281,7 +284,10 @@ fn eval(a: EvalArgs) -> Result<()> {
             Ok(files)
         },
     )?;
-    eprintln!("evaluation: {}", a.output.out.join("eval.csv").display());
+    crate::progress::info(&format!(
+        "evaluation: {}",
+        a.output.out.join("eval.csv").display()
+    ));
     Ok(())
 }
 

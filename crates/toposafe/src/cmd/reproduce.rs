@@ -69,7 +69,7 @@ pub fn run(args: Args) -> Result<()> {
     };
     let done = reproduction::reproduce(&opts, &StageBars::new())?;
     for line in done.written.summary_lines(done.seconds) {
-        eprintln!("{line}");
+        crate::progress::info(&line);
     }
     if !done.published {
         eprintln!(
@@ -80,6 +80,9 @@ pub fn run(args: Args) -> Result<()> {
         let failed = done.written.failed_stages();
         anyhow::bail!("{} stage(s) failed: {}", failed.len(), failed.join(", "));
     }
-    eprintln!("report: {}", args.out.join("report.html").display());
+    crate::progress::info(&format!(
+        "report: {}",
+        args.out.join("report.html").display()
+    ));
     Ok(())
 }

@@ -52,9 +52,6 @@ pub struct Args {
     /// directory's own entries): the new run is built beside it and replaces it when complete.
     #[arg(long)]
     pub force: bool,
-    /// No progress bar.
-    #[arg(long)]
-    pub quiet: bool,
     /// Run only shard I of K (1-based) of the sweep's seeds, in a resumable run directory
     /// (manifest.json + chunks; rerun the same command to resume), merged by `toposafe merge`.
     #[arg(long, value_parser = pipeline::sweep::ShardSpec::parse)]
@@ -110,7 +107,7 @@ fn run_resumable(
     shard: pipeline::sweep::ShardSpec,
 ) -> Result<()> {
     let pool = thread_pool(args.threads)?;
-    let bar = RunsBar::new(args.quiet);
+    let bar = RunsBar::new();
     let req = SweepRequest {
         experiment,
         semantics: sem,
@@ -126,20 +123,20 @@ fn run_resumable(
     let summary = pool.install(|| runs::run_sweep(&req, &bar.for_dir(out)))?;
     let m = &summary.manifest;
     if summary.already_complete {
-        eprintln!(
+        crate::progress::info(&format!(
             "simulate: {} already holds this complete run (same experiment, seeds and options; runs.csv verified against its manifest): nothing to do",
             args.out.display()
-        );
+        ));
         return Ok(());
     }
-    eprintln!(
+    crate::progress::info(&format!(
         "simulate: shard {}/{} seeds {}..{} ({sem}) -> {}",
         shard.index,
         shard.count,
         m.seed_start,
         m.seed_end,
         args.out.display()
-    );
+    ));
     Ok(())
 }
 
