@@ -76,13 +76,14 @@ pub fn check_memory(what: &str, needed: u128) -> Result<()> {
 /// use pipeline::limits::resolve_threads;
 /// assert_eq!(resolve_threads(Some(3)).unwrap(), 3);
 /// assert!(resolve_threads(None).unwrap() >= 1);
-/// assert!(resolve_threads(Some(0)).unwrap_err().is_bad_input());
+/// // 0 means one per core, as everywhere in the CLI.
+/// assert_eq!(resolve_threads(Some(0)).unwrap(), resolve_threads(None).unwrap());
+/// assert!(resolve_threads(Some(pipeline::limits::MAX_THREADS + 1)).unwrap_err().is_bad_input());
 /// ```
 pub fn resolve_threads(flag: Option<usize>) -> Result<usize> {
     match flag {
-        Some(0) => Err(Error::BadInput("--threads 0: expected at least 1".into())),
-        Some(k) => check_threads(k).map(|()| k),
-        None => Ok(std::thread::available_parallelism().map_or(1, |n| n.get())),
+        Some(k) if k > 0 => check_threads(k).map(|()| k),
+        _ => Ok(std::thread::available_parallelism().map_or(1, |n| n.get())),
     }
 }
 

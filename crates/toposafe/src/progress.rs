@@ -307,9 +307,12 @@ impl pipeline::Progress for SweepProgress<'_> {
         self.bar.bar.suspend(|| eprintln!("simulate: {message}"));
     }
     fn resumed(&self, done: u64, of: u64) {
-        info(&format!(
-            "simulate: resuming {}: {done} of {of} runs already done",
-            self.out.display()
-        ));
+        // Reusing earlier output is always said, even with -q.
+        self.bar.bar.suspend(|| {
+            eprintln!(
+                "simulate: resuming {}: {done} of {of} runs already done",
+                self.out.display()
+            )
+        });
     }
 }

@@ -141,10 +141,11 @@ fn missing_published_folder_is_bad_input() {
 }
 
 #[test]
-fn too_few_runs_and_zero_threads_are_bad_input() {
+fn too_few_runs_and_too_many_threads_are_bad_input() {
     let dir = testkit::temp_dir("reproduce-args");
     let out = dir.join("r");
-    for args in [&["--runs", "5"][..], &["--threads", "0"][..]] {
+    // (--threads 0 means one per core, as in every command.)
+    for args in [&["--runs", "5"][..], &["--threads", "100000"][..]] {
         let o = reproduce(args, &out);
         assert_eq!(o.status.code(), Some(2), "{args:?}: {}", stderr(&o));
         assert!(!out.exists());

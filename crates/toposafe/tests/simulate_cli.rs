@@ -469,8 +469,9 @@ fn shards_merge_to_the_unsharded_table() {
     let (s1, s2) = (dir.join("s1"), dir.join("s2"));
     ok(&[&common[..], &["--shard", "1/2", "--out", p(&s1)]].concat());
     ok(&[&common[..], &["--shard", "2/2", "--out", p(&s2)]].concat());
+    // A requeued shard that had finished: a successful no-op (the rerun rule).
     let again = toposafe(&[&common[..], &["--shard", "2/2", "--out", p(&s2)]].concat());
-    assert_eq!(again.status.code(), Some(2));
+    assert_eq!(again.status.code(), Some(0));
     let merged = dir.join("merged");
     ok(&["merge", p(&s1), p(&s2), "--out", p(&merged)]);
     assert_eq!(runs_csv(&merged), runs_csv(&whole));

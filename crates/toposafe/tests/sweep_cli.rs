@@ -303,7 +303,6 @@ fn rerunning_a_finished_run_is_a_verified_no_op() {
             "70",
             "--steps",
             "40",
-            "--quiet",
         ])
         .args(extra)
         .arg("--out")

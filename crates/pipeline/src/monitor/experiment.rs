@@ -181,7 +181,7 @@ pub fn evaluate_dataset(
     }
     let label = Outcome::from_name(&model.label)
         .ok_or_else(|| Error::BadInput(format!("the model's label {:?}", model.label)))?;
-    let rec = super::recorded::load_recorded(dir, label, progress)?;
+    let rec = super::recorded::open_recorded(dir)?;
     if rec.config.time_step as f64 != model.time_step
         || rec.config.steps as usize != model.max_steps
     {
@@ -201,16 +201,16 @@ pub fn evaluate_dataset(
         })
         .unwrap_or(false);
     let (lo, hi) = (model.train_seeds.0, model.calib_seeds.1);
-    if let Some(r) = rec
-        .runs
+    if let Some(seed) = rec
+        .seeds
         .iter()
-        .find(|r| same_experiment && (lo..hi).contains(&r.seed))
+        .find(|&&s| same_experiment && (lo..hi).contains(&s))
     {
         return Err(Error::BadInput(format!(
-            "{}: run {} is one of the model's training and calibration seeds {lo}..{hi}; evaluate on other runs",
+            "{}: run {seed} is one of the model's training and calibration seeds {lo}..{hi}; evaluate on other runs",
             dir.display(),
-            r.seed
         )));
     }
+    let rec = rec.load(label, progress)?;
     Ok(evaluate(model, &rec.runs, epsilons))
 }

@@ -44,7 +44,7 @@ pub use model::{
     CHECKPOINT_FEATURES, Calibration, MODEL_FORMAT, MODEL_VERSION, MonitorModel, Threshold,
 };
 pub use online::{Online, OnlineRecord};
-pub use recorded::{Recorded, load_recorded};
+pub use recorded::{Recorded, RecordedDir, load_recorded, open_recorded};
 pub use regions::{REGION_FEATURES, StreamRegions};
 pub use scored::{Evaluation, Scored, evaluate_scored, evaluations_csv};
 pub use stream::{Checkpoint, CheckpointClock, RunReplay, checkpoints, evaluate, replay};

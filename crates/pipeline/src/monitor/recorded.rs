@@ -30,8 +30,29 @@ fn bad(path: &Path, what: impl std::fmt::Display) -> Error {
     Error::BadInput(format!("{}: {what}", path.display()))
 }
 
+/// A recorded run directory checked and indexed (its experiment and seeds), before its runs are
+/// read: what [`RecordedDir::load`] will read.
+#[derive(Debug, Clone)]
+pub struct RecordedDir {
+    dir: PathBuf,
+    /// The experiment's YAML (without `simulate`'s header comment).
+    pub experiment_yaml: String,
+    /// The experiment, `steps` set to the run length used.
+    pub config: ExperimentConfig,
+    /// Semantics of the runs.
+    pub semantics: Semantics,
+    /// The runs' seeds, in runs.csv's order.
+    pub seeds: Vec<u32>,
+}
+
 /// Reads `dir` (see the module documentation), labelling each run's event for `label`.
 pub fn load_recorded(dir: &Path, label: Outcome, progress: &dyn Progress) -> Result<Recorded> {
+    open_recorded(dir)?.load(label, progress)
+}
+
+/// Checks and indexes `dir`: runs.csv's seeds, config.yaml's experiment and semantics, and that
+/// every run's positions and events files exist (each a clear error naming the file).
+pub fn open_recorded(dir: &Path) -> Result<RecordedDir> {
     let runs_csv = dir.join("runs.csv");
     if !runs_csv.is_file() {
         return Err(bad(
@@ -79,14 +100,42 @@ pub fn load_recorded(dir: &Path, label: Outcome, progress: &dyn Progress) -> Res
     })?;
     let (mut config, _) = navsim::parse(yaml).map_err(|e| bad(&cfg_path, e))?;
     config.steps = steps;
-    let runs =
-        crate::in_memory::per_seed(seeds, progress, |seed| load_run(dir, seed, &config, label))?;
-    Ok(Recorded {
+    // Every run's files are there before any work starts (a missing one is one clear line).
+    for &seed in &seeds {
+        positions_path(dir, seed)?;
+        let ev = dir
+            .join("positions")
+            .join(format!("run_{seed}.events.json"));
+        if !ev.is_file() {
+            return Err(bad(
+                &ev,
+                "missing: the events of a recorded run (`simulate --record-positions` writes them)",
+            ));
+        }
+    }
+    Ok(RecordedDir {
+        dir: dir.to_path_buf(),
         experiment_yaml: yaml.to_string(),
         config,
         semantics,
-        runs,
+        seeds,
     })
+}
+
+impl RecordedDir {
+    /// Reads every run (in parallel, in seed order), labelling its event for `label`.
+    pub fn load(self, label: Outcome, progress: &dyn Progress) -> Result<Recorded> {
+        let (dir, config) = (&self.dir, &self.config);
+        let runs = crate::in_memory::per_seed(self.seeds.iter().copied(), progress, |seed| {
+            load_run(dir, seed, config, label)
+        })?;
+        Ok(Recorded {
+            experiment_yaml: self.experiment_yaml,
+            config: self.config,
+            semantics: self.semantics,
+            runs,
+        })
+    }
 }
 
 fn positions_path(dir: &Path, seed: u32) -> Result<PathBuf> {

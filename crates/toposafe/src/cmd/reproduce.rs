@@ -26,7 +26,7 @@ pub struct Args {
     /// paper's).
     #[arg(long, value_name = "N")]
     pub runs: Option<u32>,
-    /// Worker threads (default: all cores). Results do not depend on it.
+    /// Worker threads (default or 0: one per core). Results do not depend on it.
     #[arg(long, value_name = "K")]
     pub threads: Option<usize>,
     /// Output folder (refused if it exists and is not empty, unless --force).
