@@ -9,8 +9,9 @@ use std::path::Path;
 use topo::{EntropyOptions, SeriesStats};
 
 /// Loads a positions file as one point per agent (in agent order) per step (steps 0, 1, ...):
-/// CSV `step,agent,x,y`, or navsim's compact binary (recognised by its magic header
-/// `NAVPOS1\0`, see `navsim::positions`). Errors are bad input naming the file and line (CSV) or
+/// CSV `step,agent,x,y`, navsim's compact binary (recognised by its magic header
+/// `NAVPOS1\0`, see `navsim::positions`) or a numpy `.npy` array of shape (steps, agents, 2),
+/// float32 or float64 (recognised by its magic). Errors are bad input naming the file and line (CSV) or
 /// byte offset (binary).
 ///
 /// ```
@@ -45,9 +46,34 @@ pub fn load_positions(path: &Path) -> Result<Vec<Vec<[f64; 2]>>> {
         && &head == navsim::positions::MAGIC;
     if is_compact {
         load_positions_compact(path)
+    } else if head.starts_with(navsim::positions::NPY_MAGIC) {
+        load_positions_npy(path)
     } else {
         load_positions_csv(path)
     }
+}
+
+fn load_positions_npy(path: &Path) -> Result<Vec<Vec<[f64; 2]>>> {
+    let file = path.display();
+    let bytes = crate::inputs::read_input(path, crate::inputs::InputKind::Binary)?;
+    let (agents, xy) = navsim::positions::read_npy_f64(&bytes)
+        .map_err(|e| Error::BadInput(format!("{file}: .npy positions file: {e}")))?;
+    if agents == 0 || xy.is_empty() {
+        return Err(Error::BadInput(format!(
+            "{file}: .npy positions file holds no positions"
+        )));
+    }
+    if let Some(i) = xy
+        .iter()
+        .position(|p| !(p[0].is_finite() && p[1].is_finite()))
+    {
+        return Err(Error::BadInput(format!(
+            "{file}: step {}, agent {}: coordinate is not a finite number",
+            i / agents,
+            i % agents
+        )));
+    }
+    Ok(xy.chunks_exact(agents).map(<[[f64; 2]]>::to_vec).collect())
 }
 
 fn load_positions_compact(path: &Path) -> Result<Vec<Vec<[f64; 2]>>> {

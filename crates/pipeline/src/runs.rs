@@ -179,9 +179,22 @@ pub enum PositionsFormat {
     Csv,
     /// The compact binary (`NAVPOS1\0` magic, see docs/simulator.md).
     Bin,
+    /// numpy's `.npy`: float32 (steps, agents, 2), for `np.load`.
+    Npy,
 }
 
-/// Writes `p` to `dir/positions/run_<seed>.csv|bin`, atomically.
+impl PositionsFormat {
+    /// The file extension (and the manifest's name of the format).
+    pub fn ext(self) -> &'static str {
+        match self {
+            PositionsFormat::Csv => "csv",
+            PositionsFormat::Bin => "bin",
+            PositionsFormat::Npy => "npy",
+        }
+    }
+}
+
+/// Writes `p` to `dir/positions/run_<seed>.csv|bin|npy`, atomically.
 ///
 /// ```
 /// use pipeline::runs::{PositionsFormat, simulate_one, write_positions};
@@ -194,16 +207,14 @@ pub enum PositionsFormat {
 /// assert!(text.starts_with("step,agent,x,y"));
 /// ```
 pub fn write_positions(dir: &Path, seed: u32, fmt: PositionsFormat, p: &Positions) -> Result<()> {
-    let (ext, csv) = match fmt {
-        PositionsFormat::Csv => ("csv", true),
-        PositionsFormat::Bin => ("bin", false),
-    };
-    let path = dir.join("positions").join(format!("run_{seed}.{ext}"));
+    let path = dir
+        .join("positions")
+        .join(format!("run_{seed}.{}", fmt.ext()));
     crate::output::write_atomic_with(&path, |w| {
-        if csv {
-            positions::write_csv(w, p)?;
-        } else {
-            positions::write_compact(w, p)?;
+        match fmt {
+            PositionsFormat::Csv => positions::write_csv(w, p)?,
+            PositionsFormat::Bin => positions::write_compact(w, p)?,
+            PositionsFormat::Npy => positions::write_npy(w, p)?,
         }
         Ok(())
     })
@@ -401,8 +412,7 @@ pub fn run_sweep(req: &SweepRequest, progress: &dyn Progress) -> Result<SweepSum
     );
     let positions = match req.positions {
         None => "none",
-        Some(PositionsFormat::Csv) => "csv",
-        Some(PositionsFormat::Bin) => "bin",
+        Some(f) => f.ext(),
     };
     let manifest = sweep::Manifest::new(
         sweep::sha256_hex(effective.as_bytes()),
@@ -517,10 +527,7 @@ fn already_complete(req: &SweepRequest, wanted: &sweep::Manifest) -> Result<Opti
         )));
     }
     if let Some(fmt) = req.positions {
-        let ext = match fmt {
-            PositionsFormat::Csv => "csv",
-            PositionsFormat::Bin => "bin",
-        };
+        let ext = fmt.ext();
         for seed in found.seeds() {
             for name in [
                 format!("run_{seed}.{ext}"),

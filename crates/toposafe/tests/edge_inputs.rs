@@ -17,14 +17,14 @@ fn yaml_with(from: &str, to: &str) -> Vec<u8> {
     base.replacen(from, to, 1).into_bytes()
 }
 
-/// The compact binary and the CSV positions of the same run give the same features, and both equal
+/// The compact binary, the CSV and the .npy positions of the same run give the same features, all equal
 /// the statistics that `simulate` put in runs.csv for that run (three independent paths: binary
-/// reader, CSV reader, in-simulation entropy).
+/// reader, CSV reader, .npy reader, in-simulation entropy).
 #[test]
 fn compact_and_csv_positions_give_the_runs_table_features() {
     let dir = testkit::temp_dir("positions-roundtrip");
     let mut summaries = Vec::new();
-    for fmt in ["bin", "csv"] {
+    for fmt in ["bin", "csv", "npy"] {
         let out = dir.join(fmt);
         testkit::run_ok(
             Command::new(BIN)

@@ -139,7 +139,7 @@ impl RecordedDir {
 }
 
 fn positions_path(dir: &Path, seed: u32) -> Result<PathBuf> {
-    for ext in ["bin", "csv"] {
+    for ext in ["bin", "npy", "csv"] {
         let p = dir.join("positions").join(format!("run_{seed}.{ext}"));
         if p.is_file() {
             return Ok(p);

@@ -88,3 +88,18 @@ def test_bad_configs(tmp_path, root):
         toposafe.simulate(3, **SMALL)
     with pytest.raises(ValueError, match="exceeds the 32-bit seed range"):
         toposafe.simulate("collision", runs=2, run_index=2**32 - 1, steps=10, progress=False)
+
+
+def test_npy_positions_load_in_numpy(cli, tmp_path):
+    """`simulate --record-positions npy` writes what np.load reads: the same float32 positions,
+    bit for bit, as the package's record_positions=True (and as the compact binary)."""
+    import numpy as np
+
+    cli("simulate", "--preset", "collision", "--runs", 2, "--run-index", 5, "--steps", 50,
+        "--record-positions", "npy", "--quiet", "--out", tmp_path / "npy")
+    _, pos = toposafe.simulate("collision", runs=2, run_index=5, steps=50, record_positions=True,
+                               progress=False)
+    for seed, p in zip([5, 6], pos):
+        a = np.load(tmp_path / "npy" / "positions" / f"run_{seed}.npy")
+        assert a.dtype == np.float32 and a.shape == (50, 20, 2)
+        assert np.array_equal(a, p) and a.tobytes() == p.tobytes()

@@ -40,8 +40,9 @@ pub struct Args {
     /// navground semantics: navground-0.2 (the paper's data; default) or navground-0.7.
     #[arg(long)]
     pub semantics: Option<Semantics>,
-    /// Also write per-run positions to DIR/positions/run_<seed>.csv (`step,agent,x,y`) or .bin
-    /// (compact binary, see docs/simulator.md).
+    /// Also write per-run positions to DIR/positions/run_<seed>.csv (`step,agent,x,y`), .bin
+    /// (compact binary, see docs/simulator.md) or .npy (numpy's format: np.load gives a float32
+    /// array of shape (steps, agents, 2)).
     #[arg(long, value_enum)]
     pub record_positions: Option<PositionsFormat>,
     /// Output run directory: new or empty starts the run; an interrupted run of the same experiment
@@ -70,6 +71,7 @@ pub enum Preset {
 pub enum PositionsFormat {
     Csv,
     Bin,
+    Npy,
 }
 
 fn load_config(args: &Args) -> Result<Experiment> {
@@ -117,6 +119,7 @@ fn run_resumable(
         positions: args.record_positions.map(|f| match f {
             PositionsFormat::Csv => runs::PositionsFormat::Csv,
             PositionsFormat::Bin => runs::PositionsFormat::Bin,
+            PositionsFormat::Npy => runs::PositionsFormat::Npy,
         }),
     };
     let out = &args.out;

@@ -1,3 +1,4 @@
 //! What a run records beyond its outcome.
 
+mod npy;
 pub mod positions;

@@ -12,6 +12,8 @@
 
 use std::io::{self, Read, Write};
 
+pub use super::npy::{NPY_MAGIC, NpyError, read_npy, read_npy_f64, write_npy};
+
 /// Magic header of the compact format.
 pub const MAGIC: &[u8; 8] = b"NAVPOS1\0";
 
