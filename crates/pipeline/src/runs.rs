@@ -423,7 +423,8 @@ pub fn run_sweep(req: &SweepRequest, progress: &dyn Progress) -> Result<SweepSum
     .with_outputs(format!(
         "semantics {sem}, steps {}, positions {positions}",
         cfg.steps
-    ));
+    ))
+    .with_ignored_unsupported(req.experiment.unsupported.clone());
     if let Some(summary) = (!req.force)
         .then(|| already_complete(req, &manifest))
         .transpose()?

@@ -61,6 +61,7 @@ pub fn simulate<'py>(
         runs,
         run_index,
         steps,
+        allow_unsupported: false,
     };
     let experiment = load_experiment(&source, over).map_err(errors::pipeline)?;
     let sem = match semantics {

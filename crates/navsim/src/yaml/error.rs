@@ -27,26 +27,47 @@ pub enum ConfigError {
     },
 }
 
-/// A key navground knows that toposafe does not use.
+/// A key navground knows that toposafe does not use: either it does not change the simulated
+/// runs ([`Unused::Inert`]: a recording flag, a name, a colour) or it does and toposafe does not
+/// implement it ([`Unused::Unsupported`]: obstacles, walls, initial poses, accelerations,
+/// modulations, ...), which callers must refuse unless asked to run anyway.
 ///
 /// ```
-/// use navsim::config::{COLLISION_YAML, parse};
+/// use navsim::config::{COLLISION_YAML, Unused, parse};
 ///
-/// // `record_twist` is a navground key toposafe does not record.
+/// // `record_twist` is a navground key toposafe does not record: inert.
 /// let yaml = format!("record_twist: true\n{COLLISION_YAML}");
 /// let (_, warnings) = parse(&yaml)?;
 /// assert_eq!(warnings.len(), 1);
-/// assert_eq!(warnings[0].path, "record_twist");
-/// assert_eq!(warnings[0].message, "known to navground but not used by toposafe; ignored");
+/// assert_eq!((warnings[0].path.as_str(), warnings[0].kind), ("record_twist", Unused::Inert));
+/// assert_eq!(warnings[0].message, "known to navground, does not change the runs; ignored");
+/// // Obstacles change the experiment: unsupported.
+/// let yaml = COLLISION_YAML.replace("  type: Cross", "  type: Cross\n  obstacles: []");
+/// let (_, warnings) = parse(&yaml)?;
+/// assert_eq!((warnings[0].path.as_str(), warnings[0].kind), ("scenario.obstacles", Unused::Unsupported));
 /// # Ok::<(), navsim::ConfigError>(())
 /// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct ConfigWarning {
     /// Dotted key path, as in [`ConfigError::Key`].
     pub path: String,
-    /// Why the key has no effect.
+    /// Why the key is not used.
     pub message: String,
+    /// Whether ignoring it changes the experiment.
+    pub kind: Unused,
 }
+
+/// Why a navground key is not used by toposafe.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Unused {
+    /// It does not change the simulated runs (recording flags, names, colours, threads).
+    Inert,
+    /// It changes the experiment navground would simulate, and toposafe does not implement it.
+    Unsupported,
+}
+
+/// What toposafe simulates, for messages about unsupported keys.
+pub const SUPPORTED: &str = "a Cross scenario of groups of 2WDiff agents with the HL behavior and Bounded state estimation, HL parameters constant or sampled uniformly";
 
 /// A [`ConfigError::Key`] at `path`.
 pub(super) fn err(path: &str, message: impl Into<String>) -> ConfigError {

@@ -8,7 +8,7 @@ mod parser;
 mod scalars;
 mod schema;
 
-pub use error::{ConfigError, ConfigWarning};
+pub use error::{ConfigError, ConfigWarning, SUPPORTED, Unused};
 pub use paper::{COLLISION_YAML, DEADLOCK_YAML};
 pub use parser::parse;
 pub use schema::{CrossConfig, ExperimentConfig, GroupConfig, HlConfig, KinematicsConfig, Param};

@@ -2,7 +2,7 @@
 //! errors with the closest valid key, known but unused keys are warnings) and builds the
 //! [`ExperimentConfig`].
 
-use super::error::{ConfigError, ConfigWarning, err};
+use super::error::{ConfigError, ConfigWarning, Unused, err};
 use super::scalars::Quantity::{AngularSpeed, Duration, Length, Speed, Tolerance};
 use super::scalars::{
     boolean, describe, join, nonneg_f32, number, path_or_root, pos_f32, required, required_number,
@@ -47,13 +47,26 @@ struct Parser {
 
 impl Parser {
     /// Checks the keys of a mapping: `used` are read by toposafe, `ignored` are navground keys
-    /// toposafe does not use (warning), anything else is an error with the closest valid key.
+    /// toposafe does not use (a warning: [`Unused::Unsupported`] unless the key is in `inert`),
+    /// anything else is an error with the closest valid key.
     fn map<'a>(
         &mut self,
         v: &'a Value,
         path: &str,
         used: &[&str],
         ignored: &[&str],
+    ) -> Result<&'a Map<String, Value>, ConfigError> {
+        self.map_inert(v, path, used, ignored, &[])
+    }
+
+    /// [`Parser::map`] where the keys of `inert` (all also in `ignored`) do not change the runs.
+    fn map_inert<'a>(
+        &mut self,
+        v: &'a Value,
+        path: &str,
+        used: &[&str],
+        ignored: &[&str],
+        inert: &[&str],
     ) -> Result<&'a Map<String, Value>, ConfigError> {
         let m = v.as_object().ok_or_else(|| {
             err(
@@ -67,9 +80,21 @@ impl Parser {
             }
             let kp = join(path, key);
             if ignored.contains(&key.as_str()) {
+                let kind = if inert.contains(&key.as_str()) {
+                    Unused::Inert
+                } else {
+                    Unused::Unsupported
+                };
                 self.warnings.push(ConfigWarning {
                     path: kp,
-                    message: "known to navground but not used by toposafe; ignored".into(),
+                    message: match kind {
+                        Unused::Inert => "known to navground, does not change the runs; ignored",
+                        Unused::Unsupported => {
+                            "changes the experiment navground would simulate; not implemented by toposafe"
+                        }
+                    }
+                    .into(),
+                    kind,
                 });
                 continue;
             }
@@ -118,7 +143,8 @@ impl Parser {
             "run_mp",
             "number_of_threads",
         ];
-        let m = self.map(root, "", USED, IGNORED)?;
+        // Recording flags, names and threading: none changes a run.
+        let m = self.map_inert(root, "", USED, IGNORED, IGNORED)?;
         let scenario = m
             .get("scenario")
             .ok_or_else(|| err("scenario", "missing (a Cross scenario is required)"))?;
@@ -249,7 +275,8 @@ impl Parser {
             "x",
             "y",
         ];
-        let m = self.map(v, path, USED, IGNORED)?;
+        const INERT: &[&str] = &["name", "color", "id", "tags"];
+        let m = self.map_inert(v, path, USED, IGNORED, INERT)?;
         if let Some(t) = m.get("type")
             && !t.is_string()
         {
@@ -399,7 +426,8 @@ impl Parser {
     fn state_estimation(&mut self, v: &Value, path: &str) -> Result<f32, ConfigError> {
         const USED: &[&str] = &["type", "range", "range_of_view"];
         const IGNORED: &[&str] = &["update_static_obstacles"];
-        let m = self.map(v, path, USED, IGNORED)?;
+        // Only matters with obstacles, which are refused themselves.
+        let m = self.map_inert(v, path, USED, IGNORED, IGNORED)?;
         type_is(m, path, "Bounded", "state_estimation")?;
         if m.contains_key("range") && m.contains_key("range_of_view") {
             return Err(err(

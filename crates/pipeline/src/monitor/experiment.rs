@@ -48,6 +48,8 @@ pub fn fit_experiment(opts: &ExperimentFit, progress: &dyn Progress) -> Result<M
         runs: Some(1),
         run_index: Some(0),
         steps: opts.steps,
+        // The monitor fits only what toposafe simulates as navground would.
+        allow_unsupported: false,
     };
     let e = load_experiment(&opts.source, over)?;
     let sem = opts.semantics.or(e.config.semantics).unwrap_or_default();

@@ -142,6 +142,7 @@ pub fn simulate_all(st: &mut Stages, compat: Compat, runs: u32, staging: &Path) 
                 runs: Some(runs),
                 run_index: Some(0),
                 steps,
+                allow_unsupported: false,
             },
         )?;
         st.run(&format!("simulate {name}"), u64::from(runs), |pb| {

@@ -89,6 +89,9 @@ pub struct Overrides {
     pub run_index: Option<u32>,
     /// Maximal steps per run.
     pub steps: Option<u32>,
+    /// Run a config whose keys toposafe does not implement anyway (they are recorded in
+    /// [`Experiment::unsupported`]); refused by default.
+    pub allow_unsupported: bool,
 }
 
 /// A loaded experiment: the parsed config (overrides applied), its YAML text, and the warnings
@@ -106,8 +109,17 @@ pub struct Overrides {
 /// assert_eq!((e.yaml, e.config.runs), (yaml, 2));
 /// assert_eq!(
 ///     e.warnings,
-///     [("record_twist".to_string(), "known to navground but not used by toposafe; ignored".to_string())]
+///     [("record_twist".to_string(), "known to navground, does not change the runs; ignored".to_string())]
 /// );
+/// // A key that changes the experiment (initial positions) is refused, naming it...
+/// let inits = navsim::config::COLLISION_YAML.replace("      number: 20", "      number: 20\n      position: [0, 0]");
+/// std::fs::write(&path, &inits).unwrap();
+/// let err = load_experiment(&ConfigSource::File(path.clone()), Overrides::default()).unwrap_err();
+/// assert!(err.to_string().contains("key `scenario.groups[0].position`"), "{err}");
+/// // ... unless asked to run anyway: then it is recorded.
+/// let anyway = Overrides { allow_unsupported: true, ..Default::default() };
+/// let e = load_experiment(&ConfigSource::File(path), anyway).unwrap();
+/// assert_eq!(e.unsupported, ["scenario.groups[0].position"]);
 /// ```
 #[derive(Clone, Debug)]
 pub struct Experiment {
@@ -117,6 +129,8 @@ pub struct Experiment {
     pub yaml: String,
     /// Ignored keys: (key path, message).
     pub warnings: Vec<(String, String)>,
+    /// Key paths that change the experiment but were ignored (`allow_unsupported`).
+    pub unsupported: Vec<String>,
     /// Name for messages: the file path or `<preset collision>`.
     pub name: String,
 }
@@ -146,6 +160,21 @@ pub fn load_experiment(source: &ConfigSource, over: Overrides) -> Result<Experim
     };
     let (mut cfg, warnings) =
         navsim::parse(&text).map_err(|e| Error::BadInput(format!("{name}: {e}")))?;
+    let unsupported: Vec<String> = warnings
+        .iter()
+        .filter(|w| w.kind == navsim::config::Unused::Unsupported)
+        .map(|w| w.path.clone())
+        .collect();
+    if let (Some(first), false) = (unsupported.first(), over.allow_unsupported) {
+        let more = match unsupported.len() {
+            1 => String::new(),
+            n => format!(" (and {} more: {})", n - 1, unsupported[1..].join(", ")),
+        };
+        return Err(Error::BadInput(format!(
+            "{name}: key `{first}`{more}: changes the experiment navground would simulate, and toposafe does not implement it (it simulates {}); remove it, or pass --allow-unsupported to run without it (the ignored keys are recorded)",
+            navsim::config::SUPPORTED
+        )));
+    }
     if let Some(r) = over.runs {
         cfg.runs = r;
     }
@@ -168,6 +197,7 @@ pub fn load_experiment(source: &ConfigSource, over: Overrides) -> Result<Experim
             .into_iter()
             .map(|w| (w.path.to_string(), w.message.to_string()))
             .collect(),
+        unsupported,
         name,
     })
 }

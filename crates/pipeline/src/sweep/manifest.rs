@@ -112,6 +112,10 @@ pub struct Manifest {
     /// run, positions format), readable; a resume with other options is refused, naming them.
     #[serde(default)]
     pub outputs: Option<String>,
+    /// Config keys that change the experiment navground would simulate but that toposafe does
+    /// not implement, ignored on request (`simulate --allow-unsupported`); absent when none.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub ignored_unsupported: Vec<String>,
 }
 
 impl Manifest {
@@ -140,6 +144,7 @@ impl Manifest {
             rows: None,
             runs_csv_sha256: None,
             outputs: None,
+            ignored_unsupported: Vec::new(),
         }
     }
 
@@ -156,6 +161,12 @@ impl Manifest {
     /// ```
     pub fn with_outputs(mut self, outputs: String) -> Self {
         self.outputs = Some(outputs);
+        self
+    }
+
+    /// The same manifest recording the config keys ignored on request.
+    pub fn with_ignored_unsupported(mut self, keys: Vec<String>) -> Self {
+        self.ignored_unsupported = keys;
         self
     }
 

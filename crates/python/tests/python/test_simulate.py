@@ -65,8 +65,11 @@ def test_arrow_table():
 
 def test_ignored_keys_warn(root):
     text = (root / "crates/navsim/configs/collision.yaml").read_text()
-    with pytest.warns(UserWarning, match="key `record_twist`: known to navground but not used by toposafe"):
+    with pytest.warns(UserWarning, match="key `record_twist`: known to navground, does not change the runs"):
         toposafe.simulate("record_twist: true\n" + text, **SMALL)
+    # A key that changes the experiment is refused, naming it.
+    with pytest.raises(ValueError, match="key `scenario.obstacles`: changes the experiment"):
+        toposafe.simulate(text.replace("  type: Cross", "  type: Cross\n  obstacles: []"), **SMALL)
 
 
 def test_bad_configs(tmp_path, root):

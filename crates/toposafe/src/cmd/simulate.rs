@@ -49,6 +49,11 @@ pub struct Args {
     /// and seeds is resumed; anything else is refused unless --force.
     #[arg(long)]
     pub out: PathBuf,
+    /// Run a config with keys that change the experiment but that toposafe does not implement
+    /// (obstacles, initial poses, accelerations, ...) without them; the ignored keys are recorded
+    /// in manifest.json. Refused by default.
+    #[arg(long)]
+    pub allow_unsupported: bool,
     /// Replace an existing output directory (another run's or a complete one; only a run
     /// directory's own entries): the new run is built beside it and replaces it when complete.
     #[arg(long)]
@@ -86,6 +91,7 @@ fn load_config(args: &Args) -> Result<Experiment> {
             runs: args.runs,
             run_index: args.run_index,
             steps: args.steps,
+            allow_unsupported: args.allow_unsupported,
         },
     )?;
     for (path, message) in &e.warnings {
