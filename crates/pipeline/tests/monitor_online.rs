@@ -146,4 +146,17 @@ fn stream_bad_input() {
             .unwrap_err()
             .contains("expected the CSV header `step,agent,x,y`")
     );
+    // One endless line (a broken pipe feeding no newline) is an error at the 1 MiB bound, even
+    // when malformed lines are otherwise skipped.
+    let endless = format!(
+        "step,agent,x,y\n0,0,0,{}",
+        "1".repeat(pipeline::monitor::MAX_LINE + 10)
+    );
+    assert_eq!(
+        read_all(&endless, false).unwrap_err(),
+        format!(
+            "in.csv: line 2: longer than {} bytes; expected one step (JSON) or one agent (CSV) per line",
+            pipeline::monitor::MAX_LINE
+        )
+    );
 }

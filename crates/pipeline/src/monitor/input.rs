@@ -7,6 +7,9 @@
 use crate::error::{Error, Result};
 use std::io::BufRead;
 
+/// The longest line a stream may hold (bytes): a JSON step of ~10,000 agents.
+pub const MAX_LINE: usize = 1 << 20;
+
 /// Reads steps from `input` (named `name` in messages).
 pub struct StepReader<R: BufRead> {
     input: R,
@@ -42,15 +45,27 @@ impl<R: BufRead> StepReader<R> {
         if let Some(l) = self.peeked.take() {
             return Ok(Some(l));
         }
-        let mut s = String::new();
-        let n = self
-            .input
-            .read_line(&mut s)
+        use std::io::Read;
+        let mut bytes = Vec::new();
+        // At most MAX_LINE bytes per line: a stream of one endless line is an error, not an
+        // allocation that grows until the process is killed.
+        let n = (&mut self.input)
+            .take(MAX_LINE as u64 + 1)
+            .read_until(b'\n', &mut bytes)
             .map_err(|e| Error::BadInput(format!("{}: cannot read: {e}", self.name)))?;
         if n == 0 {
             return Ok(None);
         }
         self.line += 1;
+        if bytes.len() > MAX_LINE && bytes.last() != Some(&b'\n') {
+            return Err(Error::BadInput(format!(
+                "{}: line {}: longer than {MAX_LINE} bytes; expected one step (JSON) or one agent (CSV) per line",
+                self.name, self.line
+            )));
+        }
+        let s = String::from_utf8(bytes).map_err(|_| {
+            Error::BadInput(format!("{}: line {}: not UTF-8", self.name, self.line))
+        })?;
         Ok(Some(s.trim().to_string()))
     }
 

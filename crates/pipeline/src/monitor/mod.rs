@@ -39,7 +39,7 @@ pub use experiment::{
     DatasetFit, ExperimentFit, evaluate_dataset, evaluate_experiment, fit_dataset, fit_experiment,
 };
 pub use fit::{FitRequest, fit};
-pub use input::StepReader;
+pub use input::{MAX_LINE, StepReader};
 pub use model::{
     CHECKPOINT_FEATURES, Calibration, MODEL_FORMAT, MODEL_VERSION, MonitorModel, Threshold,
 };
