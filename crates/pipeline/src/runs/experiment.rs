@@ -69,11 +69,11 @@ pub enum ConfigSource {
 /// use pipeline::runs::{ConfigSource, Overrides, Preset, load_experiment};
 ///
 /// let preset = ConfigSource::Preset(Preset::Collision);
-/// let over = Overrides { runs: Some(5), run_index: Some(100), steps: Some(50) };
+/// let over = Overrides { runs: Some(5), run_index: Some(100), steps: Some(50), ..Default::default() };
 /// let c = load_experiment(&preset, over).unwrap().config;
 /// assert_eq!((c.runs, c.run_index, c.steps), (5, 100, 50));
 /// // Seeds are u32: run_index + runs may reach 2^32 but not exceed it.
-/// let last = Overrides { runs: Some(1), run_index: Some(u32::MAX), steps: None };
+/// let last = Overrides { runs: Some(1), run_index: Some(u32::MAX), ..Default::default() };
 /// assert!(load_experiment(&preset, last).is_ok());
 /// let beyond = Overrides { runs: Some(2), ..last };
 /// assert_eq!(
@@ -104,7 +104,7 @@ pub struct Overrides {
 /// let path = dir.path().join("exp.yaml");
 /// let yaml = format!("record_twist: true\n{}", navsim::config::COLLISION_YAML);
 /// std::fs::write(&path, &yaml).unwrap();
-/// let e = load_experiment(&ConfigSource::File(path), Overrides { runs: Some(2), ..Default::default() }).unwrap();
+/// let e = load_experiment(&ConfigSource::File(path.clone()), Overrides { runs: Some(2), ..Default::default() }).unwrap();
 /// // The text is kept as read (overrides apply to `config` only).
 /// assert_eq!((e.yaml, e.config.runs), (yaml, 2));
 /// assert_eq!(
