@@ -195,7 +195,9 @@ impl Section {
 ///     std::fs::write(&path, &f.bytes).unwrap();
 /// }
 /// let csv = std::fs::read_to_string(dir.join("tables/t1.csv")).unwrap();
-/// assert_eq!(csv.lines().nth(1), Some("collision,11,83.72")); // CSV keeps full precision
+/// // CSV keeps full precision; the not-run value is an empty cell, its reason in `status`.
+/// assert_eq!(csv.lines().nth(1), Some("collision,11,83.72,ok"));
+/// assert_eq!(csv.lines().nth(2), Some("deadlock,,,not run: rules: no data"));
 /// assert!(dir.join("report.html").exists() && dir.join("report.md").exists());
 /// std::fs::remove_dir_all(&dir).unwrap();
 /// ```

@@ -84,8 +84,9 @@ impl Cell {
         }
     }
 
-    /// How the cell is written to CSV: numbers in full precision (shortest round-trip form),
-    /// `"not run: <reason>"` for missing values, empty for [`Cell::Empty`].
+    /// How the cell reads as CSV text: numbers in full precision (shortest round-trip form),
+    /// `"not run: <reason>"` for missing values, empty for [`Cell::Empty`]. ([`Table::to_csv`]
+    /// writes a missing value as an empty cell and its reason in a `status` column.)
     ///
     /// ```
     /// use report::Cell;
@@ -100,6 +101,20 @@ impl Cell {
             Cell::Empty => String::new(),
             Cell::NotRunRef { reason, .. } => format!("not run: {reason}"),
             other => other.display(),
+        }
+    }
+
+    /// Why the value is missing, for [`Cell::NotRun`] and [`Cell::NotRunRef`].
+    ///
+    /// ```
+    /// use report::Cell;
+    /// assert_eq!(Cell::NotRun("no data".into()).not_run_reason(), Some("no data"));
+    /// assert_eq!(Cell::Int(3).not_run_reason(), None);
+    /// ```
+    pub fn not_run_reason(&self) -> Option<&str> {
+        match self {
+            Cell::NotRun(r) | Cell::NotRunRef { reason: r, .. } => Some(r),
+            _ => None,
         }
     }
 }
@@ -197,7 +212,10 @@ impl Table {
         self.notes.push(note.into());
     }
 
-    /// The table as CSV (header + rows, RFC 4180 quoting).
+    /// The table as CSV (header + rows, RFC 4180 quoting). A value a stage did not produce is an
+    /// empty cell, and the table then gains a last column `status`: `ok`, or `not run: <column>:
+    /// <reason>` for each missing value of the row (`; `-separated). So a numeric column holds
+    /// only numbers (or nothing) and parses as such.
     ///
     /// ```
     /// use report::{Cell, Table};
@@ -206,16 +224,47 @@ impl Table {
     /// t.push(vec![Cell::text("a, b"), Cell::num(0.125, 1), Cell::Empty]).unwrap();
     /// let csv = String::from_utf8(t.to_csv().unwrap()).unwrap();
     /// assert_eq!(csv, "name,value,n\n\"a, b\",0.125,\n");
+    /// // A missing value: an empty cell, the reason in the status column.
+    /// t.push(vec![Cell::text("c"), Cell::NotRun("no SVM".into()), Cell::Int(3)]).unwrap();
+    /// let csv = String::from_utf8(t.to_csv().unwrap()).unwrap();
+    /// assert_eq!(csv, "name,value,n,status\n\"a, b\",0.125,,ok\nc,,3,not run: value: no SVM\n");
     /// ```
     pub fn to_csv(&self) -> Result<Vec<u8>, Error> {
         let err = |e: csv::Error| Error::Csv {
             table: self.id.clone(),
             message: e.to_string(),
         };
+        let status = self
+            .rows
+            .iter()
+            .flatten()
+            .any(|c| c.not_run_reason().is_some());
         let mut w = csv::Writer::from_writer(Vec::new());
-        w.write_record(&self.columns).map_err(err)?;
+        let mut header = self.columns.clone();
+        if status {
+            header.push("status".into());
+        }
+        w.write_record(&header).map_err(err)?;
         for row in &self.rows {
-            w.write_record(row.iter().map(Cell::csv)).map_err(err)?;
+            let mut fields: Vec<String> = Vec::with_capacity(row.len() + 1);
+            let mut missing = Vec::new();
+            for (cell, col) in row.iter().zip(&self.columns) {
+                match cell.not_run_reason() {
+                    Some(reason) => {
+                        missing.push(format!("{col}: {reason}"));
+                        fields.push(String::new());
+                    }
+                    None => fields.push(cell.csv()),
+                }
+            }
+            if status {
+                fields.push(if missing.is_empty() {
+                    "ok".into()
+                } else {
+                    format!("not run: {}", missing.join("; "))
+                });
+            }
+            w.write_record(&fields).map_err(err)?;
         }
         w.into_inner().map_err(|e| Error::Csv {
             table: self.id.clone(),
@@ -247,7 +296,7 @@ mod tests {
         let csv = String::from_utf8(t.to_csv().unwrap()).unwrap();
         assert_eq!(
             csv,
-            "name,value,n\n\"a, b\",0.123456789,3\nnot run: no simulator,,-1\n"
+            "name,value,n,status\n\"a, b\",0.123456789,3,ok\n,,-1,not run: name: no simulator\n"
         );
     }
 

@@ -86,8 +86,10 @@ fn markdown_and_csv_carry_the_comparison() {
     assert!(md.contains("![Persistent entropy per step (synthetic)](figures/entropy_series.png)"));
     let t = report.tables().next().unwrap();
     let csv = String::from_utf8(t.to_csv().unwrap()).unwrap();
-    assert!(csv.starts_with("features,metric,paper,this run,difference\n"));
-    assert!(csv.contains("topological,F1,84.6,not run: rules crate missing,\n"));
+    // The missing value is an empty cell (the column stays numeric), its reason in `status`.
+    assert!(csv.starts_with("features,metric,paper,this run,difference,status\n"));
+    assert!(csv.contains("topological,F1,84.6,,,not run: this run: rules crate missing\n"));
+    assert!(csv.contains(",ok\n"));
 }
 
 #[test]
