@@ -6,23 +6,10 @@
 //! directory -> exit 2 naming the file, nothing written.
 
 mod common;
-use common::assert_bad_input;
-use std::process::{Command, Output};
-
-fn toposafe(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_toposafe"))
-        .args(args)
-        .output()
-        .unwrap()
-}
+use common::{assert_bad_input, toposafe, toposafe_ok};
 
 fn ok(args: &[&str]) {
-    let out = toposafe(args);
-    assert!(
-        out.status.success(),
-        "{args:?}: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    toposafe_ok(args);
 }
 
 #[test]

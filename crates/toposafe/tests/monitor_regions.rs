@@ -4,24 +4,8 @@
 //! must be the region stage's own prediction for that run (predictions.csv of `regions`). Bad
 //! input: regions on other features -> exit 2 naming them.
 
-use std::process::{Command, Output};
-
-fn toposafe(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_toposafe"))
-        .args(args)
-        .output()
-        .unwrap()
-}
-
-fn ok(args: &[&str]) -> Output {
-    let out = toposafe(args);
-    assert!(
-        out.status.success(),
-        "{args:?}: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    out
-}
+mod common;
+use common::{toposafe, toposafe_ok as ok};
 
 #[test]
 fn regions_followed_online_match_the_region_stage() {

@@ -5,6 +5,7 @@ use super::style::{PALETTE, text};
 use crate::error::Error;
 use crate::figure::{Figure, OrMsg, Plot, render};
 use plotters::coord::Shift;
+use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 
 /// One monitor's values: a legend label and its numbers (lead times in s, or (false-alarm
@@ -15,6 +16,38 @@ pub struct Labelled<T> {
     pub label: String,
     /// The values.
     pub values: Vec<T>,
+}
+
+type Chart<'a, DB> = ChartContext<'a, DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
+
+/// Both figures' frame: the title, the ranges, light grid lines, the axis names and tick labels
+/// with `decimals` (x, y).
+fn axes<'a, DB: DrawingBackend + 'a>(
+    root: &'a DrawingArea<DB, Shift>,
+    title: &str,
+    (x, y): (std::ops::Range<f64>, std::ops::Range<f64>),
+    (x_desc, y_desc): (&str, &str),
+    (xd, yd): (usize, usize),
+) -> Result<Chart<'a, DB>, String> {
+    let mut chart = ChartBuilder::on(root)
+        .caption(title, text(22.0))
+        .margin(14)
+        .x_label_area_size(50)
+        .y_label_area_size(70)
+        .build_cartesian_2d(x, y)
+        .msg()?;
+    chart
+        .configure_mesh()
+        .light_line_style(RGBColor(240, 240, 240))
+        .label_style(text(14.0))
+        .axis_desc_style(text(16.0))
+        .x_desc(x_desc)
+        .y_desc(y_desc)
+        .x_label_formatter(&|v| format!("{v:.xd$}"))
+        .y_label_formatter(&|v| format!("{v:.yd$}"))
+        .draw()
+        .msg()?;
+    Ok(chart)
 }
 
 struct Hist<'a> {
@@ -86,24 +119,13 @@ fn counts(values: &[f64], bin_s: f64, bins: usize) -> Vec<f64> {
 impl Plot for Hist<'_> {
     fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<(), String> {
         let xmax = self.bins as f64 * self.bin_s;
-        let mut chart = ChartBuilder::on(root)
-            .caption(self.title, text(22.0))
-            .margin(14)
-            .x_label_area_size(50)
-            .y_label_area_size(60)
-            .build_cartesian_2d(0.0..xmax, 0.0..self.ymax)
-            .msg()?;
-        chart
-            .configure_mesh()
-            .light_line_style(RGBColor(240, 240, 240))
-            .label_style(text(14.0))
-            .axis_desc_style(text(16.0))
-            .x_desc("lead time: event time - first alarm (s)")
-            .y_desc("detected events")
-            .x_label_formatter(&|v| format!("{v:.0}"))
-            .y_label_formatter(&|v| format!("{v:.0}"))
-            .draw()
-            .msg()?;
+        let mut chart = axes(
+            root,
+            self.title,
+            (0.0..xmax, 0.0..self.ymax),
+            ("lead time: event time - first alarm (s)", "detected events"),
+            (0, 0),
+        )?;
         for (i, g) in self.groups.iter().enumerate() {
             let color = PALETTE[i % PALETTE.len()];
             let c = counts(&g.values, self.bin_s, self.bins);
@@ -121,15 +143,7 @@ impl Plot for Hist<'_> {
                     PathElement::new(vec![(x, y), (x + 24, y)], color.stroke_width(3))
                 });
         }
-        chart
-            .configure_series_labels()
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK)
-            .label_font(text(14.0))
-            .position(SeriesLabelPosition::UpperRight)
-            .draw()
-            .msg()?;
-        Ok(())
+        super::style::legend(&mut chart, SeriesLabelPosition::UpperRight, 0.85)
     }
 }
 
@@ -177,24 +191,16 @@ pub fn miss_vs_false_alarms(
 
 impl Plot for Tradeoff<'_> {
     fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<(), String> {
-        let mut chart = ChartBuilder::on(root)
-            .caption(self.title, text(22.0))
-            .margin(14)
-            .x_label_area_size(50)
-            .y_label_area_size(70)
-            .build_cartesian_2d(0.0..1.0, 0.0..self.ymax)
-            .msg()?;
-        chart
-            .configure_mesh()
-            .light_line_style(RGBColor(240, 240, 240))
-            .label_style(text(14.0))
-            .axis_desc_style(text(16.0))
-            .x_desc("false-alarm rate (good runs that alarmed)")
-            .y_desc("miss rate (runs with an unwarned event)")
-            .x_label_formatter(&|v| format!("{v:.1}"))
-            .y_label_formatter(&|v| format!("{v:.2}"))
-            .draw()
-            .msg()?;
+        let mut chart = axes(
+            root,
+            self.title,
+            (0.0..1.0, 0.0..self.ymax),
+            (
+                "false-alarm rate (good runs that alarmed)",
+                "miss rate (runs with an unwarned event)",
+            ),
+            (1, 2),
+        )?;
         for (i, c) in self.curves.iter().enumerate() {
             let color = PALETTE[i % PALETTE.len()];
             let pts: Vec<(f64, f64)> = c
@@ -214,14 +220,6 @@ impl Plot for Tradeoff<'_> {
                 .draw_series(pts.into_iter().map(|p| Circle::new(p, 4, color.filled())))
                 .msg()?;
         }
-        chart
-            .configure_series_labels()
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK)
-            .label_font(text(14.0))
-            .position(SeriesLabelPosition::UpperRight)
-            .draw()
-            .msg()?;
-        Ok(())
+        super::style::legend(&mut chart, SeriesLabelPosition::UpperRight, 0.85)
     }
 }

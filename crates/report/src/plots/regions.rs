@@ -230,14 +230,6 @@ impl Plot for Prepared<'_> {
                     PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(3))
                 });
         }
-        chart
-            .configure_series_labels()
-            .background_style(WHITE.mix(0.88))
-            .border_style(BLACK)
-            .label_font(text(14.0))
-            .position(SeriesLabelPosition::UpperLeft)
-            .draw()
-            .msg()?;
-        Ok(())
+        super::style::legend(&mut chart, SeriesLabelPosition::UpperLeft, 0.88)
     }
 }

@@ -106,14 +106,6 @@ impl Plot for SeriesPlot<'_> {
                     PathElement::new(vec![(x, y), (x + 24, y)], color.stroke_width(3))
                 });
         }
-        chart
-            .configure_series_labels()
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK)
-            .label_font(text(14.0))
-            .position(SeriesLabelPosition::UpperRight)
-            .draw()
-            .msg()?;
-        Ok(())
+        super::style::legend(&mut chart, SeriesLabelPosition::UpperRight, 0.85)
     }
 }

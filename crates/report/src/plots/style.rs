@@ -70,6 +70,28 @@ pub(crate) fn tick_decimals(span: f64) -> usize {
     d.clamp(0.0, 6.0) as usize
 }
 
+/// Draws the legend of `chart` as the line plots do: a white box (opacity `opacity`) with a black
+/// border and 14 px labels at `position`.
+pub fn legend<'a, DB, CT>(
+    chart: &mut plotters::chart::ChartContext<'a, DB, CT>,
+    position: plotters::chart::SeriesLabelPosition,
+    opacity: f64,
+) -> Result<(), String>
+where
+    DB: plotters::backend::DrawingBackend + 'a,
+    CT: plotters::coord::CoordTranslate,
+{
+    use plotters::style::{BLACK, Color, WHITE};
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(opacity))
+        .border_style(BLACK)
+        .label_font(text(14.0))
+        .position(position)
+        .draw()
+        .map_err(|e| e.to_string())
+}
+
 #[cfg(test)]
 mod tests {
     // By hand: span 0.1 → floor(log10) = -1 → 2 decimals; span 4 → 0 → 1; span 500 → 2 → 0.

@@ -26,6 +26,17 @@ pub fn toposafe(args: &[&str]) -> Output {
     toposafe_sub(&[], args)
 }
 
+/// Runs the built `toposafe` binary with `args`, asserting success (stderr in the message).
+pub fn toposafe_ok(args: &[&str]) -> Output {
+    let out = toposafe(args);
+    assert!(
+        out.status.success(),
+        "{args:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    out
+}
+
 /// Runs `toposafe <sub…> <args…>` (e.g. `sub = ["rules", "skope"]`) and captures its output.
 pub fn toposafe_sub(sub: &[&str], args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_toposafe"))
