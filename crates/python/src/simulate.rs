@@ -41,7 +41,7 @@ type Simulated<'py> = (
 
 /// Simulates an experiment.
 #[pyfunction]
-#[pyo3(signature = (kind, value, name, runs, run_index, threads, semantics, steps, record_positions, callback))]
+#[pyo3(signature = (kind, value, name, runs, run_index, threads, semantics, steps, record_positions, allow_unsupported, callback))]
 #[allow(clippy::too_many_arguments)]
 pub fn simulate<'py>(
     py: Python<'py>,
@@ -54,6 +54,7 @@ pub fn simulate<'py>(
     semantics: Option<&str>,
     steps: Option<u32>,
     record_positions: bool,
+    allow_unsupported: bool,
     callback: Option<Bound<'py, PyAny>>,
 ) -> PyResult<Simulated<'py>> {
     let source = source(kind, value, name)?;
@@ -61,7 +62,7 @@ pub fn simulate<'py>(
         runs,
         run_index,
         steps,
-        allow_unsupported: false,
+        allow_unsupported,
     };
     let experiment = load_experiment(&source, over).map_err(errors::pipeline)?;
     let sem = match semantics {

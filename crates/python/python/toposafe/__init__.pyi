@@ -37,6 +37,7 @@ def simulate(
     record_positions: bool = ...,
     progress: bool = ...,
     as_arrow: bool = ...,
+    allow_unsupported: bool = ...,
 ) -> Union[pd.DataFrame, Any, Tuple[pd.DataFrame, List[npt.NDArray[np.float32]]]]: ...
 
 class Part(NamedTuple):

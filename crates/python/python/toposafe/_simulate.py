@@ -45,6 +45,7 @@ def simulate(
     record_positions=False,
     progress=True,
     as_arrow=False,
+    allow_unsupported=False,
 ):
     """Runs a navground experiment and returns its runs table, one row per run in seed order,
     with the same columns and values as `toposafe simulate`'s runs.csv.
@@ -60,7 +61,10 @@ def simulate(
     progress: a tqdm bar when tqdm is installed. Ctrl-C stops the call (KeyboardInterrupt).
     as_arrow: return a pyarrow.Table instead of a pandas DataFrame.
 
-    Keys navground knows but toposafe ignores are reported as UserWarning.
+    Keys navground knows that do not change the runs are reported as UserWarning; a key that
+    changes the experiment but that toposafe does not implement (obstacles, initial poses,
+    accelerations, ...) raises ValueError naming it, unless allow_unsupported=True, which runs
+    without it and reports it as UserWarning.
 
     >>> import toposafe
     >>> df = toposafe.simulate("collision", runs=2, steps=20, progress=False)
@@ -71,7 +75,8 @@ def simulate(
     columns, positions, notes = _progress.run(
         progress,
         lambda cb: _native.simulate(
-            kind, value, name, runs, run_index, threads, semantics, steps, record_positions, cb
+            kind, value, name, runs, run_index, threads, semantics, steps, record_positions,
+            allow_unsupported, cb,
         ),
     )
     for note in notes:

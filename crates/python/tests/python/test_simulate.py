@@ -68,8 +68,13 @@ def test_ignored_keys_warn(root):
     with pytest.warns(UserWarning, match="key `record_twist`: known to navground, does not change the runs"):
         toposafe.simulate("record_twist: true\n" + text, **SMALL)
     # A key that changes the experiment is refused, naming it.
+    obstacles = text.replace("  type: Cross", "  type: Cross\n  obstacles: []")
     with pytest.raises(ValueError, match="key `scenario.obstacles`: changes the experiment"):
-        toposafe.simulate(text.replace("  type: Cross", "  type: Cross\n  obstacles: []"), **SMALL)
+        toposafe.simulate(obstacles, **SMALL)
+    # ... unless asked: it runs without them (the same runs as without the key) and says so.
+    with pytest.warns(UserWarning, match="key `scenario.obstacles`: changes the experiment"):
+        df = toposafe.simulate(obstacles, allow_unsupported=True, **SMALL)
+    pd.testing.assert_frame_equal(df, toposafe.simulate(text, **SMALL))
 
 
 def test_bad_configs(tmp_path, root):
