@@ -40,6 +40,14 @@ pub enum Error {
         /// The CSV writer's message.
         message: String,
     },
+    /// Writing a table as Parquet failed.
+    #[error("writing table {table} as Parquet: {message}")]
+    Parquet {
+        /// Id of the table.
+        table: String,
+        /// The Parquet writer's message.
+        message: String,
+    },
     /// Serialising provenance.json failed.
     #[error("serialising provenance: {0}")]
     Json(#[from] serde_json::Error),

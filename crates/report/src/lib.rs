@@ -28,6 +28,7 @@ pub mod paper;
 pub mod plots;
 mod provenance;
 mod table;
+mod table_parquet;
 
 pub use compare::{ComparisonTable, Measured};
 pub use document::{Block, Report, Section};

@@ -54,6 +54,10 @@ impl Report {
                 path: PathBuf::from("tables").join(format!("{}.csv", t.id)),
                 bytes: t.to_csv()?,
             });
+            out.push(OutputFile {
+                path: PathBuf::from("tables").join(format!("{}.parquet", t.id)),
+                bytes: t.to_parquet()?,
+            });
         }
         for f in self.figures() {
             if !seen.insert(format!("f:{}", f.id)) {

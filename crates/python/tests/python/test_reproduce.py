@@ -18,6 +18,22 @@ def test_same_tables_as_the_cli(cli, tmp_path):
     assert mismatch == [] and errors == []
     assert "table2" in " ".join(res.tables)
     assert res.results["results"]["compat_paper"] is True
+    # Every table also as Parquet (read by pyarrow): the same values as its CSV read by pandas,
+    # numeric columns typed as numbers (a missing value is null, its reason in `status`).
+    import numpy as np
+    import pandas as pd
+
+    for name in tables:
+        csv = pd.read_csv(theirs / "tables" / name, float_precision="round_trip", keep_default_na=False,
+                          na_values=[""])
+        pq = pd.read_parquet(theirs / "tables" / name.replace(".csv", ".parquet"))
+        assert list(pq.columns) == list(csv.columns), name
+        for col in csv.columns:
+            if pq[col].dtype.kind in "if":
+                a = pd.to_numeric(csv[col]).to_numpy(dtype=float)
+                assert np.array_equal(a, pq[col].to_numpy(dtype=float), equal_nan=True), (name, col)
+            else:
+                assert list(csv[col].fillna("").astype(str)) == list(pq[col].fillna("").astype(str)), (name, col)
 
 
 def test_refuses_an_existing_folder(tmp_path):
