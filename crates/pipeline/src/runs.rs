@@ -243,29 +243,53 @@ pub const EVENTS_FORMAT: &str = "toposafe-run-events";
 /// assert_eq!(v["stuck_since"].as_array().unwrap().len(), 20);
 /// ```
 pub fn write_events(dir: &Path, o: &navsim::RunOutcome, cfg: &ExperimentConfig) -> Result<()> {
-    let collisions: Vec<[u32; 3]> = o
-        .collisions
-        .iter()
-        .map(|c| [c.step, c.i as u32, c.j as u32])
-        .collect();
     let p = &o.params;
-    let v = serde_json::json!({
-        "format": EVENTS_FORMAT,
-        "version": 1,
-        "seed": o.seed,
-        "time_step": cfg.time_step as f64,
-        "max_steps": cfg.steps,
-        "steps": o.steps,
-        "params": [p.safety_margin as f64, p.eta as f64, p.tau as f64],
-        "collisions": collisions,
-        "stuck_since": o.stuck_since.iter().map(|&t| t as f64).collect::<Vec<f64>>(),
-    });
+    let events = RunEvents {
+        collisions: o
+            .collisions
+            .iter()
+            .map(|c| [c.step, c.i as u32, c.j as u32])
+            .collect(),
+        format: EVENTS_FORMAT.into(),
+        max_steps: cfg.steps,
+        params: [p.safety_margin as f64, p.eta as f64, p.tau as f64],
+        seed: o.seed,
+        steps: o.steps,
+        stuck_since: o.stuck_since.iter().map(|&t| t as f64).collect(),
+        time_step: cfg.time_step as f64,
+        version: 1,
+    };
     let path = dir
         .join("positions")
         .join(format!("run_{}.events.json", o.seed));
-    let mut text = v.to_string();
+    let mut text = serde_json::to_string(&events)?;
     text.push('\n');
     crate::output::write_atomic(&path, text.as_bytes())
+}
+
+/// The content of a run's events file, written by [`write_events`] and read back by the
+/// monitor's recorded-run reader (one definition of the format). Fields are declared in
+/// alphabetical order: the key order of the file.
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct RunEvents {
+    /// navground's collision records `[step, i, j]` (step = world updates done, i < j).
+    pub collisions: Vec<[u32; 3]>,
+    /// [`EVENTS_FORMAT`].
+    pub format: String,
+    /// Maximal steps (T_max / time step).
+    pub max_steps: u32,
+    /// The sampled σ (m), η (s), τ (s).
+    pub params: [f64; 3],
+    /// The run's seed.
+    pub seed: u32,
+    /// Recorded steps.
+    pub steps: u32,
+    /// Per agent, the time (s) since which it is stuck, -1 when not stuck.
+    pub stuck_since: Vec<f64>,
+    /// Seconds per step.
+    pub time_step: f64,
+    /// 1.
+    pub version: u32,
 }
 
 /// A sweep to run into a resumable run directory.

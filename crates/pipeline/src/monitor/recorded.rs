@@ -148,7 +148,7 @@ fn positions_path(dir: &Path, seed: u32) -> Result<PathBuf> {
     Err(bad(
         &dir.join("positions"),
         format!(
-            "no run_{seed}.bin or run_{seed}.csv; record the runs with `simulate --record-positions`"
+            "no run_{seed}.bin, .npy or .csv; record the runs with `simulate --record-positions`"
         ),
     ))
 }
@@ -175,54 +175,40 @@ fn load_run(dir: &Path, seed: u32, cfg: &ExperimentConfig, label: Outcome) -> Re
             ),
         ));
     }
-    let num = |key: &str| {
-        v[key]
-            .as_f64()
-            .ok_or_else(|| bad(&ev_path, format!("{key}: expected a number")))
-    };
-    if v["seed"].as_u64() != Some(seed as u64) {
-        return Err(bad(
+    let ev: crate::runs::RunEvents = serde_json::from_value(v).map_err(|e| {
+        bad(
             &ev_path,
-            format!("seed {}: expected {seed}", v["seed"]),
-        ));
+            format!("{e}; expected params [sigma, eta, tau], collisions [[step, i, j], ...] and stuck_since [s, ...]"),
+        )
+    })?;
+    if ev.seed != seed {
+        return Err(bad(&ev_path, format!("seed {}: expected {seed}", ev.seed)));
     }
-    if num("time_step")? != cfg.time_step as f64
-        || v["max_steps"].as_u64() != Some(cfg.steps as u64)
-    {
+    if ev.time_step != cfg.time_step as f64 || ev.max_steps != cfg.steps {
         return Err(bad(
             &ev_path,
             format!(
                 "time_step {} / max_steps {}: expected {} / {} as in config.yaml",
-                v["time_step"], v["max_steps"], cfg.time_step, cfg.steps
+                ev.time_step, ev.max_steps, cfg.time_step, cfg.steps
             ),
         ));
     }
-    let params: Vec<f64> = v["params"]
-        .as_array()
-        .map(|a| a.iter().filter_map(|x| x.as_f64()).collect())
-        .unwrap_or_default();
-    let collisions: Option<Vec<CollisionRecord>> = v["collisions"].as_array().and_then(|a| {
-        a.iter()
-            .map(|c| {
-                let c = c.as_array()?;
-                Some(CollisionRecord {
-                    step: c.first()?.as_u64()?.try_into().ok()?,
-                    i: c.get(1)?.as_u64()?.try_into().ok()?,
-                    j: c.get(2)?.as_u64()?.try_into().ok()?,
-                })
+    let collisions: Option<Vec<CollisionRecord>> = ev
+        .collisions
+        .iter()
+        .map(|&[step, i, j]| {
+            Some(CollisionRecord {
+                step,
+                i: i.try_into().ok()?,
+                j: j.try_into().ok()?,
             })
-            .collect()
-    });
-    let stuck: Option<Vec<f32>> = v["stuck_since"]
-        .as_array()
-        .and_then(|a| a.iter().map(|x| x.as_f64().map(|t| t as f32)).collect());
-    let (Some(collisions), Some(stuck_since), &[sm, eta, tau]) = (collisions, stuck, &params[..])
-    else {
-        return Err(bad(
-            &ev_path,
-            "expected params [sigma, eta, tau], collisions [[step, i, j], ...] and stuck_since [s, ...]",
-        ));
+        })
+        .collect();
+    let Some(collisions) = collisions else {
+        return Err(bad(&ev_path, "collisions: an agent index above 65535"));
     };
+    let stuck_since: Vec<f32> = ev.stuck_since.iter().map(|&t| t as f32).collect();
+    let [sm, eta, tau] = ev.params;
     let pos_path = positions_path(dir, seed)?;
     let steps = crate::features::load_positions(&pos_path)?;
     if steps.first().map(Vec::len) != Some(stuck_since.len()) {
