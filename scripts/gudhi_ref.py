@@ -71,29 +71,32 @@ def cmd_entropy(path):
                       repr(float(pe_drop)), repr(float(round(pe_paper, 4)))])
 
 
-def cmd_stats(path):
+def series_stats(x):
+    """The statistics of one entropy series as getdataset_TopologicalFeatures.py computes them."""
     from scipy.stats import iqr, kurtosis, skew
     from statsmodels.tsa.stattools import acf
 
+    return {
+        "mean": x.mean(),
+        "median": np.median(x),
+        "std": x.std(),
+        "iqr": iqr(x),
+        "range": np.abs(np.max(x) - np.min(x)),
+        "p10": np.percentile(x, 10),
+        "p25": np.percentile(x, 25),
+        "p75": np.percentile(x, 75),
+        "p90": np.percentile(x, 90),
+        "kurtosis": kurtosis(x),
+        "skewness": skew(x),
+        "acf1": acf(x, nlags=1)[1],
+    }
+
+
+def cmd_stats(path):
     warnings.simplefilter("ignore")
     for name, vals in read_groups(path, "series", ["value"]).items():
         x = np.array([v[0] for v in vals], dtype=np.float64)
-        res = {
-            "series": name,
-            "steps": len(x),
-            "mean": x.mean(),
-            "median": np.median(x),
-            "std": x.std(),
-            "iqr": iqr(x),
-            "range": np.abs(np.max(x) - np.min(x)),
-            "p10": np.percentile(x, 10),
-            "p25": np.percentile(x, 25),
-            "p75": np.percentile(x, 75),
-            "p90": np.percentile(x, 90),
-            "kurtosis": kurtosis(x),
-            "skewness": skew(x),
-            "acf1": acf(x, nlags=1)[1],
-        }
+        res = {"series": name, "steps": len(x), **series_stats(x)}
         print(json.dumps({k: (repr(float(v)) if k not in ("series", "steps") else v) for k, v in res.items()}))
 
 

@@ -11,6 +11,7 @@ pub mod error;
 pub mod estimators;
 pub mod exact;
 pub mod features;
+pub mod import;
 pub mod in_memory;
 pub mod inputs;
 pub mod limits;

@@ -31,16 +31,27 @@ const INTEGER_COLUMNS: [&str; 4] = ["seed", "steps", "collisions", "deadlocks"];
 /// assert!(e.contains("runs.parquet") && e.contains("mean_entropy"), "{e}");
 /// ```
 pub fn write_runs_parquet(csv_text: &str, path: &Path) -> Result<()> {
-    let batch = runs_batch(csv_text).with_context(|| format!("writing {}", path.display()))?;
-    crate::output::write_atomic_with(path, |w| {
-        let props = WriterProperties::builder()
-            .set_compression(Compression::ZSTD(ZstdLevel::default()))
-            .build();
-        let mut writer = ArrowWriter::try_new(w, batch.schema(), Some(props))?;
-        writer.write(&batch)?;
-        writer.close()?;
-        Ok(())
-    })
+    let bytes =
+        runs_parquet_bytes(csv_text).with_context(|| format!("writing {}", path.display()))?;
+    crate::output::write_atomic(path, &bytes)
+}
+
+/// [`write_runs_parquet`]'s file contents, in memory.
+///
+/// ```
+/// let bytes = pipeline::runs_parquet::runs_parquet_bytes("seed,mean_entropy\n0,2.5\n").unwrap();
+/// assert_eq!(&bytes[..4], b"PAR1");
+/// ```
+pub fn runs_parquet_bytes(csv_text: &str) -> Result<Vec<u8>> {
+    let batch = runs_batch(csv_text)?;
+    let props = WriterProperties::builder()
+        .set_compression(Compression::ZSTD(ZstdLevel::default()))
+        .build();
+    let mut out = Vec::new();
+    let mut writer = ArrowWriter::try_new(&mut out, batch.schema(), Some(props))?;
+    writer.write(&batch)?;
+    writer.close()?;
+    Ok(out)
 }
 
 fn runs_batch(csv_text: &str) -> Result<RecordBatch> {

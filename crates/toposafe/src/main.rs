@@ -34,6 +34,8 @@ enum Command {
     Features(cmd::features::Args),
     /// Run a navground experiment (Cross scenario, HL behaviour) and write the runs table.
     Simulate(cmd::simulate::Args),
+    /// Import another tool's recorded runs as a runs table: `toposafe import navground data.h5`.
+    Import(cmd::import::Args),
     /// Merge sharded `simulate` outputs into one dataset.
     Merge(cmd::merge::Args),
     /// Fit the adjustable SVM and calibrate safety regions (probabilistic scaling, conformal).
@@ -86,6 +88,7 @@ fn main() {
         Command::Entropy(a) => cmd::entropy::run(a),
         Command::Features(a) => cmd::features::run(a),
         Command::Simulate(a) => cmd::simulate::run(a),
+        Command::Import(a) => cmd::import::run(a),
         Command::Merge(a) => cmd::merge::run(a),
         Command::Regions(a) => cmd::regions::run(a),
         Command::Rules(a) => cmd::rules::run(a),

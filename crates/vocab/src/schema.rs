@@ -32,6 +32,32 @@ pub const RUNS_COLUMNS: [&str; 19] = [
     "acf1_entropy",
 ];
 
+/// The sampled HL parameters, the columns between `seed` and `steps` of a toposafe runs table. A
+/// table imported from navground has the sampled properties of its behaviour there instead
+/// (ORCA has no `eta` or `tau`); every other column is the same.
+pub const HL_PARAMETERS: [&str; 3] = ["safety_margin", "eta", "tau"];
+
+/// The entropy statistics columns, the last twelve of every runs table.
+///
+/// ```
+/// assert_eq!(vocab::schema::ENTROPY_COLUMNS[0], "mean_entropy");
+/// assert_eq!(vocab::schema::ENTROPY_COLUMNS[..], vocab::schema::RUNS_COLUMNS[7..]);
+/// ```
+pub const ENTROPY_COLUMNS: [&str; 12] = [
+    "mean_entropy",
+    "median_entropy",
+    "std_entropy",
+    "iqr_entropy",
+    "range_entropy",
+    "p10_entropy",
+    "p25_entropy",
+    "p75_entropy",
+    "p90_entropy",
+    "kurtosis_entropy",
+    "skewness_entropy",
+    "acf1_entropy",
+];
+
 /// The header line of `runs.csv` (no newline).
 pub const RUNS_HEADER: &str = "seed,safety_margin,eta,tau,steps,collisions,deadlocks,\
 mean_entropy,median_entropy,std_entropy,iqr_entropy,range_entropy,p10_entropy,p25_entropy,\
@@ -70,5 +96,6 @@ mod tests {
             .collect();
         let names: Vec<&str> = Feature::ALL.iter().map(|f| f.toposafe_name()).collect();
         assert_eq!(features, names);
+        assert_eq!(RUNS_COLUMNS[1..4], HL_PARAMETERS);
     }
 }

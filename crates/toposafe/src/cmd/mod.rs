@@ -3,6 +3,7 @@
 pub mod args;
 pub mod entropy;
 pub mod features;
+pub mod import;
 pub mod merge;
 pub mod monitor;
 pub mod regions;
