@@ -4,6 +4,7 @@ data.h5, the input of `toposafe import navground` (tests and the 1,000-run check
 
   navground_record.py --config YAML --runs N --steps S --out DIR
                       [--behavior HL|ORCA] [--scenario Cross|Corridor] [--no-world] [--no-pose]
+                      [--threads K]
 
 Loads the toposafe/navground config YAML, sets runs, steps and the recording flags (pose,
 collisions, deadlocks, world; --no-world / --no-pose leave those out), optionally swaps the first
@@ -28,6 +29,7 @@ def main():
     ap.add_argument("--scenario", choices=["Cross", "Corridor"], default="Cross")
     ap.add_argument("--no-world", action="store_true")
     ap.add_argument("--no-pose", action="store_true")
+    ap.add_argument("--threads", type=int, default=1, help="navground's number_of_threads")
     a = ap.parse_args()
     with open(a.config) as f:
         cfg = yaml.safe_load(f)
@@ -61,7 +63,7 @@ def main():
     import navground.sim as sim
 
     exp = sim.load_experiment(yaml.safe_dump(cfg))
-    exp.run()
+    exp.run(keep=False, number_of_threads=a.threads)
     found = glob.glob(os.path.join(os.path.abspath(a.out), "experiment_*", "data.h5"))
     if len(found) != 1:
         raise SystemExit(f"expected one data.h5 under {a.out}, found {found}")

@@ -334,3 +334,71 @@ fn bad_recordings_exit_2_naming_the_file_and_the_group() {
         "record_pose: true",
     );
 }
+
+#[test]
+fn regions_and_rules_run_on_an_imported_orca_experiment() {
+    let dir = testkit::temp_dir("import-orca-analyses");
+    let data = record(
+        &dir.join("rec"),
+        &config("collision.yaml"),
+        200,
+        200,
+        &["--behavior", "ORCA"],
+    );
+    let table = import_ok(&data, &dir.join("imp"));
+    let collided = table
+        .lines()
+        .skip(1)
+        .filter(|l| l.split(',').nth(4) != Some("0"))
+        .count();
+    assert!(
+        collided > 20 && collided < 180,
+        "{collided} of 200 runs collide"
+    );
+    let runs = dir.join("imp/runs.csv").display().to_string();
+    let regions = dir.join("regions").display().to_string();
+    let o = toposafe(&[
+        "-q",
+        "regions",
+        "--dataset",
+        &runs,
+        "--label",
+        "safe",
+        "--epsilon",
+        "0.2",
+        "--delta",
+        "0.01",
+        "--out",
+        &regions,
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(dir.join("regions/regions.json").is_file());
+    let skope = dir.join("skope").display().to_string();
+    let o = toposafe(&[
+        "-q",
+        "rules",
+        "skope",
+        "--dataset",
+        &runs,
+        "--label",
+        "safe",
+        "--out",
+        &skope,
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    // ORCA has no eta / tau: the behaviour features are refused, naming the column.
+    let o = toposafe(&[
+        "regions",
+        "--dataset",
+        &runs,
+        "--label",
+        "safe",
+        "--features",
+        "behavior",
+        "--out",
+        &dir.join("regions-b").display().to_string(),
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(err.contains("missing column `eta`"), "{err}");
+}

@@ -42,9 +42,12 @@ struct Column {
 /// let runs = "seed,safety_margin,eta,tau,collisions\n10,0.1,0.5,0.5,2\n11,0.4,0.5,0.5,0\n";
 /// let dataset = Dataset::from_reader("runs.csv", runs.as_bytes()).unwrap();
 /// assert_eq!(dataset.run_ids, [10, 11]);
-/// // The behaviour parameters are required in every runs table.
-/// let err = Dataset::from_reader("runs.csv", "seed,eta,tau\n0,0.5,0.5\n".as_bytes()).unwrap_err();
-/// assert!(matches!(err, Error::MissingColumn { ref column, .. } if column == "safety_margin"));
+/// // A table without HL's parameters (an ORCA experiment imported from navground) loads; the
+/// // behaviour feature set is refused on it, naming the column.
+/// let orca = "seed,safety_margin,time_horizon,collisions\n0,0.1,2.5,0\n".as_bytes();
+/// let dataset = Dataset::from_reader("runs.csv", orca).unwrap();
+/// let err = dataset.feature_names(safety::FeatureSet::Behavior).unwrap_err();
+/// assert!(matches!(err, Error::MissingColumn { ref column, .. } if column == "eta"));
 /// ```
 #[derive(Debug, Clone)]
 pub struct Dataset {
@@ -68,8 +71,8 @@ const PAPER_DEADLOCKS: &str = "NumberOfDeadlocks";
 
 impl Dataset {
     /// Reads a runs table; the format is recognised from the header (`seed` -> toposafe, else the
-    /// paper's). Feature columns may be absent (they are checked when a feature set is requested);
-    /// the behaviour parameters must be present.
+    /// paper's). Feature columns, the behaviour parameters among them, may be absent: they are
+    /// checked when a feature set is requested.
     ///
     /// ```
     /// use safety::Dataset;
@@ -163,13 +166,6 @@ impl Dataset {
                             values: table.float_column(col)?,
                         },
                     );
-                }
-                None if FeatureSet::Behavior.features().contains(&f) => {
-                    return Err(Error::MissingColumn {
-                        path: path.to_path_buf(),
-                        column: name.to_string(),
-                        needed_for: "behaviour parameter, required in every runs table".into(),
-                    });
                 }
                 None => {}
             }
