@@ -55,7 +55,7 @@ impl Recording {
     pub fn open(path: &Path) -> Result<Recording> {
         let path = locate(path)?;
         let shown = path.display().to_string();
-        let file = File::open(&path).map_err(|e| {
+        let file = File::open_streaming(&path).map_err(|e| {
             Error::BadInput(format!(
                 "{shown}: not a readable HDF5 file ({e}); expected navground's data.h5"
             ))
