@@ -157,17 +157,14 @@ impl Dataset {
         let mut features = BTreeMap::new();
         for f in Feature::ALL {
             let Some(name) = name_of(f) else { continue };
-            match table.column_index(name) {
-                Some(col) => {
-                    features.insert(
-                        f,
-                        Column {
-                            name: name.to_string(),
-                            values: table.float_column(col)?,
-                        },
-                    );
-                }
-                None => {}
+            if let Some(col) = table.column_index(name) {
+                features.insert(
+                    f,
+                    Column {
+                        name: name.to_string(),
+                        values: table.float_column(col)?,
+                    },
+                );
             }
         }
         let (coll_name, dead_name) = match format {
