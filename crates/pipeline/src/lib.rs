@@ -10,6 +10,7 @@ pub mod data;
 pub mod error;
 pub mod estimators;
 pub mod exact;
+pub mod export;
 pub mod features;
 pub mod import;
 pub mod in_memory;

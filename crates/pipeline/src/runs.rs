@@ -130,6 +130,18 @@ pub fn simulate_series(
     sem: Semantics,
     keep_positions: bool,
 ) -> Result<(navsim::RunOutcome, Vec<f64>, Option<Positions>)> {
+    simulate_observed(cfg, seed, sem, keep_positions, |_| {})
+}
+
+/// [`simulate_series`] that also hands `observe` the world after every update (recorded step
+/// 0 = after the first update), e.g. to record the full poses.
+pub(crate) fn simulate_observed(
+    cfg: &ExperimentConfig,
+    seed: u32,
+    sem: Semantics,
+    keep_positions: bool,
+    mut observe: impl FnMut(&navsim::World),
+) -> Result<(navsim::RunOutcome, Vec<f64>, Option<Positions>)> {
     let n = cfg.agents();
     let opts = topo::EntropyOptions::paper();
     let mut ws = topo::EntropyWorkspace::new();
@@ -150,6 +162,7 @@ pub fn simulate_series(
         if let Some(pos) = pos.as_mut() {
             pos.push_step(w.agents.iter().map(|a| a.pos));
         }
+        observe(w);
     });
     if let Some((step, agent)) = overflow {
         return Err(Error::BadInput(format!(

@@ -36,6 +36,8 @@ enum Command {
     Simulate(cmd::simulate::Args),
     /// Import another tool's recorded runs as a runs table: `toposafe import navground data.h5`.
     Import(cmd::import::Args),
+    /// Write runs in another tool's format: `toposafe export navground RUN_DIR --out data.h5`.
+    Export(cmd::export::Args),
     /// Merge sharded `simulate` outputs into one dataset.
     Merge(cmd::merge::Args),
     /// Fit the adjustable SVM and calibrate safety regions (probabilistic scaling, conformal).
@@ -89,6 +91,7 @@ fn main() {
         Command::Features(a) => cmd::features::run(a),
         Command::Simulate(a) => cmd::simulate::run(a),
         Command::Import(a) => cmd::import::run(a),
+        Command::Export(a) => cmd::export::run(a),
         Command::Merge(a) => cmd::merge::run(a),
         Command::Regions(a) => cmd::regions::run(a),
         Command::Rules(a) => cmd::rules::run(a),

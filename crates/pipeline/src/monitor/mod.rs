@@ -29,6 +29,7 @@ mod input;
 pub mod model;
 mod online;
 mod recorded;
+pub(crate) use recorded::simulate_config;
 mod regions;
 mod scored;
 mod stream;

@@ -74,6 +74,33 @@ pub fn open_recorded(dir: &Path) -> Result<RecordedDir> {
             })
         })
         .collect::<Result<_>>()?;
+    let (config, semantics, yaml) = simulate_config(dir)?;
+    // Every run's files are there before any work starts (a missing one is one clear line).
+    for &seed in &seeds {
+        positions_path(dir, seed)?;
+        let ev = dir
+            .join("positions")
+            .join(format!("run_{seed}.events.json"));
+        if !ev.is_file() {
+            return Err(bad(
+                &ev,
+                "missing: the events of a recorded run (`simulate --record-positions` writes them)",
+            ));
+        }
+    }
+    Ok(RecordedDir {
+        dir: dir.to_path_buf(),
+        experiment_yaml: yaml,
+        config,
+        semantics,
+        seeds,
+    })
+}
+
+/// The experiment of a `toposafe simulate` run directory: its `config.yaml` (the YAML used,
+/// after the header comment `# toposafe simulate: semantics S, runs N, run_index I, steps T`),
+/// parsed, with `steps` set to the run length used; the semantics; the YAML without the header.
+pub(crate) fn simulate_config(dir: &Path) -> Result<(ExperimentConfig, Semantics, String)> {
     let cfg_path = dir.join("config.yaml");
     let text = crate::inputs::read_text(&cfg_path, crate::inputs::InputKind::Text)?;
     let (header, yaml) = text.split_once('\n').unwrap_or((&text, ""));
@@ -100,26 +127,7 @@ pub fn open_recorded(dir: &Path) -> Result<RecordedDir> {
     })?;
     let (mut config, _) = navsim::parse(yaml).map_err(|e| bad(&cfg_path, e))?;
     config.steps = steps;
-    // Every run's files are there before any work starts (a missing one is one clear line).
-    for &seed in &seeds {
-        positions_path(dir, seed)?;
-        let ev = dir
-            .join("positions")
-            .join(format!("run_{seed}.events.json"));
-        if !ev.is_file() {
-            return Err(bad(
-                &ev,
-                "missing: the events of a recorded run (`simulate --record-positions` writes them)",
-            ));
-        }
-    }
-    Ok(RecordedDir {
-        dir: dir.to_path_buf(),
-        experiment_yaml: yaml.to_string(),
-        config,
-        semantics,
-        seeds,
-    })
+    Ok((config, semantics, yaml.to_string()))
 }
 
 impl RecordedDir {

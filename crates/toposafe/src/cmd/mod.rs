@@ -2,6 +2,7 @@
 
 pub mod args;
 pub mod entropy;
+pub mod export;
 pub mod features;
 pub mod import;
 pub mod merge;

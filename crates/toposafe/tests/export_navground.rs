@@ -1,0 +1,145 @@
+//! `toposafe export navground`: a simulate run directory as navground's data.h5. Expected values
+//! come from the real navground 0.7.0 (pip, venv `navground070`): it records the same config and
+//! seeds itself (`scripts/navground_record.py`), and its own reader
+//! (`navground.sim.RecordedExperiment`, `scripts/navground_compare_recordings.py`) must find the
+//! two files' runs identical, poses, collisions and deadlocks bit for bit.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn toposafe(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_toposafe"))
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+fn s(p: &Path) -> String {
+    p.display().to_string()
+}
+
+fn config(name: &str) -> String {
+    s(&testkit::workspace_root()
+        .join("crates/navsim/configs")
+        .join(name))
+}
+
+fn simulate(cfg: &str, runs: &str, steps: &str, out: &Path) {
+    let o = toposafe(&[
+        "-q",
+        "simulate",
+        "--config",
+        cfg,
+        "--runs",
+        runs,
+        "--steps",
+        steps,
+        "--semantics",
+        "navground-0.7",
+        "--out",
+        &s(out),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+}
+
+fn export(run_dir: &Path, out: &Path, extra: &[&str]) -> Output {
+    let (d, o) = (s(run_dir), s(out));
+    let mut args = vec!["export", "navground", &d, "--out", &o];
+    args.extend_from_slice(extra);
+    toposafe(&args)
+}
+
+#[test]
+fn navgrounds_reader_finds_the_export_identical_to_navgrounds_own_recording() {
+    let dir = testkit::temp_dir("export-navground");
+    for (name, runs, steps) in [
+        ("collision.yaml", "10", "200"),
+        ("deadlock.yaml", "10", "300"),
+    ] {
+        let cfg = config(name);
+        let rec = dir.join(format!("rec-{name}"));
+        let printed = testkit::run_python(
+            "navground070",
+            "scripts/navground_record.py",
+            &[
+                "--config",
+                &cfg,
+                "--runs",
+                runs,
+                "--steps",
+                steps,
+                "--out",
+                &s(&rec),
+            ],
+        );
+        let theirs = PathBuf::from(printed.trim());
+        let sim = dir.join(format!("sim-{name}"));
+        simulate(&cfg, runs, steps, &sim);
+        let ours = dir.join(format!("{name}.h5"));
+        let o = export(&sim, &ours, &[]);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        let cmp = testkit::run_python(
+            "navground070",
+            "scripts/navground_compare_recordings.py",
+            &[&s(&ours), &s(&theirs)],
+        );
+        assert_eq!(cmp.trim(), format!("identical: {runs} runs"), "{name}");
+        // Importing the export gives simulate's table back, but for the parameter columns
+        // (toposafe writes no world YAML).
+        let imp = dir.join(format!("imp-{name}"));
+        let o = toposafe(&["-q", "import", "navground", &s(&ours), "--out", &s(&imp)]);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        let drop_params = |t: String| -> Vec<String> {
+            t.lines()
+                .map(|l| {
+                    let f: Vec<&str> = l.split(',').collect();
+                    [&f[..1], &f[4..]].concat().join(",")
+                })
+                .collect()
+        };
+        let simulated = std::fs::read_to_string(sim.join("runs.csv")).unwrap();
+        let imported = std::fs::read_to_string(imp.join("runs.csv")).unwrap();
+        assert_eq!(imported.lines().collect::<Vec<_>>(), drop_params(simulated));
+    }
+}
+
+#[test]
+fn export_refuses_overwrites_foreign_files_and_edited_run_directories() {
+    let dir = testkit::temp_dir("export-bad");
+    let sim = dir.join("sim");
+    simulate(&config("collision.yaml"), "2", "20", &sim);
+    let out = dir.join("data.h5");
+    assert!(export(&sim, &out, &[]).status.success());
+    let first = std::fs::read(&out).unwrap();
+    // Deterministic: the same directory exports to the same bytes.
+    assert!(export(&sim, &out, &["--force"]).status.success());
+    assert_eq!(std::fs::read(&out).unwrap(), first);
+    let one_line = |o: &Output, what: &str| {
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{err}");
+        let lines: Vec<&str> = err
+            .lines()
+            .filter(|l| !l.starts_with("simulate:"))
+            .collect();
+        assert!(lines.len() == 1 && lines[0].contains(what), "{err}");
+    };
+    one_line(&export(&sim, &out, &[]), "pass --force");
+    let foreign = dir.join("notes.h5");
+    std::fs::write(&foreign, "my notes\n").unwrap();
+    one_line(
+        &export(&sim, &foreign, &["--force"]),
+        "not a data.h5 that toposafe exported",
+    );
+    assert_eq!(std::fs::read(&foreign).unwrap(), b"my notes\n");
+    // An edited runs.csv (one collision count changed) is refused naming the run.
+    let csv = std::fs::read_to_string(sim.join("runs.csv")).unwrap();
+    let mut lines: Vec<String> = csv.lines().map(str::to_string).collect();
+    let mut f: Vec<String> = lines[2].split(',').map(str::to_string).collect();
+    f[5] = (f[5].parse::<u64>().unwrap() + 1).to_string();
+    lines[2] = f.join(",");
+    std::fs::write(sim.join("runs.csv"), lines.join("\n") + "\n").unwrap();
+    let fresh = dir.join("fresh.h5");
+    one_line(&export(&sim, &fresh, &[]), "run 1 differs");
+    assert!(!fresh.exists());
+    one_line(&export(&dir.join("nowhere"), &fresh, &[]), "config.yaml");
+}
