@@ -7,6 +7,7 @@ mod arrays;
 mod bridge;
 mod errors;
 mod estimators;
+mod interop;
 mod monitor;
 mod reproduce;
 mod simulate;
@@ -24,6 +25,8 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(estimators::load_split, m)?)?;
     m.add_function(wrap_pyfunction!(estimators::confusion, m)?)?;
     m.add_function(wrap_pyfunction!(reproduce::reproduce, m)?)?;
+    m.add_function(wrap_pyfunction!(interop::import_navground, m)?)?;
+    m.add_function(wrap_pyfunction!(interop::export_navground, m)?)?;
     m.add_function(wrap_pyfunction!(monitor::fit_monitor, m)?)?;
     m.add_function(wrap_pyfunction!(monitor::fit_monitor_dataset, m)?)?;
     m.add_class::<monitor::MonitorModel>()?;

@@ -14,6 +14,7 @@ wrong dtype) with the CLI's one-line message.
 
 from . import _native
 from ._features import Features, entropy, features
+from ._interop import export_navground, import_navground
 from ._monitor import MonitorModel, OnlineMonitor, fit_monitor
 from ._regions import AdjustableSVM, Part, SafetyRegion, Split, load_split
 from ._reproduce import Results, reproduce
@@ -38,8 +39,10 @@ __all__ = [
     "SkopeRules",
     "Split",
     "entropy",
+    "export_navground",
     "features",
     "fit_monitor",
+    "import_navground",
     "load_split",
     "reproduce",
     "simulate",

@@ -45,3 +45,36 @@ def test_probe_records_the_monitor_in_navground_runs(root):
             assert list(alarm[0]) == [hits[0][0], hits[0][1]]
         else:
             assert alarm.shape[0] == 0
+
+
+def test_import_and_export_navground_recordings(root, tmp_path):
+    """navground 0.7.0 records 3 runs of the paper's collision config itself (data.h5);
+    toposafe.import_navground gives the runs table toposafe.simulate gives for those seeds, and
+    toposafe.export_navground refuses what is not a run directory."""
+    exp = sim.load_experiment((root / "crates/navsim/configs/collision.yaml").read_text())
+    exp.steps = 120
+    exp.number_of_runs = 3
+    exp.record_config.pose = True
+    exp.record_config.collisions = True
+    exp.record_config.deadlocks = True
+    exp.record_config.world = True
+    exp.save_directory = str(tmp_path)
+    exp.run()
+    m = toposafe.import_navground(exp.path, tmp_path / "imported", progress=False)
+    assert (m["behavior"], m["scenario"], m["runs"], m["already_complete"]) == ("HL", "Cross", 3, False)
+    assert m["parameters"] == ["safety_margin", "eta", "tau"]
+    assert toposafe.import_navground(exp.path, tmp_path / "imported", progress=False)["already_complete"]
+    import pandas as pd
+
+    table = pd.read_parquet(tmp_path / "imported" / "runs.parquet")
+    df = toposafe.simulate("collision", runs=3, steps=120, semantics="navground-0.7",
+                           progress=False)
+    for name in toposafe.RUNS_COLUMNS:
+        assert np.array_equal(table[name].to_numpy(), df[name].to_numpy()), name
+    with pytest.raises(ValueError, match="not a readable HDF5 file"):
+        (tmp_path / "bad.h5").write_text("x\n")
+        toposafe.import_navground(tmp_path / "bad.h5", tmp_path / "o", progress=False)
+    # The other way needs a `toposafe simulate` run directory (tests/export_navground.rs
+    # checks the file against navground's reader); here, its bad input.
+    with pytest.raises(FileNotFoundError, match="config.yaml"):
+        toposafe.export_navground(tmp_path / "nowhere", tmp_path / "x.h5", progress=False)
