@@ -589,5 +589,8 @@ where
     }
 }
 
+mod request;
+pub use request::{REQUEST_FILE, Request, Written, write_result_for};
+
 #[cfg(test)]
 mod tests;

@@ -111,3 +111,34 @@ pub fn sync_dir(dir: &Path) {
         let _ = d.sync_all();
     }
 }
+
+/// SHA-256 (hex) of the file at `path`, read in 1 MiB blocks (a recording can be gigabytes).
+///
+/// ```
+/// let dir = tempfile::tempdir().unwrap();
+/// let p = dir.path().join("a");
+/// std::fs::write(&p, "seed\n0\n").unwrap();
+/// // By sha256sum.
+/// assert_eq!(pipeline::output::file_sha256(&p).unwrap(), "20a85bdb7fd21742546ed619abda4df5143abe243fa727ec71443b8cca3a2e64");
+/// ```
+pub fn file_sha256(path: &Path) -> Result<String> {
+    use sha2::{Digest, Sha256};
+    use std::io::Read;
+    let mut f = std::fs::File::open(path).with_context(|| format!("reading {}", path.display()))?;
+    let mut hasher = Sha256::new();
+    let mut buf = vec![0u8; 1 << 20];
+    loop {
+        let n = f
+            .read(&mut buf)
+            .with_context(|| format!("reading {}", path.display()))?;
+        if n == 0 {
+            break;
+        }
+        hasher.update(&buf[..n]);
+    }
+    Ok(hasher
+        .finalize()
+        .iter()
+        .map(|b| format!("{b:02x}"))
+        .collect())
+}

@@ -9,4 +9,5 @@
 pub mod cmd;
 pub mod exit;
 pub mod progress;
+pub mod rerun;
 pub use pipeline::{output, published, runs_parquet, sweep};

@@ -22,7 +22,7 @@ mod sampled;
 pub use recording::{RecordedRun, Recording};
 pub use sampled::{ExperimentInfo, experiment_info, world_parameters};
 
-use crate::error::{Context, Error, Result};
+use crate::error::{Error, Result};
 use crate::progress::{self, Progress};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
@@ -98,7 +98,7 @@ pub fn import_navground(
 ) -> Result<ImportSummary> {
     crate::outdir::check_out_path(out)?;
     let recording = Recording::open(source)?;
-    let sha = file_sha256(recording.path())?;
+    let sha = crate::output::file_sha256(recording.path())?;
     if let Some(done) = already_imported(out, &sha)? {
         return Ok(ImportSummary {
             manifest: done,
@@ -122,29 +122,6 @@ pub fn import_navground(
         manifest: manifest.ok_or_else(|| Error::internal("import wrote no manifest"))?,
         already_complete: false,
     })
-}
-
-/// SHA-256 (hex) of the file at `path`, read in blocks (a recording can be gigabytes).
-fn file_sha256(path: &Path) -> Result<String> {
-    use sha2::{Digest, Sha256};
-    use std::io::Read;
-    let mut f = std::fs::File::open(path).with_context(|| format!("reading {}", path.display()))?;
-    let mut hasher = Sha256::new();
-    let mut buf = vec![0u8; 1 << 20];
-    loop {
-        let n = f
-            .read(&mut buf)
-            .with_context(|| format!("reading {}", path.display()))?;
-        if n == 0 {
-            break;
-        }
-        hasher.update(&buf[..n]);
-    }
-    Ok(hasher
-        .finalize()
-        .iter()
-        .map(|b| format!("{b:02x}"))
-        .collect())
 }
 
 /// The manifest of a complete earlier import of the same file (same SHA-256, same format) in

@@ -5,7 +5,6 @@ use super::args::InfiniteBarArg;
 use anyhow::Result;
 use pipeline::EntropyOptions;
 use pipeline::features::render_features;
-use pipeline::outdir::write_result;
 use std::path::PathBuf;
 
 /// Arguments of `toposafe features`.
@@ -45,13 +44,21 @@ pub fn run(args: Args) -> Result<()> {
     let compute = || render_features(&args.positions, &opts);
     match &args.out {
         None => print!("{}", compute()?.0),
-        Some(dir) => write_result(dir, args.force, &["entropy.csv", "summary.json"], || {
-            let (summary, csv) = compute()?;
-            Ok(vec![
-                ("entropy.csv", csv.into_bytes()),
-                ("summary.json", summary.into_bytes()),
-            ])
-        })?,
+        Some(dir) => {
+            crate::rerun::write(
+                "features",
+                dir,
+                args.force,
+                &["entropy.csv", "summary.json"],
+                || {
+                    let (summary, csv) = compute()?;
+                    Ok(vec![
+                        ("entropy.csv", csv.into_bytes()),
+                        ("summary.json", summary.into_bytes()),
+                    ])
+                },
+            )?;
+        }
     }
     Ok(())
 }

@@ -11,7 +11,6 @@ use pipeline::monitor::{
     DatasetFit, ExperimentFit, MonitorModel, evaluate_dataset, evaluate_experiment,
     evaluations_csv, fit_dataset, fit_experiment,
 };
-use pipeline::outdir::write_result;
 use pipeline::runs::{ConfigSource, Preset};
 use std::path::PathBuf;
 
@@ -191,21 +190,27 @@ fn fit(a: FitArgs) -> Result<()> {
     });
     let pool = pool(a.output.threads)?;
     let bars = StageBars::new();
-    write_result(&a.output.out, a.output.force, &["model.json"], || {
-        let model = pool.install(|| match &dataset {
-            Some(d) => fit_dataset(d, &bars),
-            None => fit_experiment(&opts, &bars),
-        })?;
-        let th = model.calibration.threshold(model.epsilon, model.delta);
-        crate::progress::info(&format!(
-            "monitor fit: {} support vectors; {} calibration runs ({} with an event); threshold at epsilon {}: {th:?}",
-            model.svm.support.len(),
-            model.calibration.n(),
-            model.calibration.bad_extremes.len(),
-            model.epsilon
-        ));
-        Ok(vec![("model.json", model.to_json()?.into_bytes())])
-    })?;
+    crate::rerun::write(
+        "monitor fit",
+        &a.output.out,
+        a.output.force,
+        &["model.json"],
+        || {
+            let model = pool.install(|| match &dataset {
+                Some(d) => fit_dataset(d, &bars),
+                None => fit_experiment(&opts, &bars),
+            })?;
+            let th = model.calibration.threshold(model.epsilon, model.delta);
+            crate::progress::info(&format!(
+                "monitor fit: {} support vectors; {} calibration runs ({} with an event); threshold at epsilon {}: {th:?}",
+                model.svm.support.len(),
+                model.calibration.n(),
+                model.calibration.bad_extremes.len(),
+                model.epsilon
+            ));
+            Ok(vec![("model.json", model.to_json()?.into_bytes())])
+        },
+    )?;
     crate::progress::info(&format!(
         "model: {}",
         a.output.out.join("model.json").display()
@@ -223,7 +228,8 @@ fn eval(a: EvalArgs) -> Result<()> {
         "efficient" => "deadlock",
         _ => "collision or deadlock",
     };
-    write_result(
+    crate::rerun::write(
+        "monitor eval",
         &a.output.out,
         a.output.force,
         &[

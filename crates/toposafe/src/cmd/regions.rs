@@ -4,7 +4,6 @@
 
 use super::args::{CompatFlag, DataArgs};
 use anyhow::Result;
-use pipeline::outdir::write_result;
 use pipeline::regions::{ModelSource, RegionsRequest};
 use pipeline::{SolverOptions, SvmParams};
 use std::path::PathBuf;
@@ -98,7 +97,7 @@ pub fn run(args: Args) -> Result<()> {
         compat: args.compat.profile(),
         model,
     };
-    write_result(&args.out, args.force, &OWNED, || {
+    crate::rerun::write("regions", &args.out, args.force, &OWNED, || {
         let out = pipeline::regions::run(&req)?;
         for w in &out.warnings {
             eprintln!("warning: {w}");

@@ -8,7 +8,6 @@
 use super::args::{CompatFlag, DataArgs};
 use anyhow::Result;
 use pipeline::anchors::AnchorsRequest;
-use pipeline::outdir::write_result;
 use std::path::PathBuf;
 
 /// Arguments of `toposafe rules anchors`.
@@ -91,7 +90,8 @@ pub fn run(args: Args) -> Result<()> {
         safe_anchors: args.safe_anchors.clone(),
         efficient_anchors: args.efficient_anchors.clone(),
     };
-    write_result(
+    crate::rerun::write(
+        "rules anchors",
         &args.out,
         args.force,
         &["anchors.json", "union_metrics.csv"],

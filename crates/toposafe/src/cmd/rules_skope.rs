@@ -6,7 +6,6 @@
 
 use super::args::{CompatFlag, DataArgs};
 use anyhow::Result;
-use pipeline::outdir::write_result;
 use pipeline::skope::SkopeRequest;
 use std::path::PathBuf;
 
@@ -53,7 +52,8 @@ pub fn run(args: Args) -> Result<()> {
         rules_bad: args.rules_bad.clone(),
         rules_good: args.rules_good.clone(),
     };
-    write_result(
+    crate::rerun::write(
+        "rules skope",
         &args.out,
         args.force,
         &["skope_rules.json", "skope_metrics.csv"],
