@@ -8,7 +8,8 @@
 //! directory, or one from another toposafe version, is refused naming the seed). Layout written,
 //! navground 0.7's: root attributes `experiment` (the YAML), `begin_time` (the epoch: not
 //! recorded), `duration_ns` (0),
-//! `toposafe_export` (format tag); per run, group `run_<seed>` with attributes `seed`, `steps`,
+//! `toposafe_export` (format tag), `toposafe_source` (SHA-256 of the directory's runs.csv and
+//! config.yaml: exporting the same directory again is a no-op); per run, group `run_<seed>` with attributes `seed`, `steps`,
 //! `maximal_steps`, `time_step` (s, f32), `final_sim_time` (s, f32), `duration_ns` (0: not
 //! measured), and datasets `poses` (steps x agents x 3, f32: x, y in m, orientation in rad, the
 //! state after each update), `collisions` (n x 3, u32: step, agent, agent) and `deadlocks`
@@ -46,11 +47,15 @@ pub struct ExportSummary {
     pub runs: usize,
     /// Bytes of the data.h5.
     pub bytes: u64,
+    /// True when `out` already was the export of this run directory (same runs.csv and
+    /// config.yaml, root attribute `toposafe_source`): nothing was written.
+    pub already_complete: bool,
 }
 
 /// Exports the `simulate` run directory `run_dir` to the navground recording `out` (a file).
-/// An existing `out` is refused unless `force`, and even then unless it is an export of
-/// toposafe's (root attribute `toposafe_export`).
+/// An `out` that already is this directory's export is left as it is (a no-op); another
+/// existing `out` is refused unless `force`, and even then unless it is an export of toposafe's
+/// (root attribute `toposafe_export`).
 ///
 /// ```
 /// let dir = tempfile::tempdir().unwrap();
@@ -72,7 +77,9 @@ pub struct ExportSummary {
 /// pipeline::runs::run_sweep(&req, &pipeline::Silent).unwrap();
 /// let h5 = dir.path().join("data.h5");
 /// let s = pipeline::export::export_navground(&runs, &h5, false, &pipeline::Silent).unwrap();
-/// assert_eq!(s.runs, 2);
+/// assert_eq!((s.runs, s.already_complete), (2, false));
+/// // Again: nothing to do.
+/// assert!(pipeline::export::export_navground(&runs, &h5, false, &pipeline::Silent).unwrap().already_complete);
 /// let rec = pipeline::import::Recording::open(&h5).unwrap();
 /// assert_eq!(rec.groups, ["run_0", "run_1"]);
 /// ```
@@ -85,6 +92,18 @@ pub fn export_navground(
     let (config, semantics, yaml) = crate::monitor::simulate_config(run_dir)?;
     let runs_csv = run_dir.join("runs.csv");
     let rows = crate::inputs::read_csv(&runs_csv, &vocab::schema::RUNS_COLUMNS)?;
+    let source = format!(
+        "runs.csv {}, config.yaml {}",
+        crate::output::file_sha256(&runs_csv)?,
+        crate::output::file_sha256(&run_dir.join("config.yaml"))?
+    );
+    if let Some(bytes) = exported_from(out, &source) {
+        return Ok(ExportSummary {
+            runs: rows.len(),
+            bytes,
+            already_complete: true,
+        });
+    }
     check_replaceable(out, force)?;
     let lines: Vec<(u32, String)> = rows
         .iter()
@@ -142,6 +161,7 @@ pub fn export_navground(
         "toposafe_export",
         AttrValue::VarLenString(EXPORT_FORMAT.into()),
     );
+    b.set_attr("toposafe_source", AttrValue::VarLenString(source));
     for r in &records {
         let mut g = b.create_group(&format!("run_{}", r.seed));
         g.set_attr("seed", AttrValue::U32(r.seed));
@@ -168,7 +188,18 @@ pub fn export_navground(
     Ok(ExportSummary {
         runs: records.len(),
         bytes: bytes.len() as u64,
+        already_complete: false,
     })
+}
+
+/// The size of `out` when it is a complete export of `source` (its `toposafe_source`).
+fn exported_from(out: &Path, source: &str) -> Option<u64> {
+    let f = hdf5_pure::File::open(out).ok()?;
+    let attrs = f.root().attrs().ok()?;
+    match attrs.get("toposafe_source")? {
+        AttrValue::VarLenString(s) if s == source => std::fs::metadata(out).ok().map(|m| m.len()),
+        _ => None,
+    }
 }
 
 /// `out` may be written: absent, or (with `force`) an export of toposafe's.

@@ -4,22 +4,15 @@
 //! (`navground.sim.RecordedExperiment`, `scripts/navground_compare_recordings.py`) must find the
 //! two files' runs identical, poses, collisions and deadlocks bit for bit.
 
+mod common;
+
+use common::{arg, toposafe};
+
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
-
-fn toposafe(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_toposafe"))
-        .args(args)
-        .output()
-        .unwrap()
-}
-
-fn s(p: &Path) -> String {
-    p.display().to_string()
-}
+use std::process::Output;
 
 fn config(name: &str) -> String {
-    s(&testkit::workspace_root()
+    arg(&testkit::workspace_root()
         .join("crates/navsim/configs")
         .join(name))
 }
@@ -37,13 +30,13 @@ fn simulate(cfg: &str, runs: &str, steps: &str, out: &Path) {
         "--semantics",
         "navground-0.7",
         "--out",
-        &s(out),
+        &arg(out),
     ]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
 }
 
 fn export(run_dir: &Path, out: &Path, extra: &[&str]) -> Output {
-    let (d, o) = (s(run_dir), s(out));
+    let (d, o) = (arg(run_dir), arg(out));
     let mut args = vec!["export", "navground", &d, "--out", &o];
     args.extend_from_slice(extra);
     toposafe(&args)
@@ -69,7 +62,7 @@ fn navgrounds_reader_finds_the_export_identical_to_navgrounds_own_recording() {
                 "--steps",
                 steps,
                 "--out",
-                &s(&rec),
+                &arg(&rec),
             ],
         );
         let theirs = PathBuf::from(printed.trim());
@@ -81,13 +74,20 @@ fn navgrounds_reader_finds_the_export_identical_to_navgrounds_own_recording() {
         let cmp = testkit::run_python(
             "navground070",
             "scripts/navground_compare_recordings.py",
-            &[&s(&ours), &s(&theirs)],
+            &[&arg(&ours), &arg(&theirs)],
         );
         assert_eq!(cmp.trim(), format!("identical: {runs} runs"), "{name}");
         // Importing the export gives simulate's table back, but for the parameter columns
         // (toposafe writes no world YAML).
         let imp = dir.join(format!("imp-{name}"));
-        let o = toposafe(&["-q", "import", "navground", &s(&ours), "--out", &s(&imp)]);
+        let o = toposafe(&[
+            "-q",
+            "import",
+            "navground",
+            &arg(&ours),
+            "--out",
+            &arg(&imp),
+        ]);
         assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
         let drop_params = |t: String| -> Vec<String> {
             t.lines()
@@ -123,7 +123,14 @@ fn export_refuses_overwrites_foreign_files_and_edited_run_directories() {
             .collect();
         assert!(lines.len() == 1 && lines[0].contains(what), "{err}");
     };
-    one_line(&export(&sim, &out, &[]), "pass --force");
+    // The same directory again: a no-op; another directory over it: refused without --force.
+    let again = export(&sim, &out, &[]);
+    assert!(again.status.success());
+    assert!(String::from_utf8_lossy(&again.stderr).contains("nothing to do"));
+    let other = dir.join("other");
+    simulate(&config("collision.yaml"), "3", "20", &other);
+    one_line(&export(&other, &out, &[]), "pass --force");
+    assert_eq!(std::fs::read(&out).unwrap(), first);
     let foreign = dir.join("notes.h5");
     std::fs::write(&foreign, "my notes\n").unwrap();
     one_line(

@@ -5,15 +5,12 @@
 //! numbers `scripts/navground_h5_ref.py` computes from navground's poses with gudhi, numpy,
 //! scipy and statsmodels (venv `peers`, h5py reading the file).
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+mod common;
 
-fn toposafe(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_toposafe"))
-        .args(args)
-        .output()
-        .unwrap()
-}
+use common::toposafe;
+
+use std::path::{Path, PathBuf};
+use std::process::Output;
 
 fn config(name: &str) -> String {
     testkit::workspace_root()

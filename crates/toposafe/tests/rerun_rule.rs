@@ -4,19 +4,12 @@
 //! replaces the result. Checked on `regions` and `features`; every result command goes through
 //! the same `toposafe::rerun::write`.
 
+mod common;
+
+use common::{arg, toposafe};
+
 use std::path::Path;
-use std::process::{Command, Output};
-
-fn toposafe(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_toposafe"))
-        .args(args)
-        .output()
-        .unwrap()
-}
-
-fn s(p: &Path) -> String {
-    p.display().to_string()
-}
+use std::process::Output;
 
 fn ok(o: &Output) -> String {
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
@@ -44,9 +37,9 @@ fn regions_rerun_is_a_noop_and_another_request_is_refused_naming_it() {
         "--steps",
         "800",
         "--out",
-        &s(&runs),
+        &arg(&runs),
     ]));
-    let dataset = s(&runs.join("runs.csv"));
+    let dataset = arg(&runs.join("runs.csv"));
     let out = dir.join("regions");
     let regions = |extra: &[&str]| {
         let mut a = vec![
@@ -61,7 +54,7 @@ fn regions_rerun_is_a_noop_and_another_request_is_refused_naming_it() {
             "0.01",
             "--out",
         ];
-        let o = s(&out);
+        let o = arg(&out);
         a.push(&o);
         a.extend_from_slice(extra);
         toposafe(&a)
@@ -97,7 +90,7 @@ fn regions_rerun_is_a_noop_and_another_request_is_refused_naming_it() {
         "--delta",
         "0.01",
         "--out",
-        &s(&out),
+        &arg(&out),
     ]));
     assert!(
         err.contains("already holds this result") && err.contains("nothing to do"),
@@ -116,7 +109,7 @@ fn regions_rerun_is_a_noop_and_another_request_is_refused_naming_it() {
         "--delta",
         "0.01",
         "--out",
-        &s(&out),
+        &arg(&out),
     ]);
     refused(&o, "--epsilon 0.2");
     assert_eq!(snapshot(&out), first);
@@ -134,7 +127,7 @@ fn regions_rerun_is_a_noop_and_another_request_is_refused_naming_it() {
         "800",
         "--force",
         "--out",
-        &s(&runs),
+        &arg(&runs),
     ]));
     refused(&regions(&[]), "runs.csv changed since");
     assert_eq!(snapshot(&out), first);
@@ -151,7 +144,7 @@ fn features_follows_the_same_rule() {
     std::fs::write(&pos, "step,agent,x,y\n0,0,0,0\n0,1,1,0\n1,0,0,0\n1,1,2,0\n").unwrap();
     let out = dir.join("f");
     let run = |extra: &[&str]| {
-        let (p, o) = (s(&pos), s(&out));
+        let (p, o) = (arg(&pos), arg(&out));
         let mut a = vec!["features", "--positions", &p, "--out", &o];
         a.extend_from_slice(extra);
         toposafe(&a)

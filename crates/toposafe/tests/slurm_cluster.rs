@@ -7,6 +7,8 @@
 //! "SKIPPED" with the reason (on stderr and in `target/slurm-test.status`, which `.ci/run`
 //! prints); with `TOPOSAFE_REQUIRE_SLURM=1` it fails instead.
 
+mod common;
+
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 use std::time::{Duration, Instant};
@@ -98,17 +100,6 @@ fn start(dir: &Path) -> Result<Cluster, String> {
     }
 }
 
-/// Finished chunks of a shard directory (each chunk's checksum sidecar is written after it).
-fn finished_chunks(shard: &Path) -> usize {
-    std::fs::read_dir(shard.join("chunks"))
-        .map(|d| {
-            d.filter_map(|e| e.ok())
-                .filter(|e| e.file_name().to_string_lossy().ends_with(".sha256"))
-                .count()
-        })
-        .unwrap_or(0)
-}
-
 #[test]
 fn sweep_array_killed_shard_requeued_and_merge_on_a_real_slurm_cluster() {
     let dir = testkit::temp_dir("slurm");
@@ -155,7 +146,7 @@ fn sweep_array_killed_shard_requeued_and_merge_on_a_real_slurm_cluster() {
     // Kill shard 1 once it has finished a chunk, then requeue it.
     let shard1 = out.join("shard-00001");
     let t = Instant::now();
-    while finished_chunks(&shard1) == 0 {
+    while common::stored_chunks(&shard1) == 0 {
         assert!(
             t.elapsed() < Duration::from_secs(120),
             "shard 1 wrote no chunk"

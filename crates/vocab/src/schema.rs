@@ -10,27 +10,24 @@
 /// - `collisions`: collision records (one per overlapping pair per step).
 /// - `deadlocks`: agents stuck at the end since before T_max − 5 s (the paper's count).
 /// - `*_entropy`: statistics of the per-step H0 persistent entropy series (nats).
-pub const RUNS_COLUMNS: [&str; 19] = [
-    "seed",
-    "safety_margin",
-    "eta",
-    "tau",
-    "steps",
-    "collisions",
-    "deadlocks",
-    "mean_entropy",
-    "median_entropy",
-    "std_entropy",
-    "iqr_entropy",
-    "range_entropy",
-    "p10_entropy",
-    "p25_entropy",
-    "p75_entropy",
-    "p90_entropy",
-    "kurtosis_entropy",
-    "skewness_entropy",
-    "acf1_entropy",
-];
+pub const RUNS_COLUMNS: [&str; 19] = {
+    let mut c = [""; 19];
+    c[0] = "seed";
+    let mut i = 0;
+    while i < 3 {
+        c[1 + i] = HL_PARAMETERS[i];
+        i += 1;
+    }
+    c[4] = "steps";
+    c[5] = COLLISIONS;
+    c[6] = DEADLOCKS;
+    let mut i = 0;
+    while i < 12 {
+        c[7 + i] = ENTROPY_COLUMNS[i];
+        i += 1;
+    }
+    c
+};
 
 /// The sampled HL parameters, the columns between `seed` and `steps` of a toposafe runs table. A
 /// table imported from navground has the sampled properties of its behaviour there instead

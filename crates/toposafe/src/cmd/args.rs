@@ -126,3 +126,11 @@ impl From<InfiniteBarArg> for pipeline::InfiniteBar {
         }
     }
 }
+
+/// The worker pool of `--threads N` (0 = one per CPU), within the limit of `pipeline::limits`.
+pub fn thread_pool(threads: usize) -> anyhow::Result<rayon::ThreadPool> {
+    pipeline::limits::check_threads(threads)?;
+    Ok(rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()?)
+}

@@ -2,7 +2,7 @@
 //! lives in `pipeline::export`).
 
 use crate::progress::StageBars;
-use anyhow::{Context, Result};
+use anyhow::Result;
 use std::path::PathBuf;
 
 /// Arguments of `toposafe export`.
@@ -44,14 +44,18 @@ pub fn run(args: Args) -> Result<()> {
 }
 
 fn navground(a: NavgroundArgs) -> Result<()> {
-    pipeline::limits::check_threads(a.threads)?;
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(a.threads)
-        .build()
-        .context("building the thread pool")?;
+    let pool = super::args::thread_pool(a.threads)?;
     let bars = StageBars::new();
     let s =
         pool.install(|| pipeline::export::export_navground(&a.run_dir, &a.out, a.force, &bars))?;
+    if s.already_complete {
+        crate::progress::info(&format!(
+            "export: {} already is the export of {} (same runs.csv and config.yaml): nothing to do",
+            a.out.display(),
+            a.run_dir.display()
+        ));
+        return Ok(());
+    }
     crate::progress::info(&format!(
         "export: {} runs -> {} ({} bytes, navground data.h5)",
         s.runs,

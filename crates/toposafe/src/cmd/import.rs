@@ -2,7 +2,7 @@
 //! (the method lives in `pipeline::import`).
 
 use crate::progress::StageBars;
-use anyhow::{Context, Result};
+use anyhow::Result;
 use std::path::PathBuf;
 
 /// Arguments of `toposafe import`.
@@ -45,11 +45,7 @@ pub fn run(args: Args) -> Result<()> {
 }
 
 fn navground(a: NavgroundArgs) -> Result<()> {
-    pipeline::limits::check_threads(a.threads)?;
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(a.threads)
-        .build()
-        .context("building the thread pool")?;
+    let pool = super::args::thread_pool(a.threads)?;
     let bars = StageBars::new();
     let s =
         pool.install(|| pipeline::import::import_navground(&a.source, &a.out, a.force, &bars))?;

@@ -154,13 +154,6 @@ pub fn run(args: Args) -> Result<()> {
     }
 }
 
-fn pool(threads: usize) -> Result<rayon::ThreadPool> {
-    pipeline::limits::check_threads(threads)?;
-    Ok(rayon::ThreadPoolBuilder::new()
-        .num_threads(threads)
-        .build()?)
-}
-
 fn fit(a: FitArgs) -> Result<()> {
     let source = match (&a.config, a.preset) {
         (Some(p), _) => ConfigSource::File(p.clone()),
@@ -188,7 +181,7 @@ fn fit(a: FitArgs) -> Result<()> {
         epsilon: a.epsilon,
         delta: a.delta,
     });
-    let pool = pool(a.output.threads)?;
+    let pool = super::args::thread_pool(a.output.threads)?;
     let bars = StageBars::new();
     crate::rerun::write(
         "monitor fit",
@@ -221,7 +214,7 @@ fn fit(a: FitArgs) -> Result<()> {
 fn eval(a: EvalArgs) -> Result<()> {
     let model = MonitorModel::load(&a.model)?;
     let run_index = a.run_index.unwrap_or(model.calib_seeds.1);
-    let pool = pool(a.output.threads)?;
+    let pool = super::args::thread_pool(a.output.threads)?;
     let bars = StageBars::new();
     let what = match model.label.as_str() {
         "safe" => "collision",

@@ -11,7 +11,7 @@
 //! the holder's pid). Bad input is detected before the directory is created.
 
 use crate::progress::RunsBar;
-use anyhow::{Context, Result};
+use anyhow::Result;
 use pipeline::Semantics;
 use pipeline::runs::{self, ConfigSource, Experiment, Overrides, SweepRequest};
 use std::path::PathBuf;
@@ -100,21 +100,13 @@ fn load_config(args: &Args) -> Result<Experiment> {
     Ok(e)
 }
 
-fn thread_pool(threads: usize) -> Result<rayon::ThreadPool> {
-    pipeline::limits::check_threads(threads)?;
-    rayon::ThreadPoolBuilder::new()
-        .num_threads(threads)
-        .build()
-        .context("building the thread pool")
-}
-
 fn run_resumable(
     args: &Args,
     experiment: &Experiment,
     sem: Semantics,
     shard: pipeline::sweep::ShardSpec,
 ) -> Result<()> {
-    let pool = thread_pool(args.threads)?;
+    let pool = super::args::thread_pool(args.threads)?;
     let bar = RunsBar::new();
     let req = SweepRequest {
         experiment,

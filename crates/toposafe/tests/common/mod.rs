@@ -46,6 +46,11 @@ pub fn toposafe_sub(sub: &[&str], args: &[&str]) -> Output {
         .expect("run toposafe")
 }
 
+/// `path` as a command-line argument.
+pub fn arg(path: &Path) -> String {
+    path.display().to_string()
+}
+
 /// Writes `bytes` to `dir/name` and returns that path.
 pub fn write(dir: &Path, name: &str, bytes: &[u8]) -> PathBuf {
     let p = dir.join(name);
