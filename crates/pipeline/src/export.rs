@@ -202,33 +202,47 @@ fn exported_from(out: &Path, source: &str) -> Option<u64> {
     }
 }
 
-/// `out` may be written: absent, or (with `force`) an export of toposafe's.
-fn check_replaceable(out: &Path, force: bool) -> Result<()> {
+/// Refuses an `out` that no export may ever write over: a folder, or an existing file that is
+/// not an export of toposafe's (checked before any work, e.g. by `simulate --navground-h5`).
+///
+/// ```
+/// let dir = tempfile::tempdir().unwrap();
+/// assert!(pipeline::export::refuse_foreign(&dir.path().join("new.h5")).is_ok());
+/// let notes = dir.path().join("notes.h5");
+/// std::fs::write(&notes, "mine").unwrap();
+/// assert!(pipeline::export::refuse_foreign(&notes).is_err());
+/// assert!(pipeline::export::refuse_foreign(dir.path()).is_err());
+/// ```
+pub fn refuse_foreign(out: &Path) -> Result<()> {
     if out.is_dir() {
         return Err(Error::BadInput(format!(
-            "--out {}: a folder; expected the path of the data.h5 to write",
+            "{}: a folder; expected the path of the data.h5 to write",
             out.display()
         )));
     }
-    if !out.exists() {
-        return Ok(());
-    }
-    if !force {
+    let ours = || {
+        hdf5_pure::File::open(out)
+            .ok()
+            .and_then(|f| f.root().attrs().ok())
+            .is_some_and(|a| a.contains_key("toposafe_export"))
+    };
+    if out.exists() && !ours() {
         return Err(Error::BadInput(format!(
-            "--out {}: exists; pass --force to replace it",
+            "{}: not a data.h5 that toposafe exported; --force replaces only its own files",
             out.display()
         )));
     }
-    let ours = hdf5_pure::File::open(out)
-        .ok()
-        .and_then(|f| f.root().attrs().ok())
-        .is_some_and(|a| a.contains_key("toposafe_export"));
-    if ours {
-        Ok(())
-    } else {
-        Err(Error::BadInput(format!(
-            "--out {}: not a data.h5 that toposafe exported; --force replaces only its own files",
+    Ok(())
+}
+
+/// `out` may be written: absent, or (with `force`) an export of toposafe's.
+fn check_replaceable(out: &Path, force: bool) -> Result<()> {
+    refuse_foreign(out)?;
+    if out.exists() && !force {
+        return Err(Error::BadInput(format!(
+            "{}: exists; pass --force to replace it",
             out.display()
-        )))
+        )));
     }
+    Ok(())
 }

@@ -149,4 +149,45 @@ fn export_refuses_overwrites_foreign_files_and_edited_run_directories() {
     one_line(&export(&sim, &fresh, &[]), "run 1 differs");
     assert!(!fresh.exists());
     one_line(&export(&dir.join("nowhere"), &fresh, &[]), "config.yaml");
+    // `simulate --navground-h5 FILE`: the same export once the run is complete; a foreign FILE
+    // is refused before anything is simulated.
+    let (sim2, h5) = (dir.join("sim2"), dir.join("sim2.h5"));
+    let cfg = config("collision.yaml");
+    let o = toposafe(&[
+        "-q",
+        "simulate",
+        "--config",
+        &cfg,
+        "--runs",
+        "2",
+        "--steps",
+        "20",
+        "--semantics",
+        "navground-0.7",
+        "--out",
+        &arg(&sim2),
+        "--navground-h5",
+        &arg(&h5),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(
+        std::fs::read(&h5).unwrap() == first,
+        "simulate --navground-h5 differs from export"
+    );
+    let sim3 = dir.join("sim3");
+    let o = toposafe(&[
+        "simulate",
+        "--preset",
+        "collision",
+        "--runs",
+        "2",
+        "--steps",
+        "20",
+        "--out",
+        &arg(&sim3),
+        "--navground-h5",
+        &arg(&foreign),
+    ]);
+    one_line(&o, "not a data.h5 that toposafe exported");
+    assert!(!sim3.exists());
 }

@@ -45,6 +45,12 @@ pub struct Args {
     /// array of shape (steps, agents, 2)).
     #[arg(long, value_enum)]
     pub record_positions: Option<PositionsFormat>,
+    /// Also write the runs as navground's own recording, FILE (data.h5: poses with orientation,
+    /// collisions, deadlocks; read by `navground.sim.RecordedExperiment`), once the run directory
+    /// is complete: `toposafe export navground DIR --out FILE` (the runs simulated again and
+    /// checked against runs.csv). With --force an earlier export at FILE is replaced.
+    #[arg(long, value_name = "FILE", conflicts_with = "shard")]
+    pub navground_h5: Option<PathBuf>,
     /// Output run directory: new or empty starts the run; an interrupted run of the same experiment
     /// and seeds is resumed; anything else is refused unless --force.
     #[arg(long)]
@@ -150,5 +156,19 @@ pub fn run(args: Args) -> Result<()> {
     // Bad --out paths (a file, a path under a file, the working directory...) are refused by
     // `run_sweep` before any simulation, as is an --out another process is writing.
     let shard = args.shard.unwrap_or(pipeline::sweep::ShardSpec::WHOLE);
-    run_resumable(&args, &experiment, sem, shard)
+    if let Some(h5) = &args.navground_h5 {
+        pipeline::export::refuse_foreign(h5)?;
+    }
+    run_resumable(&args, &experiment, sem, shard)?;
+    if let Some(h5) = &args.navground_h5 {
+        super::export::run(super::export::Args {
+            target: super::export::Target::Navground(super::export::NavgroundArgs {
+                run_dir: args.out.clone(),
+                out: h5.clone(),
+                force: args.force,
+                threads: args.threads,
+            }),
+        })?;
+    }
+    Ok(())
 }
