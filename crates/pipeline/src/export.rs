@@ -121,38 +121,43 @@ pub fn export_navground(
         .collect::<Result<_>>()?;
     let stored: std::collections::HashMap<u32, &str> =
         lines.iter().map(|(s, l)| (*s, l.as_str())).collect();
-    let records = crate::in_memory::per_seed(lines.iter().map(|(s, _)| *s), progress, |seed| {
-        let mut poses = Vec::with_capacity(config.steps as usize * config.agents() * 3);
-        let (outcome, series, _) =
-            crate::runs::simulate_observed(&config, seed, semantics, false, |w| {
-                for a in &w.agents {
-                    poses.extend_from_slice(&[a.pos[0], a.pos[1], a.theta]);
-                }
-            })?;
-        let row = crate::runs::RunRow {
-            stats: topo::series_stats(&series),
-            outcome,
-        };
-        if Some(row.csv_line().as_str()) != stored.get(&seed).copied() {
-            return Err(Error::BadInput(format!(
-                "{}: run {seed} differs from its simulation again (an edited runs.csv, or one written by another toposafe version); nothing exported",
-                runs_csv.display()
-            )));
-        }
-        let o = row.outcome;
-        Ok(RunRecord {
-            seed,
-            steps: o.steps,
-            agents: config.agents(),
-            poses,
-            collisions: o
-                .collisions
-                .iter()
-                .flat_map(|c| [c.step, u32::from(c.i), u32::from(c.j)])
-                .collect(),
-            stuck_since: o.stuck_since,
-        })
-    })?;
+    let records = crate::in_memory::per_seed(
+        "export",
+        lines.iter().map(|(s, _)| *s),
+        progress,
+        |seed| {
+            let mut poses = Vec::with_capacity(config.steps as usize * config.agents() * 3);
+            let (outcome, series, _) =
+                crate::runs::simulate_observed(&config, seed, semantics, false, |w| {
+                    for a in &w.agents {
+                        poses.extend_from_slice(&[a.pos[0], a.pos[1], a.theta]);
+                    }
+                })?;
+            let row = crate::runs::RunRow {
+                stats: topo::series_stats(&series),
+                outcome,
+            };
+            if Some(row.csv_line().as_str()) != stored.get(&seed).copied() {
+                return Err(Error::BadInput(format!(
+                    "{}: run {seed} differs from its simulation again (an edited runs.csv, or one written by another toposafe version); nothing exported",
+                    runs_csv.display()
+                )));
+            }
+            let o = row.outcome;
+            Ok(RunRecord {
+                seed,
+                steps: o.steps,
+                agents: config.agents(),
+                poses,
+                collisions: o
+                    .collisions
+                    .iter()
+                    .flat_map(|c| [c.step, u32::from(c.i), u32::from(c.j)])
+                    .collect(),
+                stuck_since: o.stuck_since,
+            })
+        },
+    )?;
     let mut b = FileBuilder::new();
     b.set_attr("experiment", AttrValue::VarLenString(yaml));
     b.set_attr("begin_time", AttrValue::VarLenString(BEGIN_TIME.into()));

@@ -113,26 +113,27 @@ pub fn simulate_runs(
     )?;
     // Seeds run_index + i: the last may be u32::MAX, so no exclusive end is formed.
     let seeds = (0..cfg.runs).map(|i| cfg.run_index + i);
-    per_seed(seeds, progress, |seed| {
+    per_seed("simulate", seeds, progress, |seed| {
         simulate_one(cfg, seed, sem, keep_positions)
     })
 }
 
 /// `run(seed)` for every seed, in parallel on the current rayon pool, results in seed order: a
-/// unit "simulate" on `progress`, one step per seed, cancellation checked between blocks of
+/// unit named `stage` on `progress`, one step per seed, cancellation checked between blocks of
 /// [`CHUNK_RUNS`] seeds; the first error in seed order is returned (whatever the thread count).
 ///
 /// ```
-/// let squares = pipeline::in_memory::per_seed(0..5, &pipeline::Silent, |s| Ok(s * s)).unwrap();
+/// let squares = pipeline::in_memory::per_seed("square", 0..5, &pipeline::Silent, |s| Ok(s * s)).unwrap();
 /// assert_eq!(squares, [0, 1, 4, 9, 16]);
 /// ```
 pub fn per_seed<T: Send>(
+    stage: &str,
     seeds: impl IntoIterator<Item = u32>,
     progress: &dyn Progress,
     run: impl Fn(u32) -> Result<T> + Sync,
 ) -> Result<Vec<T>> {
     let seeds: Vec<u32> = seeds.into_iter().collect();
-    progress.start("simulate", seeds.len() as u64);
+    progress.start(stage, seeds.len() as u64);
     let mut out = Vec::with_capacity(seeds.len());
     for block in seeds.chunks(CHUNK_RUNS) {
         progress::check(progress)?;

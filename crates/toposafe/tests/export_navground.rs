@@ -117,10 +117,7 @@ fn export_refuses_overwrites_foreign_files_and_edited_run_directories() {
     let one_line = |o: &Output, what: &str| {
         let err = String::from_utf8_lossy(&o.stderr);
         assert_eq!(o.status.code(), Some(2), "{err}");
-        let lines: Vec<&str> = err
-            .lines()
-            .filter(|l| !l.starts_with("simulate:"))
-            .collect();
+        let lines: Vec<&str> = err.lines().filter(|l| !l.starts_with("export:")).collect();
         assert!(lines.len() == 1 && lines[0].contains(what), "{err}");
     };
     // The same directory again: a no-op; another directory over it: refused without --force.

@@ -86,7 +86,7 @@ pub fn simulate_monitored(
     label: Outcome,
     progress: &dyn Progress,
 ) -> Result<Vec<MonitoredRun>> {
-    crate::in_memory::per_seed(seeds, progress, |seed| {
+    crate::in_memory::per_seed("simulate", seeds, progress, |seed| {
         let (o, series, pos) = crate::runs::simulate_series(cfg, seed, sem, true)?;
         let min_distance = pos
             .map(|p| {

@@ -134,9 +134,12 @@ impl RecordedDir {
     /// Reads every run (in parallel, in seed order), labelling its event for `label`.
     pub fn load(self, label: Outcome, progress: &dyn Progress) -> Result<Recorded> {
         let (dir, config) = (&self.dir, &self.config);
-        let runs = crate::in_memory::per_seed(self.seeds.iter().copied(), progress, |seed| {
-            load_run(dir, seed, config, label)
-        })?;
+        let runs = crate::in_memory::per_seed(
+            "read runs",
+            self.seeds.iter().copied(),
+            progress,
+            |seed| load_run(dir, seed, config, label),
+        )?;
         Ok(Recorded {
             experiment_yaml: self.experiment_yaml,
             config: self.config,
