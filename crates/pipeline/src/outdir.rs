@@ -590,7 +590,9 @@ where
 }
 
 mod request;
-pub use request::{REQUEST_FILE, Request, Written, write_result_for};
+pub use request::{
+    REQUEST_FILE, Request, Written, holds_result, request_json, stored_difference, write_result_for,
+};
 
 #[cfg(test)]
 mod tests;

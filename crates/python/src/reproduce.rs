@@ -50,6 +50,7 @@ pub fn reproduce<'py>(
     d.set_item("report_dir", done.report_dir.clone())?;
     d.set_item("published", done.published)?;
     d.set_item("resumed", done.resumed)?;
+    d.set_item("already_complete", done.already_complete)?;
     d.set_item("seconds", done.seconds)?;
     d.set_item(
         "failed",

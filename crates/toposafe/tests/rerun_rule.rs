@@ -158,3 +158,25 @@ fn features_follows_the_same_rule() {
     assert_eq!(std::fs::read(out.join("summary.json")).unwrap(), summary);
     ok(&run(&["--force"]));
 }
+
+#[test]
+fn reproduce_rerun_is_a_noop_and_other_runs_are_refused_naming_them() {
+    let dir = testkit::temp_dir("rerun-reproduce");
+    let out = arg(&dir.join("r"));
+    let reproduce = |runs: &str| {
+        toposafe(&[
+            "reproduce",
+            "--from-published",
+            "--runs",
+            runs,
+            "--out",
+            &out,
+        ])
+    };
+    ok(&reproduce("300"));
+    let report = std::fs::read(dir.join("r/report.html")).unwrap();
+    assert!(ok(&reproduce("300")).contains("nothing to do"));
+    assert_eq!(std::fs::read(dir.join("r/report.html")).unwrap(), report);
+    refused(&reproduce("200"), "runs 300");
+    assert_eq!(std::fs::read(dir.join("r/report.html")).unwrap(), report);
+}

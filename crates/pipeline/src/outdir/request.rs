@@ -157,17 +157,35 @@ where
     let same_incomplete = stored(out).is_some_and(|s| request.difference(&s.request).is_none());
     super::write_result(out, force || same_incomplete, &owned, || {
         let mut files = work()?;
-        let stored = Stored {
-            request: request.clone(),
-            files: files.iter().map(|(n, _)| n.to_string()).collect(),
-        };
-        let json = serde_json::to_string_pretty(&stored)
-            .map_err(|e| Error::internal(format!("request.json: {e}")))?
-            + "\n";
-        files.push((REQUEST_FILE, json.into_bytes()));
+        let names: Vec<String> = files.iter().map(|(n, _)| n.to_string()).collect();
+        files.push((REQUEST_FILE, request_json(request, &names)?.into_bytes()));
         Ok(files)
     })?;
     Ok(Written::New)
+}
+
+/// True when `out` holds the complete result of `request`: its `request.json` records the same
+/// request and every file it lists is there.
+pub fn holds_result(out: &Path, request: &Request) -> bool {
+    stored(out).is_some_and(|s| {
+        request.difference(&s.request).is_none() && s.files.iter().all(|f| out.join(f).exists())
+    })
+}
+
+/// When `out` holds the result of another request than `request`: that difference, in words.
+pub fn stored_difference(out: &Path, request: &Request) -> Option<String> {
+    stored(out).and_then(|s| request.difference(&s.request))
+}
+
+/// The `request.json` text of `request` for a result whose top-level entries are `files`.
+pub fn request_json(request: &Request, files: &[String]) -> Result<String> {
+    let stored = Stored {
+        request: request.clone(),
+        files: files.to_vec(),
+    };
+    Ok(serde_json::to_string_pretty(&stored)
+        .map_err(|e| Error::internal(format!("request.json: {e}")))?
+        + "\n")
 }
 
 fn stored(out: &Path) -> Option<Stored> {

@@ -52,6 +52,9 @@ pub struct Reproduced {
     pub published: bool,
     /// Wall time from the start, seconds.
     pub seconds: f64,
+    /// True when `out` already held this reproduction, complete (its request.json: the same
+    /// compat, runs, data and split seed): nothing was done.
+    pub already_complete: bool,
 }
 
 /// Runs a reproduction. Bad options (runs, threads, a published folder, an `out` that cannot be
@@ -80,9 +83,36 @@ pub fn reproduce(opts: &Options, progress: &dyn Progress) -> Result<Reproduced, 
     pipeline::reproduce::check_runs(runs).map_err(p)?;
     let threads = pipeline::limits::resolve_threads(opts.threads).map_err(p)?;
     let published = Published::from_flag(opts.from_published.as_ref()).map_err(p)?;
-    pipeline::outdir::check_replaceable(&opts.out, opts.force, &OWNED).map_err(p)?;
     let fingerprint =
         pipeline::reproduce::fingerprint(opts.compat, runs, published.as_ref(), opts.split_seed);
+    // The rerun rule: the same request into its complete result is a no-op.
+    let mut request = pipeline::outdir::Request::new("reproduce", vec![fingerprint.clone()]);
+    if let Some(Some(dir)) = &opts.from_published {
+        request = request.input(dir).map_err(p)?;
+    }
+    if !opts.force && pipeline::outdir::holds_result(&opts.out, &request) {
+        return Ok(Reproduced {
+            written: Written {
+                timings: Vec::new(),
+                unfinished: Vec::new(),
+            },
+            resumed: false,
+            report_dir: opts.out.clone(),
+            published: true,
+            seconds: 0.0,
+            already_complete: true,
+        });
+    }
+    if let Some(diff) = (!opts.force)
+        .then(|| pipeline::outdir::stored_difference(&opts.out, &request))
+        .flatten()
+    {
+        return Err(p(pipeline::Error::BadInput(format!(
+            "--out {}: holds another reproduction ({diff}); choose another folder or pass --force to replace it",
+            opts.out.display()
+        ))));
+    }
+    pipeline::outdir::check_replaceable(&opts.out, opts.force, &OWNED).map_err(p)?;
     let staging = Staging::open(&opts.out, &fingerprint).map_err(p)?;
     let resumed = staging.resumed;
     if resumed {
@@ -131,8 +161,21 @@ pub fn reproduce(opts: &Options, progress: &dyn Progress) -> Result<Reproduced, 
             report_dir: staging.dir().to_path_buf(),
             published: false,
             seconds,
+            already_complete: false,
         });
     }
+    let mut files: Vec<String> = OWNED
+        .iter()
+        .filter(|f| staging.dir().join(f).exists())
+        .map(|f| f.to_string())
+        .collect();
+    files.retain(|f| f != pipeline::outdir::REQUEST_FILE);
+    let json = pipeline::outdir::request_json(&request, &files).map_err(p)?;
+    pipeline::output::write_atomic(
+        &staging.dir().join(pipeline::outdir::REQUEST_FILE),
+        json.as_bytes(),
+    )
+    .map_err(p)?;
     staging.publish().map_err(p)?;
     Ok(Reproduced {
         written,
@@ -140,6 +183,7 @@ pub fn reproduce(opts: &Options, progress: &dyn Progress) -> Result<Reproduced, 
         report_dir: opts.out.clone(),
         published: true,
         seconds,
+        already_complete: false,
     })
 }
 

@@ -25,7 +25,8 @@ pub const PROVENANCE_JSON: &str = "provenance.json";
 /// assert!(report::reproduction::OWNED.contains(&"report.html"));
 /// assert!(report::reproduction::OWNED.contains(&report::reproduction::RESULTS_JSON));
 /// ```
-pub const OWNED: [&str; 8] = [
+pub const OWNED: [&str; 9] = [
+    pipeline::outdir::REQUEST_FILE,
     "report.html",
     "report.md",
     PROVENANCE_JSON,

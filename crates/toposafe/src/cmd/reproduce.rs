@@ -68,6 +68,13 @@ pub fn run(args: Args) -> Result<()> {
         command: std::env::args().collect::<Vec<_>>().join(" "),
     };
     let done = reproduction::reproduce(&opts, &StageBars::new())?;
+    if done.already_complete {
+        crate::progress::info(&format!(
+            "reproduce: {} already holds this reproduction (same compat, runs, data and split seed; see its request.json): nothing to do",
+            args.out.display()
+        ));
+        return Ok(());
+    }
     for line in done.written.summary_lines(done.seconds) {
         crate::progress::info(&line);
     }
