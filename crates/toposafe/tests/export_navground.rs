@@ -17,24 +17,6 @@ fn config(name: &str) -> String {
         .join(name))
 }
 
-fn simulate(cfg: &str, runs: &str, steps: &str, out: &Path) {
-    let o = toposafe(&[
-        "-q",
-        "simulate",
-        "--config",
-        cfg,
-        "--runs",
-        runs,
-        "--steps",
-        steps,
-        "--semantics",
-        "navground-0.7",
-        "--out",
-        &arg(out),
-    ]);
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-}
-
 fn export(run_dir: &Path, out: &Path, extra: &[&str]) -> Output {
     let (d, o) = (arg(run_dir), arg(out));
     let mut args = vec!["export", "navground", &d, "--out", &o];
@@ -67,7 +49,7 @@ fn navgrounds_reader_finds_the_export_identical_to_navgrounds_own_recording() {
         );
         let theirs = PathBuf::from(printed.trim());
         let sim = dir.join(format!("sim-{name}"));
-        simulate(&cfg, runs, steps, &sim);
+        common::simulate_v07(&cfg, runs, steps, &sim);
         let ours = dir.join(format!("{name}.h5"));
         let o = export(&sim, &ours, &[]);
         assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
@@ -107,7 +89,7 @@ fn navgrounds_reader_finds_the_export_identical_to_navgrounds_own_recording() {
 fn export_refuses_overwrites_foreign_files_and_edited_run_directories() {
     let dir = testkit::temp_dir("export-bad");
     let sim = dir.join("sim");
-    simulate(&config("collision.yaml"), "2", "20", &sim);
+    common::simulate_v07(&config("collision.yaml"), "2", "20", &sim);
     let out = dir.join("data.h5");
     assert!(export(&sim, &out, &[]).status.success());
     let first = std::fs::read(&out).unwrap();
@@ -125,7 +107,7 @@ fn export_refuses_overwrites_foreign_files_and_edited_run_directories() {
     assert!(again.status.success());
     assert!(String::from_utf8_lossy(&again.stderr).contains("nothing to do"));
     let other = dir.join("other");
-    simulate(&config("collision.yaml"), "3", "20", &other);
+    common::simulate_v07(&config("collision.yaml"), "3", "20", &other);
     one_line(&export(&other, &out, &[]), "pass --force");
     assert_eq!(std::fs::read(&out).unwrap(), first);
     let foreign = dir.join("notes.h5");

@@ -49,25 +49,6 @@ fn import_ok(src: &Path, out: &Path) -> String {
     std::fs::read_to_string(out.join("runs.csv")).unwrap()
 }
 
-fn simulate(cfg: &str, runs: u32, steps: u32, out: &Path) -> String {
-    let o = toposafe(&[
-        "-q",
-        "simulate",
-        "--config",
-        cfg,
-        "--runs",
-        &runs.to_string(),
-        "--steps",
-        &steps.to_string(),
-        "--semantics",
-        "navground-0.7",
-        "--out",
-        &out.display().to_string(),
-    ]);
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    std::fs::read_to_string(out.join("runs.csv")).unwrap()
-}
-
 fn close(a: f64, b: f64) -> bool {
     (a - b).abs() <= 1e-12 * a.abs().max(b.abs()).max(1.0)
 }
@@ -135,7 +116,12 @@ fn hl_cross_recordings_import_to_the_rows_simulate_writes_and_gudhi_agrees() {
         let cfg = config(name);
         let data = record(&dir.join(format!("rec-{name}")), &cfg, runs, steps, &[]);
         let imported = import_ok(&data, &dir.join(format!("imp-{name}")));
-        let simulated = simulate(&cfg, runs, steps, &dir.join(format!("sim-{name}")));
+        let simulated = common::simulate_v07(
+            &cfg,
+            &runs.to_string(),
+            &steps.to_string(),
+            &dir.join(format!("sim-{name}")),
+        );
         assert_eq!(imported, simulated, "{name}: import vs simulate");
         let (c, d) = check_against_peer(&data, &imported, &vocab::schema::HL_PARAMETERS);
         events = (events.0 + c, events.1 + d);

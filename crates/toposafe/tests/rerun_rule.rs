@@ -79,19 +79,7 @@ fn regions_rerun_is_a_noop_and_another_request_is_refused_naming_it() {
     // The same request, with options that do not change the result: a no-op.
     let err = ok(&regions(&["-q"]));
     assert!(err.is_empty(), "{err}");
-    let err = ok(&toposafe(&[
-        "regions",
-        "--dataset",
-        &dataset,
-        "--label",
-        "safe",
-        "--epsilon",
-        "0.2",
-        "--delta",
-        "0.01",
-        "--out",
-        &arg(&out),
-    ]));
+    let err = ok(&regions(&[]));
     assert!(
         err.contains("already holds this result") && err.contains("nothing to do"),
         "{err}"

@@ -51,6 +51,26 @@ pub fn arg(path: &Path) -> String {
     path.display().to_string()
 }
 
+/// `toposafe -q simulate --config CFG --runs N --steps S --semantics navground-0.7 --out OUT`,
+/// asserting success; returns the runs.csv it wrote.
+pub fn simulate_v07(cfg: &str, runs: &str, steps: &str, out: &Path) -> String {
+    toposafe_ok(&[
+        "-q",
+        "simulate",
+        "--config",
+        cfg,
+        "--runs",
+        runs,
+        "--steps",
+        steps,
+        "--semantics",
+        "navground-0.7",
+        "--out",
+        &arg(out),
+    ]);
+    read(&out.join("runs.csv"))
+}
+
 /// Writes `bytes` to `dir/name` and returns that path.
 pub fn write(dir: &Path, name: &str, bytes: &[u8]) -> PathBuf {
     let p = dir.join(name);

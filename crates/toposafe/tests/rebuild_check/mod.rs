@@ -40,7 +40,9 @@ pub fn assert_rebuilds(out: &Path) {
     names.sort();
     let written: Vec<String> = files(out)
         .into_iter()
-        .filter(|f| !f.starts_with("data/"))
+        // data/ holds the inputs, request.json the rerun record (tests/rerun_rule.rs): neither
+        // is report content.
+        .filter(|f| !f.starts_with("data/") && f != pipeline::outdir::REQUEST_FILE)
         .collect();
     assert_eq!(names, written, "the rebuilt report has every file");
 }
