@@ -3,7 +3,7 @@
 //! navground experiment.
 //!
 //! Per run (group `run_<i>`, in run order): `seed`; the sampled behaviour parameters from the
-//! recorded world (see [`sampled`]: HL's `safety_margin, eta, tau`, ORCA's own, none when the
+//! recorded world (see [`experiment_info`]: HL's `safety_margin, eta, tau`, ORCA's own, none when the
 //! experiment ran without `record_world: true`, which the summary says); `steps`; `collisions`
 //! (collision records, one per overlapping pair per step, navground's definition and toposafe's);
 //! `deadlocks` (agents with 0 < stuck-since < T_max - 5 s, T_max = `maximal_steps` x `time_step`,
