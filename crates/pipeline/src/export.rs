@@ -89,41 +89,32 @@ pub fn export_navground(
     force: bool,
     progress: &dyn Progress,
 ) -> Result<ExportSummary> {
-    let (config, semantics, yaml) = crate::monitor::simulate_config(run_dir)?;
+    let (config, semantics, yaml) = crate::runs::dir::simulate_config(run_dir)?;
     let runs_csv = run_dir.join("runs.csv");
-    let rows = crate::inputs::read_csv(&runs_csv, &vocab::schema::RUNS_COLUMNS)?;
+    let rows = crate::runs::dir::runs_rows(run_dir)?;
     let source = format!(
         "runs.csv {}, config.yaml {}",
         crate::output::file_sha256(&runs_csv)?,
         crate::output::file_sha256(&run_dir.join("config.yaml"))?
     );
-    if let Some(bytes) = exported_from(out, &source) {
+    let prior = root_attrs(out);
+    if let Some(AttrValue::VarLenString(s)) = prior.as_ref().and_then(|a| a.get("toposafe_source"))
+        && *s == source
+    {
         return Ok(ExportSummary {
             runs: rows.len(),
-            bytes,
+            bytes: std::fs::metadata(out).map(|m| m.len()).unwrap_or(0),
             already_complete: true,
         });
     }
-    check_replaceable(out, force)?;
-    let lines: Vec<(u32, String)> = rows
+    check_replaceable(out, prior.as_ref(), force)?;
+    let stored: std::collections::HashMap<u32, String> = rows
         .iter()
-        .map(|r| {
-            let seed = crate::inputs::parse_index(&runs_csv, r, 0, "seed")?;
-            let seed = u32::try_from(seed).map_err(|_| {
-                Error::BadInput(format!(
-                    "{}: line {}: seed {seed} exceeds 32 bits",
-                    runs_csv.display(),
-                    r.line
-                ))
-            })?;
-            Ok((seed, r.fields.join(",")))
-        })
-        .collect::<Result<_>>()?;
-    let stored: std::collections::HashMap<u32, &str> =
-        lines.iter().map(|(s, l)| (*s, l.as_str())).collect();
+        .map(|(seed, r)| (*seed, r.fields.join(",")))
+        .collect();
     let records = crate::in_memory::per_seed(
         "export",
-        lines.iter().map(|(s, _)| *s),
+        rows.iter().map(|(seed, _)| *seed),
         progress,
         |seed| {
             let mut poses = Vec::with_capacity(config.steps as usize * config.agents() * 3);
@@ -137,7 +128,7 @@ pub fn export_navground(
                 stats: topo::series_stats(&series),
                 outcome,
             };
-            if Some(row.csv_line().as_str()) != stored.get(&seed).copied() {
+            if stored.get(&seed) != Some(&row.csv_line()) {
                 return Err(Error::BadInput(format!(
                     "{}: run {seed} differs from its simulation again (an edited runs.csv, or one written by another toposafe version); nothing exported",
                     runs_csv.display()
@@ -197,14 +188,14 @@ pub fn export_navground(
     })
 }
 
-/// The size of `out` when it is a complete export of `source` (its `toposafe_source`).
-fn exported_from(out: &Path, source: &str) -> Option<u64> {
-    let f = hdf5_pure::File::open(out).ok()?;
-    let attrs = f.root().attrs().ok()?;
-    match attrs.get("toposafe_source")? {
-        AttrValue::VarLenString(s) if s == source => std::fs::metadata(out).ok().map(|m| m.len()),
-        _ => None,
-    }
+/// The root attributes of `out` when it is a readable HDF5 file (read lazily: an export can be
+/// hundreds of MB).
+fn root_attrs(out: &Path) -> Option<std::collections::HashMap<String, AttrValue>> {
+    hdf5_pure::File::open_streaming(out)
+        .ok()?
+        .root()
+        .attrs()
+        .ok()
 }
 
 /// Refuses an `out` that no export may ever write over: a folder, or an existing file that is
@@ -219,19 +210,22 @@ fn exported_from(out: &Path, source: &str) -> Option<u64> {
 /// assert!(pipeline::export::refuse_foreign(dir.path()).is_err());
 /// ```
 pub fn refuse_foreign(out: &Path) -> Result<()> {
+    check_foreign(out, root_attrs(out).as_ref())
+}
+
+/// [`refuse_foreign`] with `out`'s root attributes already read.
+fn check_foreign(
+    out: &Path,
+    attrs: Option<&std::collections::HashMap<String, AttrValue>>,
+) -> Result<()> {
     if out.is_dir() {
         return Err(Error::BadInput(format!(
             "{}: a folder; expected the path of the data.h5 to write",
             out.display()
         )));
     }
-    let ours = || {
-        hdf5_pure::File::open(out)
-            .ok()
-            .and_then(|f| f.root().attrs().ok())
-            .is_some_and(|a| a.contains_key("toposafe_export"))
-    };
-    if out.exists() && !ours() {
+    let ours = attrs.is_some_and(|a| a.contains_key("toposafe_export"));
+    if out.exists() && !ours {
         return Err(Error::BadInput(format!(
             "{}: not a data.h5 that toposafe exported; --force replaces only its own files",
             out.display()
@@ -241,8 +235,12 @@ pub fn refuse_foreign(out: &Path) -> Result<()> {
 }
 
 /// `out` may be written: absent, or (with `force`) an export of toposafe's.
-fn check_replaceable(out: &Path, force: bool) -> Result<()> {
-    refuse_foreign(out)?;
+fn check_replaceable(
+    out: &Path,
+    attrs: Option<&std::collections::HashMap<String, AttrValue>>,
+    force: bool,
+) -> Result<()> {
+    check_foreign(out, attrs)?;
     if out.exists() && !force {
         return Err(Error::BadInput(format!(
             "{}: exists; pass --force to replace it",

@@ -591,7 +591,7 @@ where
 
 mod request;
 pub use request::{
-    REQUEST_FILE, Request, Written, holds_result, request_json, stored_difference, write_result_for,
+    Prior, REQUEST_FILE, Request, Written, request_json, rerun_state, write_result_for,
 };
 
 #[cfg(test)]

@@ -13,6 +13,7 @@ use std::path::Path;
 
 pub use vocab::schema::RUNS_HEADER;
 
+pub(crate) mod dir;
 mod experiment;
 pub use experiment::{ConfigSource, Experiment, Overrides, Preset, load_experiment};
 
@@ -81,10 +82,7 @@ impl RunRow {
             o.collisions.len(),
             o.deadlocks
         );
-        for v in [
-            s.mean, s.median, s.std, s.iqr, s.range, s.p10, s.p25, s.p75, s.p90, s.kurtosis,
-            s.skewness, s.acf1,
-        ] {
+        for v in s.values() {
             let _ = write!(l, ",{v}");
         }
         l

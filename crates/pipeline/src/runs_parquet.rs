@@ -16,8 +16,6 @@ use parquet::file::properties::WriterProperties;
 use std::path::Path;
 use std::sync::Arc;
 
-const INTEGER_COLUMNS: [&str; 4] = ["seed", "steps", "collisions", "deadlocks"];
-
 /// Writes `csv_text` (a runs table with a header line) to `path` as Parquet, atomically. A value
 /// that does not parse is an error naming `path`, the line and the column.
 ///
@@ -61,7 +59,7 @@ fn runs_batch(csv_text: &str) -> Result<RecordBatch> {
     let mut floats: Vec<Vec<f64>> = vec![Vec::new(); header.len()];
     let is_int: Vec<bool> = header
         .iter()
-        .map(|h| INTEGER_COLUMNS.contains(&h.as_str()))
+        .map(|h| vocab::schema::is_integer_column(h))
         .collect();
     for (line, record) in reader.records().enumerate() {
         let record = record?;

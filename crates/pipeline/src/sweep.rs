@@ -50,10 +50,7 @@ const CHUNKS: &str = "chunks";
 /// assert_eq!(sha256_hex(b""), "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
 /// ```
 pub fn sha256_hex(bytes: &[u8]) -> String {
-    Sha256::digest(bytes)
-        .iter()
-        .map(|b| format!("{b:02x}"))
-        .collect()
+    crate::output::hex(&Sha256::digest(bytes))
 }
 
 /// The bytes of `dir/runs.csv` when `manifest` (that directory's) is complete and records their

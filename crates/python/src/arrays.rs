@@ -88,11 +88,7 @@ pub fn features<'py>(
     let stats = PyDict::new(py);
     stats.set_item("steps", s.steps)?;
     // The statistics in the runs table's order and names (its columns from mean_entropy on).
-    let values = [
-        s.mean, s.median, s.std, s.iqr, s.range, s.p10, s.p25, s.p75, s.p90, s.kurtosis,
-        s.skewness, s.acf1,
-    ];
-    for (name, v) in vocab::schema::RUNS_COLUMNS[7..].iter().zip(values) {
+    for (name, v) in vocab::schema::ENTROPY_COLUMNS.iter().zip(s.values()) {
         stats.set_item(*name, v)?;
     }
     Ok((PyArray1::from_vec(py, series), stats))

@@ -52,6 +52,32 @@ pub struct SeriesStats {
     pub acf1: f64,
 }
 
+impl SeriesStats {
+    /// The twelve statistics in the runs table's order (`vocab::schema::ENTROPY_COLUMNS`: mean,
+    /// median, std, iqr, range, p10, p25, p75, p90, kurtosis, skewness, acf1).
+    ///
+    /// ```
+    /// let v = topo::series_stats(&[1.0, 3.0]).values();
+    /// assert_eq!((v[0], v[2], v[4], v[11]), (2.0, 1.0, 2.0, -0.5));
+    /// ```
+    pub fn values(&self) -> [f64; 12] {
+        [
+            self.mean,
+            self.median,
+            self.std,
+            self.iqr,
+            self.range,
+            self.p10,
+            self.p25,
+            self.p75,
+            self.p90,
+            self.kurtosis,
+            self.skewness,
+            self.acf1,
+        ]
+    }
+}
+
 /// Computes [`SeriesStats`] of `values` (in order; order matters only for `acf1`). The statistics
 /// are in the unit of the values (nats for an entropy series), except the unitless `kurtosis`,
 /// `skewness` and `acf1`.

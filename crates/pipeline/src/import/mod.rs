@@ -295,10 +295,7 @@ fn row(
     }
     let (_, s) = crate::in_memory::features_of(&run.xy, run.steps as usize, run.agents, opts)
         .map_err(|e| Error::BadInput(format!("{at}: {e}")))?;
-    for v in [
-        s.mean, s.median, s.std, s.iqr, s.range, s.p10, s.p25, s.p75, s.p90, s.kurtosis,
-        s.skewness, s.acf1,
-    ] {
+    for v in s.values() {
         let _ = write!(l, ",{v}");
     }
     Ok(l)

@@ -29,7 +29,6 @@ mod input;
 pub mod model;
 mod online;
 mod recorded;
-pub(crate) use recorded::simulate_config;
 mod regions;
 mod scored;
 mod stream;

@@ -60,21 +60,11 @@ pub fn open_recorded(dir: &Path) -> Result<RecordedDir> {
             "no runs.csv; expected a complete `toposafe simulate --record-positions` run directory",
         ));
     }
-    let rows = crate::inputs::read_csv(&runs_csv, &vocab::schema::RUNS_COLUMNS)?;
-    let seeds: Vec<u32> = rows
-        .iter()
-        .map(|r| {
-            crate::inputs::parse_index(&runs_csv, r, 0, "seed").and_then(|s| {
-                u32::try_from(s).map_err(|_| {
-                    bad(
-                        &runs_csv,
-                        format!("line {}: seed {s} exceeds 32 bits", r.line),
-                    )
-                })
-            })
-        })
-        .collect::<Result<_>>()?;
-    let (config, semantics, yaml) = simulate_config(dir)?;
+    let seeds: Vec<u32> = crate::runs::dir::runs_rows(dir)?
+        .into_iter()
+        .map(|(seed, _)| seed)
+        .collect();
+    let (config, semantics, yaml) = crate::runs::dir::simulate_config(dir)?;
     // Every run's files are there before any work starts (a missing one is one clear line).
     for &seed in &seeds {
         positions_path(dir, seed)?;
@@ -95,39 +85,6 @@ pub fn open_recorded(dir: &Path) -> Result<RecordedDir> {
         semantics,
         seeds,
     })
-}
-
-/// The experiment of a `toposafe simulate` run directory: its `config.yaml` (the YAML used,
-/// after the header comment `# toposafe simulate: semantics S, runs N, run_index I, steps T`),
-/// parsed, with `steps` set to the run length used; the semantics; the YAML without the header.
-pub(crate) fn simulate_config(dir: &Path) -> Result<(ExperimentConfig, Semantics, String)> {
-    let cfg_path = dir.join("config.yaml");
-    let text = crate::inputs::read_text(&cfg_path, crate::inputs::InputKind::Text)?;
-    let (header, yaml) = text.split_once('\n').unwrap_or((&text, ""));
-    let field = |key: &str| -> Option<&str> {
-        header
-            .strip_prefix("# toposafe simulate: ")?
-            .split(", ")
-            .find_map(|kv| kv.strip_prefix(key)?.strip_prefix(' '))
-    };
-    let (Some(sem), Some(steps)) = (field("semantics"), field("steps")) else {
-        return Err(bad(
-            &cfg_path,
-            "line 1: expected the header `# toposafe simulate: semantics S, runs N, run_index I, steps T` that `simulate` writes",
-        ));
-    };
-    let semantics: Semantics = sem
-        .parse()
-        .map_err(|e: String| bad(&cfg_path, format!("line 1: semantics: {e}")))?;
-    let steps: u32 = steps.parse().map_err(|_| {
-        bad(
-            &cfg_path,
-            format!("line 1: steps {steps:?}: expected a count"),
-        )
-    })?;
-    let (mut config, _) = navsim::parse(yaml).map_err(|e| bad(&cfg_path, e))?;
-    config.steps = steps;
-    Ok((config, semantics, yaml.to_string()))
 }
 
 impl RecordedDir {

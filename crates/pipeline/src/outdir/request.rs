@@ -138,24 +138,13 @@ pub fn write_result_for<F>(
 where
     F: FnOnce() -> Result<Vec<(&'static str, Vec<u8>)>>,
 {
-    if let Some(stored) = stored(out) {
-        let complete = stored.files.iter().all(|f| out.join(f).is_file());
-        match request.difference(&stored.request) {
-            None if complete => return Ok(Written::AlreadyComplete),
-            Some(diff) if !force => {
-                return Err(Error::BadInput(format!(
-                    "--out {}: holds the result of another request ({diff}); choose another folder or pass --force to replace it",
-                    out.display()
-                )));
-            }
-            _ => {}
-        }
+    let prior = rerun_state(out, force, request)?;
+    if prior == Prior::Complete {
+        return Ok(Written::AlreadyComplete);
     }
     let mut owned: Vec<&str> = owned.to_vec();
     owned.push(REQUEST_FILE);
-    // An incomplete result of the same request is replaced without --force.
-    let same_incomplete = stored(out).is_some_and(|s| request.difference(&s.request).is_none());
-    super::write_result(out, force || same_incomplete, &owned, || {
+    super::write_result(out, force || prior == Prior::Incomplete, &owned, || {
         let mut files = work()?;
         let names: Vec<String> = files.iter().map(|(n, _)| n.to_string()).collect();
         files.push((REQUEST_FILE, request_json(request, &names)?.into_bytes()));
@@ -164,17 +153,46 @@ where
     Ok(Written::New)
 }
 
-/// True when `out` holds the complete result of `request`: its `request.json` records the same
-/// request and every file it lists is there.
-pub fn holds_result(out: &Path, request: &Request) -> bool {
-    stored(out).is_some_and(|s| {
-        request.difference(&s.request).is_none() && s.files.iter().all(|f| out.join(f).exists())
-    })
+/// What `out` holds for a request, by its `request.json` (see [`rerun_state`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Prior {
+    /// The complete result of this request: nothing to do.
+    Complete,
+    /// This request's result with a file missing: redo it (no `--force` needed).
+    Incomplete,
+    /// No result recorded for any request (absent, empty, or not written under the rule), or
+    /// another request's when `force`: the usual output checks decide.
+    Other,
 }
 
-/// When `out` holds the result of another request than `request`: that difference, in words.
-pub fn stored_difference(out: &Path, request: &Request) -> Option<String> {
-    stored(out).and_then(|s| request.difference(&s.request))
+/// The rerun rule at the start of a command writing `out` for `request`: what `out` holds, or
+/// bad input naming the difference when it holds another request's result and not `force`.
+///
+/// ```
+/// use pipeline::outdir::{Prior, Request, rerun_state, write_result_for};
+/// let dir = tempfile::tempdir().unwrap();
+/// let out = dir.path().join("r");
+/// let req = Request::new("reproduce", vec!["runs 300".into()]);
+/// assert_eq!(rerun_state(&out, false, &req).unwrap(), Prior::Other);
+/// write_result_for(&out, false, &["a"], &req, || Ok(vec![("a", vec![])])).unwrap();
+/// assert_eq!(rerun_state(&out, false, &req).unwrap(), Prior::Complete);
+/// let other = Request::new("reproduce", vec!["runs 200".into()]);
+/// assert!(rerun_state(&out, false, &other).unwrap_err().to_string().contains("runs 300"));
+/// assert_eq!(rerun_state(&out, true, &other).unwrap(), Prior::Other);
+/// ```
+pub fn rerun_state(out: &Path, force: bool, request: &Request) -> Result<Prior> {
+    let Some(stored) = stored(out) else {
+        return Ok(Prior::Other);
+    };
+    match request.difference(&stored.request) {
+        None if stored.files.iter().all(|f| out.join(f).exists()) => Ok(Prior::Complete),
+        None => Ok(Prior::Incomplete),
+        Some(_) if force => Ok(Prior::Other),
+        Some(diff) => Err(Error::BadInput(format!(
+            "--out {}: holds the result of another request ({diff}); choose another folder or pass --force to replace it",
+            out.display()
+        ))),
+    }
 }
 
 /// The `request.json` text of `request` for a result whose top-level entries are `files`.

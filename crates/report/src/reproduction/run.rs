@@ -90,7 +90,8 @@ pub fn reproduce(opts: &Options, progress: &dyn Progress) -> Result<Reproduced, 
     if let Some(Some(dir)) = &opts.from_published {
         request = request.input(dir).map_err(p)?;
     }
-    if !opts.force && pipeline::outdir::holds_result(&opts.out, &request) {
+    let prior = pipeline::outdir::rerun_state(&opts.out, opts.force, &request).map_err(p)?;
+    if prior == pipeline::outdir::Prior::Complete {
         return Ok(Reproduced {
             written: Written {
                 timings: Vec::new(),
@@ -102,15 +103,6 @@ pub fn reproduce(opts: &Options, progress: &dyn Progress) -> Result<Reproduced, 
             seconds: 0.0,
             already_complete: true,
         });
-    }
-    if let Some(diff) = (!opts.force)
-        .then(|| pipeline::outdir::stored_difference(&opts.out, &request))
-        .flatten()
-    {
-        return Err(p(pipeline::Error::BadInput(format!(
-            "--out {}: holds another reproduction ({diff}); choose another folder or pass --force to replace it",
-            opts.out.display()
-        ))));
     }
     pipeline::outdir::check_replaceable(&opts.out, opts.force, &OWNED).map_err(p)?;
     let staging = Staging::open(&opts.out, &fingerprint).map_err(p)?;
@@ -164,12 +156,11 @@ pub fn reproduce(opts: &Options, progress: &dyn Progress) -> Result<Reproduced, 
             already_complete: false,
         });
     }
-    let mut files: Vec<String> = OWNED
+    let files: Vec<String> = OWNED
         .iter()
-        .filter(|f| staging.dir().join(f).exists())
+        .filter(|f| **f != pipeline::outdir::REQUEST_FILE && staging.dir().join(f).exists())
         .map(|f| f.to_string())
         .collect();
-    files.retain(|f| f != pipeline::outdir::REQUEST_FILE);
     let json = pipeline::outdir::request_json(&request, &files).map_err(p)?;
     pipeline::output::write_atomic(
         &staging.dir().join(pipeline::outdir::REQUEST_FILE),

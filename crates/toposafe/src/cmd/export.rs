@@ -43,7 +43,8 @@ pub fn run(args: Args) -> Result<()> {
     }
 }
 
-fn navground(a: NavgroundArgs) -> Result<()> {
+/// `toposafe export navground` (also what `simulate --navground-h5` runs once complete).
+pub fn navground(a: NavgroundArgs) -> Result<()> {
     let pool = super::args::thread_pool(a.threads)?;
     let bars = StageBars::new();
     let s =

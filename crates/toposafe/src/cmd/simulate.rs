@@ -161,13 +161,11 @@ pub fn run(args: Args) -> Result<()> {
     }
     run_resumable(&args, &experiment, sem, shard)?;
     if let Some(h5) = &args.navground_h5 {
-        super::export::run(super::export::Args {
-            target: super::export::Target::Navground(super::export::NavgroundArgs {
-                run_dir: args.out.clone(),
-                out: h5.clone(),
-                force: args.force,
-                threads: args.threads,
-            }),
+        super::export::navground(super::export::NavgroundArgs {
+            run_dir: args.out.clone(),
+            out: h5.clone(),
+            force: args.force,
+            threads: args.threads,
         })?;
     }
     Ok(())
