@@ -36,7 +36,9 @@ pub use crate::yaml as config;
 pub use sim::recording::positions;
 
 pub use semantics::Semantics;
-pub use sim::experiment::{CollisionRecord, RunOutcome, is_deadlocked, run, run_with};
+pub use sim::experiment::{
+    CollisionRecord, DEADLOCK_WINDOW_S, RunOutcome, is_deadlocked, run, run_with,
+};
 pub use sim::sampling::SampledParams;
 pub use sim::scenarios::init_world;
 pub use sim::world::World;

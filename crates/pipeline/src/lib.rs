@@ -7,6 +7,7 @@
 pub mod anchors;
 pub mod border_anchors;
 pub mod data;
+pub mod design;
 pub mod error;
 pub mod estimators;
 pub mod exact;

@@ -15,6 +15,7 @@
 #![warn(missing_docs)]
 
 mod compare;
+pub mod design;
 mod document;
 mod error;
 mod escape;

@@ -46,6 +46,8 @@ enum Command {
     Rules(cmd::rules::Args),
     /// Online safety monitor: fit an early-warning model with a calibrated miss rate, evaluate it.
     Monitor(cmd::monitor::Args),
+    /// Choose behaviour parameters before deployment: a box with a verified target rate.
+    Design(cmd::design::Args),
     /// The whole paper end to end, with a report.
     Reproduce(cmd::reproduce::Args),
     /// Shell completions on stdout: `toposafe completions bash > ~/.local/share/bash-completion/completions/toposafe`.
@@ -96,6 +98,7 @@ fn main() {
         Command::Regions(a) => cmd::regions::run(a),
         Command::Rules(a) => cmd::rules::run(a),
         Command::Monitor(a) => cmd::monitor::run(a),
+        Command::Design(a) => cmd::design::run(a),
         Command::Reproduce(a) => cmd::reproduce::run(a),
         Command::Completions { shell } => {
             clap_complete::generate(

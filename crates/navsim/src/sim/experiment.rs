@@ -119,6 +119,10 @@ pub fn run_with<F: FnMut(u32, &World)>(
     }
 }
 
+/// How long (s) before the end of a run an agent must have been stuck since to count as
+/// deadlocked (the paper's `T_max - 5 s`).
+pub const DEADLOCK_WINDOW_S: f64 = 5.0;
+
 /// The paper's deadlock rule: an agent stuck since `stuck_since` s (navground's -1 = not stuck)
 /// is deadlocked in a run of `t_max` s (max steps x time step, even after early termination) when
 /// 0 < stuck_since < t_max - 5 s.
@@ -130,7 +134,7 @@ pub fn run_with<F: FnMut(u32, &World)>(
 /// assert!(!is_deadlocked(196.0, 200.0)); // stuck for less than the last 5 s
 /// ```
 pub fn is_deadlocked(stuck_since: f32, t_max: f64) -> bool {
-    stuck_since > 0.0 && (stuck_since as f64) < t_max - 5.0
+    stuck_since > 0.0 && (stuck_since as f64) < t_max - DEADLOCK_WINDOW_S
 }
 
 /// [`run_with`] without an observer.

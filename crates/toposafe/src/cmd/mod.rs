@@ -1,6 +1,7 @@
 //! One module per subcommand; each has `Args` (clap) and `run(Args) -> anyhow::Result<()>`.
 
 pub mod args;
+pub mod design;
 pub mod entropy;
 pub mod export;
 pub mod features;

@@ -1,0 +1,154 @@
+//! The two choices the search makes on its own runs: where to simulate next (the candidates
+//! whose side of the level set is least certain) and which box to propose (the largest whose
+//! predicted average rate clears the required level).
+
+use super::space::UnitBox;
+use super::surrogate::Surrogate;
+
+/// Picks `k` of `candidates` (normalised points) to simulate next: each pick is the candidate
+/// with the smallest |p - level| / sd (the surrogate is least sure on which side of `level` it
+/// lies), after which the picked point counts as one more run near the others (its kernel
+/// weight is added to their `n_eff` at an unchanged p), so a batch spreads along the level set
+/// instead of piling up. Ties keep the first candidate.
+///
+/// ```
+/// use pipeline::design::{Surrogate, search::select_batch};
+/// let pts: Vec<Vec<f64>> = (0..40).map(|i| vec![(i as f64 + 0.5) / 40.0]).collect();
+/// let y: Vec<bool> = pts.iter().map(|p| p[0] < 0.5).collect();
+/// let s = Surrogate::fit(&pts, &y);
+/// let cands: Vec<Vec<f64>> = (0..101).map(|i| vec![i as f64 / 100.0]).collect();
+/// let picked = select_batch(&s, &cands, 0.9, 3);
+/// // All three near the 0.9 level, just below x = 0.5.
+/// assert!(picked.iter().all(|&i| (0.3..0.55).contains(&cands[i][0])), "{picked:?}");
+/// ```
+pub fn select_batch(s: &Surrogate, candidates: &[Vec<f64>], level: f64, k: usize) -> Vec<usize> {
+    let est = s.at_all(candidates);
+    let mut extra = vec![0.0; candidates.len()];
+    let mut taken = vec![false; candidates.len()];
+    let mut picked = Vec::with_capacity(k);
+    for _ in 0..k.min(candidates.len()) {
+        let mut best: Option<(usize, f64)> = None;
+        for (i, e) in est.iter().enumerate() {
+            if taken[i] {
+                continue;
+            }
+            let z = (e.p - level).abs() / e.sd_with(extra[i]);
+            if best.is_none_or(|(_, b)| z < b) {
+                best = Some((i, z));
+            }
+        }
+        let Some((i, _)) = best else { break };
+        taken[i] = true;
+        picked.push(i);
+        for (c, x) in candidates.iter().enumerate() {
+            extra[c] += s.weight(x, &candidates[i]);
+        }
+    }
+    picked
+}
+
+/// A box of grid cells and the surrogate's average over it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct GridBox {
+    /// The box, normalised.
+    pub unit: UnitBox,
+    /// Mean of the surrogate's P(target) over the box's cell centres (= its average under
+    /// uniform sampling, to the grid's resolution).
+    pub predicted_rate: f64,
+    /// Whether `predicted_rate` clears the required level.
+    pub feasible: bool,
+}
+
+/// The box proposed from the surrogate: over all boxes whose edges lie on a grid of `g` cells
+/// per parameter, the largest (volume) whose predicted average rate is at least `required`
+/// (ties: the higher rate, then the first in enumeration order); when none is, the one with the
+/// highest predicted rate (ties: the larger), marked not feasible.
+///
+/// ```
+/// use pipeline::design::{Surrogate, search::best_box};
+/// let pts: Vec<Vec<f64>> = (0..200).map(|i| vec![(i as f64 + 0.5) / 200.0]).collect();
+/// let y: Vec<bool> = pts.iter().map(|p| p[0] < 0.5).collect();
+/// let b = best_box(&Surrogate::fit(&pts, &y), 1, 20, 0.9);
+/// assert!(b.feasible && b.unit.lo == [0.0] && (0.35..=0.5).contains(&b.unit.hi[0]), "{b:?}");
+/// ```
+pub fn best_box(s: &Surrogate, d: usize, g: usize, required: f64) -> GridBox {
+    let size = |k: usize| if k < d { g } else { 1 };
+    let (n0, n1, n2) = (size(0), size(1), size(2));
+    let centres: Vec<Vec<f64>> = (0..n0 * n1 * n2)
+        .map(|c| {
+            let idx = [c / (n1 * n2), (c / n2) % n1, c % n2];
+            (0..d).map(|k| (idx[k] as f64 + 0.5) / g as f64).collect()
+        })
+        .collect();
+    let p: Vec<f64> = s.at_all(&centres).iter().map(|e| e.p).collect();
+    // Summed-volume table with a zero border: sum over cells [0, i) x [0, j) x [0, l).
+    let (m0, m1, m2) = (n0 + 1, n1 + 1, n2 + 1);
+    let at = |i: usize, j: usize, l: usize| (i * m1 + j) * m2 + l;
+    let mut sum = vec![0.0; m0 * m1 * m2];
+    for i in 1..m0 {
+        for j in 1..m1 {
+            for l in 1..m2 {
+                sum[at(i, j, l)] = p[((i - 1) * n1 + (j - 1)) * n2 + (l - 1)]
+                    + sum[at(i - 1, j, l)]
+                    + sum[at(i, j - 1, l)]
+                    + sum[at(i, j, l - 1)]
+                    - sum[at(i - 1, j - 1, l)]
+                    - sum[at(i - 1, j, l - 1)]
+                    - sum[at(i, j - 1, l - 1)]
+                    + sum[at(i - 1, j - 1, l - 1)];
+            }
+        }
+    }
+    let boxsum = |a: [usize; 3], b: [usize; 3]| {
+        sum[at(b[0], b[1], b[2])]
+            - sum[at(a[0], b[1], b[2])]
+            - sum[at(b[0], a[1], b[2])]
+            - sum[at(b[0], b[1], a[2])]
+            + sum[at(a[0], a[1], b[2])]
+            + sum[at(a[0], b[1], a[2])]
+            + sum[at(b[0], a[1], a[2])]
+            - sum[at(a[0], a[1], a[2])]
+    };
+    // (cells, mean, a, b) of the best feasible and of the best-rate box.
+    let mut feasible: Option<(usize, f64, [usize; 3], [usize; 3])> = None;
+    let mut fallback: Option<(usize, f64, [usize; 3], [usize; 3])> = None;
+    for a0 in 0..n0 {
+        for b0 in a0 + 1..=n0 {
+            for a1 in 0..n1 {
+                for b1 in a1 + 1..=n1 {
+                    for a2 in 0..n2 {
+                        for b2 in a2 + 1..=n2 {
+                            let (a, b) = ([a0, a1, a2], [b0, b1, b2]);
+                            let cells = (b0 - a0) * (b1 - a1) * (b2 - a2);
+                            let mean = boxsum(a, b) / cells as f64;
+                            if mean >= required
+                                && feasible.is_none_or(|(c, m, _, _)| {
+                                    cells > c || (cells == c && mean > m)
+                                })
+                            {
+                                feasible = Some((cells, mean, a, b));
+                            }
+                            if fallback.is_none_or(|(c, m, _, _)| {
+                                mean > m || (mean == m && cells > c)
+                            }) {
+                                fallback = Some((cells, mean, a, b));
+                            }
+                        }
+                    }
+                }
+            }
+        }
+    }
+    let (ok, (_, mean, a, b)) = match feasible {
+        Some(f) => (true, f),
+        None => (false, fallback.unwrap_or((1, 0.5, [0; 3], [1; 3]))),
+    };
+    GridBox {
+        unit: UnitBox {
+            lo: (0..d).map(|k| a[k] as f64 / g as f64).collect(),
+            hi: (0..d).map(|k| b[k] as f64 / g as f64).collect(),
+        },
+        predicted_rate: mean,
+        feasible: ok,
+    }
+}
