@@ -87,7 +87,10 @@ pub fn design_markdown(d: &Design) -> String {
         d.chosen.search_runs_inside.0,
         d.chosen.search_runs_inside.1
     );
-    let _ = writeln!(s, "| round | runs | met the target | bandwidths |\n|---|---|---|---|");
+    let _ = writeln!(
+        s,
+        "| round | runs | met the target | bandwidths |\n|---|---|---|---|"
+    );
     for r in &d.rounds {
         let bw = if r.bandwidths.is_empty() {
             "uniform".to_string()
@@ -190,7 +193,13 @@ pub fn slice_figures(d: &Design) -> Result<Vec<Figure>, Error> {
                 .collect();
             let others: Vec<String> = (0..n)
                 .filter(|k| *k != a && *k != b)
-                .map(|k| format!("{} = {:.3}", d.dimensions[k].name, d.dimensions[k].at(centre[k])))
+                .map(|k| {
+                    format!(
+                        "{} = {:.3}",
+                        d.dimensions[k].name,
+                        d.dimensions[k].at(centre[k])
+                    )
+                })
                 .collect();
             let input = RegionPlane {
                 x_name: &format!("{} ({})", da.name, da.unit),
@@ -220,7 +229,11 @@ pub fn slice_figures(d: &Design) -> Result<Vec<Figure>, Error> {
             let title = format!("P(target) over {} and {}", da.name, db.name);
             let caption = format!(
                 "The surrogate's P(target) on the plane {}{}: its level sets, the search runs (projected; green met the target) and the chosen box.",
-                if others.is_empty() { "of the two parameters" } else { "through the box's centre, " },
+                if others.is_empty() {
+                    "of the two parameters"
+                } else {
+                    "through the box's centre, "
+                },
                 others.join(", ")
             );
             figs.push(region_plane(&id, &title, &caption, &input)?);

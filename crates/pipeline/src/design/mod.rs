@@ -232,7 +232,10 @@ pub fn required_rate(verify: usize, confidence: f64, level: f64) -> Result<f64> 
 fn check(o: &DesignOptions) -> Result<()> {
     let bad = |m: String| Err(Error::BadInput(m));
     if !(o.epsilon > 0.0 && o.epsilon < 1.0) {
-        return bad(format!("--epsilon {}: expected a number in (0, 1)", o.epsilon));
+        return bad(format!(
+            "--epsilon {}: expected a number in (0, 1)",
+            o.epsilon
+        ));
     }
     if !(o.confidence > 0.0 && o.confidence < 1.0) {
         return bad(format!(
@@ -292,7 +295,11 @@ fn simulate(
 /// whatever the thread count: every draw is keyed by (seed, stream, index) and every parallel
 /// result is collected in order. Progress: one unit per round (`design round k`) and one for the
 /// verification.
-pub fn design(oracle: &dyn Oracle, opts: &DesignOptions, progress: &dyn Progress) -> Result<Design> {
+pub fn design(
+    oracle: &dyn Oracle,
+    opts: &DesignOptions,
+    progress: &dyn Progress,
+) -> Result<Design> {
     check(opts)?;
     let dims = oracle.dimensions().to_vec();
     let d = dims.len();
@@ -348,7 +355,11 @@ pub fn design(oracle: &dyn Oracle, opts: &DesignOptions, progress: &dyn Progress
             positives: targets.iter().filter(|t| **t).count(),
             bandwidths,
         });
-        for ((u, x), (seed, t)) in new.into_iter().zip(units).zip(seeds.into_iter().zip(targets)) {
+        for ((u, x), (seed, t)) in new
+            .into_iter()
+            .zip(units)
+            .zip(seeds.into_iter().zip(targets))
+        {
             unit_pts.push(u);
             runs.push(DesignRun {
                 round: Some(round),
@@ -422,7 +433,12 @@ pub fn design(oracle: &dyn Oracle, opts: &DesignOptions, progress: &dyn Progress
         required_rate: required,
         rounds,
         chosen,
-        status: if passed { "found" } else { "none found within budget" }.to_string(),
+        status: if passed {
+            "found"
+        } else {
+            "none found within budget"
+        }
+        .to_string(),
         found: passed,
         verification,
         search_runs: runs,

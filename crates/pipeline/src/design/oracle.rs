@@ -74,7 +74,12 @@ impl Target {
             return Err(Error::BadInput(format!(
                 "{}: region `{method}` has no usable threshold (usable: {}); choose another with --region-method",
                 dir.join("regions.json").display(),
-                regions.regions().iter().map(|(m, _)| m.as_str()).collect::<Vec<_>>().join(", ")
+                regions
+                    .regions()
+                    .iter()
+                    .map(|(m, _)| m.as_str())
+                    .collect::<Vec<_>>()
+                    .join(", ")
             )));
         }
         let path = dir.join("regions.json");

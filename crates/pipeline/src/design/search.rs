@@ -128,9 +128,9 @@ pub fn best_box(s: &Surrogate, d: usize, g: usize, required: f64) -> GridBox {
                             {
                                 feasible = Some((cells, mean, a, b));
                             }
-                            if fallback.is_none_or(|(c, m, _, _)| {
-                                mean > m || (mean == m && cells > c)
-                            }) {
+                            if fallback
+                                .is_none_or(|(c, m, _, _)| mean > m || (mean == m && cells > c))
+                            {
                                 fallback = Some((cells, mean, a, b));
                             }
                         }

@@ -143,8 +143,7 @@ pub fn run(a: Args) -> Result<()> {
             .as_deref()
             .map(|d| (d, a.region_method.as_str())),
         a.rule_from.as_deref(),
-    )
-?;
+    )?;
     let oracle = SimulatorOracle::new(e.config.clone(), sem, target)
         .map_err(|err| pipeline::Error::BadInput(format!("{}: {err}", e.name)))?;
     let opts = DesignOptions {
@@ -168,7 +167,10 @@ pub fn run(a: Args) -> Result<()> {
         let d = pool.install(|| pipeline::design::design(&oracle, &opts, &bars))?;
         let mut files: Vec<(&'static str, Vec<u8>)> = vec![
             ("design.json", d.to_json()?.into_bytes()),
-            ("design.md", report::design::design_markdown(&d).into_bytes()),
+            (
+                "design.md",
+                report::design::design_markdown(&d).into_bytes(),
+            ),
             ("search_runs.csv", d.runs_csv(false).into_bytes()),
             ("verification_runs.csv", d.runs_csv(true).into_bytes()),
         ];
@@ -177,7 +179,12 @@ pub fn run(a: Args) -> Result<()> {
             .map_err(|err| pipeline::Error::Internal(format!("drawing the figures: {err}")))?;
         for f in figs {
             // The slice ids are slice_<a>_<b> of the searched HL parameters, all in OWNED.
-            let named = |ext: &str| OWNED.iter().copied().find(|n| *n == format!("{}.{ext}", f.id));
+            let named = |ext: &str| {
+                OWNED
+                    .iter()
+                    .copied()
+                    .find(|n| *n == format!("{}.{ext}", f.id))
+            };
             if let (Some(png), Some(svg)) = (named("png"), named("svg")) {
                 files.push((png, f.png));
                 files.push((svg, f.svg.into_bytes()));
@@ -193,7 +200,11 @@ pub fn run(a: Args) -> Result<()> {
             d.verification.lower_bound,
             d.verification.confidence * 100.0,
             d.verification.required,
-            if d.verification.passed { "pass" } else { "fail" }
+            if d.verification.passed {
+                "pass"
+            } else {
+                "fail"
+            }
         ));
         Ok(files)
     })?;
