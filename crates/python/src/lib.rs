@@ -5,6 +5,7 @@
 
 mod arrays;
 mod bridge;
+mod design;
 mod errors;
 mod estimators;
 mod interop;
@@ -25,6 +26,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(estimators::load_split, m)?)?;
     m.add_function(wrap_pyfunction!(estimators::confusion, m)?)?;
     m.add_function(wrap_pyfunction!(reproduce::reproduce, m)?)?;
+    m.add_function(wrap_pyfunction!(design::design, m)?)?;
     m.add_function(wrap_pyfunction!(interop::import_navground, m)?)?;
     m.add_function(wrap_pyfunction!(interop::export_navground, m)?)?;
     m.add_function(wrap_pyfunction!(monitor::fit_monitor, m)?)?;

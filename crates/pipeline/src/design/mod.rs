@@ -333,11 +333,19 @@ pub fn design(
                 .map(|i| draws.point(Stream::Candidates(round as u32), i, d))
                 .collect();
             let k = opts.round.min(opts.budget - runs.len());
-            let picked = search::select_batch(&s, &cands, required, k);
-            (
-                picked.into_iter().map(|i| cands[i].clone()).collect(),
-                s.bandwidths.clone(),
-            )
+            // Half the round along the level set, half uniform in the current best box grown
+            // by one grid cell per side (what decides the box is its average and its edges).
+            let grown = search::best_box(&s, d, opts.grid, required)
+                .unit
+                .grown(1.0 / opts.grid as f64);
+            let k_level = k.div_ceil(2);
+            let picked = search::select_batch(&s, &cands, required, k_level);
+            let mut pts: Vec<Vec<f64>> = picked.into_iter().map(|i| cands[i].clone()).collect();
+            pts.extend(
+                (0..(k - k_level) as u64)
+                    .map(|i| grown.at(&draws.point(Stream::Inside(round as u32), i, d))),
+            );
+            (pts, s.bandwidths.clone())
         };
         let start = runs.len() as u64;
         let seeds: Vec<u32> = (0..new.len() as u64)

@@ -204,9 +204,13 @@ impl SimulatorOracle {
         }
         if let Target::Outcome(label) = target {
             let t_max = config.steps as f64 * config.time_step as f64;
-            if label != Outcome::Safe && t_max <= navsim::DEADLOCK_WINDOW_S {
+            // An agent is stuck at the earliest after the first step, so a deadlock needs
+            // T_max - 5 s beyond one time step.
+            if label != Outcome::Safe
+                && t_max - navsim::DEADLOCK_WINDOW_S <= config.time_step as f64
+            {
                 return Err(Error::BadInput(format!(
-                    "target {}: runs of {} steps x {} s = {t_max} s cannot show a deadlock (an agent stuck since before T_max - {} s); expected longer runs (--steps)",
+                    "target {}: runs of {} steps x {} s cannot show a deadlock (an agent stuck since before T_max - {} s); expected longer runs (--steps)",
                     label.name(),
                     config.steps,
                     config.time_step,

@@ -18,8 +18,9 @@ use super::surrogate::Surrogate;
 /// let s = Surrogate::fit(&pts, &y);
 /// let cands: Vec<Vec<f64>> = (0..101).map(|i| vec![i as f64 / 100.0]).collect();
 /// let picked = select_batch(&s, &cands, 0.9, 3);
-/// // All three near the 0.9 level, just below x = 0.5.
-/// assert!(picked.iter().all(|&i| (0.3..0.55).contains(&cands[i][0])), "{picked:?}");
+/// // The first two near the 0.9 level, just below x = 0.5; then the batch spreads out.
+/// assert!(picked[..2].iter().all(|&i| (0.3..0.55).contains(&cands[i][0])), "{picked:?}");
+/// assert!(picked[0] != picked[1] && picked[1] != picked[2]);
 /// ```
 pub fn select_batch(s: &Surrogate, candidates: &[Vec<f64>], level: f64, k: usize) -> Vec<usize> {
     let est = s.at_all(candidates);

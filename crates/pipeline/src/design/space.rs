@@ -67,6 +67,20 @@ impl UnitBox {
             .all(|(x, (l, h))| *l <= *x && *x <= *h)
     }
 
+    /// The box grown by `by` on every side, clipped to [0, 1].
+    ///
+    /// ```
+    /// use pipeline::design::UnitBox;
+    /// let b = UnitBox { lo: vec![0.05, 0.5], hi: vec![0.5, 1.0] }.grown(0.1);
+    /// assert_eq!((b.lo, b.hi), (vec![0.0, 0.4], vec![0.6, 1.0]));
+    /// ```
+    pub fn grown(&self, by: f64) -> UnitBox {
+        UnitBox {
+            lo: self.lo.iter().map(|l| (l - by).max(0.0)).collect(),
+            hi: self.hi.iter().map(|h| (h + by).min(1.0)).collect(),
+        }
+    }
+
     /// The point at `t` (each in [0, 1]) of the box: `lo + t (hi - lo)`.
     pub fn at(&self, t: &[f64]) -> Vec<f64> {
         t.iter()
@@ -94,6 +108,8 @@ pub enum Stream {
     Verify,
     /// The candidate pool of one adaptive round.
     Candidates(u32),
+    /// The runs of one adaptive round placed uniformly in and around the current best box.
+    Inside(u32),
     /// The simulator seeds of the search runs.
     SearchSeed,
     /// The simulator seeds of the verification runs.
@@ -107,7 +123,8 @@ impl Stream {
             Stream::Verify => 2,
             Stream::SearchSeed => 3,
             Stream::VerifySeed => 4,
-            Stream::Candidates(r) => 16 + r as u64,
+            Stream::Candidates(r) => 16 + 2 * r as u64,
+            Stream::Inside(r) => 17 + 2 * r as u64,
         }
     }
 }

@@ -13,6 +13,7 @@ wrong dtype) with the CLI's one-line message.
 """
 
 from . import _native
+from ._design import design
 from ._features import Features, entropy, features
 from ._interop import export_navground, import_navground
 from ._monitor import MonitorModel, OnlineMonitor, fit_monitor
@@ -38,6 +39,7 @@ __all__ = [
     "SafetyRegion",
     "SkopeRules",
     "Split",
+    "design",
     "entropy",
     "export_navground",
     "features",

@@ -207,3 +207,14 @@ def import_navground(source: Union[str, os.PathLike[str]], out: Union[str, os.Pa
 def export_navground(run_dir: Union[str, os.PathLike[str]], out: Union[str, os.PathLike[str]],
                      force: bool = ..., threads: Optional[int] = ...,
                      progress: bool = ...) -> Tuple[int, int]: ...
+
+def design(config: Union[None, str, os.PathLike[str], Dict[str, Any]] = ...,
+           target: Literal["safe", "efficient", "compliant"] = ...,
+           region_from: Optional[Union[str, os.PathLike[str]]] = ...,
+           region_method: Literal["classic", "ps", "cp"] = ...,
+           rule_from: Optional[Union[str, os.PathLike[str]]] = ...,
+           epsilon: float = ..., confidence: float = ..., budget: int = ..., round: int = ...,
+           verify: int = ..., seed: int = ..., strategy: Literal["adaptive", "uniform"] = ...,
+           grid: int = ..., steps: Optional[int] = ...,
+           semantics: Optional[Literal["navground-0.2", "navground-0.7"]] = ...,
+           threads: int = ..., progress: bool = ...) -> Dict[str, Any]: ...
