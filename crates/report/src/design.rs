@@ -224,6 +224,7 @@ pub fn slice_figures(d: &Design) -> Result<Vec<Figure>, Error> {
                     y: (Some(d.chosen.lo[b]), Some(d.chosen.hi[b])),
                 }],
                 max_points: 2000,
+                point_name: "search run",
             };
             let id = format!("slice_{}_{}", da.name, db.name);
             let title = format!("P(target) over {} and {}", da.name, db.name);

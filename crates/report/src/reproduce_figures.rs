@@ -245,6 +245,7 @@ fn region_plane(target: Target, d: &RegionPlaneData, title: &str) -> Result<Figu
             points: &points,
             rects,
             max_points: 1000,
+            point_name: "test point",
         },
     )
 }

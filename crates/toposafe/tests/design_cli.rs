@@ -231,3 +231,124 @@ fn bad_input_is_exit_2_naming_the_reason() {
         "no rule",
     );
 }
+
+#[test]
+fn region_and_rule_targets() {
+    let tmp = testkit::temp_dir("design-targets");
+    let runs = tmp.join("runs");
+    toposafe_ok(&[
+        "-q",
+        "simulate",
+        "--preset",
+        "deadlock",
+        "--runs",
+        "300",
+        "--steps",
+        "300",
+        "--out",
+        &arg(&runs),
+    ]);
+    let regions = tmp.join("regions");
+    toposafe_ok(&[
+        "-q",
+        "regions",
+        "--dataset",
+        &arg(&runs.join("runs.csv")),
+        "--label",
+        "efficient",
+        "--epsilon",
+        "0.2",
+        "--delta",
+        "0.01",
+        "--out",
+        &arg(&regions),
+    ]);
+    let small = [
+        "--steps",
+        "300",
+        "--budget",
+        "40",
+        "--round",
+        "20",
+        "--verify",
+        "60",
+        "--epsilon",
+        "0.2",
+        "--confidence",
+        "0.9",
+        "--grid",
+        "8",
+    ];
+    // A region fitted for another label than the target.
+    let mut args = vec![
+        "design",
+        "--preset",
+        "deadlock",
+        "--target",
+        "compliant",
+        "--region-from",
+    ];
+    let r = arg(&regions);
+    args.push(&r);
+    args.extend_from_slice(&small);
+    refused(&args, "label `efficient`; the target is `compliant`");
+    // The region of its own label: the report says the region's guarantee does not carry over.
+    let out = tmp.join("in-region");
+    let o = arg(&out);
+    let mut args = vec![
+        "-q",
+        "design",
+        "--preset",
+        "deadlock",
+        "--target",
+        "efficient",
+        "--region-from",
+        &r,
+        "--out",
+        &o,
+    ];
+    args.extend_from_slice(&small);
+    toposafe_ok(&args);
+    let md = std::fs::read_to_string(out.join("design.md")).unwrap();
+    assert!(
+        md.contains("inside the cp region of") && md.contains("does not carry over"),
+        "{md}"
+    );
+    // A rule on a parameter: each run's target is then the rule on its own (f32) parameter,
+    // known without simulating (hand check).
+    let rule = tmp.join("rule.txt");
+    std::fs::write(
+        &rule,
+        "# runs with a small safety margin\nsafety_margin <= 0.2\n",
+    )
+    .unwrap();
+    let out = tmp.join("rule");
+    let (ru, o) = (arg(&rule), arg(&out));
+    let mut args = vec![
+        "-q",
+        "design",
+        "--preset",
+        "deadlock",
+        "--target",
+        "safe",
+        "--rule-from",
+        &ru,
+        "--out",
+        &o,
+    ];
+    args.extend_from_slice(&small);
+    toposafe_ok(&args);
+    let csv = std::fs::read_to_string(out.join("search_runs.csv")).unwrap();
+    let mut both = [0, 0];
+    for line in csv.lines().skip(1) {
+        let f: Vec<&str> = line.split(',').collect();
+        let sigma = f[2].parse::<f64>().unwrap() as f32;
+        let expected = (sigma as f64) <= 0.2;
+        assert_eq!(f[5] == "1", expected, "{line}");
+        both[expected as usize] += 1;
+    }
+    assert!(
+        both[0] > 0 && both[1] > 0,
+        "runs on both sides of the rule: {both:?}"
+    );
+}

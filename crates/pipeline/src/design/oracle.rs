@@ -323,15 +323,15 @@ impl Target {
             )),
             (Some((dir, method)), None) => {
                 let t = Target::region(dir, method)?;
-                if let Target::Region { label: l, .. } = &t {
-                    if l != label.name() {
-                        return Err(Error::BadInput(format!(
-                            "{}: label `{l}`; the target is `{}` (fit the region with --label {})",
-                            dir.join("regions.json").display(),
-                            label.name(),
-                            label.name()
-                        )));
-                    }
+                if let Target::Region { label: l, .. } = &t
+                    && l != label.name()
+                {
+                    return Err(Error::BadInput(format!(
+                        "{}: label `{l}`; the target is `{}` (fit the region with --label {})",
+                        dir.join("regions.json").display(),
+                        label.name(),
+                        label.name()
+                    )));
                 }
                 Ok(t)
             }

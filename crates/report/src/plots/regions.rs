@@ -53,7 +53,7 @@ pub struct Rect {
 /// let score: Vec<f64> = gy.iter().flat_map(|y| gx.iter().map(move |x| x + 10.0 * y)).collect();
 /// let input = RegionPlane {
 ///     x_name: "x", y_name: "y", grid_x: &gx, grid_y: &gy, score: &score,
-///     boundaries: vec![], points: &[], rects: vec![], max_points: 0,
+///     boundaries: vec![], points: &[], point_name: "test point", rects: vec![], max_points: 0,
 /// };
 /// assert_eq!(input.score[1 * input.grid_x.len() + 2], 12.0);
 /// ```
@@ -76,6 +76,8 @@ pub struct RegionPlane<'a> {
     pub rects: Vec<Rect>,
     /// At most this many test points are drawn (every k-th).
     pub max_points: usize,
+    /// What the legend calls a point (e.g. "test point": "test point, +1").
+    pub point_name: &'a str,
 }
 
 /// Line segments ((x0, y0), (x1, y1)) of one boundary.
@@ -108,6 +110,7 @@ struct Prepared<'a> {
 ///     points: &[(0.5, 0.5, true), (1.5, 1.8, false)],
 ///     rects: vec![Rect { label: "box".into(), x: (None, Some(1.0)), y: (None, Some(1.0)) }],
 ///     max_points: 10,
+///     point_name: "test point",
 /// };
 /// let fig = region_plane("plane", "Regions", "One boundary.", &input).unwrap();
 /// assert_eq!((fig.width, fig.height), (1000, 860));
@@ -174,10 +177,7 @@ impl Plot for Prepared<'_> {
             .draw()
             .msg()?;
         let pts = self.input.points;
-        for (want, color, label) in [
-            (false, BAD, "test point, −1"),
-            (true, GOOD, "test point, +1"),
-        ] {
+        for (want, color, label) in [(false, BAD, "−1"), (true, GOOD, "+1")] {
             chart
                 .draw_series(
                     self.shown
@@ -188,7 +188,7 @@ impl Plot for Prepared<'_> {
                         .map(|p| Circle::new((p.0, p.1), 3, color.mix(0.45).filled())),
                 )
                 .msg()?
-                .label(label)
+                .label(format!("{}, {label}", self.input.point_name))
                 .legend(move |(x, y)| Circle::new((x + 10, y), 4, color.filled()));
         }
         for (k, r) in self.input.rects.iter().enumerate() {

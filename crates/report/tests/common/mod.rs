@@ -206,6 +206,7 @@ pub fn build_report() -> Report {
                     y: (None, None),
                 }],
                 max_points: 1000,
+                point_name: "test point",
             },
         )
         .unwrap(),
