@@ -4,8 +4,9 @@
 //! the verified box volume (the box's volume over the sampled box's when its verification passed,
 //! 0 when not) against the simulations used. Real simulations of a preset, in this process.
 //!
-//! usage: bench_design PRESET TARGET EPSILON SEEDS N [VERIFY]
-//!   PRESET collision | deadlock; TARGET safe | efficient | compliant
+//! usage: bench_design PRESET TARGET EPSILON SEEDS N [VERIFY [MULTIPLES]]
+//!   PRESET collision | deadlock; TARGET safe | efficient | compliant; MULTIPLES the uniform
+//!   sweeps' budgets as multiples of N (default 1,2,3)
 //! Prints one line per design, then the medians over the seeds per strategy and budget.
 
 use pipeline::design::{DesignOptions, SimulatorOracle, Strategy, Target, design};
@@ -25,8 +26,8 @@ fn median(v: &mut [f64]) -> f64 {
 fn main() {
     let a: Vec<String> = std::env::args().collect();
     assert!(
-        a.len() == 6 || a.len() == 7,
-        "usage: bench_design PRESET TARGET EPSILON SEEDS N [VERIFY]"
+        (6..=8).contains(&a.len()),
+        "usage: bench_design PRESET TARGET EPSILON SEEDS N [VERIFY [MULTIPLES]]"
     );
     let preset = match a[1].as_str() {
         "collision" => Preset::Collision,
@@ -45,12 +46,14 @@ fn main() {
         Target::Outcome(label),
     )
     .unwrap();
-    let plans = [
-        (Strategy::Adaptive, n),
-        (Strategy::Uniform, n),
-        (Strategy::Uniform, 2 * n),
-        (Strategy::Uniform, 3 * n),
-    ];
+    let multiples: Vec<usize> = a
+        .get(7)
+        .map_or("1,2,3", |m| m.as_str())
+        .split(',')
+        .map(|m| m.parse().expect("MULTIPLES: e.g. 1,3"))
+        .collect();
+    let mut plans = vec![(Strategy::Adaptive, n)];
+    plans.extend(multiples.iter().map(|m| (Strategy::Uniform, m * n)));
     let mut volumes = vec![Vec::new(); plans.len()];
     let mut passed = vec![0; plans.len()];
     println!(

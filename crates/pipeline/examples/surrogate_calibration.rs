@@ -24,7 +24,11 @@ fn read(path: &str, sigma_max: f64) -> (Vec<Vec<f64>>, Vec<bool>) {
 
 fn main() {
     let a: Vec<String> = std::env::args().collect();
-    assert_eq!(a.len(), 4, "usage: surrogate_calibration TRAIN TEST SIGMA_MAX");
+    assert_eq!(
+        a.len(),
+        4,
+        "usage: surrogate_calibration TRAIN TEST SIGMA_MAX"
+    );
     let sigma_max: f64 = a[3].parse().expect("SIGMA_MAX");
     let (xt, yt) = read(&a[1], sigma_max);
     let (xv, yv) = read(&a[2], sigma_max);

@@ -7,33 +7,41 @@ mod common;
 use common::{arg, toposafe, toposafe_ok};
 
 /// A short design of the deadlock preset: 10 s runs, 2 rounds of 20, 60 verification runs.
+const SMALL: [&str; 19] = [
+    "design",
+    "--preset",
+    "deadlock",
+    "--target",
+    "compliant",
+    "--steps",
+    "100",
+    "--budget",
+    "40",
+    "--round",
+    "20",
+    "--verify",
+    "60",
+    "--epsilon",
+    "0.2",
+    "--confidence",
+    "0.9",
+    "--grid",
+    "8",
+];
+
+/// `toposafe [-q] SMALL --threads T --out OUT`.
+fn small_in(out: &std::path::Path, threads: &str, quiet: bool) -> std::process::Output {
+    let out = arg(out);
+    let mut args: Vec<&str> = if quiet { vec!["-q"] } else { vec![] };
+    args.extend_from_slice(&SMALL);
+    args.extend_from_slice(&["--threads", threads, "--out", &out]);
+    toposafe(&args)
+}
+
 fn small(out: &std::path::Path, threads: &str) -> std::process::Output {
-    toposafe_ok(&[
-        "-q",
-        "design",
-        "--preset",
-        "deadlock",
-        "--target",
-        "compliant",
-        "--steps",
-        "100",
-        "--budget",
-        "40",
-        "--round",
-        "20",
-        "--verify",
-        "60",
-        "--epsilon",
-        "0.2",
-        "--confidence",
-        "0.9",
-        "--grid",
-        "8",
-        "--threads",
-        threads,
-        "--out",
-        &arg(out),
-    ])
+    let o = small_in(out, threads, true);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    o
 }
 
 #[test]
@@ -110,30 +118,8 @@ fn design_is_deterministic_and_its_runs_are_the_simulators() {
         );
     }
 
-    // The same request again: nothing to do.
-    let out = toposafe(&[
-        "design",
-        "--preset",
-        "deadlock",
-        "--target",
-        "compliant",
-        "--steps",
-        "100",
-        "--budget",
-        "40",
-        "--round",
-        "20",
-        "--verify",
-        "60",
-        "--epsilon",
-        "0.2",
-        "--confidence",
-        "0.9",
-        "--grid",
-        "8",
-        "--out",
-        &arg(&a),
-    ]);
+    // The same request again (another thread count): nothing to do.
+    let out = small_in(&a, "1", false);
     assert!(out.status.success());
     assert!(String::from_utf8_lossy(&out.stderr).contains("nothing to do"));
 }

@@ -141,8 +141,9 @@ pub struct ChosenBox {
     pub volume: f64,
     /// The surrogate's average P(target) over it (from the search runs).
     pub predicted_rate: f64,
-    /// Whether `predicted_rate` cleared the required level (else this is the best-rate box).
-    pub feasible: bool,
+    /// The verification's pass probability if the box's rate were `predicted_rate` (the box
+    /// maximises volume times it).
+    pub pass_probability: f64,
     /// Search runs inside it, and how many met the target (descriptive: the search places its
     /// runs near the level set, so their rate is not the box's average).
     pub search_runs_inside: (usize, usize),
@@ -310,6 +311,8 @@ pub fn design(
     }
     let level = 1.0 - opts.epsilon;
     let required = required_rate(opts.verify, opts.confidence, level)?;
+    let verifier = search::Verifier::new(opts.verify, opts.confidence, level)
+        .ok_or_else(|| Error::internal("required_rate accepted a verification that cannot pass"))?;
     let draws = Draws::new(opts.seed);
     let mut unit_pts: Vec<Vec<f64>> = Vec::new();
     let mut runs: Vec<DesignRun> = Vec::new();
@@ -333,12 +336,13 @@ pub fn design(
                 .map(|i| draws.point(Stream::Candidates(round as u32), i, d))
                 .collect();
             let k = opts.round.min(opts.budget - runs.len());
-            // Half the round along the level set, half uniform in the current best box grown
-            // by one grid cell per side (what decides the box is its average and its edges).
-            let grown = search::best_box(&s, d, opts.grid, required)
+            // A quarter of the round along the level set, the rest uniform in the current best
+            // box grown by two grid cells per side (what decides the answer: the box's average
+            // and its edges). Chosen on bench_design_profile (20 seeds, ε 0.1 and 0.2).
+            let grown = search::best_box(&s, d, opts.grid, &verifier)
                 .unit
-                .grown(1.0 / opts.grid as f64);
-            let k_level = k.div_ceil(2);
+                .grown(2.0 / opts.grid as f64);
+            let k_level = k.div_ceil(4);
             let picked = search::select_batch(&s, &cands, required, k_level);
             let mut pts: Vec<Vec<f64>> = picked.into_iter().map(|i| cands[i].clone()).collect();
             pts.extend(
@@ -380,7 +384,7 @@ pub fn design(
     }
     let y: Vec<bool> = runs.iter().map(|r| r.target).collect();
     let s = Surrogate::fit(&unit_pts, &y);
-    let gb = search::best_box(&s, d, opts.grid, required);
+    let gb = search::best_box(&s, d, opts.grid, &verifier);
     let inside: Vec<&DesignRun> = runs
         .iter()
         .filter(|r| gb.unit.contains(&normalise(&dims, &r.point)))
@@ -390,7 +394,7 @@ pub fn design(
         hi: to_units(&dims, &gb.unit.hi),
         volume: gb.unit.volume(),
         predicted_rate: gb.predicted_rate,
-        feasible: gb.feasible,
+        pass_probability: gb.pass_probability,
         search_runs_inside: (inside.len(), inside.iter().filter(|r| r.target).count()),
         unit: gb.unit,
     };
@@ -429,9 +433,10 @@ pub fn design(
         "The box was chosen on the search runs only; the verification runs were drawn afterwards, uniformly in the box, and used once.".to_string(),
     ];
     notes.extend(oracle.notes());
-    if !gb.feasible {
+    if gb.pass_probability < 0.5 {
         notes.push(format!(
-            "No box's predicted rate reached the required {required}; this is the box of highest predicted rate."
+            "The surrogate gave no box an even chance of passing the verification (this box: {:.3}); it is the box of largest expected verified volume.",
+            gb.pass_probability
         ));
     }
     Ok(Design {

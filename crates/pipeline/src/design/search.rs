@@ -18,9 +18,10 @@ use super::surrogate::Surrogate;
 /// let s = Surrogate::fit(&pts, &y);
 /// let cands: Vec<Vec<f64>> = (0..101).map(|i| vec![i as f64 / 100.0]).collect();
 /// let picked = select_batch(&s, &cands, 0.9, 3);
-/// // The first two near the 0.9 level, just below x = 0.5; then the batch spreads out.
-/// assert!(picked[..2].iter().all(|&i| (0.3..0.55).contains(&cands[i][0])), "{picked:?}");
-/// assert!(picked[0] != picked[1] && picked[1] != picked[2]);
+/// // The first near the 0.9 level, just below x = 0.5; then the batch spreads out (to the edges,
+/// // where few runs are near).
+/// assert!((0.3..0.55).contains(&cands[picked[0]][0]), "{picked:?}");
+/// assert!(picked[0] != picked[1] && picked[1] != picked[2] && picked[0] != picked[2]);
 /// ```
 pub fn select_batch(s: &Surrogate, candidates: &[Vec<f64>], level: f64, k: usize) -> Vec<usize> {
     let est = s.at_all(candidates);
@@ -48,6 +49,61 @@ pub fn select_batch(s: &Surrogate, candidates: &[Vec<f64>], level: f64, k: usize
     picked
 }
 
+/// What the verification needs to pass: at least `k_min` successes among `runs` fresh runs (the
+/// smallest count whose Clopper-Pearson bound reaches the level).
+///
+/// ```
+/// use pipeline::design::search::Verifier;
+/// let v = Verifier::new(400, 0.99, 0.9).unwrap();
+/// // scipy 1.15: beta.ppf(0.01, 374, 27) = 0.90051, beta.ppf(0.01, 373, 28) = 0.89754: 374 of 400
+/// // is the least that passes.
+/// assert_eq!(v.k_min, 374);
+/// assert!(v.pass_probability(0.97) > 0.99 && v.pass_probability(0.89) < 0.01);
+/// assert!((v.pass_probability(0.935) - 0.5).abs() < 0.1);
+/// assert!(Verifier::new(40, 0.99, 0.9).is_none());
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Verifier {
+    /// Verification runs.
+    pub runs: usize,
+    /// Fewest successes that pass.
+    pub k_min: usize,
+}
+
+impl Verifier {
+    /// The verification of `runs` runs at `confidence` against `level`; `None` when even all
+    /// successes would not pass.
+    pub fn new(runs: usize, confidence: f64, level: f64) -> Option<Verifier> {
+        if runs == 0 || rules::anchors::clopper_pearson_lower(runs, runs, confidence) < level {
+            return None;
+        }
+        // The bound grows with the count: bisect for the first passing one.
+        let (mut lo, mut hi) = (0, runs);
+        while lo < hi {
+            let mid = (lo + hi) / 2;
+            if rules::anchors::clopper_pearson_lower(mid, runs, confidence) >= level {
+                hi = mid;
+            } else {
+                lo = mid + 1;
+            }
+        }
+        Some(Verifier { runs, k_min: lo })
+    }
+
+    /// P(at least `k_min` of `runs` succeed) when each does with probability `p` (normal
+    /// approximation with continuity correction: it is evaluated for millions of boxes, where an
+    /// exact binomial tail would cost a regularised incomplete beta each).
+    pub fn pass_probability(&self, p: f64) -> f64 {
+        let n = self.runs as f64;
+        let sd = (n * p * (1.0 - p)).sqrt();
+        if sd == 0.0 {
+            return if p * n >= self.k_min as f64 { 1.0 } else { 0.0 };
+        }
+        let z = (n * p - self.k_min as f64 + 0.5) / sd;
+        0.5 * statrs::function::erf::erfc(-z / std::f64::consts::SQRT_2)
+    }
+}
+
 /// A box of grid cells and the surrogate's average over it.
 #[derive(Debug, Clone, PartialEq)]
 pub struct GridBox {
@@ -56,23 +112,24 @@ pub struct GridBox {
     /// Mean of the surrogate's P(target) over the box's cell centres (= its average under
     /// uniform sampling, to the grid's resolution).
     pub predicted_rate: f64,
-    /// Whether `predicted_rate` clears the required level.
-    pub feasible: bool,
+    /// The verification's pass probability at `predicted_rate`.
+    pub pass_probability: f64,
 }
 
 /// The box proposed from the surrogate: over all boxes whose edges lie on a grid of `g` cells
-/// per parameter, the largest (volume) whose predicted average rate is at least `required`
-/// (ties: the higher rate, then the first in enumeration order); when none is, the one with the
-/// highest predicted rate (ties: the larger), marked not feasible.
+/// per parameter, the one of largest expected verified volume, volume x P(the verification
+/// passes | the predicted average rate) (ties: the higher rate, then the first in enumeration
+/// order). Where no box can pass, that is the box of highest predicted rate.
 ///
 /// ```
-/// use pipeline::design::{Surrogate, search::best_box};
+/// use pipeline::design::{Surrogate, search::{Verifier, best_box}};
 /// let pts: Vec<Vec<f64>> = (0..200).map(|i| vec![(i as f64 + 0.5) / 200.0]).collect();
 /// let y: Vec<bool> = pts.iter().map(|p| p[0] < 0.5).collect();
-/// let b = best_box(&Surrogate::fit(&pts, &y), 1, 20, 0.9);
-/// assert!(b.feasible && b.unit.lo == [0.0] && (0.35..=0.5).contains(&b.unit.hi[0]), "{b:?}");
+/// let v = Verifier::new(200, 0.99, 0.9).unwrap();
+/// let b = best_box(&Surrogate::fit(&pts, &y), 1, 20, &v);
+/// assert!(b.pass_probability > 0.5 && b.unit.lo == [0.0] && (0.35..=0.5).contains(&b.unit.hi[0]), "{b:?}");
 /// ```
-pub fn best_box(s: &Surrogate, d: usize, g: usize, required: f64) -> GridBox {
+pub fn best_box(s: &Surrogate, d: usize, g: usize, verifier: &Verifier) -> GridBox {
     let size = |k: usize| if k < d { g } else { 1 };
     let (n0, n1, n2) = (size(0), size(1), size(2));
     let centres: Vec<Vec<f64>> = (0..n0 * n1 * n2)
@@ -110,9 +167,8 @@ pub fn best_box(s: &Surrogate, d: usize, g: usize, required: f64) -> GridBox {
             + sum[at(b[0], a[1], a[2])]
             - sum[at(a[0], a[1], a[2])]
     };
-    // (cells, mean, a, b) of the best feasible and of the best-rate box.
-    let mut feasible: Option<(usize, f64, [usize; 3], [usize; 3])> = None;
-    let mut fallback: Option<(usize, f64, [usize; 3], [usize; 3])> = None;
+    // (expected verified cells, mean, a, b) of the best box so far.
+    let mut best: Option<(f64, f64, [usize; 3], [usize; 3])> = None;
     for a0 in 0..n0 {
         for b0 in a0 + 1..=n0 {
             for a1 in 0..n1 {
@@ -122,17 +178,10 @@ pub fn best_box(s: &Surrogate, d: usize, g: usize, required: f64) -> GridBox {
                             let (a, b) = ([a0, a1, a2], [b0, b1, b2]);
                             let cells = (b0 - a0) * (b1 - a1) * (b2 - a2);
                             let mean = boxsum(a, b) / cells as f64;
-                            if mean >= required
-                                && feasible.is_none_or(|(c, m, _, _)| {
-                                    cells > c || (cells == c && mean > m)
-                                })
+                            let value = cells as f64 * verifier.pass_probability(mean);
+                            if best.is_none_or(|(v, m, _, _)| value > v || (value == v && mean > m))
                             {
-                                feasible = Some((cells, mean, a, b));
-                            }
-                            if fallback
-                                .is_none_or(|(c, m, _, _)| mean > m || (mean == m && cells > c))
-                            {
-                                fallback = Some((cells, mean, a, b));
+                                best = Some((value, mean, a, b));
                             }
                         }
                     }
@@ -140,16 +189,13 @@ pub fn best_box(s: &Surrogate, d: usize, g: usize, required: f64) -> GridBox {
             }
         }
     }
-    let (ok, (_, mean, a, b)) = match feasible {
-        Some(f) => (true, f),
-        None => (false, fallback.unwrap_or((1, 0.5, [0; 3], [1; 3]))),
-    };
+    let (_, mean, a, b) = best.unwrap_or((0.0, 0.5, [0; 3], [1; 3]));
     GridBox {
         unit: UnitBox {
             lo: (0..d).map(|k| a[k] as f64 / g as f64).collect(),
             hi: (0..d).map(|k| b[k] as f64 / g as f64).collect(),
         },
         predicted_rate: mean,
-        feasible: ok,
+        pass_probability: verifier.pass_probability(mean),
     }
 }

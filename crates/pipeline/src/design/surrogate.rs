@@ -71,8 +71,13 @@ fn inv(h: &[f64]) -> Vec<f64> {
     h.iter().map(|h| 0.5 / (h * h)).collect()
 }
 
-fn posterior(s1: f64, s0: f64) -> f64 {
-    (s1 + PRIOR.0) / (s0 + PRIOR.0 + PRIOR.1)
+/// The posterior mean from the density-weighted sums (`s1` of the successes, `s0` of all) and
+/// the plain kernel weight `n` of the runs nearby: the weighted local rate `s1 / s0` counted as
+/// `n` runs against the prior, so that the weights correct where the rate is read from without
+/// changing how many runs it rests on.
+fn posterior(s1: f64, s0: f64, n: f64) -> f64 {
+    let rate = if s0 > 0.0 { s1 / s0 } else { 0.5 };
+    (rate * n + PRIOR.0) / (n + PRIOR.0 + PRIOR.1)
 }
 
 /// Each run's weight: the inverse of the runs' kernel density at it (its own included),
@@ -97,17 +102,19 @@ fn loo_loss(points: &[Vec<f64>], y: &[bool], h: &[f64]) -> f64 {
     let losses: Vec<f64> = (0..points.len())
         .into_par_iter()
         .map(|i| {
-            let (mut s1, mut s0) = (0.0, 0.0);
+            let (mut s1, mut s0, mut n) = (0.0, 0.0, 0.0);
             for j in 0..points.len() {
                 if j != i {
-                    let w = kernel(&points[i], &points[j], &ih) * omega[j];
+                    let k = kernel(&points[i], &points[j], &ih);
+                    let w = k * omega[j];
+                    n += k;
                     s0 += w;
                     if y[j] {
                         s1 += w;
                     }
                 }
             }
-            let p = posterior(s1, s0);
+            let p = posterior(s1, s0, n);
             -(if y[i] { p } else { 1.0 - p }).ln()
         })
         .collect();
@@ -162,7 +169,7 @@ impl Surrogate {
             }
         }
         Estimate {
-            p: posterior(s1, s0),
+            p: posterior(s1, s0, n),
             n_eff: n,
         }
     }

@@ -1,0 +1,107 @@
+//! The design-efficiency comparison of `bench_design` on a synthetic oracle, fast enough for many
+//! seeds: P(compliant | σ, η, τ) = the deadlock config's measured compliance rate in bins of
+//! 0.025 m of σ and 0.25 s of τ (2,000 uniform runs of `toposafe simulate --preset deadlock`,
+//! seeds 0–1999, about 25 per bin); η does not matter. A run succeeds iff its 32-bit seed / 2^32
+//! < P.
+//!
+//! usage: bench_design_profile EPSILON SEEDS N
+//! Prints, per strategy and search budget (adaptive N; uniform N, 2N, 3N; 400 verification runs
+//! each), the designs whose verification failed, the mean and the median verified volume.
+
+use pipeline::design::{DesignOptions, Dimension, Oracle, Strategy, design};
+
+/// Compliant fraction per (σ bin of 0.025 m over [0, 0.5], τ bin of 0.25 s over [0, 1]).
+const PROFILE: [[f64; 4]; 20] = [
+    [0.138, 0.259, 0.0, 0.0],
+    [0.889, 0.375, 0.2, 0.0],
+    [0.97, 0.852, 0.615, 0.519],
+    [0.963, 1.0, 0.875, 0.72],
+    [0.96, 0.96, 0.917, 0.789],
+    [0.879, 0.964, 0.958, 0.964],
+    [0.818, 0.955, 0.818, 0.811],
+    [0.567, 0.88, 0.815, 0.76],
+    [0.458, 0.5, 0.65, 0.643],
+    [0.25, 0.087, 0.318, 0.393],
+    [0.034, 0.233, 0.087, 0.28],
+    [0.0, 0.0, 0.033, 0.0],
+    [0.0, 0.0, 0.0, 0.04],
+    [0.0, 0.0, 0.0, 0.067],
+    [0.0, 0.0, 0.0, 0.0],
+    [0.0, 0.0, 0.0, 0.042],
+    [0.0, 0.0, 0.0, 0.0],
+    [0.0, 0.0, 0.0, 0.0],
+    [0.0, 0.0, 0.0, 0.0],
+    [0.0, 0.0, 0.0, 0.0],
+];
+
+struct Profile(Vec<Dimension>);
+
+impl Oracle for Profile {
+    fn dimensions(&self) -> &[Dimension] {
+        &self.0
+    }
+    fn target(&self, x: &[f64], seed: u32) -> pipeline::Result<bool> {
+        let s = ((x[0] / 0.025) as usize).min(PROFILE.len() - 1);
+        let t = ((x[2] / 0.25) as usize).min(3);
+        Ok((seed as f64) / 4294967296.0 < PROFILE[s][t])
+    }
+    fn describe(&self) -> String {
+        "the deadlock config's compliance profile".into()
+    }
+}
+
+fn main() {
+    let a: Vec<String> = std::env::args().collect();
+    assert_eq!(a.len(), 4, "usage: bench_design_profile EPSILON SEEDS N");
+    let epsilon: f64 = a[1].parse().expect("EPSILON");
+    let seeds: u64 = a[2].parse().expect("SEEDS");
+    let n: usize = a[3].parse().expect("N");
+    let dim = |name: &str, to: f64| Dimension {
+        name: name.into(),
+        unit: "".into(),
+        from: 0.0,
+        to,
+    };
+    let o = Profile(vec![
+        dim("safety_margin", 0.5),
+        dim("eta", 1.0),
+        dim("tau", 1.0),
+    ]);
+    println!(
+        "strategy,search_runs,verify,designs,failed_or_none,mean_verified_volume,median_verified_volume"
+    );
+    for (strategy, budget) in [
+        (Strategy::Adaptive, n),
+        (Strategy::Uniform, n),
+        (Strategy::Uniform, 2 * n),
+        (Strategy::Uniform, 3 * n),
+    ] {
+        let mut v: Vec<f64> = (0..seeds)
+            .map(|seed| {
+                let opts = DesignOptions {
+                    epsilon,
+                    budget,
+                    round: n / 3,
+                    verify: 400,
+                    seed,
+                    strategy,
+                    ..DesignOptions::default()
+                };
+                let d = design(&o, &opts, &pipeline::Silent).unwrap();
+                if d.found { d.chosen.volume } else { 0.0 }
+            })
+            .collect();
+        v.sort_by(f64::total_cmp);
+        let m = v.len();
+        let median = if m % 2 == 1 {
+            v[m / 2]
+        } else {
+            0.5 * (v[m / 2 - 1] + v[m / 2])
+        };
+        println!(
+            "{strategy:?},{budget},400,{seeds},{},{:.4},{median:.4}",
+            v.iter().filter(|x| **x == 0.0).count(),
+            v.iter().sum::<f64>() / m as f64
+        );
+    }
+}
