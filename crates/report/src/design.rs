@@ -74,15 +74,18 @@ pub fn design_markdown(d: &Design) -> String {
     );
     let _ = writeln!(
         s,
-        "Search: {} runs in {} rounds ({:?}), design seed {}. The surrogate predicted an average rate of {:.4} in the box \
-         (a box needed {:.4}, so that {} verification runs would likely certify {:.2}); {} search runs fell inside it, {} met the target.\n",
+        "Search: {} runs in {} rounds ({:?}), design seed {}. The surrogate predicted an average rate of {:.4} in the box, \
+         so a pass probability of {:.3} for the verification (which needs {} of {} runs to certify {:.2}); the box maximised \
+         volume x that probability. {} search runs fell inside it, {} met the target (they sit where the search looked, \
+         so their rate is not the box's).\n",
         d.search_runs.len(),
         d.rounds.len(),
         d.options.strategy,
         d.options.seed,
         d.chosen.predicted_rate,
-        d.required_rate,
-        d.options.verify,
+        d.chosen.pass_probability,
+        v.needed,
+        v.runs,
         v.required,
         d.chosen.search_runs_inside.0,
         d.chosen.search_runs_inside.1
@@ -213,7 +216,7 @@ pub fn slice_figures(d: &Design) -> Result<Vec<Figure>, Error> {
                         level: d.verification.required,
                     },
                     Boundary {
-                        label: format!("P = {:.3} (required average)", d.required_rate),
+                        label: format!("P = {:.3} (the level the search follows)", d.required_rate),
                         level: d.required_rate,
                     },
                 ],

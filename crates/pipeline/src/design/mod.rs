@@ -164,6 +164,9 @@ pub struct Verification {
     pub confidence: f64,
     /// 1 - ε.
     pub required: f64,
+    /// The fewest successes among `runs` that pass (the least count whose bound reaches
+    /// `required`).
+    pub needed: usize,
     /// `lower_bound >= required`.
     pub passed: bool,
 }
@@ -416,6 +419,7 @@ pub fn design(
         lower_bound: lower,
         confidence: opts.confidence,
         required: level,
+        needed: verifier.k_min,
         passed,
     };
     let verification_runs = v_units
