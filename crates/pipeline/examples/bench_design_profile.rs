@@ -8,6 +8,9 @@
 //! Prints, per strategy and search budget (adaptive N; uniform N, 2N, 3N; 400 verification runs
 //! each), the designs whose verification failed, the mean and the median verified volume.
 
+// The table holds measured rates; one of them (0.318) happens to be near 1/π.
+#![allow(clippy::approx_constant)]
+
 use pipeline::design::{DesignOptions, Dimension, Oracle, Strategy, design};
 
 /// Compliant fraction per (σ bin of 0.025 m over [0, 0.5], τ bin of 0.25 s over [0, 1]).
