@@ -219,4 +219,25 @@ fn options_that_cannot_work_are_bad_input() {
     )
     .unwrap_err();
     assert_eq!(e.to_string(), "--epsilon 1: expected a number in (0, 1)");
+    // A grid whose boxes could not be enumerated in reasonable time (64 cells, 3 parameters:
+    // 2080^3 = 9.0e9 boxes) is refused before any run, naming the largest usable grid
+    // ((24 * 25 / 2)^3 = 2.7e7 <= 3e7 < (25 * 26 / 2)^3 = 3.4e7: hand calculation).
+    let o3 = Known {
+        dims: dims(3),
+        p: linear,
+    };
+    let e = design(
+        &o3,
+        &DesignOptions {
+            grid: 64,
+            ..opts(0, 0.99)
+        },
+        &pipeline::Silent,
+    )
+    .unwrap_err();
+    assert!(e.is_bad_input());
+    assert!(
+        e.to_string().contains("at most 24 cells for 3 parameters"),
+        "{e}"
+    );
 }

@@ -6,15 +6,8 @@
 mod common;
 use common::{arg, toposafe, toposafe_ok};
 
-/// A short design of the deadlock preset: 10 s runs, 2 rounds of 20, 60 verification runs.
-const SMALL: [&str; 19] = [
-    "design",
-    "--preset",
-    "deadlock",
-    "--target",
-    "compliant",
-    "--steps",
-    "100",
+/// Small search and verification sizes: 2 rounds of 20 runs, 60 verification runs.
+const SIZES: [&str; 12] = [
     "--budget",
     "40",
     "--round",
@@ -29,11 +22,20 @@ const SMALL: [&str; 19] = [
     "8",
 ];
 
-/// `toposafe [-q] SMALL --threads T --out OUT`.
+/// `toposafe [-q] design` of the deadlock preset (10 s runs) at [`SIZES`], `--threads T --out OUT`.
 fn small_in(out: &std::path::Path, threads: &str, quiet: bool) -> std::process::Output {
     let out = arg(out);
     let mut args: Vec<&str> = if quiet { vec!["-q"] } else { vec![] };
-    args.extend_from_slice(&SMALL);
+    args.extend_from_slice(&[
+        "design",
+        "--preset",
+        "deadlock",
+        "--target",
+        "compliant",
+        "--steps",
+        "100",
+    ]);
+    args.extend_from_slice(&SIZES);
     args.extend_from_slice(&["--threads", threads, "--out", &out]);
     toposafe(&args)
 }
@@ -249,22 +251,7 @@ fn region_and_rule_targets() {
         "--out",
         &arg(&regions),
     ]);
-    let small = [
-        "--steps",
-        "300",
-        "--budget",
-        "40",
-        "--round",
-        "20",
-        "--verify",
-        "60",
-        "--epsilon",
-        "0.2",
-        "--confidence",
-        "0.9",
-        "--grid",
-        "8",
-    ];
+    let small: Vec<&str> = ["--steps", "300"].into_iter().chain(SIZES).collect();
     // A region fitted for another label than the target.
     let mut args = vec![
         "design",

@@ -102,6 +102,16 @@ impl Default for DesignOptions {
 /// The largest budget the surrogate's leave-one-out fit (quadratic in runs) is allowed.
 pub const MAX_BUDGET: usize = 20_000;
 
+/// The most verification runs (each is kept in design.json).
+pub const MAX_VERIFY: usize = 1_000_000;
+
+/// The most candidates scored per round.
+pub const MAX_CANDIDATES: usize = 1_000_000;
+
+/// The most grid boxes the box search enumerates ((g (g + 1) / 2)^d for g cells and d
+/// parameters): 16 cells give 2.5 M for three parameters, 24 cells 27 M.
+pub const MAX_BOXES: u64 = 30_000_000;
+
 /// One simulated (or oracle) run.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct DesignRun {
@@ -265,8 +275,17 @@ fn check(o: &DesignOptions) -> Result<()> {
     if !(1..=64).contains(&o.grid) {
         return bad(format!("--grid {}: expected 1 to 64 cells", o.grid));
     }
-    if o.candidates == 0 {
-        return bad("--candidates 0: expected at least 1".into());
+    if o.candidates == 0 || o.candidates > MAX_CANDIDATES {
+        return bad(format!(
+            "--candidates {}: expected 1 to {MAX_CANDIDATES}",
+            o.candidates
+        ));
+    }
+    if o.verify > MAX_VERIFY {
+        return bad(format!(
+            "--verify {}: expected at most {MAX_VERIFY} runs",
+            o.verify
+        ));
     }
     Ok(())
 }
@@ -310,6 +329,18 @@ pub fn design(
     if d == 0 || d > 3 {
         return Err(Error::BadInput(format!(
             "{d} searched parameters; design searches 1 to 3"
+        )));
+    }
+    let g = opts.grid as u64;
+    let boxes = (g * (g + 1) / 2).pow(d as u32);
+    if boxes > MAX_BOXES {
+        return Err(Error::BadInput(format!(
+            "--grid {}: {boxes} boxes over {d} parameters; expected at most {MAX_BOXES} (at most {} cells for {d} parameters)",
+            opts.grid,
+            (1..=64u64)
+                .take_while(|g| (g * (g + 1) / 2).pow(d as u32) <= MAX_BOXES)
+                .last()
+                .unwrap_or(1)
         )));
     }
     let level = 1.0 - opts.epsilon;
