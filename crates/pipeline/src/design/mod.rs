@@ -190,8 +190,9 @@ pub struct Design {
     pub target: String,
     /// The settings.
     pub options: DesignOptions,
-    /// The predicted average rate a box needs so that `verify` runs are likely (about one
-    /// standard deviation) to certify 1 - ε at the confidence.
+    /// The rate at which `verify` runs are likely (one standard deviation above the fewest
+    /// successes that pass) to certify 1 - ε at the confidence: the level the search's runs
+    /// follow.
     pub required_rate: f64,
     /// The rounds.
     pub rounds: Vec<Round>,
@@ -215,7 +216,7 @@ pub struct Design {
 /// against scipy there).
 pub use rules::anchors::clopper_pearson_lower;
 
-/// The predicted average rate a box needs: the smallest p (in steps of 0.0005) at which one
+/// The level the search follows: the smallest p (in steps of 0.0005) at which one
 /// standard deviation fewer successes than expected among `verify` runs still gives a
 /// Clopper-Pearson bound of at least `level`. Bad input when even `verify` successes out of
 /// `verify` cannot (too few verification runs), naming the minimum.
