@@ -183,6 +183,14 @@ fn bad_input_is_exit_2_naming_the_reason() {
         &["design", "--config", &arg(&path), "--target", "safe"],
         "samples none of safety_margin, eta, tau",
     );
+    // One agent cannot collide: a safe target would hold in every run.
+    let alone = navsim::config::DEADLOCK_YAML.replacen("number: 20", "number: 1", 1);
+    let path = tmp.join("alone.yaml");
+    std::fs::write(&path, alone).unwrap();
+    refused(
+        &["design", "--config", &arg(&path), "--target", "safe"],
+        "cannot collide",
+    );
     // Sampled per agent: a run has no single parameter point.
     let per_agent = navsim::config::DEADLOCK_YAML.replacen("once: true", "once: false", 1);
     let path = tmp.join("per_agent.yaml");
