@@ -171,34 +171,41 @@ fn bad_input_is_exit_2_naming_the_reason() {
         ],
         "--budget 50: smaller than one round of 100 runs",
     );
-    // A config without sampled parameters.
+    // Configs the design cannot search, each an edit of the deadlock preset with --target safe:
+    // (file, config, expected message).
     let fixed = navsim::config::DEADLOCK_YAML
         .replacen("tau:\n          sampler: uniform\n          from: 0.0\n          to: 1.0\n          once: true", "tau: 0.5", 1)
         .replacen("eta:\n          sampler: uniform\n          from: 0.0\n          to: 1.0\n          once: true", "eta: 0.5", 1)
         .replacen("safety_margin:\n          sampler: uniform\n          from: 0.0\n          to: 0.5\n          once: true", "safety_margin: 0.1", 1);
     assert!(!fixed.contains("sampler"));
-    let path = tmp.join("fixed.yaml");
-    std::fs::write(&path, fixed).unwrap();
-    refused(
-        &["design", "--config", &arg(&path), "--target", "safe"],
-        "samples none of safety_margin, eta, tau",
-    );
-    // One agent cannot collide: a safe target would hold in every run.
-    let alone = navsim::config::DEADLOCK_YAML.replacen("number: 20", "number: 1", 1);
-    let path = tmp.join("alone.yaml");
-    std::fs::write(&path, alone).unwrap();
-    refused(
-        &["design", "--config", &arg(&path), "--target", "safe"],
-        "cannot collide",
-    );
-    // Sampled per agent: a run has no single parameter point.
-    let per_agent = navsim::config::DEADLOCK_YAML.replacen("once: true", "once: false", 1);
-    let path = tmp.join("per_agent.yaml");
-    std::fs::write(&path, per_agent).unwrap();
-    refused(
-        &["design", "--config", &arg(&path), "--target", "safe"],
-        "once: false",
-    );
+    let cases = [
+        // No sampled parameter.
+        (
+            "fixed.yaml",
+            fixed,
+            "samples none of safety_margin, eta, tau",
+        ),
+        // One agent cannot collide: a safe target would hold in every run.
+        (
+            "alone.yaml",
+            navsim::config::DEADLOCK_YAML.replacen("number: 20", "number: 1", 1),
+            "cannot collide",
+        ),
+        // Sampled per agent: a run has no single parameter point.
+        (
+            "per_agent.yaml",
+            navsim::config::DEADLOCK_YAML.replacen("once: true", "once: false", 1),
+            "once: false",
+        ),
+    ];
+    for (name, yaml, needle) in cases {
+        let path = tmp.join(name);
+        std::fs::write(&path, yaml).unwrap();
+        refused(
+            &["design", "--config", &arg(&path), "--target", "safe"],
+            needle,
+        );
+    }
     // Too few verification runs for the confidence.
     refused(
         &[
