@@ -4,13 +4,17 @@
 use crate::Figure;
 use crate::error::Error;
 use crate::plots::{Boundary, Rect, RegionPlane, region_plane};
-use pipeline::design::{Design, Surrogate};
+use pipeline::design::Design;
 use std::fmt::Write;
 
 /// Grid points per axis of a slice.
 const SLICE_GRID: usize = 41;
 
-fn fmt_box(d: &Design) -> String {
+/// The box as a rule over the runs-table columns, e.g.
+/// `0.1000 <= safety_margin <= 0.1500 and 0.0000 <= eta <= 1.0000`.
+///
+/// See [`design_markdown`] for an example.
+pub fn box_rule(d: &Design) -> String {
     d.dimensions
         .iter()
         .enumerate()
@@ -22,14 +26,6 @@ fn fmt_box(d: &Design) -> String {
         })
         .collect::<Vec<_>>()
         .join(" and ")
-}
-
-/// The box as a rule over the runs-table columns, e.g.
-/// `0.1000 <= safety_margin <= 0.1500 and 0.0000 <= eta <= 1.0000`.
-///
-/// See [`design_markdown`] for an example.
-pub fn box_rule(d: &Design) -> String {
-    fmt_box(d)
 }
 
 /// `design.md`: the target, the box as a rule, its verification (pass or fail), the rounds, and
@@ -58,7 +54,7 @@ pub fn design_markdown(d: &Design) -> String {
         "Status: **{}**. Box (volume {:.4} of the sampled box):\n\n    {}\n",
         d.status,
         d.chosen.volume,
-        fmt_box(d)
+        box_rule(d)
     );
     let _ = writeln!(
         s,
@@ -121,23 +117,6 @@ pub fn design_markdown(d: &Design) -> String {
     s
 }
 
-/// The surrogate of the design's search runs (the same fit the box was chosen with).
-pub fn surrogate(d: &Design) -> Surrogate {
-    let pts: Vec<Vec<f64>> = d
-        .search_runs
-        .iter()
-        .map(|r| {
-            d.dimensions
-                .iter()
-                .zip(&r.point)
-                .map(|(dim, x)| (x - dim.from) / (dim.to - dim.from))
-                .collect()
-        })
-        .collect();
-    let y: Vec<bool> = d.search_runs.iter().map(|r| r.target).collect();
-    Surrogate::fit(&pts, &y)
-}
-
 /// One figure per pair of searched parameters (none for a single parameter): the surrogate's
 /// P(target) on the plane through the box's centre, its 1 - ε and required-rate level sets, the
 /// search runs (projected) and the box. Ids `slice_<x>_<y>`.
@@ -163,7 +142,7 @@ pub fn slice_figures(d: &Design) -> Result<Vec<Figure>, Error> {
     if n < 2 {
         return Ok(Vec::new());
     }
-    let s = surrogate(d);
+    let s = d.surrogate();
     let centre: Vec<f64> = (0..n)
         .map(|k| 0.5 * (d.chosen.unit.lo[k] + d.chosen.unit.hi[k]))
         .collect();

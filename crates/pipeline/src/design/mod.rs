@@ -422,7 +422,9 @@ pub fn design(
     let gb = search::best_box(&s, d, opts.grid, &verifier);
     let inside: Vec<&DesignRun> = runs
         .iter()
-        .filter(|r| gb.unit.contains(&normalise(&dims, &r.point)))
+        .zip(&unit_pts)
+        .filter(|(_, u)| gb.unit.contains(u))
+        .map(|(r, _)| r)
         .collect();
     let chosen = ChosenBox {
         lo: to_units(&dims, &gb.unit.lo),
@@ -497,6 +499,18 @@ pub fn design(
 }
 
 impl Design {
+    /// The surrogate refitted on the search runs (their recorded parameters normalised again,
+    /// so equal to the fit the box was chosen with up to rounding), for figures.
+    pub fn surrogate(&self) -> Surrogate {
+        let pts: Vec<Vec<f64>> = self
+            .search_runs
+            .iter()
+            .map(|r| normalise(&self.dimensions, &r.point))
+            .collect();
+        let y: Vec<bool> = self.search_runs.iter().map(|r| r.target).collect();
+        Surrogate::fit(&pts, &y)
+    }
+
     /// `design.json`: the whole design (settings, rounds, box, verification, runs), pretty JSON
     /// with a final newline.
     pub fn to_json(&self) -> Result<String> {
