@@ -7,6 +7,9 @@
 //! usage: bench_design_profile EPSILON SEEDS N
 //! Prints, per strategy and search budget (adaptive N; uniform N, 2N, 3N; 400 verification runs
 //! each), the designs whose verification failed, the mean and the median verified volume.
+//! `ONLY=0,3` runs some of the four (by position); `ROUND_DIV=k` makes rounds of N / k runs
+//! (default 3); `DIAG=1` prints each design's box, its predicted rate, its true average rate
+//! (exact: the profile is constant on its bins) and its verification on stderr.
 
 // The table holds measured rates; one of them (0.318) happens to be near 1/π.
 #![allow(clippy::approx_constant)]
@@ -53,6 +56,22 @@ impl Oracle for Profile {
     }
 }
 
+/// The true average of P over a normalised box (σ, η, τ), exactly: the profile is constant on
+/// its bins.
+fn true_rate(lo: &[f64], hi: &[f64]) -> f64 {
+    let overlap = |a: f64, b: f64, c: f64, d: f64| (b.min(d) - a.max(c)).max(0.0);
+    let (sn, tn) = (PROFILE.len() as f64, 4.0);
+    let mut sum = 0.0;
+    for (i, row) in PROFILE.iter().enumerate() {
+        let ws = overlap(lo[0], hi[0], i as f64 / sn, (i + 1) as f64 / sn);
+        for (j, p) in row.iter().enumerate() {
+            let wt = overlap(lo[2], hi[2], j as f64 / tn, (j + 1) as f64 / tn);
+            sum += ws * wt * p;
+        }
+    }
+    sum / ((hi[0] - lo[0]) * (hi[2] - lo[2]))
+}
+
 fn main() {
     let a: Vec<String> = std::env::args().collect();
     assert_eq!(a.len(), 4, "usage: bench_design_profile EPSILON SEEDS N");
@@ -73,24 +92,40 @@ fn main() {
     println!(
         "strategy,search_runs,verify,designs,failed_or_none,mean_verified_volume,median_verified_volume"
     );
-    for (strategy, budget) in [
+    let all = [
         (Strategy::Adaptive, n),
         (Strategy::Uniform, n),
         (Strategy::Uniform, 2 * n),
         (Strategy::Uniform, 3 * n),
-    ] {
+    ];
+    // ONLY=0,3 runs a subset of the four (by position).
+    let only: Vec<usize> = std::env::var("ONLY")
+        .map(|s| s.split(',').map(|x| x.parse().expect("ONLY")).collect())
+        .unwrap_or_else(|_| (0..all.len()).collect());
+    for (strategy, budget) in only.into_iter().map(|i| all[i]) {
         let mut v: Vec<f64> = (0..seeds)
             .map(|seed| {
                 let opts = DesignOptions {
                     epsilon,
                     budget,
-                    round: n / 3,
+                    round: n / std::env::var("ROUND_DIV").map_or(3, |s| s.parse().expect("ROUND_DIV")),
                     verify: 400,
                     seed,
                     strategy,
                     ..DesignOptions::default()
                 };
                 let d = design(&o, &opts, &pipeline::Silent).unwrap();
+                if std::env::var_os("DIAG").is_some() {
+                    eprintln!(
+                        "{strategy:?} {budget} seed {seed}: vol {:.4} predicted {:.4} true {:.4} verified {}/{} found {}",
+                        d.chosen.volume,
+                        d.chosen.predicted_rate,
+                        true_rate(&d.chosen.unit.lo, &d.chosen.unit.hi),
+                        d.verification.successes,
+                        d.verification.runs,
+                        d.found
+                    );
+                }
                 if d.found { d.chosen.volume } else { 0.0 }
             })
             .collect();
