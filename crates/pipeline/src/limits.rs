@@ -7,13 +7,19 @@ use crate::error::{Error, Result};
 /// The most worker threads a command accepts.
 pub const MAX_THREADS: usize = 1024;
 
-/// Bytes of a runs-table row held until the sweep is written (its CSV line and map entry).
-const ROW_BYTES: u64 = 320;
+/// Bytes per run of a sweep's bookkeeping (a resumed run's set of seeds already done; the rows
+/// themselves go to chunk files and are streamed from them into the tables).
+const ROW_BYTES: u64 = 48;
+
+/// Memory of the runs table's writers at the end of a sweep: the Parquet writer's row group of
+/// up to 65,536 rows (20 columns' dictionaries and encoded pages; 20 MB measured at 100,000 runs).
+pub const TABLE_WRITER_BYTES: u64 = 32 << 20;
 
 /// Estimated peak memory (bytes) of a sweep of `runs` runs of `agents` agents and `steps` steps on
 /// `threads` workers, with `positions` recorded: per worker, the run's entropy series (8 B a
 /// step), its positions (8 B an agent a step), the world and the behaviours' neighbour lists
-/// (about 64 B per agent pair); for the sweep, the rows held until `runs.csv` is written.
+/// (about 64 B per agent pair); for the sweep, the seeds already done (a resumed run) and the
+/// tables' writers (one Parquet row group, [`TABLE_WRITER_BYTES`]).
 ///
 /// ```
 /// let small = pipeline::limits::sweep_bytes(1000, 20, 2000, 2, false);
@@ -28,7 +34,7 @@ pub fn sweep_bytes(runs: u64, agents: u64, steps: u64, threads: u64, positions: 
         }
         + 64 * (agents as u128) * (agents as u128)
         + 1024 * agents as u128;
-    threads.max(1) as u128 * per_run + ROW_BYTES as u128 * runs as u128
+    threads.max(1) as u128 * per_run + ROW_BYTES as u128 * runs as u128 + TABLE_WRITER_BYTES as u128
 }
 
 /// Bytes of memory available now (Linux `MemAvailable`), if known.

@@ -469,7 +469,7 @@ pub fn run_sweep(req: &SweepRequest, progress: &dyn Progress) -> Result<SweepSum
     }
     let mut redo = Vec::new();
     let fresh = !req.out.exists();
-    let (run, mut done) = sweep::open_run_dir(req.out, &manifest, req.force, &mut redo)?;
+    let (run, done) = sweep::open_run_dir(req.out, &manifest, req.force, &mut redo)?;
     let dir = run.dir();
     if run.resumed_staging() {
         progress.note(&format!(
@@ -495,7 +495,7 @@ pub fn run_sweep(req: &SweepRequest, progress: &dyn Progress) -> Result<SweepSum
     crate::output::write_atomic(&dir.join("config.yaml"), used.as_bytes())?;
     let todo: Vec<u32> = manifest
         .seeds()
-        .filter(|s| !done.contains_key(s))
+        .filter(|s| !done.contains(s))
         .map(|s| s as u32)
         .collect();
     progress.start("simulate", todo.len() as u64);
@@ -522,7 +522,6 @@ pub fn run_sweep(req: &SweepRequest, progress: &dyn Progress) -> Result<SweepSum
                 .map(|r| (r.outcome.seed as u64, r.csv_line()))
                 .collect();
             sweep::write_chunk(dir, &lines)?;
-            done.extend(lines);
         }
         Ok(())
     })();
@@ -537,7 +536,7 @@ pub fn run_sweep(req: &SweepRequest, progress: &dyn Progress) -> Result<SweepSum
     }
     simulated?;
     progress.finish("ok");
-    run.finish(&manifest, RUNS_HEADER, &done)?;
+    run.finish(&manifest, RUNS_HEADER)?;
     Ok(SweepSummary {
         manifest,
         resumed,

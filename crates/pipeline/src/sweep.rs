@@ -7,8 +7,9 @@
 //! An output directory holds `manifest.json` from the moment a run starts. While it runs, finished
 //! blocks of rows go to `chunks/<first seed>.csv` (each written atomically), so a killed run can be
 //! resumed: a rerun with the same manifest skips the seeds already in chunks. At the end `runs.csv`
-//! (header + rows sorted by seed) and `runs.parquet` are written atomically, the manifest is marked
-//! complete with the row count and the SHA-256 of `runs.csv`, and the chunks are removed.
+//! (header + rows sorted by seed) and `runs.parquet` are written atomically, streamed from the
+//! chunks (memory does not grow with the runs), the manifest is marked complete with the row count
+//! and the SHA-256 of `runs.csv`, and the chunks are removed.
 //!
 //! A directory is written under its lock (`.<name>.lock` beside it, [`crate::outdir::Lock`]), so a
 //! second process on it is refused. `--force` on an existing directory never removes it first: the
@@ -18,8 +19,9 @@
 use crate::bail;
 use crate::error::{Context, Error, Result};
 use sha2::{Digest, Sha256};
-use std::collections::BTreeMap;
+use std::collections::{BTreeMap, BTreeSet};
 use std::fs;
+use std::io::Write;
 use std::ops::Range;
 use std::path::{Path, PathBuf};
 
@@ -84,7 +86,7 @@ pub fn verified_runs_csv(dir: &Path, manifest: &Manifest) -> Option<Vec<u8>> {
 /// was, and the same request resumes the staging folder.
 ///
 /// ```
-/// use pipeline::sweep::{Manifest, ShardSpec, open_run_dir};
+/// use pipeline::sweep::{Manifest, ShardSpec, open_run_dir, write_chunk};
 ///
 /// let tmp = tempfile::tempdir().unwrap();
 /// let out = tmp.path().join("runs");
@@ -94,7 +96,8 @@ pub fn verified_runs_csv(dir: &Path, manifest: &Manifest) -> Option<Vec<u8>> {
 /// assert!(done.is_empty());
 /// assert_eq!((run.dir(), run.staged(), run.resumed_staging()), (out.as_path(), false, false));
 /// assert!(tmp.path().join(".runs.lock").is_file());
-/// run.finish(&wanted, "seed,x", &[(0, "0,1".into()), (1, "1,2".into())].into()).unwrap();
+/// write_chunk(run.dir(), &[(0, "0,1".into()), (1, "1,2".into())]).unwrap();
+/// run.finish(&wanted, "seed,x").unwrap();
 /// assert!(!tmp.path().join(".runs.lock").exists());
 /// ```
 #[derive(Debug)]
@@ -130,13 +133,14 @@ impl RunDir {
     /// True when the run is built in the staging folder (`--force` on an existing `--out`).
     ///
     /// ```
-    /// use pipeline::sweep::{Manifest, ShardSpec, open_run_dir};
+    /// use pipeline::sweep::{Manifest, ShardSpec, open_run_dir, write_chunk};
     ///
     /// let tmp = tempfile::tempdir().unwrap();
     /// let out = tmp.path().join("runs");
     /// let wanted = Manifest::new("c0ffee".into(), 0, 1, ShardSpec::WHOLE);
     /// let (run, _) = open_run_dir(&out, &wanted, false, &mut Vec::new()).unwrap();
-    /// run.finish(&wanted, "seed,x", &[(0, "0,1".into())].into()).unwrap();
+    /// write_chunk(run.dir(), &[(0, "0,1".into())]).unwrap();
+    /// run.finish(&wanted, "seed,x").unwrap();
     /// // --force on the complete directory: the new run is built in `.runs.staging`.
     /// let (run, _) = open_run_dir(&out, &wanted, true, &mut Vec::new()).unwrap();
     /// assert!(run.staged());
@@ -155,7 +159,8 @@ impl RunDir {
     /// let out = tmp.path().join("runs");
     /// let wanted = Manifest::new("c0ffee".into(), 0, 2, ShardSpec::WHOLE);
     /// let (run, _) = open_run_dir(&out, &wanted, false, &mut Vec::new()).unwrap();
-    /// run.finish(&wanted, "seed,x", &[(0, "0,1".into()), (1, "1,2".into())].into()).unwrap();
+    /// write_chunk(run.dir(), &[(0, "0,1".into()), (1, "1,2".into())]).unwrap();
+    /// run.finish(&wanted, "seed,x").unwrap();
     /// let (run, _) = open_run_dir(&out, &wanted, true, &mut Vec::new()).unwrap();
     /// assert!(!run.resumed_staging());
     /// write_chunk(run.dir(), &[(0, "0,3".into())]).unwrap();
@@ -163,39 +168,38 @@ impl RunDir {
     /// // The same request resumes the staging folder, with the chunk it had written.
     /// let (run, done) = open_run_dir(&out, &wanted, true, &mut Vec::new()).unwrap();
     /// assert!(run.resumed_staging());
-    /// assert_eq!(done.into_iter().collect::<Vec<_>>(), [(0, "0,3".to_string())]);
+    /// assert_eq!(done.into_iter().collect::<Vec<_>>(), [0]);
     /// ```
     pub fn resumed_staging(&self) -> bool {
         matches!(&self.hold, Hold::Staged(s) if s.resumed)
     }
 
-    /// Writes the tables and completes the manifest ([`finish_run_dir`]); a staged run then
-    /// replaces `--out` as a whole. The lock is released.
+    /// Writes the tables from the chunks ([`chunk_rows`], [`finish_run_dir`]) and completes the
+    /// manifest; a staged run then replaces `--out` as a whole. The lock is released. The chunks
+    /// must hold exactly the manifest's seeds.
     ///
     /// ```
-    /// use pipeline::sweep::{Manifest, ShardSpec, open_run_dir};
+    /// use pipeline::sweep::{Manifest, ShardSpec, open_run_dir, write_chunk};
     ///
     /// let tmp = tempfile::tempdir().unwrap();
     /// let out = tmp.path().join("runs");
     /// let wanted = Manifest::new("c0ffee".into(), 0, 2, ShardSpec::WHOLE);
     /// let (run, _) = open_run_dir(&out, &wanted, false, &mut Vec::new()).unwrap();
-    /// run.finish(&wanted, "seed,x", &[(0, "0,1".into()), (1, "1,2".into())].into()).unwrap();
+    /// write_chunk(run.dir(), &[(1, "1,2".into())]).unwrap();
+    /// write_chunk(run.dir(), &[(0, "0,1".into())]).unwrap();
+    /// run.finish(&wanted, "seed,x").unwrap();
     /// let old = std::fs::read_to_string(out.join("runs.csv")).unwrap();
     /// assert_eq!(old, "seed,x\n0,1\n1,2\n");
     /// // A staged (--force) run replaces the whole directory only when it finishes.
     /// let (run, _) = open_run_dir(&out, &wanted, true, &mut Vec::new()).unwrap();
     /// assert_eq!(std::fs::read_to_string(out.join("runs.csv")).unwrap(), old);
-    /// run.finish(&wanted, "seed,x", &[(0, "0,5".into()), (1, "1,6".into())].into()).unwrap();
+    /// write_chunk(run.dir(), &[(0, "0,5".into()), (1, "1,6".into())]).unwrap();
+    /// run.finish(&wanted, "seed,x").unwrap();
     /// assert_eq!(std::fs::read_to_string(out.join("runs.csv")).unwrap(), "seed,x\n0,5\n1,6\n");
     /// assert!(!tmp.path().join(".runs.staging").exists());
     /// ```
-    pub fn finish(
-        self,
-        manifest: &Manifest,
-        header: &str,
-        rows: &BTreeMap<u64, String>,
-    ) -> Result<()> {
-        finish_run_dir(&self.dir, manifest, header, rows)?;
+    pub fn finish(self, manifest: &Manifest, header: &str) -> Result<()> {
+        finish_run_dir(&self.dir, manifest, header, chunk_rows(&self.dir)?)?;
         match self.hold {
             Hold::InPlace(lock) => drop(lock),
             Hold::Staged(staging) => staging.publish()?,
@@ -217,10 +221,9 @@ impl RunDir {
 /// assert!(busy.to_string().contains("in use by pid"), "{busy}");
 /// drop(run); // interrupted
 /// let (run, done) = open_run_dir(&out, &wanted, false, &mut Vec::new()).unwrap();
-/// assert_eq!(done.keys().copied().collect::<Vec<_>>(), vec![0, 1]); // resumed
-/// let mut rows = done;
-/// rows.insert(2, "2,2.5".into());
-/// run.finish(&wanted, "seed,x", &rows).unwrap();
+/// assert_eq!(done.iter().copied().collect::<Vec<_>>(), vec![0, 1]); // resumed
+/// write_chunk(run.dir(), &[(2, "2,2.5".into())]).unwrap();
+/// run.finish(&wanted, "seed,x").unwrap();
 /// assert_eq!(std::fs::read_to_string(out.join("runs.csv")).unwrap(), "seed,x\n0,0.5\n1,1.5\n2,2.5\n");
 /// // --force on the complete directory builds the new run beside it.
 /// let (run, _) = open_run_dir(&out, &wanted, true, &mut Vec::new()).unwrap();
@@ -233,8 +236,8 @@ impl RunDir {
 /// a complete one, and a non-empty directory without a manifest. With `force` on a non-empty
 /// `out` (only a run directory's own entries; a foreign file is refused, naming it): the run is
 /// built in `out`'s staging folder, resumed there when an interrupted `--force` of the same
-/// request left it, and `out` is untouched until [`RunDir::finish`]. Returns the rows already
-/// done, keyed by seed (each a CSV line without its newline).
+/// request left it, and `out` is untouched until [`RunDir::finish`]. Returns the seeds already
+/// done (their rows are in the directory's chunks).
 ///
 /// A chunk whose checksum (written after its data) is missing or does not match is dropped and its
 /// runs are done again; its path is added to `redo`.
@@ -243,7 +246,7 @@ pub fn open_run_dir(
     wanted: &Manifest,
     force: bool,
     redo: &mut Vec<String>,
-) -> Result<(RunDir, BTreeMap<u64, String>)> {
+) -> Result<(RunDir, BTreeSet<u64>)> {
     crate::outdir::check_out_path(out)?;
     let lock = crate::outdir::Lock::acquire(out)?;
     let non_empty = is_non_empty(out)?;
@@ -306,21 +309,18 @@ fn is_non_empty(dir: &Path) -> Result<bool> {
     }
 }
 
-fn create_run_dir(dir: &Path, wanted: &Manifest) -> Result<BTreeMap<u64, String>> {
+fn create_run_dir(dir: &Path, wanted: &Manifest) -> Result<BTreeSet<u64>> {
     let chunks = dir.join(CHUNKS);
     fs::create_dir_all(&chunks).with_context(|| format!("creating {}", chunks.display()))?;
     wanted.save(dir)?;
-    Ok(BTreeMap::new())
+    Ok(BTreeSet::new())
 }
 
-/// The rows of a staging folder left by an interrupted `--force` of the same request: its chunks,
-/// or, when it was interrupted after completing but before replacing `--out`, its intact
-/// `runs.csv`. Anything else found there is started afresh.
-fn resume_staged(
-    dir: &Path,
-    wanted: &Manifest,
-    redo: &mut Vec<String>,
-) -> Result<BTreeMap<u64, String>> {
+/// The seeds done in a staging folder left by an interrupted `--force` of the same request: its
+/// chunks, or, when it was interrupted after completing but before replacing `--out`, its intact
+/// `runs.csv` (stored back as one chunk, the form [`RunDir::finish`] reads). Anything else found
+/// there is started afresh.
+fn resume_staged(dir: &Path, wanted: &Manifest, redo: &mut Vec<String>) -> Result<BTreeSet<u64>> {
     let found = Manifest::load(dir).ok().flatten();
     let Some(found) = found.filter(|f| f.difference(wanted).is_none()) else {
         return create_run_dir(dir, wanted);
@@ -331,23 +331,20 @@ fn resume_staged(
     let Some(text) = verified_runs_csv(dir, &found).and_then(|b| String::from_utf8(b).ok()) else {
         return create_run_dir(dir, wanted);
     };
-    let mut rows = BTreeMap::new();
+    let mut rows = Vec::new();
     for line in text.lines().skip(1) {
         let seed = line.split(',').next().and_then(|s| s.parse().ok());
         match seed {
-            Some(seed) if wanted.seeds().contains(&seed) => rows.insert(seed, line.to_owned()),
+            Some(seed) if wanted.seeds().contains(&seed) => rows.push((seed, line.to_owned())),
             _ => return create_run_dir(dir, wanted),
         };
     }
-    Ok(rows)
+    write_chunk(dir, &rows)?;
+    Ok(rows.into_iter().map(|(seed, _)| seed).collect())
 }
 
-fn read_chunks(
-    dir: &Path,
-    seeds: &Range<u64>,
-    redo: &mut Vec<String>,
-) -> Result<BTreeMap<u64, String>> {
-    let mut rows = BTreeMap::new();
+fn read_chunks(dir: &Path, seeds: &Range<u64>, redo: &mut Vec<String>) -> Result<BTreeSet<u64>> {
+    let mut done = BTreeSet::new();
     let chunk_dir = dir.join(CHUNKS);
     let reading = || format!("reading {}", chunk_dir.display());
     fs::create_dir_all(&chunk_dir).with_context(|| format!("creating {}", chunk_dir.display()))?;
@@ -390,10 +387,10 @@ fn read_chunks(
                     seeds.end
                 )));
             }
-            rows.insert(seed, line.to_owned());
+            done.insert(seed);
         }
     }
-    Ok(rows)
+    Ok(done)
 }
 
 /// Stores a finished block of rows (CSV lines, each starting with its seed) durably.
@@ -432,35 +429,151 @@ pub fn write_chunk(dir: &Path, rows: &[(u64, String)]) -> Result<()> {
     )
 }
 
-/// Writes the final `runs.csv` + `runs.parquet`, completes the manifest and drops the chunks.
+/// A run's rows, `(seed, CSV line without its newline)`, in seed order.
+pub type Rows = Box<dyn Iterator<Item = Result<(u64, String)>>>;
+
+/// The rows stored in `dir`'s chunks, in seed order, read back one chunk at a time (each chunk's
+/// checksum verified again). Chunks hold disjoint ascending runs of seeds unless a resumed run
+/// redid a damaged chunk among others; then (only then) the rows are merged in memory.
+///
+/// ```
+/// use pipeline::sweep::{chunk_rows, write_chunk};
+/// let dir = tempfile::tempdir().unwrap();
+/// write_chunk(dir.path(), &[(2, "2,b".into()), (3, "3,c".into())]).unwrap();
+/// write_chunk(dir.path(), &[(0, "0,a".into())]).unwrap();
+/// let rows: Vec<(u64, String)> = chunk_rows(dir.path()).unwrap().collect::<Result<_, _>>().unwrap();
+/// assert_eq!(rows, [(0, "0,a".into()), (2, "2,b".into()), (3, "3,c".into())]);
+/// // Interleaved chunks (seeds 1 and 4 in one, 2 and 3 in another) come out in seed order too.
+/// write_chunk(dir.path(), &[(1, "1,x".into()), (4, "4,y".into())]).unwrap();
+/// let seeds: Vec<u64> = chunk_rows(dir.path()).unwrap().map(|r| r.unwrap().0).collect();
+/// assert_eq!(seeds, [0, 1, 2, 3, 4]);
+/// ```
+pub fn chunk_rows(dir: &Path) -> Result<Rows> {
+    let chunk_dir = dir.join(CHUNKS);
+    let reading = || format!("reading {}", chunk_dir.display());
+    let mut paths: Vec<PathBuf> = Vec::new();
+    for entry in fs::read_dir(&chunk_dir).with_context(reading)? {
+        let path = entry.with_context(reading)?.path();
+        let name = path
+            .file_name()
+            .and_then(|n| n.to_str())
+            .unwrap_or_default();
+        if name.ends_with(".csv") && !name.starts_with('.') {
+            paths.push(path);
+        }
+    }
+    // Named by their first seed in 20 digits: the names sort as the seeds do.
+    paths.sort();
+    let mut last: Option<u64> = None;
+    let mut disjoint = true;
+    for path in &paths {
+        let rows = chunk_file_rows(path)?;
+        if let (Some(l), Some((first, _))) = (last, rows.first())
+            && *first <= l
+        {
+            disjoint = false;
+        }
+        if rows.windows(2).any(|w| w[1].0 <= w[0].0) {
+            disjoint = false;
+        }
+        last = rows.last().map(|r| r.0).or(last);
+    }
+    if disjoint {
+        return Ok(Box::new(paths.into_iter().flat_map(
+            |path| match chunk_file_rows(&path) {
+                Ok(rows) => rows.into_iter().map(Ok).collect::<Vec<_>>(),
+                Err(e) => vec![Err(e)],
+            },
+        )));
+    }
+    let mut all = BTreeMap::new();
+    for path in &paths {
+        all.extend(chunk_file_rows(path)?);
+    }
+    Ok(Box::new(all.into_iter().map(Ok)))
+}
+
+/// One chunk's rows, its checksum verified.
+fn chunk_file_rows(path: &Path) -> Result<Vec<(u64, String)>> {
+    let text = fs::read_to_string(path).with_context(|| format!("reading {}", path.display()))?;
+    let recorded = fs::read_to_string(path.with_extension("sha256")).unwrap_or_default();
+    if recorded.trim() != sha256_hex(text.as_bytes()) {
+        bail!(
+            "{}: changed since it was written (its checksum does not match); rerun the same command to simulate its runs again",
+            path.display()
+        );
+    }
+    text.lines()
+        .enumerate()
+        .map(|(n, line)| {
+            let seed = line.split(',').next().and_then(|s| s.parse().ok());
+            match seed {
+                Some(seed) => Ok((seed, line.to_owned())),
+                None => bail!("{} line {}: no seed", path.display(), n + 1),
+            }
+        })
+        .collect()
+}
+
+/// Writes the final `runs.csv` + `runs.parquet` from `rows` (in seed order, exactly the
+/// manifest's seeds), streamed: one row at a time to the CSV (hashed as it is written) and in
+/// batches of [`crate::runs_parquet::BATCH_ROWS`] to the Parquet file, each atomically. Then
+/// completes the manifest and drops the chunks.
 ///
 /// ```
 /// use pipeline::sweep::{Manifest, ShardSpec, finish_run_dir};
 /// let dir = tempfile::tempdir().unwrap();
 /// let m = Manifest::new("c0ffee".into(), 5, 2, ShardSpec::WHOLE);
-/// let rows = [(5, "5,0.5".to_string()), (6, "6,1.5".to_string())].into();
-/// finish_run_dir(dir.path(), &m, "seed,x", &rows).unwrap();
+/// let rows = vec![Ok((5, "5,0.5".to_string())), Ok((6, "6,1.5".to_string()))];
+/// finish_run_dir(dir.path(), &m, "seed,x", rows).unwrap();
 /// let done = Manifest::load(dir.path()).unwrap().unwrap();
 /// assert!(done.complete && done.rows == Some(2));
+/// assert_eq!(std::fs::read_to_string(dir.path().join("runs.csv")).unwrap(), "seed,x\n5,0.5\n6,1.5\n");
 /// assert!(dir.path().join("runs.parquet").is_file());
 /// ```
 pub fn finish_run_dir(
     dir: &Path,
     manifest: &Manifest,
     header: &str,
-    rows: &BTreeMap<u64, String>,
+    rows: impl IntoIterator<Item = Result<(u64, String)>>,
 ) -> Result<()> {
     let expected = manifest.seed_end - manifest.seed_start;
-    if rows.len() as u64 != expected || rows.keys().copied().ne(manifest.seeds()) {
-        bail!("internal: {} rows for {} seeds", rows.len(), expected);
-    }
-    let csv = runs_csv_text(header, rows.values().map(String::as_str));
-    crate::output::write_atomic(&dir.join("runs.csv"), csv.as_bytes())?;
-    crate::runs_parquet::write_runs_parquet(&csv, &dir.join("runs.parquet"))?;
+    let mut hasher = Sha256::new();
+    crate::output::write_atomic_with(&dir.join("runs.parquet"), |pq| {
+        let mut parquet = crate::runs_parquet::RunsParquetWriter::new(header, pq)?;
+        crate::output::write_atomic_with(&dir.join("runs.csv"), |w| {
+            let mut put = |bytes: &[u8]| -> Result<()> {
+                hasher.update(bytes);
+                w.write_all(bytes)?;
+                Ok(())
+            };
+            put(header.as_bytes())?;
+            put(b"\n")?;
+            let mut next = manifest.seed_start;
+            for row in rows {
+                let (seed, line) = row?;
+                if seed != next || seed >= manifest.seed_end {
+                    bail!("internal: row of seed {seed} where seed {next} was expected");
+                }
+                next += 1;
+                put(line.as_bytes())?;
+                put(b"\n")?;
+                parquet.push(&line)?;
+            }
+            if next != manifest.seed_end {
+                bail!(
+                    "internal: {} rows for {expected} seeds",
+                    next - manifest.seed_start
+                );
+            }
+            Ok(())
+        })?;
+        parquet.finish()
+    })?;
     let mut done = manifest.clone();
     done.complete = true;
     done.rows = Some(expected);
-    done.runs_csv_sha256 = Some(sha256_hex(csv.as_bytes()));
+    done.runs_csv_sha256 = Some(crate::output::hex(&hasher.finalize()));
     done.save(dir)?;
     let _ = fs::remove_dir_all(dir.join(CHUNKS));
     Ok(())
@@ -498,19 +611,20 @@ mod tests {
         let tmp = tempfile::tempdir().unwrap();
         let out = tmp.path().join("runs");
         let wanted = Manifest::new("c0ffee".into(), 0, 2, ShardSpec::WHOLE);
-        let rows: BTreeMap<u64, String> = [(0, "0,0.5".into()), (1, "1,1.5".into())].into();
+        let rows: Vec<(u64, String)> = vec![(0, "0,0.5".into()), (1, "1,1.5".into())];
         let (run, _) = open_run_dir(&out, &wanted, false, &mut Vec::new()).unwrap();
-        run.finish(&wanted, "seed,x", &rows).unwrap();
+        write_chunk(run.dir(), &rows).unwrap();
+        run.finish(&wanted, "seed,x").unwrap();
         let before = fs::read(out.join("runs.csv")).unwrap();
         let (run, done) = open_run_dir(&out, &wanted, true, &mut Vec::new()).unwrap();
         assert!(run.staged() && done.is_empty());
-        finish_run_dir(run.dir(), &wanted, "seed,x", &rows).unwrap();
+        finish_run_dir(run.dir(), &wanted, "seed,x", rows.iter().cloned().map(Ok)).unwrap();
         drop(run); // killed before publishing
         assert_eq!(fs::read(out.join("runs.csv")).unwrap(), before);
         let (run, done) = open_run_dir(&out, &wanted, true, &mut Vec::new()).unwrap();
         assert!(run.resumed_staging());
-        assert_eq!(done, rows);
-        run.finish(&wanted, "seed,x", &done).unwrap();
+        assert_eq!(done.into_iter().collect::<Vec<_>>(), [0, 1]);
+        run.finish(&wanted, "seed,x").unwrap();
         assert_eq!(fs::read(out.join("runs.csv")).unwrap(), before);
         assert!(!crate::outdir::staging_path(&out).exists());
     }

@@ -191,10 +191,11 @@ pub fn merge_dirs(inputs: &[PathBuf], out: &Path, force: bool) -> Result<Merged>
     // Built in the output's staging folder; the old directory (which --force allowed) is moved
     // aside only once the new one is complete (see `outdir::Staging::publish`).
     let staging = crate::outdir::Staging::open_with(lock, "merge")?;
-    finish_run_dir(staging.dir(), &merged, &header, &rows)?;
+    let n = rows.len() as u64;
+    finish_run_dir(staging.dir(), &merged, &header, rows.into_iter().map(Ok))?;
     staging.publish()?;
     merged.complete = true;
-    merged.rows = Some(rows.len() as u64);
+    merged.rows = Some(n);
     Ok(Merged {
         manifest: merged,
         already_complete: false,
