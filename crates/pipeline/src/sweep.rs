@@ -579,17 +579,6 @@ pub fn finish_run_dir(
     Ok(())
 }
 
-fn runs_csv_text<'a>(header: &str, lines: impl Iterator<Item = &'a str>) -> String {
-    let mut csv = String::with_capacity(1 << 16);
-    csv.push_str(header);
-    csv.push('\n');
-    for line in lines {
-        csv.push_str(line);
-        csv.push('\n');
-    }
-    csv
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -1,11 +1,10 @@
 //! Merging the complete shard directories of a sweep into one run directory.
 
-use super::{
-    MANIFEST, Manifest, RUN_DIR_ENTRIES, ShardSpec, finish_run_dir, is_non_empty, sha256_hex,
-};
+use super::{MANIFEST, Manifest, RUN_DIR_ENTRIES, ShardSpec, finish_run_dir, is_non_empty};
 use crate::error::{Context, Error, Result};
-use std::collections::BTreeMap;
+use sha2::{Digest, Sha256};
 use std::fs;
+use std::io::BufRead;
 use std::path::{Path, PathBuf};
 
 /// What [`merge_dirs`] did.
@@ -53,7 +52,8 @@ pub struct Merged {
 /// sweep's seeds with no gap and no overlap. `out` is checked before any work and written under
 /// its lock: refused when not empty unless `force` (and then only a run directory's own entries),
 /// built in its staging folder and swapped in only once complete, so an interrupted merge leaves
-/// an old `out` as it was.
+/// an old `out` as it was. The shards' tables are streamed (checked, hashed and copied a line at
+/// a time), so memory does not grow with the runs.
 pub fn merge_dirs(inputs: &[PathBuf], out: &Path, force: bool) -> Result<Merged> {
     crate::outdir::check_out_path(out)?;
     if inputs.is_empty() {
@@ -76,14 +76,15 @@ pub fn merge_dirs(inputs: &[PathBuf], out: &Path, force: bool) -> Result<Merged>
             )));
         }
         let csv_path = dir.join("runs.csv");
-        let csv = fs::read(&csv_path).with_context(|| format!("reading {}", csv_path.display()))?;
-        if manifest.runs_csv_sha256.as_deref() != Some(sha256_hex(&csv).as_str()) {
+        if manifest.runs_csv_sha256.as_deref()
+            != Some(crate::output::file_sha256(&csv_path)?.as_str())
+        {
             return Err(Error::BadInput(format!(
                 "{}: checksum does not match its manifest (file changed or damaged)",
                 csv_path.display()
             )));
         }
-        shards.push((dir.clone(), manifest, csv));
+        shards.push((dir.clone(), manifest, csv_path));
     }
     let first = shards[0].1.clone();
     for (dir, m, _) in &shards[1..] {
@@ -124,12 +125,12 @@ pub fn merge_dirs(inputs: &[PathBuf], out: &Path, force: bool) -> Result<Merged>
         )));
     }
     let mut header: Option<String> = None;
-    let mut lines: Vec<String> = Vec::new();
-    for (dir, _, csv) in &shards {
-        let text = std::str::from_utf8(csv)
-            .map_err(|_| Error::BadInput(format!("{}/runs.csv: not UTF-8", dir.display())))?;
-        let mut it = text.lines();
-        let h = it.next().unwrap_or_default().to_owned();
+    for (dir, _, csv_path) in &shards {
+        let mut h = String::new();
+        open(csv_path)?
+            .read_line(&mut h)
+            .with_context(|| format!("reading {}", csv_path.display()))?;
+        let h = h.trim_end_matches(['\n', '\r']).to_owned();
         match &header {
             None => header = Some(h),
             Some(h0) if *h0 != h => {
@@ -140,8 +141,8 @@ pub fn merge_dirs(inputs: &[PathBuf], out: &Path, force: bool) -> Result<Merged>
             }
             Some(_) => {}
         }
-        lines.extend(it.map(str::to_owned));
     }
+    let paths: Vec<PathBuf> = shards.iter().map(|(_, _, p)| p.clone()).collect();
     // Checked and written under `out`'s lock (a second process on it is refused).
     let lock = crate::outdir::Lock::acquire(out)?;
     let mut merged = Manifest::new(
@@ -151,24 +152,17 @@ pub fn merge_dirs(inputs: &[PathBuf], out: &Path, force: bool) -> Result<Merged>
         ShardSpec::WHOLE,
     );
     merged.outputs = first.outputs.clone();
-    let rows: BTreeMap<u64, String> = lines
-        .into_iter()
-        .map(|l| {
-            (
-                l.split(',')
-                    .next()
-                    .and_then(|s| s.parse().ok())
-                    .unwrap_or(u64::MAX),
-                l,
-            )
-        })
-        .collect();
     let header = header.unwrap_or_default();
     if is_non_empty(out)? {
         if !force {
-            let expected = sha256_hex(
-                super::runs_csv_text(&header, rows.values().map(String::as_str)).as_bytes(),
-            );
+            let mut hasher = Sha256::new();
+            hasher.update(header.as_bytes());
+            hasher.update(b"\n");
+            for row in shard_rows(&paths) {
+                hasher.update(row?.1.as_bytes());
+                hasher.update(b"\n");
+            }
+            let expected = crate::output::hex(&hasher.finalize());
             if let Ok(Some(found)) = Manifest::load(out) {
                 let same = found.complete
                     && found.difference(&merged).is_none()
@@ -191,13 +185,39 @@ pub fn merge_dirs(inputs: &[PathBuf], out: &Path, force: bool) -> Result<Merged>
     // Built in the output's staging folder; the old directory (which --force allowed) is moved
     // aside only once the new one is complete (see `outdir::Staging::publish`).
     let staging = crate::outdir::Staging::open_with(lock, "merge")?;
-    let n = rows.len() as u64;
-    finish_run_dir(staging.dir(), &merged, &header, rows.into_iter().map(Ok))?;
+    finish_run_dir(staging.dir(), &merged, &header, shard_rows(&paths))?;
     staging.publish()?;
     merged.complete = true;
-    merged.rows = Some(n);
+    merged.rows = Some(merged.seed_end - merged.seed_start);
     Ok(Merged {
         manifest: merged,
         already_complete: false,
+    })
+}
+
+fn open(path: &Path) -> Result<std::io::BufReader<fs::File>> {
+    let f = fs::File::open(path).with_context(|| format!("reading {}", path.display()))?;
+    Ok(std::io::BufReader::new(f))
+}
+
+/// The rows of the shards' tables (without their headers), in the order given, a line at a time.
+fn shard_rows(paths: &[PathBuf]) -> impl Iterator<Item = Result<(u64, String)>> + '_ {
+    paths.iter().flat_map(|path| {
+        let lines: Box<dyn Iterator<Item = Result<(u64, String)>>> = match open(path) {
+            Err(e) => Box::new(std::iter::once(Err(e))),
+            Ok(r) => Box::new(r.lines().skip(1).enumerate().map(move |(n, line)| {
+                let line = line.with_context(|| format!("reading {}", path.display()))?;
+                let seed = line.split(',').next().and_then(|s| s.parse().ok());
+                match seed {
+                    Some(seed) => Ok((seed, line)),
+                    None => Err(Error::BadInput(format!(
+                        "{} line {}: no seed",
+                        path.display(),
+                        n + 2
+                    ))),
+                }
+            })),
+        };
+        lines
     })
 }
