@@ -346,38 +346,16 @@ fn resume_staged(dir: &Path, wanted: &Manifest, redo: &mut Vec<String>) -> Resul
 fn read_chunks(dir: &Path, seeds: &Range<u64>, redo: &mut Vec<String>) -> Result<BTreeSet<u64>> {
     let mut done = BTreeSet::new();
     let chunk_dir = dir.join(CHUNKS);
-    let reading = || format!("reading {}", chunk_dir.display());
     fs::create_dir_all(&chunk_dir).with_context(|| format!("creating {}", chunk_dir.display()))?;
-    for entry in fs::read_dir(&chunk_dir).with_context(reading)? {
-        let path = entry.with_context(reading)?.path();
-        let name = path
-            .file_name()
-            .and_then(|n| n.to_str())
-            .unwrap_or_default();
-        if !name.ends_with(".csv") || name.starts_with('.') {
-            continue; // a temporary file of a write that was interrupted
-        }
-        let bytes = fs::read(&path).with_context(|| format!("reading {}", path.display()))?;
-        let sum_path = path.with_extension("sha256");
-        let recorded = fs::read_to_string(&sum_path).unwrap_or_default();
-        let text = match String::from_utf8(bytes) {
-            Ok(t) if recorded.trim() == sha256_hex(t.as_bytes()) => t,
-            _ => {
-                // Ours and unverifiable: dropped, and its runs are simulated again.
-                redo.push(path.display().to_string());
-                let _ = fs::remove_file(&path);
-                let _ = fs::remove_file(&sum_path);
-                continue;
-            }
+    for path in chunk_files(dir)? {
+        let Some(text) = verified_chunk_text(&path)? else {
+            // Ours and unverifiable: dropped, and its runs are simulated again.
+            redo.push(path.display().to_string());
+            let _ = fs::remove_file(&path);
+            let _ = fs::remove_file(path.with_extension("sha256"));
+            continue;
         };
-        for (n, line) in text.lines().enumerate() {
-            let seed: u64 = line
-                .split(',')
-                .next()
-                .and_then(|s| s.parse().ok())
-                .ok_or_else(|| {
-                    Error::BadInput(format!("{} line {}: no seed", path.display(), n + 1))
-                })?;
+        for (n, (seed, _)) in chunk_lines(&path, &text)?.into_iter().enumerate() {
             if !seeds.contains(&seed) {
                 return Err(Error::BadInput(format!(
                     "{} line {}: seed {seed} outside this run's seeds {}..{}",
@@ -391,6 +369,53 @@ fn read_chunks(dir: &Path, seeds: &Range<u64>, redo: &mut Vec<String>) -> Result
         }
     }
     Ok(done)
+}
+
+/// The chunk files of run directory `dir`, sorted by name (= by first seed: 20 digits); the
+/// temporary files of interrupted writes are left out.
+fn chunk_files(dir: &Path) -> Result<Vec<PathBuf>> {
+    let chunk_dir = dir.join(CHUNKS);
+    let reading = || format!("reading {}", chunk_dir.display());
+    let mut paths = Vec::new();
+    for entry in fs::read_dir(&chunk_dir).with_context(reading)? {
+        let path = entry.with_context(reading)?.path();
+        let name = path
+            .file_name()
+            .and_then(|n| n.to_str())
+            .unwrap_or_default();
+        if name.ends_with(".csv") && !name.starts_with('.') {
+            paths.push(path);
+        }
+    }
+    paths.sort();
+    Ok(paths)
+}
+
+/// A chunk's text when its checksum (written after it) matches; `None` when it is missing or
+/// does not (an interrupted write, or an edit).
+fn verified_chunk_text(path: &Path) -> Result<Option<String>> {
+    let bytes = fs::read(path).with_context(|| format!("reading {}", path.display()))?;
+    let recorded = fs::read_to_string(path.with_extension("sha256")).unwrap_or_default();
+    Ok(String::from_utf8(bytes)
+        .ok()
+        .filter(|t| recorded.trim() == sha256_hex(t.as_bytes())))
+}
+
+/// A chunk's rows, `(seed, line)`; a line without a seed is bad input naming it.
+fn chunk_lines(path: &Path, text: &str) -> Result<Vec<(u64, String)>> {
+    text.lines()
+        .enumerate()
+        .map(
+            |(n, line)| match line.split(',').next().and_then(|s| s.parse().ok()) {
+                Some(seed) => Ok((seed, line.to_owned())),
+                None => Err(Error::BadInput(format!(
+                    "{} line {}: no seed",
+                    path.display(),
+                    n + 1
+                ))),
+            },
+        )
+        .collect()
 }
 
 /// Stores a finished block of rows (CSV lines, each starting with its seed) durably.
@@ -449,21 +474,7 @@ pub type Rows = Box<dyn Iterator<Item = Result<(u64, String)>>>;
 /// assert_eq!(seeds, [0, 1, 2, 3, 4]);
 /// ```
 pub fn chunk_rows(dir: &Path) -> Result<Rows> {
-    let chunk_dir = dir.join(CHUNKS);
-    let reading = || format!("reading {}", chunk_dir.display());
-    let mut paths: Vec<PathBuf> = Vec::new();
-    for entry in fs::read_dir(&chunk_dir).with_context(reading)? {
-        let path = entry.with_context(reading)?.path();
-        let name = path
-            .file_name()
-            .and_then(|n| n.to_str())
-            .unwrap_or_default();
-        if name.ends_with(".csv") && !name.starts_with('.') {
-            paths.push(path);
-        }
-    }
-    // Named by their first seed in 20 digits: the names sort as the seeds do.
-    paths.sort();
+    let paths = chunk_files(dir)?;
     let mut last: Option<u64> = None;
     let mut disjoint = true;
     for path in &paths {
@@ -495,24 +506,13 @@ pub fn chunk_rows(dir: &Path) -> Result<Rows> {
 
 /// One chunk's rows, its checksum verified.
 fn chunk_file_rows(path: &Path) -> Result<Vec<(u64, String)>> {
-    let text = fs::read_to_string(path).with_context(|| format!("reading {}", path.display()))?;
-    let recorded = fs::read_to_string(path.with_extension("sha256")).unwrap_or_default();
-    if recorded.trim() != sha256_hex(text.as_bytes()) {
-        bail!(
+    let Some(text) = verified_chunk_text(path)? else {
+        return Err(Error::BadInput(format!(
             "{}: changed since it was written (its checksum does not match); rerun the same command to simulate its runs again",
             path.display()
-        );
-    }
-    text.lines()
-        .enumerate()
-        .map(|(n, line)| {
-            let seed = line.split(',').next().and_then(|s| s.parse().ok());
-            match seed {
-                Some(seed) => Ok((seed, line.to_owned())),
-                None => bail!("{} line {}: no seed", path.display(), n + 1),
-            }
-        })
-        .collect()
+        )));
+    };
+    chunk_lines(path, &text)
 }
 
 /// Writes the final `runs.csv` + `runs.parquet` from `rows` (in seed order, exactly the
