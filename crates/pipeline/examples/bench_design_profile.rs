@@ -8,7 +8,7 @@
 //! Prints, per strategy and search budget (adaptive N; uniform N, 2N, 3N; 400 verification runs
 //! each), the designs whose verification failed, the mean and the median verified volume.
 //! `ONLY=0,3` runs some of the four (by position); `ROUND_DIV=k` makes rounds of N / k runs
-//! (default 3); `DIAG=1` prints each design's box, its predicted rate, its true average rate
+//! (default 3); `GRID=g` searches boxes on g cells per parameter (default 16); `DIAG=1` prints each design's box, its predicted rate, its true average rate
 //! (exact: the profile is constant on its bins) and its verification on stderr.
 
 // The table holds measured rates; one of them (0.318) happens to be near 1/π.
@@ -112,6 +112,7 @@ fn main() {
                     verify: 400,
                     seed,
                     strategy,
+                    grid: std::env::var("GRID").map_or(16, |s| s.parse().expect("GRID")),
                     ..DesignOptions::default()
                 };
                 let d = design(&o, &opts, &pipeline::Silent).unwrap();
