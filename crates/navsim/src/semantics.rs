@@ -213,7 +213,11 @@ impl Semantics {
     #[inline]
     pub fn normalize(self, a: f32) -> f32 {
         // fmod(a, 2π) is exact; it is `a` itself when |a| < 2π
-        let r = if a.abs() < TWO_PI_F { a } else { a % TWO_PI_F };
+        let r = if a.abs() < TWO_PI_F {
+            a
+        } else {
+            fmod_two_pi(a)
+        };
         let (below, above) = match self {
             Semantics::V022 => (
                 (r as f64) < -std::f64::consts::PI,
@@ -228,6 +232,32 @@ impl Semantics {
         } else {
             r
         }
+    }
+}
+
+/// `fmod(a, 2π)` (`a % TWO_PI_F`), without the library call where HL's angles lie: for
+/// 2π < |a| < 4π the quotient truncates to ±1 and `a ∓ 2π` is exact (Sterbenz: the operands are
+/// within a factor of 2), so the result is fmod's, bit for bit; it is tested exhaustively over
+/// every f32 of that domain (`fmod_two_pi_equals_fmod_on_its_whole_domain`). Elsewhere (|a| ≤ 2π
+/// exactly, |a| ≥ 4π, NaN, infinities) it is fmod itself. Measured: the software `fmodf` was
+/// 2 % of a collision run's instructions (docs/simulator.md).
+///
+/// ```
+/// use navsim::semantics::fmod_two_pi;
+/// use navsim::core::f32math::TWO_PI_F;
+/// assert_eq!(fmod_two_pi(TWO_PI_F + 1.0), (TWO_PI_F + 1.0) % TWO_PI_F);
+/// assert_eq!(fmod_two_pi(-TWO_PI_F).to_bits(), (-0.0f32).to_bits()); // fmod's sign of zero
+/// assert_eq!(fmod_two_pi(100.0), 100.0 % TWO_PI_F);
+/// ```
+#[inline]
+pub fn fmod_two_pi(a: f32) -> f32 {
+    const FOUR_PI_F: f32 = 2.0 * TWO_PI_F;
+    if a > TWO_PI_F && a < FOUR_PI_F {
+        a - TWO_PI_F
+    } else if a < -TWO_PI_F && a > -FOUR_PI_F {
+        a + TWO_PI_F
+    } else {
+        a % TWO_PI_F
     }
 }
 
