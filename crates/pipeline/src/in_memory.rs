@@ -119,8 +119,9 @@ pub fn simulate_runs(
 }
 
 /// `run(seed)` for every seed, in parallel on the current rayon pool, results in seed order: a
-/// unit named `stage` on `progress`, one step per seed, cancellation checked between blocks of
-/// [`CHUNK_RUNS`] seeds; the first error in seed order is returned (whatever the thread count).
+/// unit named `stage` on `progress`, one step per seed, cancellation checked before each seed
+/// (and between blocks of [`CHUNK_RUNS`] seeds); the first error in seed order is returned
+/// (whatever the thread count).
 ///
 /// ```
 /// let squares = pipeline::in_memory::per_seed("square", 0..5, &pipeline::Silent, |s| Ok(s * s)).unwrap();
@@ -140,6 +141,9 @@ pub fn per_seed<T: Send>(
         let done: Vec<Result<T>> = block
             .par_iter()
             .map(|&seed| {
+                // Also per seed, so a cancel waits for the runs under way, not the whole block
+                // (a block of long runs on a loaded machine took over 30 s to drain).
+                progress::check(progress)?;
                 let r = run(seed);
                 progress.inc(1);
                 r

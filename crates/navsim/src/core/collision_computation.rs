@@ -70,6 +70,8 @@ pub struct Neighbours {
     /// `list` in chunks of [`crate::core::simd::LANES8`] for the AVX path, as of the last pack;
     /// never filled on a CPU without AVX (private: [`free_distance`] relies on that).
     lanes8: Vec<Lanes8>,
+    /// Set by [`Neighbours::begin`]: [`Neighbours::push_sensed`] fills `lanes8` as it goes.
+    direct8: bool,
 }
 
 impl Neighbours {
@@ -88,6 +90,56 @@ impl Neighbours {
         self.list.clear();
         self.lanes.clear();
         self.lanes8.clear();
+        self.direct8 = false;
+    }
+
+    /// Empties the neighbours for the sensing of one agent whose free distances will run on
+    /// `path`: with AVX (on a CPU that has it) [`Neighbours::push_sensed`] then writes each
+    /// neighbour into the 8-lane lanes at once, without a packing pass over the list
+    /// (callgrind: docs/simulator.md); call [`Neighbours::finish`] when the list is complete.
+    ///
+    /// ```
+    /// use navsim::core::collision_computation::{Neighbour, Neighbours, free_distance};
+    /// use navsim::core::f32math::norm2;
+    /// use navsim::core::simd::SimdPath;
+    /// let n = Neighbour { dx: 2.0, dy: 0.0, vx: 0.0, vy: 0.0, c: 3.75 };
+    /// for path in [SimdPath::Sse, SimdPath::Avx] {
+    ///     let mut ns = Neighbours::default();
+    ///     ns.begin(path);
+    ///     ns.push_sensed(n, norm2(n.dx, n.dy));
+    ///     ns.finish();
+    ///     assert_eq!(free_distance(&ns, 1.0, 5.0, 0.0, 1.0, 0.0), 1.5);
+    /// }
+    /// ```
+    pub fn begin(&mut self, path: SimdPath) {
+        self.clear();
+        self.direct8 = path == SimdPath::Avx && simd::avx_available();
+    }
+
+    /// Adds a neighbour whose `|δ|` the caller has computed as `norm2(n.dx, n.dy)` (the same
+    /// bits: the sensing's distance of the same `δ`), to the list and, after
+    /// [`Neighbours::begin`] with AVX, to the 8-lane lanes.
+    #[inline]
+    pub fn push_sensed(&mut self, n: Neighbour, nd: f32) {
+        debug_assert_eq!(nd.to_bits(), norm2(n.dx, n.dy).to_bits());
+        if self.direct8 {
+            let k = self.list.len() % simd::LANES8;
+            if k == 0 {
+                self.lanes8.push(Lanes8::EMPTY);
+            }
+            if let Some(l) = self.lanes8.last_mut() {
+                l.set_with_norm(k, &n, nd);
+            }
+        }
+        self.list.push(n);
+    }
+
+    /// Completes the sensing started by [`Neighbours::begin`]: the 4-lane lanes when the
+    /// 8-lane ones were not filled on the way.
+    pub fn finish(&mut self) {
+        if !self.direct8 {
+            self.pack_lanes();
+        }
     }
 
     /// Adds a neighbour to the list; call [`Neighbours::pack`] when the list is complete.
@@ -154,8 +206,13 @@ impl Neighbours {
     fn pack_lanes8(&mut self, build: bool) {
         self.lanes8.clear();
         if build {
-            self.lanes8
-                .extend(self.list.chunks(simd::LANES8).map(Lanes8::pack));
+            for chunk in self.list.chunks(simd::LANES8) {
+                let mut l = Lanes8::EMPTY;
+                for (k, n) in chunk.iter().enumerate() {
+                    l.set(k, n);
+                }
+                self.lanes8.push(l);
+            }
         }
     }
 

@@ -10,7 +10,8 @@
 //! callgrind instructions per 2000-step collision run and `bench_sim.sh` times are in
 //! docs/simulator.md.
 
-use crate::core::collision_computation::{Neighbour, soa};
+use crate::core::collision_computation::Neighbour;
+use crate::core::f32math::norm2;
 use std::cell::Cell;
 
 /// Neighbours per AVX register.
@@ -105,15 +106,40 @@ pub struct Lanes8 {
 impl Lanes8 {
     /// Packs up to [`LANES8`] neighbours.
     pub fn pack(chunk: &[Neighbour]) -> Self {
-        let [dx, dy, vx, vy, c, nd] = soa::<LANES8>(chunk);
-        Lanes8 {
-            dx,
-            dy,
-            vx,
-            vy,
-            c,
-            nd,
+        let mut l = Lanes8::EMPTY;
+        for (k, n) in chunk.iter().take(LANES8).enumerate() {
+            l.set(k, n);
         }
+        l
+    }
+
+    /// No neighbour in any lane: the slots that never constrain (`δ = 0`, `C = 1`), as
+    /// [`crate::core::collision_computation::Lanes`] pads.
+    pub const EMPTY: Lanes8 = Lanes8 {
+        dx: [0.0; LANES8],
+        dy: [0.0; LANES8],
+        vx: [0.0; LANES8],
+        vy: [0.0; LANES8],
+        c: [1.0; LANES8],
+        nd: [0.0; LANES8],
+    };
+
+    /// Writes `n` into lane `k` (< [`LANES8`]) in place (the per-step packing: no temporary
+    /// arrays to copy; callgrind in docs/simulator.md).
+    #[inline]
+    pub fn set(&mut self, k: usize, n: &Neighbour) {
+        self.set_with_norm(k, n, norm2(n.dx, n.dy));
+    }
+
+    /// [`Lanes8::set`] with `|δ|` already computed (`nd`, the bits of `norm2(n.dx, n.dy)`).
+    #[inline]
+    pub fn set_with_norm(&mut self, k: usize, n: &Neighbour, nd: f32) {
+        self.dx[k] = n.dx;
+        self.dy[k] = n.dy;
+        self.vx[k] = n.vx;
+        self.vy[k] = n.vy;
+        self.c[k] = n.c;
+        self.nd[k] = nd;
     }
 }
 

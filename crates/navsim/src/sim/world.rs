@@ -127,21 +127,20 @@ impl World {
         let r = self.params[i].radius;
         let range = self.params[i].range;
         let hl = &self.params[i].hl;
-        self.scratch.neighbours.clear();
-        for (j, b) in self.agents.iter().enumerate() {
+        let ns = &mut self.scratch.neighbours;
+        ns.begin(crate::core::simd::active());
+        for (j, (b, pb)) in self.agents.iter().zip(&self.params).enumerate() {
             if j == i {
                 continue;
             }
-            let rj = self.params[j].radius;
-            if norm2(b.pos[0] - p[0], b.pos[1] - p[1]) < range + rj {
-                self.scratch
-                    .neighbours
-                    .push(hl.neighbour(p, r, b.pos, rj, b.vel));
+            let rj = pb.radius;
+            let d = norm2(b.pos[0] - p[0], b.pos[1] - p[1]);
+            if d < range + rj {
+                let (n, nd) = hl.sensed_neighbour(p, r, b.pos, rj, b.vel, d);
+                ns.push_sensed(n, nd);
             }
         }
-        self.scratch
-            .neighbours
-            .pack_for(crate::core::simd::active());
+        ns.finish();
     }
 
     /// One `World::update(dt)`: control of every agent on the state at the start of the step,
@@ -278,6 +277,16 @@ impl World {
     /// components immediately.
     fn resolve_collisions(&mut self) {
         let n = self.agents.len();
+        if !self.any_overlap() {
+            // What the full resolution below does when no pair overlaps: no collision recorded,
+            // a zero correction added to every position (`+= 0.0` turns -0.0 into +0.0).
+            self.step_collisions.clear();
+            for a in &mut self.agents {
+                a.pos[0] += 0.0;
+                a.pos[1] += 0.0;
+            }
+            return;
+        }
         let order = &mut self.scratch.order;
         order.clear();
         order.extend(0..n);
@@ -322,6 +331,27 @@ impl World {
             a.pos[0] += c[0];
             a.pos[1] += c[1];
         }
+    }
+
+    /// Whether some pair `i < j` overlaps, by the same `pen` (and the same `pen > 0.0` test, so
+    /// NaN counts as an overlap) as [`World::resolve_collisions`]; the overlap of a pair depends
+    /// only on the positions, which that loop does not change, so visiting the pairs in index
+    /// order finds the same answer without sorting them. Most steps have no overlap: the sort
+    /// and the ordered loop are then skipped (callgrind: see docs/simulator.md).
+    fn any_overlap(&self) -> bool {
+        let (agents, params) = (&self.agents, &self.params);
+        for (i, (a, pa)) in agents.iter().zip(params).enumerate() {
+            for (b, pb) in agents[i + 1..].iter().zip(&params[i + 1..]) {
+                let dx = a.pos[0] - b.pos[0];
+                let dy = a.pos[1] - b.pos[1];
+                let pen = norm2(dx, dy) - pa.radius - pb.radius;
+                if pen > 0.0 {
+                    continue;
+                }
+                return true;
+            }
+        }
+        false
     }
 
     /// navground's early termination: every agent stuck since more than 1 s (at the time after

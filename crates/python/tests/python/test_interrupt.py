@@ -25,6 +25,6 @@ def test_ctrl_c_interrupts_simulate():
     out, err = p.communicate(timeout=30)
     assert p.returncode == 0, (out, err)
     assert "interrupted after" in out
-    # The work stops between blocks of 64 runs: well under 30 s on any thread count.
+    # The work stops before each run once cancelled (the runs under way finish): well under 30 s.
     assert time.time() - sent < 30
     assert "panicked" not in err

@@ -184,24 +184,52 @@ impl Hl {
     /// ```
     #[inline]
     pub fn neighbour(&self, p: [f32; 2], r: f32, pj: [f32; 2], rj: f32, vj: [f32; 2]) -> Neighbour {
+        let d = norm2(pj[0] - p[0], pj[1] - p[1]);
+        self.sensed_neighbour(p, r, pj, rj, vj, d).0
+    }
+
+    /// [`Hl::neighbour`] from the distance `d = norm2(pj - p)` (m) the sensing has already
+    /// computed, with the entry's `|δ|` (m): `d` itself unless ε pushed the neighbour out.
+    ///
+    /// ```
+    /// use navsim::core::behaviors::Hl;
+    /// use navsim::core::f32math::norm2;
+    /// use std::f32::consts::{FRAC_PI_2, PI};
+    /// let hl = Hl::new(0.5, 4.0, 5.0, 0.125, 0.0, 0.5, PI, 101.0, FRAC_PI_2, 0.25, 0.5);
+    /// // Far: δ and |δ| as sensed; touching: pushed out to m + ε = 0.75 m.
+    /// let (n, nd) = hl.sensed_neighbour([0.0, 0.0], 0.25, [3.0, 4.0], 0.125, [0.0, 0.0], 5.0);
+    /// assert_eq!((n.dx, n.dy, nd), (3.0, 4.0, 5.0));
+    /// let (n, nd) = hl.sensed_neighbour([0.0, 0.0], 0.25, [0.5, 0.0], 0.125, [0.0, 0.0], 0.5);
+    /// assert_eq!((n.dx, nd), (0.75, norm2(0.75, 0.0)));
+    /// ```
+    #[inline]
+    pub fn sensed_neighbour(
+        &self,
+        p: [f32; 2],
+        r: f32,
+        pj: [f32; 2],
+        rj: f32,
+        vj: [f32; 2],
+        d: f32,
+    ) -> (Neighbour, f32) {
         let mut dx = pj[0] - p[0];
         let mut dy = pj[1] - p[1];
+        let mut nd = d;
         let m = r + self.safety_margin + rj;
-        if self.epsilon > 0.0 {
-            let d = norm2(dx, dy);
-            if d - m < self.epsilon {
-                let k = (m + self.epsilon) / d;
-                dx *= k;
-                dy *= k;
-            }
+        if self.epsilon > 0.0 && d - m < self.epsilon {
+            let k = (m + self.epsilon) / d;
+            dx *= k;
+            dy *= k;
+            nd = norm2(dx, dy);
         }
-        Neighbour {
+        let n = Neighbour {
             dx,
             dy,
             vx: vj[0],
             vy: vj[1],
             c: dx * dx + dy * dy - m * m,
-        }
+        };
+        (n, nd)
     }
 
     /// [`dynamic_free_distance`] with this agent's target speed, horizon and barrier angle.
