@@ -5,8 +5,11 @@ import subprocess
 import sys
 import time
 
+# The child installs Python's own Ctrl-C handler: a process started in the background by a
+# non-interactive shell (a CI runner's) inherits SIGINT ignored, and Python then keeps it so.
 SCRIPT = """
-import sys, time, toposafe
+import signal, sys, time, toposafe
+signal.signal(signal.SIGINT, signal.default_int_handler)
 t0 = time.time()
 try:
     toposafe.simulate("collision", runs=100000, steps=2000, progress=False)
