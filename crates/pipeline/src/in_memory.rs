@@ -141,8 +141,7 @@ pub fn per_seed<T: Send>(
         let done: Vec<Result<T>> = block
             .par_iter()
             .map(|&seed| {
-                // Also per seed, so a cancel waits for the runs under way, not the whole block
-                // (a block of long runs on a loaded machine took over 30 s to drain).
+                // Also per seed, so a cancel waits only for the runs under way, not the block.
                 progress::check(progress)?;
                 let r = run(seed);
                 progress.inc(1);

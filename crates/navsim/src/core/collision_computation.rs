@@ -206,13 +206,8 @@ impl Neighbours {
     fn pack_lanes8(&mut self, build: bool) {
         self.lanes8.clear();
         if build {
-            for chunk in self.list.chunks(simd::LANES8) {
-                let mut l = Lanes8::EMPTY;
-                for (k, n) in chunk.iter().enumerate() {
-                    l.set(k, n);
-                }
-                self.lanes8.push(l);
-            }
+            self.lanes8
+                .extend(self.list.chunks(simd::LANES8).map(Lanes8::pack));
         }
     }
 

@@ -277,81 +277,70 @@ impl World {
     /// components immediately.
     fn resolve_collisions(&mut self) {
         let n = self.agents.len();
-        if !self.any_overlap() {
-            // What the full resolution below does when no pair overlaps: no collision recorded,
-            // a zero correction added to every position (`+= 0.0` turns -0.0 into +0.0).
-            self.step_collisions.clear();
-            for a in &mut self.agents {
-                a.pos[0] += 0.0;
-                a.pos[1] += 0.0;
-            }
-            return;
-        }
-        let order = &mut self.scratch.order;
-        order.clear();
-        order.extend(0..n);
-        let agents = &self.agents;
-        order.sort_by(|&a, &b| {
-            agents[a].pos[1]
-                .partial_cmp(&agents[b].pos[1])
-                .unwrap_or(std::cmp::Ordering::Equal)
-        });
-        let corr = &mut self.scratch.corr;
+        let mut corr = std::mem::take(&mut self.scratch.corr);
         corr.clear();
         corr.resize(n, [0.0, 0.0]);
         self.step_collisions.clear();
-        for i in 0..n {
-            for &j in order.iter() {
-                if j <= i {
-                    continue;
+        // Most steps have no overlap: the sort and the ordered loop are then skipped, and every
+        // position gets its zero correction as before (callgrind: docs/simulator.md).
+        if self.any_overlap() {
+            let mut order = std::mem::take(&mut self.scratch.order);
+            order.clear();
+            order.extend(0..n);
+            let agents = &self.agents;
+            order.sort_by(|&a, &b| {
+                agents[a].pos[1]
+                    .partial_cmp(&agents[b].pos[1])
+                    .unwrap_or(std::cmp::Ordering::Equal)
+            });
+            for i in 0..n {
+                for &j in order.iter() {
+                    if j <= i {
+                        continue;
+                    }
+                    let (d, nn, pen) = self.contact(i, j);
+                    if separated(pen) {
+                        continue;
+                    }
+                    let (ux, uy) = push_apart(&mut corr, i, j, d, nn, pen);
+                    let vi = self.agents[i].vel;
+                    let d = vi[0] * -ux + vi[1] * -uy;
+                    if d > 0.0 {
+                        self.agents[i].vel = [vi[0] + d * ux, vi[1] + d * uy];
+                    }
+                    let vj = self.agents[j].vel;
+                    let d = vj[0] * ux + vj[1] * uy;
+                    if d > 0.0 {
+                        self.agents[j].vel = [vj[0] - d * ux, vj[1] - d * uy];
+                    }
+                    self.step_collisions.push((i as u16, j as u16));
                 }
-                let (pi, pj) = (self.agents[i].pos, self.agents[j].pos);
-                let dx = pi[0] - pj[0];
-                let dy = pi[1] - pj[1];
-                let nn = norm2(dx, dy);
-                let pen = nn - self.params[i].radius - self.params[j].radius;
-                if pen > 0.0 {
-                    continue;
-                }
-                let (ux, uy) = push_apart(corr, i, j, [dx, dy], nn, pen);
-                let vi = self.agents[i].vel;
-                let d = vi[0] * -ux + vi[1] * -uy;
-                if d > 0.0 {
-                    self.agents[i].vel = [vi[0] + d * ux, vi[1] + d * uy];
-                }
-                let vj = self.agents[j].vel;
-                let d = vj[0] * ux + vj[1] * uy;
-                if d > 0.0 {
-                    self.agents[j].vel = [vj[0] - d * ux, vj[1] - d * uy];
-                }
-                self.step_collisions.push((i as u16, j as u16));
             }
+            self.scratch.order = order;
         }
         for (a, c) in self.agents.iter_mut().zip(corr.iter()) {
             a.pos[0] += c[0];
             a.pos[1] += c[1];
         }
+        self.scratch.corr = corr;
     }
 
-    /// Whether some pair `i < j` overlaps, by the same `pen` (and the same `pen > 0.0` test, so
-    /// NaN counts as an overlap) as [`World::resolve_collisions`]; the overlap of a pair depends
-    /// only on the positions, which that loop does not change, so visiting the pairs in index
-    /// order finds the same answer without sorting them. Most steps have no overlap: the sort
-    /// and the ordered loop are then skipped (callgrind: see docs/simulator.md).
+    /// The discs of agents `i` and `j`: `d = p_i - p_j`, its norm and the penetration
+    /// `|d| - r_i - r_j` (m; see [`separated`]).
+    #[inline]
+    fn contact(&self, i: usize, j: usize) -> ([f32; 2], f32, f32) {
+        let (pi, pj) = (self.agents[i].pos, self.agents[j].pos);
+        let d = [pi[0] - pj[0], pi[1] - pj[1]];
+        let nn = norm2(d[0], d[1]);
+        (d, nn, nn - self.params[i].radius - self.params[j].radius)
+    }
+
+    /// Whether some pair `i < j` overlaps ([`World::contact`]). The overlap of a pair depends
+    /// only on the positions, which the resolution loop does not change, so visiting the pairs
+    /// in index order gives its answer without sorting them.
     fn any_overlap(&self) -> bool {
-        let (agents, params) = (&self.agents, &self.params);
-        for (i, (a, pa)) in agents.iter().zip(params).enumerate() {
-            for (b, pb) in agents[i + 1..].iter().zip(&params[i + 1..]) {
-                let dx = a.pos[0] - b.pos[0];
-                let dy = a.pos[1] - b.pos[1];
-                let pen = norm2(dx, dy) - pa.radius - pb.radius;
-                if pen > 0.0 {
-                    continue;
-                }
-                return true;
-            }
-        }
-        false
+        let n = self.agents.len();
+        (0..n).any(|i| (i + 1..n).any(|j| !separated(self.contact(i, j).2)))
     }
 
     /// navground's early termination: every agent stuck since more than 1 s (at the time after
@@ -419,6 +408,13 @@ impl World {
             .iter()
             .all(|a| a.stuck_since >= 0.0 && a.stuck_since < lim)
     }
+}
+
+/// Whether two discs of penetration `pen` (m) are apart: `pen > 0`; a NaN penetration counts as
+/// an overlap, as in navground's `if (pen > 0) continue;`.
+#[inline]
+fn separated(pen: f32) -> bool {
+    pen > 0.0
 }
 
 /// navground's overlap resolution for one pair of discs: `i` and `j` (centres `d = p_i − p_j` apart,
