@@ -8,6 +8,7 @@
 //!   PRESET collision | deadlock; TARGET safe | efficient | compliant; MULTIPLES the uniform
 //!   sweeps' budgets as multiples of N (default 1,2,3)
 //! Prints one line per design, then the medians over the seeds per strategy and budget.
+//! `FIRST_SEED=k` starts the design seeds at k (default 0).
 
 use pipeline::design::{DesignOptions, SimulatorOracle, Strategy, Target, design};
 use pipeline::runs::{ConfigSource, Overrides, Preset, load_experiment};
@@ -59,7 +60,8 @@ fn main() {
     println!(
         "seed,strategy,budget,verify,simulations,found,volume,verified_volume,rate,lower_bound,seconds"
     );
-    for seed in 0..seeds {
+    let first: u64 = std::env::var("FIRST_SEED").map_or(0, |s| s.parse().expect("FIRST_SEED"));
+    for seed in first..first + seeds {
         for (p, &(strategy, budget)) in plans.iter().enumerate() {
             let opts = DesignOptions {
                 epsilon,

@@ -1,7 +1,8 @@
 //! The surrogate of P(target | parameters): a Gaussian-kernel (Nadaraya-Watson / Parzen)
 //! classifier on the normalised parameters with a Jeffreys Beta(1/2, 1/2) prior, each run
 //! weighted by the inverse of the runs' density at it, one bandwidth per parameter chosen by
-//! leave-one-out log loss.
+//! leave-one-out log loss, plus a share ([`RESIDUAL_SHARE`]) of its own residuals smoothed by the
+//! same kernel (partial twicing), which undoes most of the flattening of narrow peaks.
 //!
 //! Why this and not the project's SVM: the search needs a probability that is calibrated where
 //! there are runs and falls back to "unknown" (1/2) where there are none, and an uncertainty (the
@@ -14,6 +15,16 @@ use rayon::prelude::*;
 
 /// Prior successes and failures (Jeffreys).
 const PRIOR: (f64, f64) = (0.5, 0.5);
+
+/// Share of the smoothed residuals added back to the estimate ("twicing", Tukey 1977): the
+/// kernel estimate flattens a narrow peak (its bias grows with the curvature of P times the
+/// bandwidth squared), and smoothing its own residuals with the same kernel and adding them back
+/// cancels most of that bias; adding back all of them (full twicing) doubles the estimate's
+/// variance, and the box choice, a maximum over millions of boxes, turns variance into optimism.
+/// 0.35 was chosen on the synthetic deadlock landscape of `bench_design_profile` (60 seeds,
+/// ε 0.1, 600 search runs): predicted box rates were 0.02–0.05 below the truth without the
+/// correction and 0.02–0.05 above it with the full one; docs/design.md has the measurements.
+pub const RESIDUAL_SHARE: f64 = 0.35;
 
 /// Bandwidths tried per parameter (normalised units: 1 = the sampled range).
 pub const BANDWIDTHS: [f64; 11] = [0.02, 0.03, 0.05, 0.07, 0.1, 0.15, 0.2, 0.3, 0.5, 1.0, 3.0];
@@ -56,6 +67,8 @@ pub struct Surrogate {
     pub bandwidths: Vec<f64>,
     /// Mean leave-one-out log loss (nats per run) at those bandwidths.
     pub loo_log_loss: f64,
+    /// The base estimate's residual y - p at each run; empty while the base is being fitted.
+    residuals: Vec<f64>,
 }
 
 fn kernel(a: &[f64], b: &[f64], inv2h2: &[f64]) -> f64 {
@@ -145,21 +158,32 @@ impl Surrogate {
                 }
             }
         }
-        Surrogate {
+        let mut s = Surrogate {
             omega: inverse_density(points, &inv(&h)),
             points: points.to_vec(),
             y: y.to_vec(),
             bandwidths: h,
             loo_log_loss: best,
-        }
+            residuals: Vec::new(),
+        };
+        // The base estimate's residuals at the runs (each run's own included), collected in run
+        // order.
+        s.residuals = points
+            .par_iter()
+            .zip(y)
+            .map(|(p, &yy)| f64::from(u8::from(yy)) - s.at(p).p)
+            .collect();
+        s
     }
 
-    /// The estimate at normalised point `u`: P from the density-weighted runs, `n_eff` the plain
-    /// kernel weight of the runs nearby.
+    /// The estimate at normalised point `u`: P from the density-weighted runs plus
+    /// [`RESIDUAL_SHARE`] of their smoothed residuals (shrunk by n / (n + 1) where few runs are
+    /// near, clamped to [0, 1]), `n_eff` the plain kernel weight of the runs nearby.
     pub fn at(&self, u: &[f64]) -> Estimate {
         let ih = inv(&self.bandwidths);
-        let (mut s1, mut s0, mut n) = (0.0, 0.0, 0.0);
-        for ((p, &y), om) in self.points.iter().zip(&self.y).zip(&self.omega) {
+        let twice = !self.residuals.is_empty();
+        let (mut s1, mut s0, mut n, mut c) = (0.0, 0.0, 0.0, 0.0);
+        for (i, ((p, &y), om)) in self.points.iter().zip(&self.y).zip(&self.omega).enumerate() {
             let k = kernel(u, p, &ih);
             let w = k * om;
             n += k;
@@ -167,11 +191,15 @@ impl Surrogate {
             if y {
                 s1 += w;
             }
+            if twice {
+                c += w * self.residuals[i];
+            }
         }
-        Estimate {
-            p: posterior(s1, s0, n),
-            n_eff: n,
+        let mut p = posterior(s1, s0, n);
+        if twice && s0 > 0.0 {
+            p = (p + RESIDUAL_SHARE * c / s0 * n / (n + 1.0)).clamp(0.0, 1.0);
         }
+        Estimate { p, n_eff: n }
     }
 
     /// The kernel weight between two normalised points at the fitted bandwidths.
@@ -182,5 +210,32 @@ impl Surrogate {
     /// [`Surrogate::at`] for many points, in parallel, in order.
     pub fn at_all(&self, us: &[Vec<f64>]) -> Vec<Estimate> {
         us.par_iter().map(|u| self.at(u)).collect()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A plateau of width 0.05 where the target always holds (nowhere else), 2,000 runs on a
+    /// uniform grid: the leave-one-out bandwidth is the narrowest tried (0.02, outcomes are
+    /// deterministic), wider than the plateau's half-width, and the plain Gaussian-kernel average at
+    /// the centre is then, by hand, erf(0.025 / (√2 h)) = 0.789 on a dense grid (the prior
+    /// moves it by < 0.003 with ~100 runs' weight). The residual correction must lift the estimate
+    /// there towards the true 1, and keep it ≈ 0 far from the plateau.
+    #[test]
+    fn the_residual_correction_lifts_a_narrow_plateau() {
+        let pts: Vec<Vec<f64>> = (0..2000).map(|i| vec![(i as f64 + 0.5) / 2000.0]).collect();
+        let y: Vec<bool> = pts.iter().map(|p| (0.475..0.525).contains(&p[0])).collect();
+        let s = Surrogate::fit(&pts, &y);
+        let h = s.bandwidths[0];
+        assert_eq!(h, 0.02);
+        let plain = statrs::function::erf::erf(0.025 / (std::f64::consts::SQRT_2 * h));
+        let at_centre = s.at(&[0.5]).p;
+        assert!(
+            at_centre > plain + 0.04 && at_centre < 1.0,
+            "{at_centre} vs {plain}"
+        );
+        assert!(s.at(&[0.1]).p < 0.01);
     }
 }
