@@ -49,6 +49,12 @@ pub struct RegionClassifier {
 /// polynomial's proven error bound is at most `GUARD / 1000`.
 const GUARD: f64 = 1e-8;
 
+/// Highest Taylor degree tried. The paper's behaviour model (3 parameters, γ = 2 on
+/// [0, 0.1] × [0, 1]², 4,000 support vectors) needs 21: 2,024 monomials, one multiply-add each
+/// and a single exp, against 4,000 exps for the direct sum (its rounding bound, below, is then
+/// 4.7e-9 against the 5e-9 allowed); the topological ones need 7.
+const MAX_DEGREE: usize = 32;
+
 impl RegionClassifier {
     /// The classifier of region {x : rho_bar(x) > rho} of `model`; `box_rows` (normally the
     /// training rows) bound where the fast form is used; `paper` makes a tie 0 instead of -1.
@@ -217,7 +223,7 @@ impl TaylorRbf {
             }
             k += 1;
             term *= bound / (k + 1) as f64;
-            if k > 16 {
+            if k > MAX_DEGREE {
                 return None;
             }
         }
@@ -248,6 +254,21 @@ impl TaylorRbf {
             }
         }
         let n = parents.len();
+        // Rounding, to first order in ε (Higham's γ_m = mε): every term of the polynomial and of
+        // the direct sum is at most `total · e^B` in magnitude summed over all of them
+        // (Σ_α |C_α x'^α| ≤ scale Σ_i |w_i| e^(2γ|x'·s'_i|)); a coefficient sums n_sv products
+        // of at most k + 2 factors, the evaluation n products of at most k + 1 factors, the
+        // direct sum n_sv terms, each an exp (≤ 1 ulp) of an exponent γ d² whose d terms carry
+        // relative error (d + 2)ε, i.e. an absolute error γ d² (d + 2)ε ≤ γ diam² (d + 2)ε in it.
+        // Together with the truncation this stays below GUARD / 2, so a fast score farther than
+        // GUARD from rho has the direct sum's sign.
+        let diam2: f64 = (0..d).map(|j| (hi[j] - lo[j]).powi(2)).sum::<f64>()
+            + (0..d).map(|j| (2.0 * smax[j]).powi(2)).sum::<f64>();
+        let factor =
+            (2 * model.support.len() + n + 2 * k + 8) as f64 + model.gamma * diam2 * (d + 2) as f64;
+        if factor * f64::EPSILON * total * bound.exp() + tol > GUARD / 2.0 {
+            return None;
+        }
         let mut acc = vec![0.0; n];
         let mut val = vec![0.0; n];
         for (s, w) in shifted.iter().zip(&weights) {
@@ -307,31 +328,32 @@ impl TaylorRbf {
 mod tests {
     use super::*;
 
-    // The polynomial form against the direct kernel sum on the paper's collision model (its
-    // exported dual solution) at the 1000 test rows and at 2000 rows mixing training values per
-    // feature (what perturbation samples look like): the difference stays below the guard's
-    // proven bound and every label equals the direct sum's.
-    #[test]
-    fn taylor_form_matches_the_direct_sum() {
-        let params =
-            testkit::reference("paper-data/svm_models/ExpTopologicalCollision_svm_params.json");
+    // The polynomial form against the direct kernel sum on the paper's exported models (their
+    // dual solutions) at the 1000 test rows and at 2000 rows mixing training values per feature
+    // (what perturbation samples look like): the difference stays below the guard's proven bound
+    // and every label equals the direct sum's. `columns`: the model's inputs in test.csv.
+    fn taylor_form_matches_the_direct_sum(experiment: &str, columns: std::ops::Range<usize>) {
+        let params = testkit::reference(&format!(
+            "paper-data/svm_models/{experiment}_svm_params.json"
+        ));
         let model = safety::load_paper_model(&params).unwrap();
         let train = model.support.clone();
+        let d = columns.len();
         let c = RegionClassifier::new(&model, 0.4234, true, &train);
         let fast = c.fast.as_ref().expect("the bound holds on this model");
         let mut scratch = Vec::new();
         let mut rows: Vec<Vec<f64>> = Vec::new();
-        let test = std::fs::read_to_string(testkit::reference(
-            "paper-data/repo_csv/ExpTopologicalCollision/test.csv",
-        ))
+        let test = std::fs::read_to_string(testkit::reference(&format!(
+            "paper-data/repo_csv/{experiment}/test.csv"
+        )))
         .unwrap();
         for line in test.lines().skip(1) {
             let v: Vec<f64> = line.split(',').map(|s| s.parse().unwrap()).collect();
-            rows.push(v[3..7].to_vec());
+            rows.push(v[columns.clone()].to_vec());
         }
         for i in 0..2000usize {
             rows.push(
-                (0..4)
+                (0..d)
                     .map(|j| train[(i * 7 + j * 1013) % train.len()][j])
                     .collect(),
             );
@@ -346,5 +368,15 @@ mod tests {
             assert_eq!(c.label(x, &mut scratch), c.label_of_score(direct));
         }
         assert!(checked >= 2000, "fast path used for {checked} rows");
+    }
+
+    #[test]
+    fn taylor_form_matches_the_direct_sum_topological() {
+        taylor_form_matches_the_direct_sum("ExpTopologicalCollision", 3..7);
+    }
+
+    #[test]
+    fn taylor_form_matches_the_direct_sum_behaviour() {
+        taylor_form_matches_the_direct_sum("ExpBehaviorCollision", 0..3);
     }
 }
