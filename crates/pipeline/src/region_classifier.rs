@@ -8,8 +8,9 @@ use safety::KernelModel;
 /// in paper mode (numpy's sign), -1 otherwise (the region is open).
 ///
 /// Speed: when it is provably safe, the label comes from `TaylorRbf`, a polynomial form of the
-/// same kernel sum whose error bound is far below `GUARD`; only when that score lies within
-/// `GUARD` of rho_eps is the direct sum computed. Labels are therefore those of the direct sum.
+/// same kernel sum whose proven error bound (truncation and rounding) is at most `GUARD / 2`;
+/// only when that score lies within `GUARD` of rho_eps is the direct sum computed. Labels are
+/// therefore those of the direct sum.
 ///
 /// ```
 /// use pipeline::region_classifier::RegionClassifier;
@@ -46,7 +47,8 @@ pub struct RegionClassifier {
 }
 
 /// Distance from rho_eps below which the exact direct sum decides the label (score units); the
-/// polynomial's proven error bound is at most `GUARD / 1000`.
+/// polynomial's proven error bound is at most `GUARD / 2` (truncation at most `GUARD / 1000`,
+/// the rest rounding).
 const GUARD: f64 = 1e-8;
 
 /// Highest Taylor degree tried. The paper's behaviour model (3 parameters, γ = 2 on
@@ -170,7 +172,8 @@ impl Classifier for RegionClassifier {
 /// s' = s - μ) as b + scale exp(-γ|x'|²) Σ_α C_α x'^α, the Taylor series of exp(2γ x'·s') truncated
 /// at degree K (C_α = (2γ)^|α| / α! Σ_i c_i exp(-γ|s'|²) s'^α). Valid only for x inside the box it
 /// was built for (the training rows' bounding box: every perturbation sample's values come from
-/// training rows); there the truncation error is at most `tol` (checked when building).
+/// training rows); there the truncation error is at most `tol` and truncation plus rounding at
+/// most `GUARD / 2` (both checked when building).
 struct TaylorRbf {
     centre: Vec<f64>,
     lo: Vec<f64>,
@@ -215,10 +218,11 @@ impl TaylorRbf {
             .collect();
         let total: f64 = model.scale.abs() * weights.iter().map(|w| w.abs()).sum::<f64>();
         // Remainder of the exponential series after degree k: ≤ B^(k+1)/(k+1)! e^B.
+        let growth = bound.exp();
         let mut k = 0usize;
         let mut term = bound;
         loop {
-            if total * term * bound.exp() <= tol {
+            if total * term * growth <= tol {
                 break;
             }
             k += 1;
@@ -266,7 +270,7 @@ impl TaylorRbf {
             + (0..d).map(|j| (2.0 * smax[j]).powi(2)).sum::<f64>();
         let factor =
             (2 * model.support.len() + n + 2 * k + 8) as f64 + model.gamma * diam2 * (d + 2) as f64;
-        if factor * f64::EPSILON * total * bound.exp() + tol > GUARD / 2.0 {
+        if factor * f64::EPSILON * total * growth + tol > GUARD / 2.0 {
             return None;
         }
         let mut acc = vec![0.0; n];
