@@ -3,247 +3,19 @@
 //!
 //! Neighbours are relative to the agent (`δ = p_j - p`, m, world frame) with absolute velocities
 //! (m/s); directions are unit vectors `(ex, ey)` in the world frame.
+//!
+//! Layout: the neighbours live in fixed slots of 8 ([`Lanes8`], structure of arrays). The
+//! sensing ([`Neighbours::sense`]) gives agent `j` of the [`Crowd`] slot `j`, so it needs no
+//! compaction and can run 8 agents at a time; a slot that holds nobody (the agent itself, an
+//! agent out of range, the padding after the last agent) holds the neutral entry (`δ = 0`,
+//! `v = 0`, `C = 1`), which constrains neither free distance. Both free distances are minima over
+//! the neighbours, so the slot order does not change them (see [`free_distance`] for the one
+//! place where it could, the sign of a zero, and why that sign is never read).
 
 use crate::core::f32math::norm2;
-use crate::core::simd::{self, Lanes8, SimdPath};
+use crate::core::simd::{self, LANES8, Lanes8, SimdPath};
 use crate::semantics::Semantics;
 use wide::f32x4;
-
-/// Number of neighbours processed together by the dynamic free distance.
-pub const LANES: usize = 4;
-
-/// [`LANES`] neighbours in structure-of-arrays form; unused lanes hold a neighbour that never
-/// constrains (`δ = 0`, so `B = 0`, and `C = 1 > 0`).
-///
-/// ```
-/// use navsim::core::collision_computation::{LANES, Neighbour, Neighbours};
-///
-/// let mut ns = Neighbours::default();
-/// for k in 0..5 {
-///     let dx = 1.0 + k as f32;
-///     ns.push(Neighbour { dx, dy: 0.0, vx: 0.0, vy: 0.0, c: dx * dx - 0.25 });
-/// }
-/// ns.pack();
-/// // 5 neighbours fill ceil(5 / 4) = 2 lanes; the 3 unused slots never constrain (δ = 0, C = 1).
-/// assert_eq!((LANES, ns.lanes.len()), (4, 2));
-/// assert_eq!(ns.lanes[1].dx.to_array(), [5.0, 0.0, 0.0, 0.0]);
-/// assert_eq!(ns.lanes[1].c.to_array(), [24.75, 1.0, 1.0, 1.0]);
-/// assert_eq!(ns.lanes[0].nd.to_array(), [1.0, 2.0, 3.0, 4.0]);
-/// ```
-#[derive(Debug, Clone, Copy)]
-pub struct Lanes {
-    /// [`Neighbour::dx`] per lane.
-    pub dx: f32x4,
-    /// [`Neighbour::dy`] per lane.
-    pub dy: f32x4,
-    /// [`Neighbour::vx`] per lane.
-    pub vx: f32x4,
-    /// [`Neighbour::vy`] per lane.
-    pub vy: f32x4,
-    /// [`Neighbour::c`] per lane.
-    pub c: f32x4,
-    /// `|δ|` per lane (m).
-    pub nd: f32x4,
-}
-
-/// The perceived neighbours of one agent: a list (static free distance) and lanes (dynamic).
-///
-/// ```
-/// use navsim::core::collision_computation::{Neighbour, Neighbours, static_free_distance};
-/// use navsim::Semantics;
-///
-/// // One still neighbour 2 m ahead on x, inflated radius m = 0.5 m: C = 2² - 0.5² = 3.75 m².
-/// let mut ns = Neighbours::default();
-/// ns.push(Neighbour { dx: 2.0, dy: 0.0, vx: 0.0, vy: 0.0, c: 3.75 });
-/// ns.pack();
-/// assert_eq!((ns.list.len(), ns.lanes.len()), (1, 1));
-/// // Along +x, contact after 2 - 0.5 = 1.5 m.
-/// let sd = static_free_distance(&ns.list, Semantics::V022, 5.0, 1.57, 0.0, 1.0, 0.0);
-/// assert_eq!(sd, 1.5);
-/// ```
-#[derive(Debug, Clone, Default)]
-pub struct Neighbours {
-    /// In sensing order.
-    pub list: Vec<Neighbour>,
-    /// `list` in chunks of [`LANES`], as of the last [`Neighbours::pack`].
-    pub lanes: Vec<Lanes>,
-    /// `list` in chunks of [`crate::core::simd::LANES8`] for the AVX path, as of the last pack;
-    /// never filled on a CPU without AVX (private: [`free_distance`] relies on that).
-    lanes8: Vec<Lanes8>,
-    /// Set by [`Neighbours::begin`]: [`Neighbours::push_sensed`] fills `lanes8` as it goes.
-    direct8: bool,
-}
-
-impl Neighbours {
-    /// Empties the list and the lanes.
-    ///
-    /// ```
-    /// use navsim::core::collision_computation::{Neighbour, Neighbours};
-    ///
-    /// let mut ns = Neighbours::default();
-    /// ns.push(Neighbour { dx: 1.0, dy: 0.0, vx: 0.0, vy: 0.0, c: 0.75 });
-    /// ns.pack();
-    /// ns.clear();
-    /// assert!(ns.list.is_empty() && ns.lanes.is_empty());
-    /// ```
-    pub fn clear(&mut self) {
-        self.list.clear();
-        self.lanes.clear();
-        self.lanes8.clear();
-        self.direct8 = false;
-    }
-
-    /// Empties the neighbours for the sensing of one agent whose free distances will run on
-    /// `path`: with AVX (on a CPU that has it) [`Neighbours::push_sensed`] then writes each
-    /// neighbour into the 8-lane lanes at once, without a packing pass over the list
-    /// (callgrind: docs/simulator.md); call [`Neighbours::finish`] when the list is complete.
-    ///
-    /// ```
-    /// use navsim::core::collision_computation::{Neighbour, Neighbours, free_distance};
-    /// use navsim::core::f32math::norm2;
-    /// use navsim::core::simd::SimdPath;
-    /// let n = Neighbour { dx: 2.0, dy: 0.0, vx: 0.0, vy: 0.0, c: 3.75 };
-    /// for path in [SimdPath::Sse, SimdPath::Avx] {
-    ///     let mut ns = Neighbours::default();
-    ///     ns.begin(path);
-    ///     ns.push_sensed(n, norm2(n.dx, n.dy));
-    ///     ns.finish();
-    ///     assert_eq!(free_distance(&ns, 1.0, 5.0, 0.0, 1.0, 0.0), 1.5);
-    /// }
-    /// ```
-    pub fn begin(&mut self, path: SimdPath) {
-        self.clear();
-        self.direct8 = path == SimdPath::Avx && simd::avx_available();
-    }
-
-    /// Adds a neighbour whose `|δ|` the caller has computed as `norm2(n.dx, n.dy)` (the same
-    /// bits: the sensing's distance of the same `δ`), to the list and, after
-    /// [`Neighbours::begin`] with AVX, to the 8-lane lanes.
-    #[inline]
-    pub fn push_sensed(&mut self, n: Neighbour, nd: f32) {
-        debug_assert_eq!(nd.to_bits(), norm2(n.dx, n.dy).to_bits());
-        if self.direct8 {
-            let k = self.list.len() % simd::LANES8;
-            if k == 0 {
-                self.lanes8.push(Lanes8::EMPTY);
-            }
-            if let Some(l) = self.lanes8.last_mut() {
-                l.set_with_norm(k, &n, nd);
-            }
-        }
-        self.list.push(n);
-    }
-
-    /// Completes the sensing started by [`Neighbours::begin`]: the 4-lane lanes when the
-    /// 8-lane ones were not filled on the way.
-    pub fn finish(&mut self) {
-        if !self.direct8 {
-            self.pack_lanes();
-        }
-    }
-
-    /// Adds a neighbour to the list; call [`Neighbours::pack`] when the list is complete.
-    ///
-    /// ```
-    /// use navsim::core::collision_computation::{Neighbour, Neighbours};
-    ///
-    /// let mut ns = Neighbours::default();
-    /// ns.push(Neighbour { dx: 1.0, dy: 0.0, vx: 0.0, vy: 0.0, c: 0.75 });
-    /// // Listed at once, in the lanes only after `pack`.
-    /// assert_eq!((ns.list.len(), ns.lanes.len()), (1, 0));
-    /// ns.pack();
-    /// assert_eq!(ns.lanes.len(), 1);
-    /// ```
-    pub fn push(&mut self, n: Neighbour) {
-        self.list.push(n);
-    }
-
-    /// Rebuilds the lanes from the list.
-    ///
-    /// ```
-    /// use navsim::core::collision_computation::{Neighbour, Neighbours};
-    ///
-    /// let mut ns = Neighbours::default();
-    /// for k in 0..9 {
-    ///     ns.push(Neighbour { dx: k as f32, dy: 0.0, vx: 0.0, vy: 0.0, c: 1.0 });
-    /// }
-    /// ns.pack();
-    /// // 9 neighbours: ceil(9 / 4) = 3 lanes, the last one holding neighbour 8 and 3 empty slots.
-    /// assert_eq!(ns.lanes.len(), 3);
-    /// assert_eq!(ns.lanes[2].dx.to_array(), [8.0, 0.0, 0.0, 0.0]);
-    /// // Packing again rebuilds rather than appends.
-    /// ns.pack();
-    /// assert_eq!(ns.lanes.len(), 3);
-    /// ```
-    pub fn pack(&mut self) {
-        self.pack_lanes8(simd::avx_available());
-        self.pack_lanes();
-    }
-
-    /// Rebuilds only the lanes `path` uses (the simulation's per-step packing): the 8-lane ones
-    /// for AVX (on a CPU that has it), else the 4-lane ones. [`free_distance`] then runs that path.
-    ///
-    /// ```
-    /// use navsim::core::collision_computation::{Neighbour, Neighbours, free_distance};
-    /// use navsim::core::simd::SimdPath;
-    /// let mut ns = Neighbours::default();
-    /// ns.push(Neighbour { dx: 2.0, dy: 0.0, vx: 0.0, vy: 0.0, c: 3.75 });
-    /// for path in [SimdPath::Sse, SimdPath::Avx] {
-    ///     ns.pack_for(path);
-    ///     assert_eq!(free_distance(&ns, 1.0, 5.0, 0.0, 1.0, 0.0), 1.5);
-    /// }
-    /// ```
-    pub fn pack_for(&mut self, path: SimdPath) {
-        if path == SimdPath::Avx && simd::avx_available() {
-            self.lanes.clear();
-            self.pack_lanes8(true);
-        } else {
-            self.lanes8.clear();
-            self.pack_lanes();
-        }
-    }
-
-    fn pack_lanes8(&mut self, build: bool) {
-        self.lanes8.clear();
-        if build {
-            self.lanes8
-                .extend(self.list.chunks(simd::LANES8).map(Lanes8::pack));
-        }
-    }
-
-    fn pack_lanes(&mut self) {
-        self.lanes.clear();
-        for chunk in self.list.chunks(LANES) {
-            let [dx, dy, vx, vy, c, nd] = soa::<LANES>(chunk).map(f32x4::from);
-            self.lanes.push(Lanes {
-                dx,
-                dy,
-                vx,
-                vy,
-                c,
-                nd,
-            });
-        }
-    }
-}
-
-/// Up to `N` neighbours as the six lane arrays `[dx, dy, vx, vy, c, |δ|]` shared by every vector
-/// width; unused slots never constrain (`δ = 0`, `C = 1`).
-pub(crate) fn soa<const N: usize>(chunk: &[Neighbour]) -> [[f32; N]; 6] {
-    let mut a = [[0.0f32; N]; 6];
-    a[4] = [1.0; N];
-    for (k, n) in chunk.iter().enumerate() {
-        a[0][k] = n.dx;
-        a[1][k] = n.dy;
-        a[2][k] = n.vx;
-        a[3][k] = n.vy;
-        a[4][k] = n.c;
-        a[5][k] = norm2(n.dx, n.dy);
-    }
-    a
-}
-
-const ZERO: f32x4 = f32x4::ZERO;
 
 /// A perceived neighbour relative to the agent (HL cache).
 ///
@@ -256,7 +28,7 @@ const ZERO: f32x4 = f32x4::ZERO;
 /// let n = Neighbour { dx, dy: 0.0, vx: 0.0, vy: 0.0, c: dx * dx - m * m };
 /// assert!(n.c < 0.0 && (n.c + 0.16).abs() < 1e-6);
 /// ```
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Neighbour {
     /// x of `δ = p_j - p` (m), pushed out to `m + ε` when closer than `ε` beyond contact.
     pub dx: f32,
@@ -270,88 +42,358 @@ pub struct Neighbour {
     pub c: f32,
 }
 
+/// What one agent's Bounded state estimation and HL's neighbour cache need of the agent itself.
+///
+/// ```
+/// use navsim::core::collision_computation::Sensor;
+/// // At the origin, range 1 m, own radius 0.25 m + σ 0.125 m, ε 0.
+/// let s = Sensor { pos: [0.0, 0.0], range: 1.0, inflated_radius: 0.375, epsilon: 0.0 };
+/// // A still neighbour of radius 0.125 m at (1, 0): m = 0.5 m, C = 1 - 0.25 = 0.75 m².
+/// let (n, nd) = s.entry(1.0, 0.0, 1.0, 0.125, [0.0, 0.0]);
+/// assert_eq!((n.c, nd), (0.75, 1.0));
+/// ```
+#[derive(Debug, Clone, Copy)]
+pub struct Sensor {
+    /// The agent's position (m, world frame).
+    pub pos: [f32; 2],
+    /// Range (m): agent `j` is sensed when `|p_j - p| < range + r_j`.
+    pub range: f32,
+    /// `r + σ` (m), own radius plus HL's safety margin (`m = r + σ + r_j`, in this order).
+    pub inflated_radius: f32,
+    /// HL's ε (m): a neighbour closer than `m + ε` is pushed out to `m + ε`.
+    pub epsilon: f32,
+}
+
+impl Sensor {
+    /// HL's cache entry for a sensed neighbour at `δ = (dx, dy)` (m), `d = norm2(δ)`, radius
+    /// `rj` (m), absolute velocity `vj` (m/s), with the entry's `|δ|` (m): `d` unless ε pushed
+    /// the neighbour out. The scalar reference of the AVX sensing (same operations, same order).
+    ///
+    /// ```
+    /// use navsim::core::collision_computation::Sensor;
+    /// use navsim::core::f32math::norm2;
+    /// // m = 0.375 + 0.125 = 0.5 m, ε = 0.25 m: a neighbour just touching (d = m) is pushed out
+    /// // to m + ε = 0.75 m: C = 0.5625 - 0.25 = 0.3125 m².
+    /// let s = Sensor { pos: [0.0, 0.0], range: 5.0, inflated_radius: 0.375, epsilon: 0.25 };
+    /// let (n, nd) = s.entry(0.5, 0.0, 0.5, 0.125, [0.0, 0.0]);
+    /// assert_eq!((n.dx, n.c, nd), (0.75, 0.3125, norm2(0.75, 0.0)));
+    /// ```
+    #[inline]
+    pub fn entry(&self, dx: f32, dy: f32, d: f32, rj: f32, vj: [f32; 2]) -> (Neighbour, f32) {
+        let (mut dx, mut dy, mut nd) = (dx, dy, d);
+        let m = self.inflated_radius + rj;
+        if self.epsilon > 0.0 && d - m < self.epsilon {
+            let k = (m + self.epsilon) / d;
+            dx *= k;
+            dy *= k;
+            nd = norm2(dx, dy);
+        }
+        let n = Neighbour {
+            dx,
+            dy,
+            vx: vj[0],
+            vy: vj[1],
+            c: dx * dx + dy * dy - m * m,
+        };
+        (n, nd)
+    }
+}
+
+/// The agents a sensor can see, in structure-of-arrays form (positions m and velocities m/s in
+/// the world frame, radii m), padded to a multiple of [`LANES8`] with radius −∞ (never in range).
+///
+/// ```
+/// use navsim::core::collision_computation::Crowd;
+/// let mut crowd = Crowd::default();
+/// crowd.push([1.0, 2.0], [0.0, 0.5], 0.08);
+/// crowd.finish();
+/// assert_eq!((crowd.len(), crowd.px.len()), (1, 8));
+/// assert_eq!(crowd.r[1], f32::NEG_INFINITY);
+/// ```
+#[derive(Debug, Clone, Default)]
+pub struct Crowd {
+    /// x of each agent (m).
+    pub px: Vec<f32>,
+    /// y (m).
+    pub py: Vec<f32>,
+    /// Velocity x (m/s).
+    pub vx: Vec<f32>,
+    /// Velocity y (m/s).
+    pub vy: Vec<f32>,
+    /// Radius (m; −∞ in the padding).
+    pub r: Vec<f32>,
+    len: usize,
+}
+
+impl Crowd {
+    /// Empties the crowd.
+    pub fn clear(&mut self) {
+        for v in [
+            &mut self.px,
+            &mut self.py,
+            &mut self.vx,
+            &mut self.vy,
+            &mut self.r,
+        ] {
+            v.clear();
+        }
+        self.len = 0;
+    }
+
+    /// Appends an agent (call [`Crowd::finish`] after the last).
+    pub fn push(&mut self, pos: [f32; 2], vel: [f32; 2], radius: f32) {
+        self.px.truncate(self.len);
+        self.py.truncate(self.len);
+        self.vx.truncate(self.len);
+        self.vy.truncate(self.len);
+        self.r.truncate(self.len);
+        self.px.push(pos[0]);
+        self.py.push(pos[1]);
+        self.vx.push(vel[0]);
+        self.vy.push(vel[1]);
+        self.r.push(radius);
+        self.len += 1;
+    }
+
+    /// Pads to a multiple of [`LANES8`] agents.
+    pub fn finish(&mut self) {
+        let padded = self.len.div_ceil(LANES8) * LANES8;
+        self.px.resize(padded, 0.0);
+        self.py.resize(padded, 0.0);
+        self.vx.resize(padded, 0.0);
+        self.vy.resize(padded, 0.0);
+        self.r.resize(padded, f32::NEG_INFINITY);
+    }
+
+    /// Number of agents.
+    pub fn len(&self) -> usize {
+        self.len
+    }
+
+    /// Whether there is no agent.
+    pub fn is_empty(&self) -> bool {
+        self.len == 0
+    }
+}
+
+/// The perceived neighbours of one agent, in slots of [`LANES8`] (module docs), and the vector
+/// path ([`SimdPath`]) its free distances run on.
+///
+/// ```
+/// use navsim::core::collision_computation::{Neighbour, Neighbours, static_free_distance};
+/// use navsim::Semantics;
+///
+/// // One still neighbour 2 m ahead on x, inflated radius m = 0.5 m: C = 2² - 0.5² = 3.75 m².
+/// let mut ns = Neighbours::default();
+/// ns.push(Neighbour { dx: 2.0, dy: 0.0, vx: 0.0, vy: 0.0, c: 3.75 });
+/// assert_eq!(ns.len(), 1);
+/// // Along +x, contact after 2 - 0.5 = 1.5 m.
+/// let sd = static_free_distance(&ns, Semantics::V022, 5.0, 1.57, 0.0, 1.0, 0.0);
+/// assert_eq!(sd, 1.5);
+/// ```
+#[derive(Debug, Clone)]
+pub struct Neighbours {
+    blocks: Vec<Lanes8>,
+    /// Per block, bit k set when slot k holds a neighbour.
+    valid: Vec<u8>,
+    /// Slots in use (the last neighbour's slot + 1, or the crowd's size after sensing).
+    slots: usize,
+    /// Some neighbour overlaps (`C < 0`).
+    overlap: bool,
+    /// AVX only on a CPU that has it (the AVX kernels rely on that).
+    path: SimdPath,
+}
+
+impl Default for Neighbours {
+    /// No neighbour, on the detected path ([`simd::active`]).
+    fn default() -> Self {
+        Self::new(simd::active())
+    }
+}
+
+impl Neighbours {
+    /// No neighbour; free distances on `path` (AVX falls back to SSE on a CPU without it).
+    ///
+    /// ```
+    /// use navsim::core::collision_computation::{Neighbour, Neighbours, free_distance};
+    /// use navsim::core::simd::SimdPath;
+    /// for path in [SimdPath::Sse, SimdPath::Avx] {
+    ///     let mut ns = Neighbours::new(path);
+    ///     ns.push(Neighbour { dx: 2.0, dy: 0.0, vx: 0.0, vy: 0.0, c: 3.75 });
+    ///     assert_eq!(free_distance(&ns, 1.0, 5.0, 0.0, 1.0, 0.0), 1.5);
+    /// }
+    /// ```
+    pub fn new(path: SimdPath) -> Self {
+        let mut ns = Self {
+            blocks: Vec::new(),
+            valid: Vec::new(),
+            slots: 0,
+            overlap: false,
+            path: SimdPath::Sse,
+        };
+        ns.set_path(path);
+        ns
+    }
+
+    /// Chooses the path of the next free distances (AVX only if the CPU has it).
+    pub fn set_path(&mut self, path: SimdPath) {
+        self.path = if path == SimdPath::Avx && simd::avx_available() {
+            SimdPath::Avx
+        } else {
+            SimdPath::Sse
+        };
+    }
+
+    /// The path the free distances run on.
+    pub fn path(&self) -> SimdPath {
+        self.path
+    }
+
+    /// Removes every neighbour.
+    pub fn clear(&mut self) {
+        self.blocks.clear();
+        self.valid.clear();
+        self.slots = 0;
+        self.overlap = false;
+    }
+
+    /// Adds a neighbour in the next slot.
+    ///
+    /// ```
+    /// use navsim::core::collision_computation::{Neighbour, Neighbours};
+    /// let mut ns = Neighbours::default();
+    /// for k in 0..9 {
+    ///     ns.push(Neighbour { dx: k as f32, dy: 0.0, vx: 0.0, vy: 0.0, c: 1.0 });
+    /// }
+    /// let dx: Vec<f32> = ns.iter().map(|(n, _)| n.dx).collect();
+    /// assert_eq!(dx, [0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0]);
+    /// ```
+    pub fn push(&mut self, n: Neighbour) {
+        let k = self.slots % LANES8;
+        if k == 0 {
+            self.blocks.push(Lanes8::EMPTY);
+            self.valid.push(0);
+        }
+        let b = self.blocks.len() - 1;
+        self.blocks[b].set(k, &n);
+        self.valid[b] |= 1 << k;
+        self.overlap |= n.c < 0.0;
+        self.slots += 1;
+    }
+
+    /// Bounded state estimation by the agent `me` of `crowd`: agent `j ≠ me` with
+    /// `|p_j − p| < range + r_j` becomes the neighbour in slot `j` ([`Sensor::entry`]); every
+    /// other slot is neutral. On the AVX path 8 agents at a time, the same bits.
+    ///
+    /// ```
+    /// use navsim::core::collision_computation::{Crowd, Neighbours, Sensor};
+    /// use navsim::core::simd::SimdPath;
+    /// let mut crowd = Crowd::default();
+    /// for x in [0.0, 1.0, 3.0] {
+    ///     crowd.push([x, 0.0], [0.0, 0.0], 0.25);
+    /// }
+    /// crowd.finish();
+    /// let me = Sensor { pos: [0.0, 0.0], range: 2.0, inflated_radius: 0.25, epsilon: 0.0 };
+    /// for path in [SimdPath::Sse, SimdPath::Avx] {
+    ///     let mut ns = Neighbours::new(path);
+    ///     ns.sense(&crowd, 0, &me);
+    ///     // Agent 2 is 3 m away, beyond 2 + 0.25 m: only agent 1 (C = 1 - 0.5² = 0.75 m²).
+    ///     let seen: Vec<_> = ns.iter().map(|(n, nd)| (n.dx, n.c, nd)).collect();
+    ///     assert_eq!(seen, [(1.0, 0.75, 1.0)]);
+    /// }
+    /// ```
+    pub fn sense(&mut self, crowd: &Crowd, me: usize, sensor: &Sensor) {
+        let nb = crowd.px.len() / LANES8;
+        self.blocks.clear();
+        self.blocks.resize(nb, Lanes8::EMPTY);
+        self.valid.clear();
+        self.valid.resize(nb, 0);
+        self.slots = crowd.len();
+        #[cfg(target_arch = "x86_64")]
+        if self.path == SimdPath::Avx {
+            // SAFETY: `path` is Avx only when the CPU has AVX (`set_path`).
+            self.overlap =
+                unsafe { simd::sense_avx(crowd, me, sensor, &mut self.blocks, &mut self.valid) };
+            return;
+        }
+        self.overlap = false;
+        for j in 0..crowd.len() {
+            if j == me {
+                continue;
+            }
+            let (dx, dy) = (crowd.px[j] - sensor.pos[0], crowd.py[j] - sensor.pos[1]);
+            let d = norm2(dx, dy);
+            if d < sensor.range + crowd.r[j] {
+                let (n, nd) = sensor.entry(dx, dy, d, crowd.r[j], [crowd.vx[j], crowd.vy[j]]);
+                self.blocks[j / LANES8].set_with_norm(j % LANES8, &n, nd);
+                self.valid[j / LANES8] |= 1 << (j % LANES8);
+                self.overlap |= n.c < 0.0;
+            }
+        }
+    }
+
+    /// The neighbours in slot order, each with its `|δ|` (m).
+    pub fn iter(&self) -> impl Iterator<Item = (Neighbour, f32)> + '_ {
+        (0..self.slots)
+            .filter(|&s| self.valid[s / LANES8] & (1 << (s % LANES8)) != 0)
+            .map(|s| self.slot(s))
+    }
+
+    /// Number of neighbours.
+    pub fn len(&self) -> usize {
+        self.valid.iter().map(|v| v.count_ones() as usize).sum()
+    }
+
+    /// Whether there is no neighbour.
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    #[inline]
+    fn slot(&self, s: usize) -> (Neighbour, f32) {
+        let (l, k) = (&self.blocks[s / LANES8], s % LANES8);
+        let n = Neighbour {
+            dx: l.dx[k],
+            dy: l.dy[k],
+            vx: l.vx[k],
+            vy: l.vy[k],
+            c: l.c[k],
+        };
+        (n, l.nd[k])
+    }
+}
+
 /// Dynamic free distance (m) along direction `(ex, ey)` at the target `speed` (m/s): the
 /// minimum over neighbours of the distance travelled until first contact with the inflated disc,
 /// starting from `horizon` (m); 0 if one neighbour blocks (already overlapping, and the relative
 /// velocity within the barrier angle of `δ`, given by its cosine `cos_barrier`).
-/// Element-wise f32 operations per lane (IEEE exact, as navground's scalar loop); the minimum
-/// does not depend on the order.
+///
+/// Element-wise f32 operations per slot (IEEE exact, navground's scalar loop per neighbour) on
+/// the neighbours' path: 4 slots at a time ([`wide::f32x4`]) or 8 (AVX). The minimum does not
+/// depend on the slot order, except which of `+0` and `−0` a tie keeps; HL reads the result only
+/// through `f²` and `2 f h cos` subtracted from a positive sum, where the sign cannot show. When
+/// no neighbour overlaps the blocking test is skipped (it could only give the overlap case).
 ///
 /// ```
-/// use navsim::core::collision_computation::{Neighbour, Neighbours, dynamic_free_distance};
+/// use navsim::core::collision_computation::{Neighbour, Neighbours, free_distance};
 ///
 /// // A neighbour 2 m ahead on x, m = 0.5 m (C = 3.75 m²); we move at 1 m/s, horizon 5 m,
 /// // barrier angle π/2 (cosine 0).
 /// let still = Neighbour { dx: 2.0, dy: 0.0, vx: 0.0, vy: 0.0, c: 3.75 };
-/// let mut ns = Neighbours::default();
-/// ns.push(still);
-/// ns.pack();
+/// let with = |n: Neighbour| {
+///     let mut ns = Neighbours::default();
+///     ns.push(n);
+///     ns
+/// };
 /// // Still neighbour: contact after 2 - 0.5 = 1.5 m; sideways there is no contact (horizon).
-/// assert_eq!(dynamic_free_distance(&ns.lanes, 1.0, 5.0, 0.0, 1.0, 0.0), 1.5);
-/// assert_eq!(dynamic_free_distance(&ns.lanes, 1.0, 5.0, 0.0, 0.0, 1.0), 5.0);
+/// assert_eq!(free_distance(&with(still), 1.0, 5.0, 0.0, 1.0, 0.0), 1.5);
+/// assert_eq!(free_distance(&with(still), 1.0, 5.0, 0.0, 0.0, 1.0), 5.0);
 /// // Coming at us at 1 m/s: the 1.5 m gap closes at 2 m/s, after 0.75 s, i.e. 0.75 m travelled.
-/// ns.clear();
-/// ns.push(Neighbour { vx: -1.0, ..still });
-/// ns.pack();
-/// assert_eq!(dynamic_free_distance(&ns.lanes, 1.0, 5.0, 0.0, 1.0, 0.0), 0.75);
+/// assert_eq!(free_distance(&with(Neighbour { vx: -1.0, ..still }), 1.0, 5.0, 0.0, 1.0, 0.0), 0.75);
 /// // Overlapping (0.25 m away, C = 0.0625 - 0.25 < 0): moving into it is blocked, away is free.
-/// ns.clear();
-/// ns.push(Neighbour { dx: 0.25, c: -0.1875, ..still });
-/// ns.pack();
-/// assert_eq!(dynamic_free_distance(&ns.lanes, 1.0, 5.0, 0.0, 1.0, 0.0), 0.0);
-/// assert_eq!(dynamic_free_distance(&ns.lanes, 1.0, 5.0, 0.0, -1.0, 0.0), 5.0);
-/// ```
-#[inline]
-pub fn dynamic_free_distance(
-    ns: &[Lanes],
-    speed: f32,
-    horizon: f32,
-    cos_barrier: f32,
-    ex: f32,
-    ey: f32,
-) -> f32 {
-    let s = speed;
-    let vx = s * ex;
-    let vy = s * ey;
-    let (vx, vy, sv) = (f32x4::splat(vx), f32x4::splat(vy), f32x4::splat(s));
-    let cos_b = f32x4::splat(cos_barrier);
-    let inf = f32x4::splat(f32::INFINITY);
-    let mut acc = inf;
-    for l in ns {
-        let dvx = vx - l.vx;
-        let dvy = vy - l.vy;
-        let b = l.dx * dvx + l.dy * dvy;
-        let a = dvx * dvx + dvy * dvy;
-        let thr = a.sqrt() * l.nd * cos_b;
-        let d = b * b - a * l.c;
-        let dist = sv * (b - d.sqrt()) / a;
-        // outside the inflated disc: a contact ahead, else none (+inf)
-        let ahead = b.simd_gt(ZERO) & d.simd_ge(ZERO) & dist.simd_ge(ZERO);
-        let outside = ahead.bitselect(dist, inf);
-        // inside: blocked (0) unless moving away enough
-        let inside = b.simd_lt(thr).bitselect(inf, ZERO);
-        let v = l.c.simd_lt(ZERO).bitselect(inside, outside);
-        acc = v.simd_lt(acc).bitselect(v, acc);
-    }
-    let acc = acc.to_array();
-    let mut free = horizon;
-    for v in acc {
-        if v < free {
-            free = v;
-        }
-    }
-    free
-}
-
-/// [`dynamic_free_distance`] of `ns` on the path its last pack prepared: AVX when the 8-lane
-/// lanes were built (only ever on a CPU with AVX), else the 4-lane lanes. The same bits either way.
-///
-/// ```
-/// use navsim::core::collision_computation::{Neighbour, Neighbours, free_distance};
-/// let mut ns = Neighbours::default();
-/// ns.push(Neighbour { dx: 2.0, dy: 0.0, vx: 0.0, vy: 0.0, c: 3.75 });
-/// ns.pack();
-/// assert_eq!(free_distance(&ns, 1.0, 5.0, 0.0, 1.0, 0.0), 1.5);
+/// let touching = with(Neighbour { dx: 0.25, c: -0.1875, ..still });
+/// assert_eq!(free_distance(&touching, 1.0, 5.0, 0.0, 1.0, 0.0), 0.0);
+/// assert_eq!(free_distance(&touching, 1.0, 5.0, 0.0, -1.0, 0.0), 5.0);
 /// ```
 #[inline]
 pub fn free_distance(
@@ -362,41 +404,113 @@ pub fn free_distance(
     ex: f32,
     ey: f32,
 ) -> f32 {
+    let k = simd::Kernel {
+        speed,
+        horizon,
+        cos_barrier,
+        ex,
+        ey,
+    };
     #[cfg(target_arch = "x86_64")]
-    if !ns.lanes8.is_empty() {
-        // SAFETY: `lanes8` is private and filled only when `simd::avx_available()` (see
-        // `pack_lanes8`'s callers), so the CPU has AVX.
+    if ns.path == SimdPath::Avx {
+        // SAFETY: `path` is Avx only when the CPU has AVX (`Neighbours::set_path`).
         return unsafe {
-            simd::dynamic_free_distance_avx(&ns.lanes8, speed, horizon, cos_barrier, ex, ey)
+            if ns.overlap {
+                simd::dynamic_free_distance_avx::<true>(&ns.blocks, &k)
+            } else {
+                simd::dynamic_free_distance_avx::<false>(&ns.blocks, &k)
+            }
         };
     }
-    dynamic_free_distance(&ns.lanes, speed, horizon, cos_barrier, ex, ey)
+    if ns.overlap {
+        dynamic_free_distance_x4::<true>(&ns.blocks, ns.slots, &k)
+    } else {
+        dynamic_free_distance_x4::<false>(&ns.blocks, ns.slots, &k)
+    }
+}
+
+const ZERO: f32x4 = f32x4::ZERO;
+
+/// The 4-slot path of [`free_distance`] (SSE on x86-64, `wide`'s portable code elsewhere) over
+/// the first `slots` slots; `OVERLAP` false skips the blocking test.
+fn dynamic_free_distance_x4<const OVERLAP: bool>(
+    blocks: &[Lanes8],
+    slots: usize,
+    k: &simd::Kernel,
+) -> f32 {
+    let s = k.speed;
+    let (vx, vy) = (f32x4::splat(s * k.ex), f32x4::splat(s * k.ey));
+    let sv = f32x4::splat(s);
+    let cos_b = f32x4::splat(k.cos_barrier);
+    let inf = f32x4::splat(f32::INFINITY);
+    let mut acc = inf;
+    let quad = |a: &[f32; LANES8], h: usize| f32x4::from([a[h], a[h + 1], a[h + 2], a[h + 3]]);
+    for (b, l) in blocks.iter().enumerate() {
+        for h in [0, 4] {
+            if b * LANES8 + h >= slots {
+                break;
+            }
+            let (dx, dy, c) = (quad(&l.dx, h), quad(&l.dy, h), quad(&l.c, h));
+            let dvx = vx - quad(&l.vx, h);
+            let dvy = vy - quad(&l.vy, h);
+            let bb = dx * dvx + dy * dvy;
+            let a = dvx * dvx + dvy * dvy;
+            let d = bb * bb - a * c;
+            let dist = sv * (bb - d.sqrt()) / a;
+            // outside the inflated disc: a contact ahead, else none (+inf)
+            let ahead = bb.simd_gt(ZERO) & d.simd_ge(ZERO) & dist.simd_ge(ZERO);
+            let outside = ahead.bitselect(dist, inf);
+            let v = if OVERLAP {
+                // inside: blocked (0) unless moving away enough
+                let thr = a.sqrt() * quad(&l.nd, h) * cos_b;
+                let inside = bb.simd_lt(thr).bitselect(inf, ZERO);
+                c.simd_lt(ZERO).bitselect(inside, outside)
+            } else {
+                outside
+            };
+            acc = v.simd_lt(acc).bitselect(v, acc);
+        }
+    }
+    let mut free = k.horizon;
+    for v in acc.to_array() {
+        if v < free {
+            free = v;
+        }
+    }
+    free
 }
 
 /// Static free distance (m) along absolute direction `a` (rad, world frame; unit vector
 /// `(ex, ey)`), treating the neighbours as still: the distance to the first contact, at most
 /// `horizon` (m), or 0 if an overlapping neighbour lies within `barrier_angle` (rad) of `a`.
+/// navground's loop over the neighbours in slot order; the neutral slots never pass its tests
+/// (`B = 0`, so `B² − C = −1 < 0`).
 ///
 /// ```
 /// use navsim::Semantics;
-/// use navsim::core::collision_computation::{Neighbour, static_free_distance};
+/// use navsim::core::collision_computation::{Neighbour, Neighbours, static_free_distance};
 /// use navsim::core::f32math::{HALF_PI_F, PI_F};
 ///
 /// let sem = Semantics::V022;
+/// let with = |n: Neighbour| {
+///     let mut ns = Neighbours::default();
+///     ns.push(n);
+///     ns
+/// };
 /// // A neighbour 2 m ahead on x, m = 0.5 m (C = 3.75 m²): contact after 1.5 m along +x, none
 /// // along +y or -x (then the horizon, 5 m).
-/// let ahead = [Neighbour { dx: 2.0, dy: 0.0, vx: 0.0, vy: 0.0, c: 3.75 }];
-/// assert_eq!(static_free_distance(&ahead, sem, 5.0, HALF_PI_F, 0.0, 1.0, 0.0), 1.5);
-/// assert_eq!(static_free_distance(&ahead, sem, 5.0, HALF_PI_F, HALF_PI_F, 0.0, 1.0), 5.0);
-/// assert_eq!(static_free_distance(&ahead, sem, 5.0, HALF_PI_F, PI_F, -1.0, 0.0), 5.0);
+/// let ahead = Neighbour { dx: 2.0, dy: 0.0, vx: 0.0, vy: 0.0, c: 3.75 };
+/// assert_eq!(static_free_distance(&with(ahead), sem, 5.0, HALF_PI_F, 0.0, 1.0, 0.0), 1.5);
+/// assert_eq!(static_free_distance(&with(ahead), sem, 5.0, HALF_PI_F, HALF_PI_F, 0.0, 1.0), 5.0);
+/// assert_eq!(static_free_distance(&with(ahead), sem, 5.0, HALF_PI_F, PI_F, -1.0, 0.0), 5.0);
 /// // Overlapping at bearing 0: blocked within π/2 of it, free straight away from it.
-/// let touching = [Neighbour { dx: 0.25, c: -0.1875, ..ahead[0] }];
+/// let touching = with(Neighbour { dx: 0.25, c: -0.1875, ..ahead });
 /// assert_eq!(static_free_distance(&touching, sem, 5.0, HALF_PI_F, 0.5, 0.5f32.cos(), 0.5f32.sin()), 0.0);
 /// assert_eq!(static_free_distance(&touching, sem, 5.0, HALF_PI_F, PI_F, -1.0, 0.0), 5.0);
 /// ```
 #[inline]
 pub fn static_free_distance(
-    ns: &[Neighbour],
+    ns: &Neighbours,
     sem: Semantics,
     horizon: f32,
     barrier_angle: f32,
@@ -405,19 +519,21 @@ pub fn static_free_distance(
     ey: f32,
 ) -> f32 {
     let mut sd = horizon;
-    for n in ns {
-        if n.c < 0.0 {
-            let gamma = n.dy.atan2(n.dx);
+    for s in 0..ns.slots {
+        let (l, k) = (&ns.blocks[s / LANES8], s % LANES8);
+        let (dx, dy, c) = (l.dx[k], l.dy[k], l.c[k]);
+        if c < 0.0 {
+            let gamma = dy.atan2(dx);
             if sem.normalize(a - gamma).abs() < barrier_angle {
                 return 0.0;
             }
             continue;
         }
-        let b = n.dx * ex + n.dy * ey;
+        let b = dx * ex + dy * ey;
         if b < 0.0 {
             continue;
         }
-        let d = b * b - n.c;
+        let d = b * b - c;
         if d < 0.0 {
             continue;
         }
@@ -440,8 +556,8 @@ mod tests {
     use super::*;
 
     #[test]
-    fn pack_keeps_values() {
-        let mut ns = Neighbours::default();
+    fn push_keeps_values_and_pads_neutral() {
+        let mut ns = Neighbours::new(SimdPath::Sse);
         for k in 0..11 {
             ns.push(Neighbour {
                 dx: k as f32,
@@ -451,11 +567,83 @@ mod tests {
                 c: k as f32 - 3.0,
             });
         }
-        ns.pack();
-        assert_eq!(ns.lanes.len(), 3);
-        let dx = ns.lanes[2].dx.to_array();
-        assert_eq!(dx, [8.0, 9.0, 10.0, 0.0]);
-        assert_eq!(ns.lanes[2].c.to_array()[3], 1.0);
-        assert_eq!(ns.lanes[0].c.to_array()[0], -3.0);
+        assert_eq!((ns.blocks.len(), ns.len()), (2, 11));
+        assert_eq!(ns.blocks[1].dx[..4], [8.0, 9.0, 10.0, 0.0]);
+        assert_eq!(ns.blocks[1].c[3], 1.0);
+        assert_eq!(ns.blocks[0].c[0], -3.0);
+        assert!(ns.overlap);
+    }
+
+    /// The sensing of each path against navground's loop (every other agent in uid order, the
+    /// range test, then the cache entry), bit for bit: random crowds of 1–30 agents, ranges that
+    /// exclude some, with and without ε, overlaps included.
+    #[test]
+    fn sensing_paths_equal_the_reference_loop() {
+        let mut rng = crate::sim::rng::WorldRng::new(11);
+        let bits = |n: &Neighbour, nd: f32| [n.dx, n.dy, n.vx, n.vy, n.c, nd].map(f32::to_bits);
+        let mut overlaps = 0;
+        for trial in 0..3000 {
+            let agents = 1 + trial % 30;
+            let mut crowd = Crowd::default();
+            for _ in 0..agents {
+                let p = [rng.uniform_f32(-1.5, 1.5), rng.uniform_f32(-1.5, 1.5)];
+                let v = [rng.uniform_f32(-0.2, 0.2), rng.uniform_f32(-0.2, 0.2)];
+                crowd.push(p, v, rng.uniform_f32(0.05, 0.2));
+            }
+            crowd.finish();
+            let me = trial % agents;
+            let sensor = Sensor {
+                pos: [crowd.px[me], crowd.py[me]],
+                range: rng.uniform_f32(0.2, 3.0),
+                inflated_radius: crowd.r[me] + rng.uniform_f32(0.0, 0.1),
+                epsilon: if trial % 2 == 0 {
+                    0.0
+                } else {
+                    rng.uniform_f32(0.0, 0.3)
+                },
+            };
+            let mut reference = Vec::new();
+            for j in 0..agents {
+                if j == me {
+                    continue;
+                }
+                let (dx, dy) = (crowd.px[j] - sensor.pos[0], crowd.py[j] - sensor.pos[1]);
+                let d = norm2(dx, dy);
+                if d < sensor.range + crowd.r[j] {
+                    let (n, nd) = sensor.entry(dx, dy, d, crowd.r[j], [crowd.vx[j], crowd.vy[j]]);
+                    reference.push(bits(&n, nd));
+                }
+            }
+            let mut flags = Vec::new();
+            for path in [SimdPath::Sse, SimdPath::Avx] {
+                let mut ns = Neighbours::new(path);
+                ns.sense(&crowd, me, &sensor);
+                let got: Vec<_> = ns.iter().map(|(n, nd)| bits(&n, nd)).collect();
+                assert_eq!(got, reference, "trial {trial} {path:?}");
+                // every other slot is the neutral entry, bit for bit
+                let neutral = bits(
+                    &Neighbour {
+                        dx: 0.0,
+                        dy: 0.0,
+                        vx: 0.0,
+                        vy: 0.0,
+                        c: 1.0,
+                    },
+                    0.0,
+                );
+                for s in 0..ns.blocks.len() * LANES8 {
+                    if ns.valid[s / LANES8] & (1 << (s % LANES8)) == 0 {
+                        let (n, nd) = ns.slot(s);
+                        assert_eq!(bits(&n, nd), neutral, "trial {trial} slot {s}");
+                    }
+                }
+                flags.push(ns.overlap);
+            }
+            let any = reference.iter().any(|e| f32::from_bits(e[4]) < 0.0);
+            assert_eq!(flags, [any, any], "trial {trial}");
+            overlaps += usize::from(any);
+        }
+        // both kinds of neighbour set occur
+        assert!(overlaps > 300 && overlaps < 2700, "{overlaps}");
     }
 }

@@ -1,8 +1,9 @@
-//! Which vector width computes HL's dynamic free distance: 4 lanes (SSE, the baseline x86-64
-//! build, and the portable `wide` path everywhere else) or 8 lanes (AVX, chosen at run time when
-//! the CPU has it). Both paths do the same IEEE single-precision operations per neighbour in the
-//! same order (no FMA: every product is rounded before it is added), so they return the same bits;
-//! only the number of neighbours per register differs (19 neighbours: 5 SSE or 3 AVX registers).
+//! Which vector width computes HL's sensing and dynamic free distance: 4 lanes (SSE, the
+//! baseline x86-64 build, and the portable `wide` path everywhere else; the sensing is then the
+//! scalar loop) or 8 lanes (AVX, chosen at run time when the CPU has it). Both paths do the same
+//! IEEE single-precision operations per neighbour in the same order (no FMA: every product is
+//! rounded before it is added), so they return the same bits; only the number of neighbours per
+//! register differs (20 agents' slots: 5 SSE or 3 AVX registers).
 //!
 //! Why `unsafe` here: `std::arch` AVX intrinsics inside a `#[target_feature(enable = "avx")]`
 //! function, called only after `is_x86_feature_detected!("avx")`. The `wide` crate cannot give AVX
@@ -10,7 +11,7 @@
 //! callgrind instructions per 2000-step collision run and `bench_sim.sh` times are in
 //! docs/simulator.md.
 
-use crate::core::collision_computation::Neighbour;
+use crate::core::collision_computation::{Crowd, Neighbour, Sensor};
 use crate::core::f32math::norm2;
 use std::cell::Cell;
 
@@ -76,8 +77,9 @@ pub fn avx_available() -> bool {
     }
 }
 
-/// [`LANES8`] neighbours in structure-of-arrays form; unused slots never constrain (`δ = 0`,
-/// `C = 1`), as in [`crate::core::collision_computation::Lanes`].
+/// [`LANES8`] neighbour slots in structure-of-arrays form; an empty slot holds the neutral entry,
+/// which never constrains (`δ = 0`, `v = 0`, `C = 1`; see
+/// [`crate::core::collision_computation`]).
 ///
 /// ```
 /// use navsim::core::collision_computation::Neighbour;
@@ -113,8 +115,7 @@ impl Lanes8 {
         l
     }
 
-    /// No neighbour in any lane: the slots that never constrain (`δ = 0`, `C = 1`), as
-    /// [`crate::core::collision_computation::Lanes`] pads.
+    /// No neighbour in any slot: the neutral entries.
     pub const EMPTY: Lanes8 = Lanes8 {
         dx: [0.0; LANES8],
         dy: [0.0; LANES8],
@@ -124,8 +125,7 @@ impl Lanes8 {
         nd: [0.0; LANES8],
     };
 
-    /// Writes `n` into lane `k` (< [`LANES8`]) in place (the per-step packing: no temporary
-    /// arrays to copy; callgrind in docs/simulator.md).
+    /// Writes `n` into slot `k` (< [`LANES8`]) in place.
     #[inline]
     pub fn set(&mut self, k: usize, n: &Neighbour) {
         self.set_with_norm(k, n, norm2(n.dx, n.dy));
@@ -143,47 +143,55 @@ impl Lanes8 {
     }
 }
 
+/// One direction's inputs to the dynamic free distance (units as
+/// [`crate::core::collision_computation::free_distance`]).
+#[derive(Debug, Clone, Copy)]
+pub struct Kernel {
+    /// Target speed (m/s).
+    pub speed: f32,
+    /// Horizon (m): the result when nothing constrains.
+    pub horizon: f32,
+    /// Cosine of the barrier angle.
+    pub cos_barrier: f32,
+    /// Direction, unit vector x.
+    pub ex: f32,
+    /// Direction, unit vector y.
+    pub ey: f32,
+}
+
 /// The dynamic free distance on the AVX path (see
-/// [`crate::core::collision_computation::dynamic_free_distance`] for the meaning and units); the
-/// caller checked [`avx_available`]. Same operations as the 4-lane path, lane by lane.
+/// [`crate::core::collision_computation::free_distance`] for the meaning and units); the caller
+/// checked [`avx_available`]. Same operations as the 4-lane path, slot by slot; `OVERLAP` false
+/// (no slot has `C < 0`) skips the blocking test, which then selects nothing.
 ///
 /// # Safety
 /// The CPU must support AVX.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx")]
-pub unsafe fn dynamic_free_distance_avx(
-    ns: &[Lanes8],
-    speed: f32,
-    horizon: f32,
-    cos_barrier: f32,
-    ex: f32,
-    ey: f32,
-) -> f32 {
+pub unsafe fn dynamic_free_distance_avx<const OVERLAP: bool>(ns: &[Lanes8], k: &Kernel) -> f32 {
     use std::arch::x86_64::*;
-    let s = speed;
-    let (vx, vy) = (s * ex, s * ey);
+    let s = k.speed;
+    let (vx, vy) = (s * k.ex, s * k.ey);
     let (vx, vy, sv) = (_mm256_set1_ps(vx), _mm256_set1_ps(vy), _mm256_set1_ps(s));
-    let cos_b = _mm256_set1_ps(cos_barrier);
+    let cos_b = _mm256_set1_ps(k.cos_barrier);
     let inf = _mm256_set1_ps(f32::INFINITY);
     let zero = _mm256_setzero_ps();
     let mut acc = inf;
     for l in ns {
         // SAFETY: each array holds 8 f32 (unaligned loads).
-        let (ldx, ldy, lvx, lvy, lc, lnd) = unsafe {
+        let (ldx, ldy, lvx, lvy, lc) = unsafe {
             (
                 _mm256_loadu_ps(l.dx.as_ptr()),
                 _mm256_loadu_ps(l.dy.as_ptr()),
                 _mm256_loadu_ps(l.vx.as_ptr()),
                 _mm256_loadu_ps(l.vy.as_ptr()),
                 _mm256_loadu_ps(l.c.as_ptr()),
-                _mm256_loadu_ps(l.nd.as_ptr()),
             )
         };
         let dvx = _mm256_sub_ps(vx, lvx);
         let dvy = _mm256_sub_ps(vy, lvy);
         let b = _mm256_add_ps(_mm256_mul_ps(ldx, dvx), _mm256_mul_ps(ldy, dvy));
         let a = _mm256_add_ps(_mm256_mul_ps(dvx, dvx), _mm256_mul_ps(dvy, dvy));
-        let thr = _mm256_mul_ps(_mm256_mul_ps(_mm256_sqrt_ps(a), lnd), cos_b);
         let d = _mm256_sub_ps(_mm256_mul_ps(b, b), _mm256_mul_ps(a, lc));
         let dist = _mm256_div_ps(_mm256_mul_ps(sv, _mm256_sub_ps(b, _mm256_sqrt_ps(d))), a);
         let ahead = _mm256_and_ps(
@@ -194,18 +202,103 @@ pub unsafe fn dynamic_free_distance_avx(
             _mm256_cmp_ps::<_CMP_GE_OQ>(dist, zero),
         );
         let outside = _mm256_blendv_ps(inf, dist, ahead);
-        let inside = _mm256_blendv_ps(zero, inf, _mm256_cmp_ps::<_CMP_LT_OQ>(b, thr));
-        let v = _mm256_blendv_ps(outside, inside, _mm256_cmp_ps::<_CMP_LT_OQ>(lc, zero));
+        let v = if OVERLAP {
+            // SAFETY: 8 f32.
+            let lnd = unsafe { _mm256_loadu_ps(l.nd.as_ptr()) };
+            let thr = _mm256_mul_ps(_mm256_mul_ps(_mm256_sqrt_ps(a), lnd), cos_b);
+            let inside = _mm256_blendv_ps(zero, inf, _mm256_cmp_ps::<_CMP_LT_OQ>(b, thr));
+            _mm256_blendv_ps(outside, inside, _mm256_cmp_ps::<_CMP_LT_OQ>(lc, zero))
+        } else {
+            outside
+        };
         acc = _mm256_blendv_ps(acc, v, _mm256_cmp_ps::<_CMP_LT_OQ>(v, acc));
     }
     let mut out = [0.0f32; LANES8];
     // SAFETY: `out` holds 8 f32.
     unsafe { _mm256_storeu_ps(out.as_mut_ptr(), acc) };
-    let mut free = horizon;
+    let mut free = k.horizon;
     for v in out {
         if v < free {
             free = v;
         }
     }
     free
+}
+
+/// [`crate::core::collision_computation::Neighbours::sense`] on the AVX path, 8 agents at a
+/// time: fills `blocks` (one per 8 agents of `crowd`) and their `valid` bits, returns whether a
+/// neighbour overlaps. Per slot the operations of [`Sensor::entry`] and the range test, in the
+/// same order; slots that hold nobody get the neutral entry (every field masked to `+0`, `C = 1`).
+///
+/// # Safety
+/// The CPU must support AVX.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx")]
+pub unsafe fn sense_avx(
+    crowd: &Crowd,
+    me: usize,
+    sensor: &Sensor,
+    blocks: &mut [Lanes8],
+    valid: &mut [u8],
+) -> bool {
+    use std::arch::x86_64::*;
+    let (p0, p1) = (_mm256_set1_ps(sensor.pos[0]), _mm256_set1_ps(sensor.pos[1]));
+    let range = _mm256_set1_ps(sensor.range);
+    let m0 = _mm256_set1_ps(sensor.inflated_radius);
+    let eps = _mm256_set1_ps(sensor.epsilon);
+    let one = _mm256_set1_ps(1.0);
+    let lane = _mm256_setr_ps(0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0);
+    // agent indices are exact in f32 up to 2^24
+    let me_f = _mm256_set1_ps(me as f32);
+    let mut overlap = false;
+    for (b, (out, bits)) in blocks.iter_mut().zip(valid.iter_mut()).enumerate() {
+        let o = b * LANES8;
+        // SAFETY: the crowd is padded to a multiple of 8 (`Crowd::finish`) and `blocks` has
+        // one entry per 8 of its slots.
+        let (px, py, vx, vy, r) = unsafe {
+            (
+                _mm256_loadu_ps(crowd.px.as_ptr().add(o)),
+                _mm256_loadu_ps(crowd.py.as_ptr().add(o)),
+                _mm256_loadu_ps(crowd.vx.as_ptr().add(o)),
+                _mm256_loadu_ps(crowd.vy.as_ptr().add(o)),
+                _mm256_loadu_ps(crowd.r.as_ptr().add(o)),
+            )
+        };
+        let mut dx = _mm256_sub_ps(px, p0);
+        let mut dy = _mm256_sub_ps(py, p1);
+        let d = _mm256_sqrt_ps(_mm256_add_ps(_mm256_mul_ps(dx, dx), _mm256_mul_ps(dy, dy)));
+        let idx = _mm256_add_ps(lane, _mm256_set1_ps(o as f32));
+        let ok = _mm256_and_ps(
+            _mm256_cmp_ps::<_CMP_LT_OQ>(d, _mm256_add_ps(range, r)),
+            _mm256_cmp_ps::<_CMP_NEQ_OQ>(idx, me_f),
+        );
+        let m = _mm256_add_ps(m0, r);
+        let mut nd = d;
+        if sensor.epsilon > 0.0 {
+            let push = _mm256_cmp_ps::<_CMP_LT_OQ>(_mm256_sub_ps(d, m), eps);
+            let k = _mm256_div_ps(_mm256_add_ps(m, eps), d);
+            let (kx, ky) = (_mm256_mul_ps(dx, k), _mm256_mul_ps(dy, k));
+            let knd = _mm256_sqrt_ps(_mm256_add_ps(_mm256_mul_ps(kx, kx), _mm256_mul_ps(ky, ky)));
+            dx = _mm256_blendv_ps(dx, kx, push);
+            dy = _mm256_blendv_ps(dy, ky, push);
+            nd = _mm256_blendv_ps(d, knd, push);
+        }
+        let c = _mm256_sub_ps(
+            _mm256_add_ps(_mm256_mul_ps(dx, dx), _mm256_mul_ps(dy, dy)),
+            _mm256_mul_ps(m, m),
+        );
+        let c = _mm256_blendv_ps(one, c, ok);
+        // SAFETY: each array holds 8 f32.
+        unsafe {
+            _mm256_storeu_ps(out.dx.as_mut_ptr(), _mm256_and_ps(dx, ok));
+            _mm256_storeu_ps(out.dy.as_mut_ptr(), _mm256_and_ps(dy, ok));
+            _mm256_storeu_ps(out.vx.as_mut_ptr(), _mm256_and_ps(vx, ok));
+            _mm256_storeu_ps(out.vy.as_mut_ptr(), _mm256_and_ps(vy, ok));
+            _mm256_storeu_ps(out.c.as_mut_ptr(), c);
+            _mm256_storeu_ps(out.nd.as_mut_ptr(), _mm256_and_ps(nd, ok));
+        }
+        *bits = _mm256_movemask_ps(ok) as u8;
+        overlap |= _mm256_movemask_ps(_mm256_cmp_ps::<_CMP_LT_OQ>(c, _mm256_setzero_ps())) != 0;
+    }
+    overlap
 }

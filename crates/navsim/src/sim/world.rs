@@ -2,7 +2,7 @@
 //! agent, then actuation), collision resolution and early termination. Where navground 0.2.2 and
 //! 0.7.0 differ, [`Semantics`] decides.
 
-use crate::core::collision_computation::Neighbours;
+use crate::core::collision_computation::{Crowd, Neighbours};
 use crate::core::f32math::{norm2, rotate};
 use crate::semantics::Semantics;
 use crate::sim::agents::{Action, AgentParams, AgentState};
@@ -39,6 +39,7 @@ pub struct World {
 #[derive(Debug, Clone, Default)]
 struct Scratch {
     neighbours: Neighbours,
+    crowd: Crowd,
     twists: Vec<[f32; 3]>,
     cmds: Vec<([f32; 3], bool)>,
     order: Vec<usize>,
@@ -121,26 +122,13 @@ impl World {
         }
     }
 
-    /// Bounded state estimation of agent `i`: fills the neighbour cache.
+    /// Bounded state estimation of agent `i` over the crowd of this step: fills the neighbour
+    /// cache (agent `j` in slot `j`).
     fn sense(&mut self, i: usize) {
-        let p = self.agents[i].pos;
-        let r = self.params[i].radius;
-        let range = self.params[i].range;
-        let hl = &self.params[i].hl;
-        let ns = &mut self.scratch.neighbours;
-        ns.begin(crate::core::simd::active());
-        for (j, (b, pb)) in self.agents.iter().zip(&self.params).enumerate() {
-            if j == i {
-                continue;
-            }
-            let rj = pb.radius;
-            let d = norm2(b.pos[0] - p[0], b.pos[1] - p[1]);
-            if d < range + rj {
-                let (n, nd) = hl.sensed_neighbour(p, r, b.pos, rj, b.vel, d);
-                ns.push_sensed(n, nd);
-            }
-        }
-        ns.finish();
+        let (a, p) = (&self.agents[i], &self.params[i]);
+        let sensor = p.hl.sensor(a.pos, p.radius, p.range);
+        let sc = &mut self.scratch;
+        sc.neighbours.sense(&sc.crowd, i, &sensor);
     }
 
     /// One `World::update(dt)`: control of every agent on the state at the start of the step,
@@ -209,8 +197,17 @@ impl World {
         cmds.clear();
         twists.extend(self.agents.iter().map(|a| [a.vel[0], a.vel[1], a.w]));
         cmds.extend(self.agents.iter().map(|a| (a.cmd, a.cmd_abs)));
+        let crowd = &mut self.scratch.crowd;
+        crowd.clear();
+        for (a, p) in self.agents.iter().zip(&self.params) {
+            crowd.push(a.pos, a.vel, p.radius);
+        }
+        crowd.finish();
+        self.scratch
+            .neighbours
+            .set_path(crate::core::simd::active());
         // Sensing reads only positions and velocities, which change in the actuation loop below,
-        // so control of agent i can follow its own sensing directly.
+        // so the crowd is taken once and control of agent i can follow its own sensing directly.
         for i in 0..n {
             self.agents[i].deadline -= dt;
             if self.agents[i].deadline > 0.0 {

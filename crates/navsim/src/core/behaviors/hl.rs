@@ -2,7 +2,7 @@
 //! distances, static free distance speed limit, in navground's f32 operation order.
 
 use crate::core::collision_computation::{
-    Neighbour, Neighbours, free_distance, static_free_distance,
+    Neighbour, Neighbours, Sensor, free_distance, static_free_distance,
 };
 use crate::core::f32math::{cpp_clamp, cpp_min, norm2, rotate};
 use crate::core::kinematics::TwoWheels;
@@ -184,71 +184,30 @@ impl Hl {
     /// ```
     #[inline]
     pub fn neighbour(&self, p: [f32; 2], r: f32, pj: [f32; 2], rj: f32, vj: [f32; 2]) -> Neighbour {
-        let d = norm2(pj[0] - p[0], pj[1] - p[1]);
-        self.sensed_neighbour(p, r, pj, rj, vj, d).0
+        let (dx, dy) = (pj[0] - p[0], pj[1] - p[1]);
+        self.sensor(p, r, f32::INFINITY)
+            .entry(dx, dy, norm2(dx, dy), rj, vj)
+            .0
     }
 
-    /// [`Hl::neighbour`] from the distance `d = norm2(pj - p)` (m) the sensing has already
-    /// computed, with the entry's `|δ|` (m): `d` itself unless ε pushed the neighbour out.
+    /// What the Bounded state estimation of an agent at `p` (m, world frame) with radius `r` (m)
+    /// and range `range` (m) needs for this behaviour's neighbour cache.
     ///
     /// ```
     /// use navsim::core::behaviors::Hl;
-    /// use navsim::core::f32math::norm2;
     /// use std::f32::consts::{FRAC_PI_2, PI};
     /// let hl = Hl::new(0.5, 4.0, 5.0, 0.125, 0.0, 0.5, PI, 101.0, FRAC_PI_2, 0.25, 0.5);
-    /// // Far: δ and |δ| as sensed; touching: pushed out to m + ε = 0.75 m.
-    /// let (n, nd) = hl.sensed_neighbour([0.0, 0.0], 0.25, [3.0, 4.0], 0.125, [0.0, 0.0], 5.0);
-    /// assert_eq!((n.dx, n.dy, nd), (3.0, 4.0, 5.0));
-    /// let (n, nd) = hl.sensed_neighbour([0.0, 0.0], 0.25, [0.5, 0.0], 0.125, [0.0, 0.0], 0.5);
-    /// assert_eq!((n.dx, nd), (0.75, norm2(0.75, 0.0)));
+    /// let s = hl.sensor([1.0, 2.0], 0.25, 5.0);
+    /// assert_eq!((s.inflated_radius, s.epsilon, s.range), (0.375, 0.25, 5.0));
     /// ```
     #[inline]
-    pub fn sensed_neighbour(
-        &self,
-        p: [f32; 2],
-        r: f32,
-        pj: [f32; 2],
-        rj: f32,
-        vj: [f32; 2],
-        d: f32,
-    ) -> (Neighbour, f32) {
-        let mut dx = pj[0] - p[0];
-        let mut dy = pj[1] - p[1];
-        let mut nd = d;
-        let m = r + self.safety_margin + rj;
-        if self.epsilon > 0.0 && d - m < self.epsilon {
-            let k = (m + self.epsilon) / d;
-            dx *= k;
-            dy *= k;
-            nd = norm2(dx, dy);
+    pub fn sensor(&self, p: [f32; 2], r: f32, range: f32) -> Sensor {
+        Sensor {
+            pos: p,
+            range,
+            inflated_radius: r + self.safety_margin,
+            epsilon: self.epsilon,
         }
-        let n = Neighbour {
-            dx,
-            dy,
-            vx: vj[0],
-            vy: vj[1],
-            c: dx * dx + dy * dy - m * m,
-        };
-        (n, nd)
-    }
-
-    /// [`dynamic_free_distance`] with this agent's target speed, horizon and barrier angle.
-    #[inline]
-    #[cfg(test)]
-    fn dynamic_free_distance(
-        &self,
-        ex: f32,
-        ey: f32,
-        ns: &[crate::core::collision_computation::Lanes],
-    ) -> f32 {
-        crate::core::collision_computation::dynamic_free_distance(
-            ns,
-            self.speed,
-            self.horizon,
-            self.cos_barrier,
-            ex,
-            ey,
-        )
     }
 
     /// [`free_distance`] with this agent's target speed, horizon and barrier angle.
@@ -282,7 +241,6 @@ impl Hl {
     /// // and -9 da (a tie by symmetry) the earlier, +9 da, is kept: the agent veers left.
     /// let mut ns = Neighbours::default();
     /// ns.push(hl.neighbour([0.0, 0.0], 0.25, [1.0, 0.0], 0.25, [0.0, 0.0]));
-    /// ns.pack();
     /// let v = hl.desired_velocity(sem, [0.0, 0.0], 0.0, [2.0, 0.0], &ns);
     /// assert!((v[1].atan2(v[0]) - 9.0 * 2.0 * PI / 101.0).abs() < 1e-5);
     /// assert!((v[0].hypot(v[1]) - 0.5).abs() < 1e-6);
@@ -344,7 +302,7 @@ impl Hl {
         let Some((a, ex, ey)) = best else {
             return [0.0, 0.0];
         };
-        let sd = static_free_distance(&ns.list, sem, self.horizon, self.barrier_angle, a, ex, ey);
+        let sd = static_free_distance(ns, sem, self.horizon, self.barrier_angle, a, ex, ey);
         let v = cpp_min(self.speed, sd / self.eta);
         [v * ex, v * ey]
     }
@@ -500,29 +458,26 @@ mod tests {
         );
         let mut rng = crate::sim::rng::WorldRng::new(7);
         for trial in 0..2000 {
-            let mut ns = Neighbours::default();
             let count = 1 + trial % 19;
-            for _ in 0..count {
-                let pj = [rng.uniform_f32(-2.0, 2.0), rng.uniform_f32(-2.0, 2.0)];
-                let vj = [rng.uniform_f32(-0.15, 0.15), rng.uniform_f32(-0.15, 0.15)];
-                ns.push(hl.neighbour([0.0, 0.0], 0.08, pj, 0.08, vj));
-            }
-            ns.pack();
+            let list: Vec<Neighbour> = (0..count)
+                .map(|_| {
+                    let pj = [rng.uniform_f32(-2.0, 2.0), rng.uniform_f32(-2.0, 2.0)];
+                    let vj = [rng.uniform_f32(-0.15, 0.15), rng.uniform_f32(-0.15, 0.15)];
+                    hl.neighbour([0.0, 0.0], 0.08, pj, 0.08, vj)
+                })
+                .collect();
             let a = rng.uniform_f32(-3.0, 3.0);
             let (ex, ey) = (a.cos(), a.sin());
-            let v = hl.dynamic_free_distance(ex, ey, &ns.lanes);
-            let r = scalar_dynamic(&hl, ex, ey, &ns.list);
-            assert_eq!(
-                v.to_bits(),
-                r.to_bits(),
-                "trial {trial}: lanes {v} scalar {r}"
-            );
+            let r = scalar_dynamic(&hl, ex, ey, &list);
             // Each vector width the CPU has gives the scalar loop's bits.
             for path in [
                 crate::core::simd::SimdPath::Sse,
                 crate::core::simd::SimdPath::Avx,
             ] {
-                ns.pack_for(path);
+                let mut ns = Neighbours::new(path);
+                for n in &list {
+                    ns.push(*n);
+                }
                 let w = hl.free_distance(ex, ey, &ns);
                 assert_eq!(
                     w.to_bits(),
