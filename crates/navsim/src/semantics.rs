@@ -257,8 +257,17 @@ pub fn fmod_two_pi(a: f32) -> f32 {
     } else if a < -TWO_PI_F && a > -FOUR_PI_F {
         a + TWO_PI_F
     } else {
-        a % TWO_PI_F
+        fmod_call(a)
     }
+}
+
+/// `a % TWO_PI_F` out of line: LLVM treats `%` on floats as free of side effects and may compute
+/// it before the branch above, calling the software `fmodf` for every angle (measured: 141k
+/// calls per collision run once the surrounding code changed, against 1,132 that need it).
+#[cold]
+#[inline(never)]
+fn fmod_call(a: f32) -> f32 {
+    a % TWO_PI_F
 }
 
 /// Controller tolerances for the "still" test.

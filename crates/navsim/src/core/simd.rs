@@ -213,16 +213,70 @@ pub unsafe fn dynamic_free_distance_avx<const OVERLAP: bool>(ns: &[Lanes8], k: &
         };
         acc = _mm256_blendv_ps(acc, v, _mm256_cmp_ps::<_CMP_LT_OQ>(v, acc));
     }
-    let mut out = [0.0f32; LANES8];
-    // SAFETY: `out` holds 8 f32.
-    unsafe { _mm256_storeu_ps(out.as_mut_ptr(), acc) };
-    let mut free = k.horizon;
-    for v in out {
-        if v < free {
-            free = v;
-        }
+    // SAFETY: AVX is enabled in this function.
+    unsafe { min_with(acc, k.horizon) }
+}
+
+/// The smallest of `horizon` and the 8 lanes of `acc` (none NaN), by halving: `x < y ? x : y`
+/// at each level. Equal values have equal bits, except `+0` and `−0`, where which one is kept
+/// may differ from a scan in lane order (callers: see
+/// [`crate::core::collision_computation::free_distance`]).
+///
+/// # Safety
+/// The CPU must support AVX.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx")]
+#[inline]
+unsafe fn min_with(acc: std::arch::x86_64::__m256, horizon: f32) -> f32 {
+    use std::arch::x86_64::*;
+    let m4 = _mm_min_ps(_mm256_castps256_ps128(acc), _mm256_extractf128_ps::<1>(acc));
+    let m2 = _mm_min_ps(m4, _mm_movehl_ps(m4, m4));
+    let m1 = _mm_min_ss(m2, _mm_shuffle_ps::<0b01>(m2, m2));
+    let v = _mm_cvtss_f32(m1);
+    if v < horizon { v } else { horizon }
+}
+
+/// The static free distance's vector part on the AVX path, for a neighbour set with no
+/// overlapping neighbour (`C ≥ 0` or NaN in every slot): the smallest `ds = B − √(B² − C)`,
+/// `B = δ·e`, over the slots that pass navground's tests (`B < 0`, `B² − C < 0` and `ds < 0`
+/// each skip), and `horizon`. Equal to navground's loop whenever the result is not 0 (a
+/// minimum of non-zero values has one bit pattern); the caller runs the loop when it is.
+///
+/// # Safety
+/// The CPU must support AVX.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx")]
+pub unsafe fn static_free_distance_avx(ns: &[Lanes8], horizon: f32, ex: f32, ey: f32) -> f32 {
+    use std::arch::x86_64::*;
+    let (vex, vey) = (_mm256_set1_ps(ex), _mm256_set1_ps(ey));
+    let zero = _mm256_setzero_ps();
+    let mut acc = _mm256_set1_ps(f32::INFINITY);
+    for l in ns {
+        // SAFETY: each array holds 8 f32.
+        let (dx, dy, c) = unsafe {
+            (
+                _mm256_loadu_ps(l.dx.as_ptr()),
+                _mm256_loadu_ps(l.dy.as_ptr()),
+                _mm256_loadu_ps(l.c.as_ptr()),
+            )
+        };
+        let b = _mm256_add_ps(_mm256_mul_ps(dx, vex), _mm256_mul_ps(dy, vey));
+        let d = _mm256_sub_ps(_mm256_mul_ps(b, b), c);
+        let ds = _mm256_sub_ps(b, _mm256_sqrt_ps(d));
+        let pass = _mm256_and_ps(
+            _mm256_and_ps(
+                _mm256_cmp_ps::<_CMP_NLT_UQ>(b, zero),
+                _mm256_cmp_ps::<_CMP_NLT_UQ>(d, zero),
+            ),
+            _mm256_and_ps(
+                _mm256_cmp_ps::<_CMP_NLT_UQ>(ds, zero),
+                _mm256_cmp_ps::<_CMP_LT_OQ>(ds, acc),
+            ),
+        );
+        acc = _mm256_blendv_ps(acc, ds, pass);
     }
-    free
+    // SAFETY: AVX is enabled in this function.
+    unsafe { min_with(acc, horizon) }
 }
 
 /// [`crate::core::collision_computation::Neighbours::sense`] on the AVX path, 8 agents at a
