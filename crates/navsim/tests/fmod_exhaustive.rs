@@ -6,13 +6,19 @@
 use navsim::core::f32math::TWO_PI_F;
 use navsim::semantics::fmod_two_pi;
 
+/// The run-time library's `fmod(a, 2π)`: `black_box` keeps the compiler from folding `%` at
+/// build time, which gives a NaN of the other sign than the library for `inf % 2π`.
+fn library_fmod(a: f32) -> f32 {
+    std::hint::black_box(a) % TWO_PI_F
+}
+
 #[test]
 fn fmod_two_pi_equals_fmod_on_its_whole_domain() {
     let (lo, hi) = (TWO_PI_F.to_bits(), (2.0 * TWO_PI_F).to_bits());
     let mut checked = 0u64;
     for bits in lo..=hi {
         for a in [f32::from_bits(bits), -f32::from_bits(bits)] {
-            let (got, want) = (fmod_two_pi(a), a % TWO_PI_F);
+            let (got, want) = (fmod_two_pi(a), library_fmod(a));
             assert_eq!(
                 got.to_bits(),
                 want.to_bits(),
@@ -34,6 +40,6 @@ fn fmod_two_pi_equals_fmod_on_its_whole_domain() {
         f32::INFINITY,
         f32::NAN,
     ] {
-        assert_eq!(fmod_two_pi(a).to_bits(), (a % TWO_PI_F).to_bits(), "{a}");
+        assert_eq!(fmod_two_pi(a).to_bits(), library_fmod(a).to_bits(), "{a}");
     }
 }
