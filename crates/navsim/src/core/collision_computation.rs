@@ -128,40 +128,37 @@ pub struct Crowd {
 impl Crowd {
     /// Empties the crowd.
     pub fn clear(&mut self) {
-        for v in [
-            &mut self.px,
-            &mut self.py,
-            &mut self.vx,
-            &mut self.vy,
-            &mut self.r,
-        ] {
-            v.clear();
-        }
         self.len = 0;
+        self.pad_to(0);
     }
 
     /// Appends an agent (call [`Crowd::finish`] after the last).
     pub fn push(&mut self, pos: [f32; 2], vel: [f32; 2], radius: f32) {
-        self.px.truncate(self.len);
-        self.py.truncate(self.len);
-        self.vx.truncate(self.len);
-        self.vy.truncate(self.len);
-        self.r.truncate(self.len);
-        self.px.push(pos[0]);
-        self.py.push(pos[1]);
-        self.vx.push(vel[0]);
-        self.vy.push(vel[1]);
-        self.r.push(radius);
+        let k = self.len;
+        if self.px.len() <= k {
+            self.pad_to(k + 1);
+        }
+        self.px[k] = pos[0];
+        self.py[k] = pos[1];
+        self.vx[k] = vel[0];
+        self.vy[k] = vel[1];
+        self.r[k] = radius;
         self.len += 1;
     }
 
     /// Pads to a multiple of [`LANES8`] agents.
     pub fn finish(&mut self) {
-        let padded = self.len.div_ceil(LANES8) * LANES8;
-        self.px.resize(padded, 0.0);
-        self.py.resize(padded, 0.0);
-        self.vx.resize(padded, 0.0);
-        self.vy.resize(padded, 0.0);
+        self.pad_to(self.len);
+    }
+
+    /// Length `len` rounded up to [`LANES8`], the slots from [`Crowd::len`] on padding.
+    fn pad_to(&mut self, len: usize) {
+        let padded = len.div_ceil(LANES8) * LANES8;
+        for v in [&mut self.px, &mut self.py, &mut self.vx, &mut self.vy] {
+            v.truncate(self.len);
+            v.resize(padded, 0.0);
+        }
+        self.r.truncate(self.len);
         self.r.resize(padded, f32::NEG_INFINITY);
     }
 
@@ -304,18 +301,29 @@ impl Neighbours {
     /// ```
     pub fn sense(&mut self, crowd: &Crowd, me: usize, sensor: &Sensor) {
         let nb = crowd.px.len() / LANES8;
+        self.slots = crowd.len();
+        #[cfg(target_arch = "x86_64")]
+        if self.path == SimdPath::Avx {
+            // Every field of every block is written: no reset (callgrind: the reset's copies
+            // cost 3.5 M instructions per collision run).
+            self.blocks.resize(nb, Lanes8::EMPTY);
+            self.valid.resize(nb, 0);
+            // SAFETY: `path` is Avx only when the CPU has AVX (`set_path`).
+            self.overlap = unsafe {
+                simd::sense_avx(
+                    crowd,
+                    me,
+                    sensor,
+                    &mut self.blocks[..nb],
+                    &mut self.valid[..nb],
+                )
+            };
+            return;
+        }
         self.blocks.clear();
         self.blocks.resize(nb, Lanes8::EMPTY);
         self.valid.clear();
         self.valid.resize(nb, 0);
-        self.slots = crowd.len();
-        #[cfg(target_arch = "x86_64")]
-        if self.path == SimdPath::Avx {
-            // SAFETY: `path` is Avx only when the CPU has AVX (`set_path`).
-            self.overlap =
-                unsafe { simd::sense_avx(crowd, me, sensor, &mut self.blocks, &mut self.valid) };
-            return;
-        }
         self.overlap = false;
         for j in 0..crowd.len() {
             if j == me {
