@@ -465,8 +465,9 @@ fn dynamic_free_distance_x4<const OVERLAP: bool>(
             let a = dvx * dvx + dvy * dvy;
             let d = bb * bb - a * c;
             let dist = sv * (bb - d.sqrt()) / a;
-            // outside the inflated disc: a contact ahead, else none (+inf)
-            let ahead = bb.simd_gt(ZERO) & d.simd_ge(ZERO) & dist.simd_ge(ZERO);
+            // outside the inflated disc: a contact ahead, else none (+inf); `d >= 0` is implied
+            // by `dist >= 0` (√d and `dist` are NaN otherwise)
+            let ahead = bb.simd_gt(ZERO) & dist.simd_ge(ZERO);
             let outside = ahead.bitselect(dist, inf);
             let v = if OVERLAP {
                 // inside: blocked (0) unless moving away enough

@@ -168,6 +168,7 @@ pub struct Kernel {
 /// The CPU must support AVX.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx")]
+#[inline]
 pub unsafe fn dynamic_free_distance_avx<const OVERLAP: bool>(ns: &[Lanes8], k: &Kernel) -> f32 {
     use std::arch::x86_64::*;
     let s = k.speed;
@@ -194,11 +195,10 @@ pub unsafe fn dynamic_free_distance_avx<const OVERLAP: bool>(ns: &[Lanes8], k: &
         let a = _mm256_add_ps(_mm256_mul_ps(dvx, dvx), _mm256_mul_ps(dvy, dvy));
         let d = _mm256_sub_ps(_mm256_mul_ps(b, b), _mm256_mul_ps(a, lc));
         let dist = _mm256_div_ps(_mm256_mul_ps(sv, _mm256_sub_ps(b, _mm256_sqrt_ps(d))), a);
+        // navground's `d >= 0` is implied: for d < 0 or NaN, √d and so `dist` are NaN, which
+        // fails `dist >= 0`
         let ahead = _mm256_and_ps(
-            _mm256_and_ps(
-                _mm256_cmp_ps::<_CMP_GT_OQ>(b, zero),
-                _mm256_cmp_ps::<_CMP_GE_OQ>(d, zero),
-            ),
+            _mm256_cmp_ps::<_CMP_GT_OQ>(b, zero),
             _mm256_cmp_ps::<_CMP_GE_OQ>(dist, zero),
         );
         let outside = _mm256_blendv_ps(inf, dist, ahead);
@@ -211,7 +211,8 @@ pub unsafe fn dynamic_free_distance_avx<const OVERLAP: bool>(ns: &[Lanes8], k: &
         } else {
             outside
         };
-        acc = _mm256_blendv_ps(acc, v, _mm256_cmp_ps::<_CMP_LT_OQ>(v, acc));
+        // `v < acc ? v : acc`, NaN and ±0 included
+        acc = _mm256_min_ps(v, acc);
     }
     // SAFETY: AVX is enabled in this function.
     unsafe { min_with(acc, k.horizon) }
@@ -246,6 +247,7 @@ unsafe fn min_with(acc: std::arch::x86_64::__m256, horizon: f32) -> f32 {
 /// The CPU must support AVX.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx")]
+#[inline]
 pub unsafe fn static_free_distance_avx(ns: &[Lanes8], horizon: f32, ex: f32, ey: f32) -> f32 {
     use std::arch::x86_64::*;
     let (vex, vey) = (_mm256_set1_ps(ex), _mm256_set1_ps(ey));

@@ -257,6 +257,43 @@ impl Hl {
         target: [f32; 2],
         ns: &Neighbours,
     ) -> [f32; 2] {
+        #[cfg(target_arch = "x86_64")]
+        if ns.path() == crate::core::simd::SimdPath::Avx {
+            // SAFETY: a neighbour set is on the AVX path only on a CPU with AVX
+            // (`Neighbours::set_path`).
+            return unsafe { self.desired_velocity_avx(sem, p, theta, target, ns) };
+        }
+        self.search(sem, p, theta, target, ns)
+    }
+
+    /// [`Hl::desired_velocity`] compiled for AVX, so that the AVX free-distance kernels inline
+    /// into the search (callgrind: docs/simulator.md).
+    ///
+    /// # Safety
+    /// The CPU must support AVX.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx")]
+    unsafe fn desired_velocity_avx(
+        &self,
+        sem: Semantics,
+        p: [f32; 2],
+        theta: f32,
+        target: [f32; 2],
+        ns: &Neighbours,
+    ) -> [f32; 2] {
+        self.search(sem, p, theta, target, ns)
+    }
+
+    /// The body of [`Hl::desired_velocity`].
+    #[inline(always)]
+    fn search(
+        &self,
+        sem: Semantics,
+        p: [f32; 2],
+        theta: f32,
+        target: [f32; 2],
+        ns: &Neighbours,
+    ) -> [f32; 2] {
         let h = self.horizon;
         let start = (target[1] - p[1]).atan2(target[0] - p[0]);
         let rel = start - theta;
