@@ -25,6 +25,28 @@ pub(crate) fn prim_lengths_and_diameter(
     scratch: PrimScratch<'_>,
     lengths: &mut [f64],
 ) -> f64 {
+    #[cfg(target_arch = "x86_64")]
+    if std::is_x86_feature_detected!("avx") {
+        // SAFETY: the CPU has AVX (checked just above).
+        return unsafe { prim_avx(points, scratch, lengths) };
+    }
+    prim(points, scratch, lengths)
+}
+
+/// [`prim`] compiled for AVX: the distance loop runs 4 points at a time instead of SSE2's 2, with
+/// the same operations per point (no FMA), so the same bits (callgrind: docs/simulator.md).
+///
+/// # Safety
+/// The CPU must support AVX.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx")]
+unsafe fn prim_avx(points: &[[f64; 2]], scratch: PrimScratch<'_>, lengths: &mut [f64]) -> f64 {
+    prim(points, scratch, lengths)
+}
+
+/// The body of [`prim_lengths_and_diameter`].
+#[inline(always)]
+fn prim(points: &[[f64; 2]], scratch: PrimScratch<'_>, lengths: &mut [f64]) -> f64 {
     let n = points.len();
     if n < 2 {
         return 0.0;
@@ -70,4 +92,66 @@ pub(crate) fn prim_lengths_and_diameter(
         far[arg] = far[m];
     }
     max_d2.sqrt()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn run(points: &[[f64; 2]], avx: bool) -> (Vec<u64>, u64) {
+        let n = points.len();
+        let (mut xs, mut ys, mut best, mut far) =
+            (vec![0.0; n], vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+        let mut lengths = vec![0.0; n];
+        let scratch = PrimScratch {
+            xs: &mut xs,
+            ys: &mut ys,
+            best: &mut best,
+            far: &mut far,
+        };
+        #[cfg(target_arch = "x86_64")]
+        let d = if avx {
+            // SAFETY: only called when the CPU has AVX.
+            unsafe { prim_avx(points, scratch, &mut lengths) }
+        } else {
+            prim(points, scratch, &mut lengths)
+        };
+        #[cfg(not(target_arch = "x86_64"))]
+        let d = prim(points, scratch, &mut lengths);
+        let l = lengths[..n.saturating_sub(1)]
+            .iter()
+            .map(|v| v.to_bits())
+            .collect();
+        (l, d.to_bits())
+    }
+
+    /// Both compiled paths give the same edges in the same order and the same diameter, bit for
+    /// bit, on clouds of 2–40 points (duplicates and collinear points included).
+    #[test]
+    fn avx_and_baseline_paths_agree() {
+        if !cfg!(target_arch = "x86_64") || !std::is_x86_feature_detected!("avx") {
+            eprintln!("no AVX on this CPU: one path only");
+            return;
+        }
+        let mut state = 0x9e37_79b9_7f4a_7c15u64;
+        let mut next = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64 * 4.0 - 2.0
+        };
+        for trial in 0..3000 {
+            let n = 2 + trial % 39;
+            let mut pts: Vec<[f64; 2]> = (0..n).map(|_| [next(), next()]).collect();
+            if trial % 5 == 0 {
+                pts[n - 1] = pts[0]; // a duplicate point: a zero-length edge
+            }
+            if trial % 7 == 0 {
+                for p in pts.iter_mut() {
+                    p[1] = 0.5; // collinear
+                }
+            }
+            assert_eq!(run(&pts, true), run(&pts, false), "trial {trial}");
+        }
+    }
 }
