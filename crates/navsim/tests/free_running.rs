@@ -7,17 +7,25 @@ use common::*;
 use navsim::{World, run_with};
 
 /// [`check_on`] on every vector width this CPU has (4-lane SSE always, 8-lane AVX when
-/// available): each one must reproduce navground's recorded run bit for bit.
+/// available), each with toposafe's own `sincosf` (the build `core::sincosf::variant` matched)
+/// and, on the widest path, with the library call instead: each one must reproduce navground's
+/// recorded run bit for bit. (Forcing the library is process-wide; the other tests of this file
+/// running meanwhile then use it too, which is exact as well.)
 fn check(ver: &str, sm: &str, seed: u32) {
     use navsim::core::simd::{SimdPath, avx_available, force};
-    let mut paths = vec![SimdPath::Sse];
+    use navsim::core::sincosf::force_library;
+    let mut paths = vec![(SimdPath::Sse, false)];
     if avx_available() {
-        paths.push(SimdPath::Avx);
+        paths.push((SimdPath::Avx, false));
     }
-    for path in paths {
+    let widest = paths[paths.len() - 1].0;
+    paths.push((widest, true));
+    for (path, library) in paths {
         force(Some(path));
+        force_library(library);
         assert_eq!(navsim::core::simd::active(), path);
         check_on(ver, sm, seed);
+        force_library(false);
         force(None);
     }
 }

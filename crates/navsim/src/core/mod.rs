@@ -7,3 +7,4 @@ pub mod collision_computation;
 pub mod f32math;
 pub mod kinematics;
 pub mod simd;
+pub mod sincosf;

@@ -8,6 +8,9 @@ use crate::core::f32math::{cpp_clamp, cpp_min, norm2, rotate};
 use crate::core::kinematics::TwoWheels;
 use crate::semantics::Semantics;
 
+/// [`Hl::search`]'s sine and cosine by [`crate::core::sincosf::sin_cos`] (run-time dispatch).
+const DISPATCH: u8 = u8::MAX;
+
 /// Per-agent HL constants (derived once per run).
 ///
 /// ```
@@ -257,23 +260,39 @@ impl Hl {
         target: [f32; 2],
         ns: &Neighbours,
     ) -> [f32; 2] {
+        use crate::core::sincosf::{self, AS_LIBM, AS_PLAIN, Variant};
         #[cfg(target_arch = "x86_64")]
         if ns.path() == crate::core::simd::SimdPath::Avx {
             // SAFETY: a neighbour set is on the AVX path only on a CPU with AVX
-            // (`Neighbours::set_path`).
-            return unsafe { self.desired_velocity_avx(sem, p, theta, target, ns) };
+            // (`Neighbours::set_path`); the variant is Fma only on a CPU with FMA.
+            return unsafe {
+                match sincosf::variant() {
+                    Variant::Fma => self.desired_velocity_avx_fma(sem, p, theta, target, ns),
+                    Variant::Plain => {
+                        self.desired_velocity_avx::<AS_PLAIN>(sem, p, theta, target, ns)
+                    }
+                    Variant::Libm => {
+                        self.desired_velocity_avx::<AS_LIBM>(sem, p, theta, target, ns)
+                    }
+                }
+            };
         }
-        self.search(sem, p, theta, target, ns)
+        match sincosf::variant() {
+            Variant::Libm => self.search::<AS_LIBM>(sem, p, theta, target, ns),
+            // the FMA variant needs the `fma` feature compiled in: one call each
+            _ => self.search::<DISPATCH>(sem, p, theta, target, ns),
+        }
     }
 
-    /// [`Hl::desired_velocity`] compiled for AVX, so that the AVX free-distance kernels inline
-    /// into the search (callgrind: docs/simulator.md).
+    /// [`Hl::desired_velocity`] compiled for AVX, so that the AVX free-distance kernels and the
+    /// sine and cosine (`SC`: [`crate::core::sincosf`]'s `AS_*`) inline into the search
+    /// (callgrind: docs/simulator.md).
     ///
     /// # Safety
     /// The CPU must support AVX.
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx")]
-    unsafe fn desired_velocity_avx(
+    unsafe fn desired_velocity_avx<const SC: u8>(
         &self,
         sem: Semantics,
         p: [f32; 2],
@@ -281,12 +300,30 @@ impl Hl {
         target: [f32; 2],
         ns: &Neighbours,
     ) -> [f32; 2] {
-        self.search(sem, p, theta, target, ns)
+        self.search::<SC>(sem, p, theta, target, ns)
     }
 
-    /// The body of [`Hl::desired_velocity`].
+    /// [`Hl::desired_velocity_avx`] with FMA too, for the FMA build of glibc's `sincosf`
+    /// (Rust never fuses `a * b + c` on its own, so the rest computes as without it).
+    ///
+    /// # Safety
+    /// The CPU must support AVX and FMA.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx,fma")]
+    unsafe fn desired_velocity_avx_fma(
+        &self,
+        sem: Semantics,
+        p: [f32; 2],
+        theta: f32,
+        target: [f32; 2],
+        ns: &Neighbours,
+    ) -> [f32; 2] {
+        self.search::<{ crate::core::sincosf::AS_FMA }>(sem, p, theta, target, ns)
+    }
+
+    /// The body of [`Hl::desired_velocity`], its sine and cosine by `SC` (`AS_*`, or [`DISPATCH`]).
     #[inline(always)]
-    fn search(
+    fn search<const SC: u8>(
         &self,
         sem: Semantics,
         p: [f32; 2],
@@ -319,7 +356,11 @@ impl Hl {
                 }
                 if inside {
                     let a = start + off;
-                    let (ex, ey) = (a.cos(), a.sin());
+                    let (ey, ex) = if SC == DISPATCH {
+                        crate::core::sincosf::sin_cos(a)
+                    } else {
+                        crate::core::sincosf::sin_cos_as::<SC>(a)
+                    };
                     let f = self.free_distance(ex, ey, ns);
                     let d = if t.cos * h < f {
                         (t.sin * h).abs()
