@@ -118,6 +118,21 @@ pub(crate) fn rescale_for(points: &[[f64; 2]], sort_buf: &mut [f64]) -> Option<R
     if points.len() < 2 {
         return None;
     }
+    // Every coordinate 0 or of magnitude in [2^-459, 2^509): then every difference along an axis
+    // is below 2^510 (so `hi - lo` rounds below TOP) and the smallest nonzero magnitude is at least
+    // FAST_SMALL, which is the answer `None` of the checks below, taken without their per-axis
+    // minima and maxima (one branch-free pass; callgrind: docs/simulator.md).
+    const QUARTER_TOP: f64 = f64::from_bits((1023 + 509) << 52);
+    let ordinary = |c: f64| {
+        let m = c.abs();
+        (m == 0.0 || m >= FAST_SMALL) & (m < QUARTER_TOP)
+    };
+    if points
+        .iter()
+        .fold(true, |ok, p| ok & ordinary(p[0]) & ordinary(p[1]))
+    {
+        return None;
+    }
     let mut lo = [f64::INFINITY; 2];
     let mut hi = [f64::NEG_INFINITY; 2];
     // Smallest nonzero |coordinate| per axis.
