@@ -11,12 +11,16 @@ use navsim::core::sincosf::{DIFFERING, Variant, compute, library, sin_cos, varia
 /// The SSE2 build of glibc's libm, forced on an FMA machine (glibc 2.33+ feature names).
 const FORCE_SSE2: &str = "glibc.cpu.hwcaps=-AVX2,-FMA";
 
+/// The tests that read or force the process's variant run one at a time.
+static VARIANT: std::sync::Mutex<()> = std::sync::Mutex::new(());
+
 fn bits(p: (f32, f32)) -> (u32, u32) {
     (p.0.to_bits(), p.1.to_bits())
 }
 
 #[test]
 fn sin_cos_equals_the_library_on_its_whole_domain() {
+    let _one = VARIANT.lock().unwrap_or_else(|e| e.into_inner());
     let v = variant();
     if let Ok(want) = std::env::var("TOPOSAFE_EXPECT_SINCOSF") {
         assert_eq!(format!("{v:?}"), want, "the probe picked another build");
@@ -78,8 +82,40 @@ fn the_builds_differ_exactly_on_the_probe_list() {
     assert_eq!(found, DIFFERING);
 }
 
-/// The whole-domain test again with glibc's SSE2 build forced: the probe must pick the Plain
-/// build and match it everywhere.
+/// Every pose of whole runs (seeds 0–2 of the collision config, 600 steps, both semantics) with
+/// the search's inlined `sincosf` of this process's build and with the library call forced,
+/// bit for bit: the check that the search compiled for each build (AVX+FMA for glibc's FMA
+/// build, AVX for its SSE2 build in the child below) equals the library there.
+#[test]
+fn simulation_equals_the_library_path() {
+    use navsim::core::sincosf::force_library;
+    let _one = VARIANT.lock().unwrap_or_else(|e| e.into_inner());
+    let mut cfg = navsim::ExperimentConfig::paper_collision();
+    cfg.steps = 600;
+    let poses = |library: bool| {
+        force_library(library);
+        let mut all = Vec::new();
+        for sem in [navsim::Semantics::V022, navsim::Semantics::V070] {
+            for seed in 0..3 {
+                navsim::run_with(&cfg, seed, sem, |_, w| {
+                    all.extend(
+                        w.agents
+                            .iter()
+                            .flat_map(|a| [a.pos[0], a.pos[1], a.theta].map(f32::to_bits)),
+                    );
+                });
+            }
+        }
+        force_library(false);
+        all
+    };
+    let ours = poses(false);
+    assert_eq!(ours.len(), 2 * 3 * 600 * 20 * 3);
+    assert!(ours == poses(true), "{:?}: the runs differ", variant());
+}
+
+/// The whole-domain test and the runs again with glibc's SSE2 build forced: the probe must pick
+/// the Plain build and match the library everywhere.
 #[test]
 fn the_sse2_build_too() {
     if std::env::var_os("TOPOSAFE_EXPECT_SINCOSF").is_some() {
@@ -94,6 +130,7 @@ fn the_sse2_build_too() {
         .args([
             "--exact",
             "sin_cos_equals_the_library_on_its_whole_domain",
+            "simulation_equals_the_library_path",
             "--nocapture",
         ])
         .env("GLIBC_TUNABLES", FORCE_SSE2)
@@ -102,7 +139,7 @@ fn the_sse2_build_too() {
         .unwrap();
     let text = String::from_utf8_lossy(&out.stdout);
     assert!(
-        out.status.success() && text.contains("1 passed"),
+        out.status.success() && text.contains("2 passed"),
         "child with {FORCE_SSE2}: {text}{}",
         String::from_utf8_lossy(&out.stderr)
     );
