@@ -246,14 +246,6 @@ impl Neighbours {
         self.path
     }
 
-    /// Removes every neighbour.
-    pub fn clear(&mut self) {
-        self.blocks.clear();
-        self.valid.clear();
-        self.slots = 0;
-        self.overlap = false;
-    }
-
     /// Adds a neighbour in the next slot.
     ///
     /// ```
@@ -539,20 +531,19 @@ pub fn static_free_distance(
     }
     let mut sd = horizon;
     for s in 0..ns.slots {
-        let (l, k) = (&ns.blocks[s / LANES8], s % LANES8);
-        let (dx, dy, c) = (l.dx[k], l.dy[k], l.c[k]);
-        if c < 0.0 {
-            let gamma = dy.atan2(dx);
+        let (n, _) = ns.slot(s);
+        if n.c < 0.0 {
+            let gamma = n.dy.atan2(n.dx);
             if sem.normalize(a - gamma).abs() < barrier_angle {
                 return 0.0;
             }
             continue;
         }
-        let b = dx * ex + dy * ey;
+        let b = n.dx * ex + n.dy * ey;
         if b < 0.0 {
             continue;
         }
-        let d = b * b - c;
+        let d = b * b - n.c;
         if d < 0.0 {
             continue;
         }

@@ -85,7 +85,8 @@ pub fn avx_available() -> bool {
 /// use navsim::core::collision_computation::Neighbour;
 /// use navsim::core::simd::Lanes8;
 /// let n = Neighbour { dx: 3.0, dy: 4.0, vx: 0.0, vy: 0.0, c: 24.0 };
-/// let l = Lanes8::pack(&[n]);
+/// let mut l = Lanes8::EMPTY;
+/// l.set(0, &n);
 /// assert_eq!((l.dx[0], l.nd[0], l.c[1], l.dx[1]), (3.0, 5.0, 1.0, 0.0));
 /// ```
 #[derive(Debug, Clone, Copy)]
@@ -106,15 +107,6 @@ pub struct Lanes8 {
 }
 
 impl Lanes8 {
-    /// Packs up to [`LANES8`] neighbours.
-    pub fn pack(chunk: &[Neighbour]) -> Self {
-        let mut l = Lanes8::EMPTY;
-        for (k, n) in chunk.iter().take(LANES8).enumerate() {
-            l.set(k, n);
-        }
-        l
-    }
-
     /// No neighbour in any slot: the neutral entries.
     pub const EMPTY: Lanes8 = Lanes8 {
         dx: [0.0; LANES8],

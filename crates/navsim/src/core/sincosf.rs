@@ -66,32 +66,41 @@ fn madd<const FMA: bool>(a: f64, b: f64, c: f64) -> f64 {
     if FMA { a.mul_add(b, c) } else { a * b + c }
 }
 
-/// The argument reduction for `|y| < 120`: `(r, n)` with `r = y − n·π/2` in double precision
-/// (`|y| < 0.75`: `(y, 0)`); `None` outside (NaN and infinities included) and for
-/// `|y| < 2^-12`, where glibc returns `(y, 1)` ([`glibc_sincosf`]).
+/// glibc's argument reduction for `|y| < 120`.
+enum Reduced {
+    /// `|y| < 2^-12`: glibc returns `(y, 1)` without a polynomial.
+    Tiny,
+    /// `r = y − n·π/2` in double precision (`|y| < 0.75`: `(y, 0)`).
+    Arg(f64, i32),
+    /// Outside the domain (NaN and infinities included): the library's job.
+    Outside,
+}
+
 #[inline(always)]
-fn reduce<const FMA: bool>(y: f32) -> Option<(f64, i32)> {
+fn reduce<const FMA: bool>(y: f32) -> Reduced {
     // exponent and top 3 mantissa bits: 0x397 = below 2^-12, 0x3f3 = below 0.75, 0x42e = below 120
     let top = (y.to_bits() >> 20) & 0x7ff;
     let x = f64::from(y);
     if top <= 0x3f3 {
-        return (top > 0x397).then_some((x, 0));
+        return if top <= 0x397 {
+            Reduced::Tiny
+        } else {
+            Reduced::Arg(x, 0)
+        };
     }
     if top > 0x42e {
-        return None;
+        return Reduced::Outside;
     }
     let q = x * HPI_INV;
     // SAFETY: |q| < 120 · 2^24 · 2/π < 2^31: finite and in i32's range.
     let n = unsafe { q.to_int_unchecked::<i32>() }.wrapping_add(0x80_0000) >> 24;
     let nd = f64::from(n);
-    Some((
-        if FMA {
-            (-nd).mul_add(HPI, x)
-        } else {
-            x - nd * HPI
-        },
-        n,
-    ))
+    let r = if FMA {
+        (-nd).mul_add(HPI, x)
+    } else {
+        x - nd * HPI
+    };
+    Reduced::Arg(r, n)
 }
 
 /// glibc's algorithm on `|y| < 120` (`None` elsewhere): `(sin y, cos y)`, one lane at a time
@@ -99,9 +108,10 @@ fn reduce<const FMA: bool>(y: f32) -> Option<(f64, i32)> {
 #[inline(always)]
 #[cfg_attr(target_arch = "x86_64", allow(dead_code))]
 fn glibc_sincosf<const FMA: bool>(y: f32) -> Option<(f32, f32)> {
-    let Some((r, n)) = reduce::<FMA>(y) else {
-        let top = (y.to_bits() >> 20) & 0x7ff;
-        return (top <= 0x397).then_some((y, 1.0));
+    let (r, n) = match reduce::<FMA>(y) {
+        Reduced::Tiny => return Some((y, 1.0)),
+        Reduced::Outside => return None,
+        Reduced::Arg(r, n) => (r, n),
     };
     let [c0, c1, s1, c2, s2, c3, s3, c4] = TABLES[usize::from(n & 2 != 0)];
     let xs = r * SIGN[(n & 3) as usize];
@@ -123,9 +133,10 @@ fn glibc_sincosf<const FMA: bool>(y: f32) -> Option<(f32, f32)> {
 #[inline(always)]
 fn glibc_sincosf_x2<const FMA: bool>(y: f32) -> Option<(f32, f32)> {
     use std::arch::x86_64::*;
-    let Some((r, n)) = reduce::<FMA>(y) else {
-        let top = (y.to_bits() >> 20) & 0x7ff;
-        return (top <= 0x397).then_some((y, 1.0));
+    let (r, n) = match reduce::<FMA>(y) {
+        Reduced::Tiny => return Some((y, 1.0)),
+        Reduced::Outside => return None,
+        Reduced::Arg(r, n) => (r, n),
     };
     let t = &TABLES[usize::from(n & 2 != 0)];
     let xs = r * SIGN[(n & 3) as usize];
@@ -134,7 +145,8 @@ fn glibc_sincosf_x2<const FMA: bool>(y: f32) -> Option<(f32, f32)> {
     unsafe {
         let madd2 = |a: __m128d, b: __m128d, c: __m128d| {
             if FMA {
-                // `FMA` is true only inside `fma_or_library`, which enables the feature.
+                // `FMA` is true only in code compiled with the `fma` feature (`fma_fast`, the
+                // AVX + FMA HL search).
                 _mm_fmadd_pd(a, b, c)
             } else {
                 _mm_add_pd(_mm_mul_pd(a, b), c)
@@ -158,14 +170,32 @@ fn glibc_sincosf_x2<const FMA: bool>(y: f32) -> Option<(f32, f32)> {
     }
 }
 
-/// [`Variant::Fma`]'s computation.
+/// `(sin y, cos y)` by the computation `V` ([`AS_PLAIN`] or [`AS_FMA`]; `None` for the others
+/// and outside |y| < 120): the one place that maps a code to a computation.
+#[inline(always)]
+fn fast<const V: u8>(y: f32) -> Option<(f32, f32)> {
+    #[cfg(target_arch = "x86_64")]
+    return match V {
+        AS_PLAIN => glibc_sincosf_x2::<false>(y),
+        // Only inside a function compiled with the `fma` feature (see `AS_FMA`).
+        AS_FMA => glibc_sincosf_x2::<true>(y),
+        _ => None,
+    };
+    #[cfg(not(target_arch = "x86_64"))]
+    return match V {
+        AS_PLAIN => glibc_sincosf::<false>(y),
+        _ => None,
+    };
+}
+
+/// [`fast`] of [`AS_FMA`], compiled with the `fma` feature.
 ///
 /// # Safety
 /// The CPU must support FMA.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "fma")]
-unsafe fn fma_sincosf(y: f32) -> Option<(f32, f32)> {
-    glibc_sincosf_x2::<true>(y)
+unsafe fn fma_fast(y: f32) -> Option<(f32, f32)> {
+    fast::<AS_FMA>(y)
 }
 
 /// `(sin y, cos y)` by `variant`, `None` where it does not apply (outside |y| < 120, or
@@ -181,14 +211,11 @@ unsafe fn fma_sincosf(y: f32) -> Option<(f32, f32)> {
 #[inline]
 pub fn compute(variant: Variant, y: f32) -> Option<(f32, f32)> {
     match variant {
-        #[cfg(target_arch = "x86_64")]
-        Variant::Plain => glibc_sincosf_x2::<false>(y),
-        #[cfg(not(target_arch = "x86_64"))]
-        Variant::Plain => glibc_sincosf::<false>(y),
+        Variant::Plain => fast::<AS_PLAIN>(y),
         #[cfg(target_arch = "x86_64")]
         Variant::Fma if fma_available() => {
             // SAFETY: the CPU has FMA (checked just above).
-            unsafe { fma_sincosf(y) }
+            unsafe { fma_fast(y) }
         }
         _ => None,
     }
@@ -232,7 +259,9 @@ const PROBES: [u32; 12] = [
     0x3f00_0001,
 ];
 
-static CHOSEN: AtomicU8 = AtomicU8::new(0);
+/// The `AS_*` code of this process's variant, [`UNKNOWN`] before the probe.
+static CHOSEN: AtomicU8 = AtomicU8::new(UNKNOWN);
+const UNKNOWN: u8 = u8::MAX;
 
 /// The variant [`sin_cos`] uses in this process: the first of Fma (on a CPU with FMA), Plain that
 /// agrees bit for bit with the library on the probe inputs (both signs) and on the inputs where
@@ -245,15 +274,15 @@ static CHOSEN: AtomicU8 = AtomicU8::new(0);
 /// ```
 pub fn variant() -> Variant {
     match CHOSEN.load(Ordering::Relaxed) {
-        1 => Variant::Fma,
-        2 => Variant::Plain,
-        3 => Variant::Libm,
+        AS_FMA => Variant::Fma,
+        AS_PLAIN => Variant::Plain,
+        AS_LIBM => Variant::Libm,
         _ => {
             let v = probe();
             let code = match v {
-                Variant::Fma => 1,
-                Variant::Plain => 2,
-                Variant::Libm => 3,
+                Variant::Fma => AS_FMA,
+                Variant::Plain => AS_PLAIN,
+                Variant::Libm => AS_LIBM,
             };
             CHOSEN.store(code, Ordering::Relaxed);
             v
@@ -272,7 +301,7 @@ pub fn variant() -> Variant {
 /// force_library(false);
 /// ```
 pub fn force_library(on: bool) {
-    CHOSEN.store(if on { 3 } else { 0 }, Ordering::Relaxed);
+    CHOSEN.store(if on { AS_LIBM } else { UNKNOWN }, Ordering::Relaxed);
 }
 
 fn probe() -> Variant {
@@ -331,31 +360,16 @@ pub const DIFFERING: [u32; 17] = [
 #[inline]
 pub fn sin_cos(y: f32) -> (f32, f32) {
     match CHOSEN.load(Ordering::Relaxed) {
-        // SAFETY: 1 (Fma) is stored only after `fma_available()` (`compute` checks it in the probe).
+        // SAFETY: AS_FMA is stored only when `compute(Variant::Fma, ..)` agreed with the library,
+        // which it does only on a CPU with FMA.
         #[cfg(target_arch = "x86_64")]
-        1 => unsafe { fma_or_library(y) },
-        #[cfg(target_arch = "x86_64")]
-        2 => glibc_sincosf_x2::<false>(y).unwrap_or_else(|| library(y)),
-        #[cfg(not(target_arch = "x86_64"))]
-        2 => glibc_sincosf::<false>(y).unwrap_or_else(|| library(y)),
-        3 => library(y),
+        AS_FMA => unsafe { fma_fast(y) }.unwrap_or_else(|| library(y)),
+        AS_PLAIN => sin_cos_as::<AS_PLAIN>(y),
+        AS_LIBM => library(y),
         _ => {
             variant();
             sin_cos(y)
         }
-    }
-}
-
-/// [`Variant::Fma`] with the library outside its domain.
-///
-/// # Safety
-/// The CPU must support FMA.
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "fma")]
-unsafe fn fma_or_library(y: f32) -> (f32, f32) {
-    match glibc_sincosf_x2::<true>(y) {
-        Some(p) => p,
-        None => library(y),
     }
 }
 
@@ -366,27 +380,18 @@ pub(crate) const AS_PLAIN: u8 = 1;
 /// [`sin_cos_as`]'s computation: [`Variant::Fma`]; only inside a function compiled with the `fma`
 /// target feature, and only when [`variant`] is Fma.
 pub(crate) const AS_FMA: u8 = 2;
+/// [`sin_cos_as`]'s computation: [`sin_cos`], the variant chosen at run time on every call.
+pub(crate) const AS_DISPATCH: u8 = 3;
 
 /// [`sin_cos`] with the variant fixed at compile time (`AS_*`), for hot loops compiled once per
 /// variant: inlined, no dispatch and no call outside the domain's library fallback (the HL
 /// search; callgrind in docs/simulator.md).
 #[inline(always)]
 pub(crate) fn sin_cos_as<const V: u8>(y: f32) -> (f32, f32) {
-    #[cfg(target_arch = "x86_64")]
-    let fast = match V {
-        AS_PLAIN => glibc_sincosf_x2::<false>(y),
-        AS_FMA => glibc_sincosf_x2::<true>(y),
-        _ => None,
-    };
-    #[cfg(not(target_arch = "x86_64"))]
-    let fast = match V {
-        AS_PLAIN => glibc_sincosf::<false>(y),
-        _ => None,
-    };
-    match fast {
-        Some(p) => p,
-        None => library(y),
+    if V == AS_DISPATCH {
+        return sin_cos(y);
     }
+    fast::<V>(y).unwrap_or_else(|| library(y))
 }
 
 #[cfg(test)]

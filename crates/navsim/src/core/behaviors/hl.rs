@@ -8,9 +8,6 @@ use crate::core::f32math::{cpp_clamp, cpp_min, norm2, rotate};
 use crate::core::kinematics::TwoWheels;
 use crate::semantics::Semantics;
 
-/// [`Hl::search`]'s sine and cosine by [`crate::core::sincosf::sin_cos`] (run-time dispatch).
-const DISPATCH: u8 = u8::MAX;
-
 /// Per-agent HL constants (derived once per run).
 ///
 /// ```
@@ -260,7 +257,7 @@ impl Hl {
         target: [f32; 2],
         ns: &Neighbours,
     ) -> [f32; 2] {
-        use crate::core::sincosf::{self, AS_LIBM, AS_PLAIN, Variant};
+        use crate::core::sincosf::{self, AS_DISPATCH, AS_LIBM, AS_PLAIN, Variant};
         #[cfg(target_arch = "x86_64")]
         if ns.path() == crate::core::simd::SimdPath::Avx {
             // SAFETY: a neighbour set is on the AVX path only on a CPU with AVX
@@ -277,11 +274,9 @@ impl Hl {
                 }
             };
         }
-        match sincosf::variant() {
-            Variant::Libm => self.search::<AS_LIBM>(sem, p, theta, target, ns),
-            // the FMA variant needs the `fma` feature compiled in: one call each
-            _ => self.search::<DISPATCH>(sem, p, theta, target, ns),
-        }
+        // without AVX the search is compiled once; the FMA variant needs the `fma` feature
+        // compiled in, so the sine and cosine are chosen per call
+        self.search::<AS_DISPATCH>(sem, p, theta, target, ns)
     }
 
     /// [`Hl::desired_velocity`] compiled for AVX, so that the AVX free-distance kernels and the
@@ -321,7 +316,8 @@ impl Hl {
         self.search::<{ crate::core::sincosf::AS_FMA }>(sem, p, theta, target, ns)
     }
 
-    /// The body of [`Hl::desired_velocity`], its sine and cosine by `SC` (`AS_*`, or [`DISPATCH`]).
+    /// The body of [`Hl::desired_velocity`], its sine and cosine by `SC` ([`crate::core::sincosf`]'s
+    /// `AS_*`).
     #[inline(always)]
     fn search<const SC: u8>(
         &self,
@@ -356,11 +352,7 @@ impl Hl {
                 }
                 if inside {
                     let a = start + off;
-                    let (ey, ex) = if SC == DISPATCH {
-                        crate::core::sincosf::sin_cos(a)
-                    } else {
-                        crate::core::sincosf::sin_cos_as::<SC>(a)
-                    };
+                    let (ey, ex) = crate::core::sincosf::sin_cos_as::<SC>(a);
                     let f = self.free_distance(ex, ey, ns);
                     let d = if t.cos * h < f {
                         (t.sin * h).abs()
