@@ -126,17 +126,24 @@ pub struct Crowd {
 }
 
 impl Crowd {
-    /// Empties the crowd.
+    /// Empties the crowd (keeping its storage, which the next pushes overwrite).
     pub fn clear(&mut self) {
         self.len = 0;
-        self.pad_to(0);
     }
 
     /// Appends an agent (call [`Crowd::finish`] after the last).
     pub fn push(&mut self, pos: [f32; 2], vel: [f32; 2], radius: f32) {
         let k = self.len;
         if self.px.len() <= k {
-            self.pad_to(k + 1);
+            for v in [
+                &mut self.px,
+                &mut self.py,
+                &mut self.vx,
+                &mut self.vy,
+                &mut self.r,
+            ] {
+                v.resize(k + 1, 0.0);
+            }
         }
         self.px[k] = pos[0];
         self.py[k] = pos[1];
@@ -146,14 +153,10 @@ impl Crowd {
         self.len += 1;
     }
 
-    /// Pads to a multiple of [`LANES8`] agents.
+    /// Pads to a multiple of [`LANES8`] agents: the slots from [`Crowd::len`] on hold position
+    /// and velocity 0 and radius −∞.
     pub fn finish(&mut self) {
-        self.pad_to(self.len);
-    }
-
-    /// Length `len` rounded up to [`LANES8`], the slots from [`Crowd::len`] on padding.
-    fn pad_to(&mut self, len: usize) {
-        let padded = len.div_ceil(LANES8) * LANES8;
+        let padded = self.len.div_ceil(LANES8) * LANES8;
         for v in [&mut self.px, &mut self.py, &mut self.vx, &mut self.vy] {
             v.truncate(self.len);
             v.resize(padded, 0.0);
@@ -197,6 +200,13 @@ pub struct Neighbours {
     slots: usize,
     /// Some neighbour overlaps (`C < 0`).
     overlap: bool,
+    /// The overlapping neighbours again, packed from slot 0 in slot order (the AVX dynamic free
+    /// distance tests them first: one that blocks makes the result 0 without the full kernel).
+    overlapping: Vec<Lanes8>,
+    /// Per block of `overlapping`, bit k set when slot k holds a neighbour.
+    overlapping_valid: Vec<u8>,
+    /// Number of overlapping neighbours.
+    n_overlapping: usize,
     /// AVX only on a CPU that has it (the AVX kernels rely on that).
     path: SimdPath,
 }
@@ -226,6 +236,9 @@ impl Neighbours {
             valid: Vec::new(),
             slots: 0,
             overlap: false,
+            overlapping: Vec::new(),
+            overlapping_valid: Vec::new(),
+            n_overlapping: 0,
             path: SimdPath::Sse,
         };
         ns.set_path(path);
@@ -266,8 +279,31 @@ impl Neighbours {
         let b = self.blocks.len() - 1;
         self.blocks[b].set(k, &n);
         self.valid[b] |= 1 << k;
-        self.overlap |= n.c < 0.0;
+        if n.c < 0.0 {
+            self.overlap = true;
+            self.push_overlapping(&n, norm2(n.dx, n.dy));
+        }
         self.slots += 1;
+    }
+
+    /// Appends an overlapping neighbour (with its `|δ|`, m) to the packed set.
+    fn push_overlapping(&mut self, n: &Neighbour, nd: f32) {
+        let k = self.n_overlapping % LANES8;
+        if k == 0 {
+            self.overlapping.push(Lanes8::EMPTY);
+            self.overlapping_valid.push(0);
+        }
+        let b = self.overlapping.len() - 1;
+        self.overlapping[b].set_with_norm(k, n, nd);
+        self.overlapping_valid[b] |= 1 << k;
+        self.n_overlapping += 1;
+    }
+
+    /// Empties the packed set of overlapping neighbours.
+    fn clear_overlapping(&mut self) {
+        self.overlapping.clear();
+        self.overlapping_valid.clear();
+        self.n_overlapping = 0;
     }
 
     /// Bounded state estimation by the agent `me` of `crowd`: agent `j ≠ me` with
@@ -294,6 +330,7 @@ impl Neighbours {
     pub fn sense(&mut self, crowd: &Crowd, me: usize, sensor: &Sensor) {
         let nb = crowd.px.len() / LANES8;
         self.slots = crowd.len();
+        self.clear_overlapping();
         #[cfg(target_arch = "x86_64")]
         if self.path == SimdPath::Avx {
             // Every field of every block is written: no reset (callgrind: the reset's copies
@@ -310,6 +347,16 @@ impl Neighbours {
                     &mut self.valid[..nb],
                 )
             };
+            if self.overlap {
+                for b in 0..nb {
+                    for k in 0..LANES8 {
+                        if self.blocks[b].c[k] < 0.0 {
+                            let (n, nd) = self.slot(b * LANES8 + k);
+                            self.push_overlapping(&n, nd);
+                        }
+                    }
+                }
+            }
             return;
         }
         self.blocks.clear();
@@ -327,7 +374,10 @@ impl Neighbours {
                 let (n, nd) = sensor.entry(dx, dy, d, crowd.r[j], [crowd.vx[j], crowd.vy[j]]);
                 self.blocks[j / LANES8].set_with_norm(j % LANES8, &n, nd);
                 self.valid[j / LANES8] |= 1 << (j % LANES8);
-                self.overlap |= n.c < 0.0;
+                if n.c < 0.0 {
+                    self.overlap = true;
+                    self.push_overlapping(&n, nd);
+                }
             }
         }
     }
@@ -416,9 +466,10 @@ pub fn free_distance(
         // SAFETY: `path` is Avx only when the CPU has AVX (`Neighbours::set_path`).
         return unsafe {
             if ns.overlap {
-                simd::dynamic_free_distance_avx::<true>(&ns.blocks, &k)
+                let over = (&ns.overlapping[..], &ns.overlapping_valid[..]);
+                simd::dynamic_free_distance_avx::<true>(&ns.blocks, over, &k)
             } else {
-                simd::dynamic_free_distance_avx::<false>(&ns.blocks, &k)
+                simd::dynamic_free_distance_avx::<false>(&ns.blocks, (&[], &[]), &k)
             }
         };
     }

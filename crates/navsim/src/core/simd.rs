@@ -153,22 +153,57 @@ pub struct Kernel {
 
 /// The dynamic free distance on the AVX path (see
 /// [`crate::core::collision_computation::free_distance`] for the meaning and units); the caller
-/// checked [`avx_available`]. Same operations as the 4-lane path, slot by slot; `OVERLAP` false
-/// (no slot has `C < 0`) skips the blocking test, which then selects nothing.
+/// checked [`avx_available`]. Same operations as the 4-lane path, slot by slot.
+///
+/// `OVERLAP` false (no slot has `C < 0`) skips the blocking test, which then selects nothing.
+/// `OVERLAP` true first runs the blocking test on the overlapping neighbours alone
+/// (`overlapping`: blocks packed from slot 0 and their valid bits): navground returns `+0` as
+/// soon as one blocks, so does this, without the full kernel (in congested runs most candidate
+/// directions are blocked: 78 % of a deadlock run's, docs/simulator.md). When none blocks, each
+/// overlapping slot's blocking test has already selected `+∞`, which the full kernel then takes
+/// for every `C < 0` slot without computing it again.
 ///
 /// # Safety
 /// The CPU must support AVX.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx")]
 #[inline]
-pub unsafe fn dynamic_free_distance_avx<const OVERLAP: bool>(ns: &[Lanes8], k: &Kernel) -> f32 {
+pub unsafe fn dynamic_free_distance_avx<const OVERLAP: bool>(
+    ns: &[Lanes8],
+    overlapping: (&[Lanes8], &[u8]),
+    k: &Kernel,
+) -> f32 {
     use std::arch::x86_64::*;
     let s = k.speed;
     let (vx, vy) = (s * k.ex, s * k.ey);
     let (vx, vy, sv) = (_mm256_set1_ps(vx), _mm256_set1_ps(vy), _mm256_set1_ps(s));
-    let cos_b = _mm256_set1_ps(k.cos_barrier);
     let inf = _mm256_set1_ps(f32::INFINITY);
     let zero = _mm256_setzero_ps();
+    if OVERLAP {
+        let cos_b = _mm256_set1_ps(k.cos_barrier);
+        for (l, &valid) in overlapping.0.iter().zip(overlapping.1) {
+            // SAFETY: each array holds 8 f32 (unaligned loads).
+            let (ldx, ldy, lvx, lvy, lnd) = unsafe {
+                (
+                    _mm256_loadu_ps(l.dx.as_ptr()),
+                    _mm256_loadu_ps(l.dy.as_ptr()),
+                    _mm256_loadu_ps(l.vx.as_ptr()),
+                    _mm256_loadu_ps(l.vy.as_ptr()),
+                    _mm256_loadu_ps(l.nd.as_ptr()),
+                )
+            };
+            let dvx = _mm256_sub_ps(vx, lvx);
+            let dvy = _mm256_sub_ps(vy, lvy);
+            let b = _mm256_add_ps(_mm256_mul_ps(ldx, dvx), _mm256_mul_ps(ldy, dvy));
+            let a = _mm256_add_ps(_mm256_mul_ps(dvx, dvx), _mm256_mul_ps(dvy, dvy));
+            let thr = _mm256_mul_ps(_mm256_mul_ps(_mm256_sqrt_ps(a), lnd), cos_b);
+            // a slot blocks unless `b < thr` (NaN blocks, as in navground's `if`)
+            let free = _mm256_movemask_ps(_mm256_cmp_ps::<_CMP_LT_OQ>(b, thr)) as u8;
+            if valid & !free != 0 {
+                return 0.0;
+            }
+        }
+    }
     let mut acc = inf;
     for l in ns {
         // SAFETY: each array holds 8 f32 (unaligned loads).
@@ -195,11 +230,8 @@ pub unsafe fn dynamic_free_distance_avx<const OVERLAP: bool>(ns: &[Lanes8], k: &
         );
         let outside = _mm256_blendv_ps(inf, dist, ahead);
         let v = if OVERLAP {
-            // SAFETY: 8 f32.
-            let lnd = unsafe { _mm256_loadu_ps(l.nd.as_ptr()) };
-            let thr = _mm256_mul_ps(_mm256_mul_ps(_mm256_sqrt_ps(a), lnd), cos_b);
-            let inside = _mm256_blendv_ps(zero, inf, _mm256_cmp_ps::<_CMP_LT_OQ>(b, thr));
-            _mm256_blendv_ps(outside, inside, _mm256_cmp_ps::<_CMP_LT_OQ>(lc, zero))
+            // an overlapping slot that does not block constrains nothing
+            _mm256_blendv_ps(outside, inf, _mm256_cmp_ps::<_CMP_LT_OQ>(lc, zero))
         } else {
             outside
         };

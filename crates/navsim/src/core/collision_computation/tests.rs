@@ -224,3 +224,122 @@ fn static_free_distance_paths_equal_the_reference_loop() {
         "{zeros} {overlapping} {contacts}"
     );
 }
+
+/// navground's dynamic free distance loop over a neighbour list (navground.md §6.2, the
+/// reference: no slots, no vectors, no packed set of overlapping neighbours).
+fn dynamic_reference(list: &[Neighbour], s: f32, h: f32, cos_b: f32, ex: f32, ey: f32) -> f32 {
+    let (vx, vy) = (s * ex, s * ey);
+    let mut free = h;
+    for n in list {
+        let (dvx, dvy) = (vx - n.vx, vy - n.vy);
+        let b = n.dx * dvx + n.dy * dvy;
+        if n.c < 0.0 {
+            let a = dvx * dvx + dvy * dvy;
+            if b < a.sqrt() * norm2(n.dx, n.dy) * cos_b {
+                continue;
+            }
+            return 0.0;
+        }
+        if b <= 0.0 {
+            continue;
+        }
+        let a = dvx * dvx + dvy * dvy;
+        let d = b * b - a * n.c;
+        if d < 0.0 {
+            continue;
+        }
+        let dist = s * (b - d.sqrt()) / a;
+        if dist >= 0.0 && dist < free {
+            free = dist;
+        }
+    }
+    free
+}
+
+/// The dynamic free distance of each path against navground's loop, bit for bit, in congested
+/// crowds (many overlapping neighbours, more than 8 in some sets, so the packed set of
+/// overlapping neighbours spans blocks; still and moving neighbours), every direction of a
+/// 101-direction search: blocked directions (0), directions where overlapping neighbours do not
+/// block, and sets without overlap all occur.
+#[test]
+fn dynamic_free_distance_paths_equal_the_reference_loop_in_crowds() {
+    let mut rng = crate::sim::rng::WorldRng::new(23);
+    let (mut blocked, mut overlap_free, mut packed_spans, mut plain) = (0, 0, 0, 0);
+    for trial in 0..600 {
+        let agents = 2 + trial % 29;
+        let spread = rng.uniform_f32(0.3, 2.0);
+        let mut crowd = Crowd::default();
+        for k in 0..agents {
+            let p = [
+                rng.uniform_f32(-spread, spread),
+                rng.uniform_f32(-spread, spread),
+            ];
+            let v = if k % 3 == 0 {
+                [0.0, 0.0]
+            } else {
+                [rng.uniform_f32(-0.15, 0.15), rng.uniform_f32(-0.15, 0.15)]
+            };
+            crowd.push(p, v, 0.08);
+        }
+        crowd.finish();
+        let me = trial % agents;
+        let sensor = Sensor {
+            pos: [crowd.px[me], crowd.py[me]],
+            range: 5.0,
+            inflated_radius: 0.08 + rng.uniform_f32(0.0, 0.5),
+            epsilon: 0.0,
+        };
+        let (speed, h) = (0.12, rng.uniform_f32(0.5, 5.0));
+        let cos_b = rng.uniform_f32(-0.2, 1.0);
+        let mut sets = Vec::new();
+        for path in [SimdPath::Sse, SimdPath::Avx] {
+            let mut ns = Neighbours::new(path);
+            ns.sense(&crowd, me, &sensor);
+            sets.push(ns);
+        }
+        let list: Vec<Neighbour> = sets[0].iter().map(|(n, _)| n).collect();
+        // the packed set holds exactly the overlapping neighbours, in slot order
+        let overlapping: Vec<_> = list.iter().filter(|n| n.c < 0.0).copied().collect();
+        for ns in &sets {
+            let packed: Vec<Neighbour> = (0..ns.n_overlapping)
+                .map(|s| {
+                    let (l, k) = (&ns.overlapping[s / LANES8], s % LANES8);
+                    assert!(ns.overlapping_valid[s / LANES8] & (1 << k) != 0);
+                    Neighbour {
+                        dx: l.dx[k],
+                        dy: l.dy[k],
+                        vx: l.vx[k],
+                        vy: l.vy[k],
+                        c: l.c[k],
+                    }
+                })
+                .collect();
+            assert_eq!(packed, overlapping, "trial {trial}");
+        }
+        packed_spans += usize::from(overlapping.len() > LANES8);
+        let start = rng.uniform_f32(-3.2, 3.2);
+        for j in 0..101 {
+            let a = start + j as f32 * (2.0 * std::f32::consts::PI / 101.0);
+            let (ex, ey) = (a.cos(), a.sin());
+            let r = dynamic_reference(&list, speed, h, cos_b, ex, ey);
+            for ns in &sets {
+                let v = free_distance(ns, speed, h, cos_b, ex, ey);
+                assert_eq!(
+                    v.to_bits(),
+                    r.to_bits(),
+                    "trial {trial} dir {j} {:?}",
+                    ns.path
+                );
+            }
+            match (overlapping.is_empty(), r == 0.0) {
+                (true, _) => plain += 1,
+                (false, true) => blocked += 1,
+                (false, false) => overlap_free += 1,
+            }
+        }
+    }
+    assert!(
+        blocked > 5000 && overlap_free > 5000 && packed_spans > 20 && plain > 2000,
+        "{blocked} {overlap_free} {packed_spans} {plain}"
+    );
+}
