@@ -389,6 +389,35 @@ impl Neighbours {
             .map(|s| self.slot(s))
     }
 
+    /// Whether some neighbour overlaps (`C < 0`).
+    pub fn has_overlap(&self) -> bool {
+        self.overlap
+    }
+
+    /// The overlapping neighbours (`C < 0`) in slot order, each with its `|δ|` (m).
+    ///
+    /// ```
+    /// use navsim::core::collision_computation::{Neighbour, Neighbours};
+    /// let mut ns = Neighbours::default();
+    /// ns.push(Neighbour { dx: 2.0, dy: 0.0, vx: 0.0, vy: 0.0, c: 3.75 });
+    /// ns.push(Neighbour { dx: 0.0, dy: 0.3, vx: 0.0, vy: 0.0, c: -0.16 });
+    /// let over: Vec<f32> = ns.overlapping().map(|(n, nd)| n.dy * nd).collect();
+    /// assert_eq!(over, [0.3 * 0.3]);
+    /// ```
+    pub fn overlapping(&self) -> impl Iterator<Item = (Neighbour, f32)> + '_ {
+        (0..self.n_overlapping).map(|s| {
+            let (l, k) = (&self.overlapping[s / LANES8], s % LANES8);
+            let n = Neighbour {
+                dx: l.dx[k],
+                dy: l.dy[k],
+                vx: l.vx[k],
+                vy: l.vy[k],
+                c: l.c[k],
+            };
+            (n, l.nd[k])
+        })
+    }
+
     /// Number of neighbours.
     pub fn len(&self) -> usize {
         self.valid.iter().map(|v| v.count_ones() as usize).sum()
@@ -445,7 +474,7 @@ impl Neighbours {
 /// assert_eq!(free_distance(&touching, 1.0, 5.0, 0.0, 1.0, 0.0), 0.0);
 /// assert_eq!(free_distance(&touching, 1.0, 5.0, 0.0, -1.0, 0.0), 5.0);
 /// ```
-#[inline]
+#[inline(always)]
 pub fn free_distance(
     ns: &Neighbours,
     speed: f32,

@@ -1,6 +1,7 @@
 //! The HL ("human-like", Guzzi et al. 2013) behaviour: direction search over dynamic free
 //! distances, static free distance speed limit, in navground's f32 operation order.
 
+use crate::core::behaviors::blocking::Blocking;
 use crate::core::collision_computation::{
     Neighbour, Neighbours, Sensor, free_distance, static_free_distance,
 };
@@ -210,7 +211,21 @@ impl Hl {
         }
     }
 
+    /// Distance (m) from the point `f` m along the candidate at angle `t` from the target
+    /// direction to the virtual target `horizon` m along the target direction (navground's
+    /// order of operations).
+    #[inline(always)]
+    fn distance_to_target(&self, t: &Angle, f: f32) -> f32 {
+        let h = self.horizon;
+        if t.cos * h < f {
+            (t.sin * h).abs()
+        } else {
+            (h * h + f * f - 2.0 * f * h * t.cos).sqrt()
+        }
+    }
+
     /// [`free_distance`] with this agent's target speed, horizon and barrier angle.
+    #[inline(always)]
     fn free_distance(&self, ex: f32, ey: f32, ns: &Neighbours) -> f32 {
         free_distance(ns, self.speed, self.horizon, self.cos_barrier, ex, ey)
     }
@@ -327,9 +342,37 @@ impl Hl {
         target: [f32; 2],
         ns: &Neighbours,
     ) -> [f32; 2] {
-        let h = self.horizon;
         let start = (target[1] - p[1]).atan2(target[0] - p[0]);
-        let rel = start - theta;
+        let blocking = ns
+            .has_overlap()
+            .then(|| Blocking::new(ns, start, self.speed, self.cos_barrier))
+            .filter(|b| !b.is_empty());
+        // the scan compiled twice, so that the common case (nothing to check) keeps its code
+        let best = match &blocking {
+            Some(b) => self.scan::<SC, true>(sem, start - theta, start, b, ns),
+            None => self.scan::<SC, false>(sem, start - theta, start, &Blocking::NONE, ns),
+        };
+        let Some((a, ex, ey)) = best else {
+            return [0.0, 0.0];
+        };
+        let sd = static_free_distance(ns, sem, self.horizon, self.barrier_angle, a, ex, ey);
+        let v = cpp_min(self.speed, sd / self.eta);
+        [v * ex, v * ey]
+    }
+
+    /// The candidate directions of [`Hl::search`] from `start` (rad, world frame; `rel` is
+    /// `start − θ`): the best one as `(a, cos a, sin a)`, if any. `BLOCKING` false: `blocking`
+    /// decides nothing.
+    #[inline(always)]
+    fn scan<const SC: u8, const BLOCKING: bool>(
+        &self,
+        sem: Semantics,
+        rel: f32,
+        start: f32,
+        blocking: &Blocking,
+        ns: &Neighbours,
+    ) -> Option<(f32, f32, f32)> {
+        let h = self.horizon;
         let mut best_dist = h;
         let mut best: Option<(f32, f32, f32)> = None; // (a, cos a, sin a)
         let mut out = [0u8; 2];
@@ -352,16 +395,23 @@ impl Hl {
                 }
                 if inside {
                     let a = start + off;
-                    let (ey, ex) = crate::core::sincosf::sin_cos_as::<SC>(a);
-                    let f = self.free_distance(ex, ey, ns);
-                    let d = if t.cos * h < f {
-                        (t.sin * h).abs()
+                    let sin_off = if k == 0 { t.sin } else { -t.sin };
+                    if BLOCKING && blocking.blocks(t.cos, sin_off) {
+                        // certainly blocked: free distance +0, navground's value; the sine and
+                        // cosine are computed only if it becomes the best
+                        let d = self.distance_to_target(t, 0.0);
+                        if d < best_dist {
+                            best_dist = d;
+                            let (ey, ex) = crate::core::sincosf::sin_cos_as::<SC>(a);
+                            best = Some((a, ex, ey));
+                        }
                     } else {
-                        (h * h + f * f - 2.0 * f * h * t.cos).sqrt()
-                    };
-                    if d < best_dist {
-                        best_dist = d;
-                        best = Some((a, ex, ey));
+                        let (ey, ex) = crate::core::sincosf::sin_cos_as::<SC>(a);
+                        let d = self.distance_to_target(t, self.free_distance(ex, ey, ns));
+                        if d < best_dist {
+                            best_dist = d;
+                            best = Some((a, ex, ey));
+                        }
                     }
                 }
                 if ang == 0.0 {
@@ -369,12 +419,7 @@ impl Hl {
                 }
             }
         }
-        let Some((a, ex, ey)) = best else {
-            return [0.0, 0.0];
-        };
-        let sd = static_free_distance(ns, sem, self.horizon, self.barrier_angle, a, ex, ey);
-        let v = cpp_min(self.speed, sd / self.eta);
-        [v * ex, v * ey]
+        best
     }
 
     /// HL's `Behavior::compute_cmd` for an agent at `(pos, theta)` (m, rad, world frame) with
