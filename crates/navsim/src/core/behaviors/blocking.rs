@@ -14,9 +14,10 @@
 //! above: in exact arithmetic `b − |dv||δ| cos β ≥ s|δ| (cos θ − cos β − 2|v|/s)` for any sign
 //! of `cos β`; the f32 direction differs from the exact angle's by under 5·10⁻⁷ in `cos θ` (the
 //! rounding of `start + off` to f32, at most 2.4·10⁻⁷ rad as |start + off| < π + 1.6 < 8, and of
-//! its sine and cosine), and the f32 evaluation of the test errs by under 1.2·10⁻⁶ s|δ|
+//! its sine and cosine; the check's own f32 sine and cosine of `start` and of `off` add under
+//! 2.5·10⁻⁷), and the f32 evaluation of the test errs by under 1.2·10⁻⁶ s|δ|
 //! (ten roundings of 2⁻²⁴ on terms bounded by `(s + |v|)|δ|`, `|v| < s`): the margin `10⁻⁵` is
-//! 8 times their sum. A candidate the check does not decide is computed in full, so the check can
+//! 5 times their sum. A candidate the check does not decide is computed in full, so the check can
 //! only skip work, never change a result; the search's parity tests and the whole-run replays
 //! hold with it (`blocked_candidates_are_blocked` tests it against the f32 kernel directly).
 
@@ -71,11 +72,15 @@ impl Blocking {
         if !(ns.has_overlap() && s > 1e-6 && s.is_finite()) {
             return b;
         }
-        let (s0, c0) = f64::from(start).sin_cos();
+        // f32 sine and cosine: 6e-8 more error in cos θ, well within the margin
+        let (s0, c0) = start.sin_cos();
+        let (s0, c0) = (f64::from(s0), f64::from(c0));
         for (n, _) in ns.overlapping() {
+            // squares of f32 values neither overflow nor lose precision in f64
             let (dx, dy) = (f64::from(n.dx), f64::from(n.dy));
-            let r = dx.hypot(dy);
-            let v = f64::from(n.vx).hypot(f64::from(n.vy));
+            let r = (dx * dx + dy * dy).sqrt();
+            let (vx, vy) = (f64::from(n.vx), f64::from(n.vy));
+            let v = (vx * vx + vy * vy).sqrt();
             let least = f64::from(cos_barrier) + MARGIN + 2.0 * v / s;
             // `least < 1` also rejects NaN
             if !(r > 1e-6 && r.is_finite() && least < 1.0) || b.n == MAX {

@@ -50,6 +50,10 @@ pub struct Hl {
     /// Search angles `ang_j` (f32 accumulation of `da = 2 aperture / resolution`, `ang_j < 1.6`),
     /// their `cos`, `sin` and lower bounds, in search order.
     pub angs: Vec<Angle>,
+    /// Every candidate lies within the aperture when the target's bearing from the heading,
+    /// `rel` reduced to `[−π, π]`, is below this in magnitude (rad; NaN: never):
+    /// `min(aperture, π) − max ang − 10⁻³` (see [`Hl::all_inside`]).
+    inside_limit: f64,
 }
 
 /// One search angle magnitude and a lower bound of every distance-to-virtual-target of the
@@ -148,6 +152,15 @@ impl Hl {
         for k in (0..angs.len().saturating_sub(1)).rev() {
             angs[k].lower_bound = angs[k].lower_bound.min(angs[k + 1].lower_bound);
         }
+        let pi = std::f64::consts::PI;
+        // NaN aperture: NaN limit (`f64::min` would drop the NaN)
+        let cap = if aperture as f64 >= pi {
+            pi
+        } else {
+            aperture as f64
+        };
+        let widest = angs.last().map_or(0.0, |t| t.ang as f64);
+        let inside_limit = cap - widest - 1e-3;
         Self {
             speed,
             angular_speed,
@@ -161,6 +174,7 @@ impl Hl {
             epsilon,
             rotation_tau,
             angs,
+            inside_limit,
         }
     }
 
@@ -209,6 +223,20 @@ impl Hl {
             inflated_radius: r + self.safety_margin,
             epsilon: self.epsilon,
         }
+    }
+
+    /// Whether every candidate `rel + off` (rad, f32 sum) passes the aperture test
+    /// `|normalize(rel + off)| < aperture`. navground's normalisation returns `x − j 2π_f32` for
+    /// some integer `j`, rounded once (`2π_f32` = `TWO_PI_F`; 2.4e-7 rad at most), and
+    /// `rel + off` is rounded once (under 3.1e-5 rad for |rel| < 1000). With `m = rel − n 2π_f32`
+    /// (exact in f64, the nearest `n`) and `|m| < inside_limit`, the value `m + off` plus those
+    /// errors lies within the aperture and 10⁻³ rad inside `(−π, π)`; any other `j` would put
+    /// the result more than `2π_f32 − π` from it, outside the range the normalisation returns.
+    #[inline(always)]
+    fn all_inside(&self, rel: f32) -> bool {
+        let tp = crate::core::f32math::TWO_PI_F as f64;
+        let r = rel as f64;
+        r.abs() < 1000.0 && (r - (r / tp).round() * tp).abs() < self.inside_limit
     }
 
     /// Distance (m) from the point `f` m along the candidate at angle `t` from the target
@@ -347,10 +375,15 @@ impl Hl {
             .has_overlap()
             .then(|| Blocking::new(ns, start, self.speed, self.cos_barrier))
             .filter(|b| !b.is_empty());
-        // the scan compiled twice, so that the common case (nothing to check) keeps its code
-        let best = match &blocking {
-            Some(b) => self.scan::<SC, true>(sem, start - theta, start, b, ns),
-            None => self.scan::<SC, false>(sem, start - theta, start, &Blocking::NONE, ns),
+        // the scan compiled for each case, so that the common ones keep their code short
+        let rel = start - theta;
+        let all = self.all_inside(rel);
+        let none = &Blocking::NONE;
+        let best = match (&blocking, all) {
+            (Some(b), true) => self.scan::<SC, true, true>(sem, rel, start, b, ns),
+            (Some(b), false) => self.scan::<SC, true, false>(sem, rel, start, b, ns),
+            (None, true) => self.scan::<SC, false, true>(sem, rel, start, none, ns),
+            (None, false) => self.scan::<SC, false, false>(sem, rel, start, none, ns),
         };
         let Some((a, ex, ey)) = best else {
             return [0.0, 0.0];
@@ -362,9 +395,10 @@ impl Hl {
 
     /// The candidate directions of [`Hl::search`] from `start` (rad, world frame; `rel` is
     /// `start − θ`): the best one as `(a, cos a, sin a)`, if any. `BLOCKING` false: `blocking`
-    /// decides nothing.
+    /// decides nothing. `ALL_INSIDE`: every candidate is within the aperture
+    /// (`|rel| < inside_limit`), which then needs no test.
     #[inline(always)]
-    fn scan<const SC: u8, const BLOCKING: bool>(
+    fn scan<const SC: u8, const BLOCKING: bool, const ALL_INSIDE: bool>(
         &self,
         sem: Semantics,
         rel: f32,
@@ -377,7 +411,7 @@ impl Hl {
         let mut best: Option<(f32, f32, f32)> = None; // (a, cos a, sin a)
         let mut out = [0u8; 2];
         for t in &self.angs {
-            if out[0] == 2 && out[1] == 2 {
+            if !ALL_INSIDE && out[0] == 2 && out[1] == 2 {
                 break;
             }
             if t.lower_bound > best_dist as f64 {
@@ -386,12 +420,14 @@ impl Hl {
             let ang = t.ang;
             for (k, state) in out.iter_mut().enumerate() {
                 let off = if k == 0 { ang } else { -ang };
-                let inside = sem.normalize(rel + off).abs() < self.aperture;
-                if *state == 1 && !inside {
-                    *state = 2;
-                }
-                if *state == 0 && inside {
-                    *state = 1;
+                let inside = ALL_INSIDE || sem.normalize(rel + off).abs() < self.aperture;
+                if !ALL_INSIDE {
+                    if *state == 1 && !inside {
+                        *state = 2;
+                    }
+                    if *state == 0 && inside {
+                        *state = 1;
+                    }
                 }
                 if inside {
                     let a = start + off;
@@ -522,84 +558,4 @@ impl Hl {
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-
-    /// navground.md §6.2 read as a scalar loop.
-    fn scalar_dynamic(hl: &Hl, ex: f32, ey: f32, ns: &[Neighbour]) -> f32 {
-        let s = hl.speed;
-        let (vx, vy) = (s * ex, s * ey);
-        let mut free = hl.horizon;
-        for n in ns {
-            let (dvx, dvy) = (vx - n.vx, vy - n.vy);
-            let b = n.dx * dvx + n.dy * dvy;
-            if n.c < 0.0 {
-                let a = dvx * dvx + dvy * dvy;
-                if b < a.sqrt() * norm2(n.dx, n.dy) * hl.cos_barrier {
-                    continue;
-                }
-                return 0.0;
-            }
-            if b <= 0.0 {
-                continue;
-            }
-            let a = dvx * dvx + dvy * dvy;
-            let d = b * b - a * n.c;
-            if d < 0.0 {
-                continue;
-            }
-            let dist = s * (b - d.sqrt()) / a;
-            if dist >= 0.0 && dist < free {
-                free = dist;
-            }
-        }
-        free
-    }
-
-    #[test]
-    fn lanes_equal_scalar_loop() {
-        let hl = Hl::new(
-            0.12,
-            3.5,
-            5.0,
-            0.05,
-            0.5,
-            0.5,
-            std::f32::consts::PI,
-            101.0,
-            std::f32::consts::FRAC_PI_2,
-            0.0,
-            0.5,
-        );
-        let mut rng = crate::sim::rng::WorldRng::new(7);
-        for trial in 0..2000 {
-            let count = 1 + trial % 19;
-            let list: Vec<Neighbour> = (0..count)
-                .map(|_| {
-                    let pj = [rng.uniform_f32(-2.0, 2.0), rng.uniform_f32(-2.0, 2.0)];
-                    let vj = [rng.uniform_f32(-0.15, 0.15), rng.uniform_f32(-0.15, 0.15)];
-                    hl.neighbour([0.0, 0.0], 0.08, pj, 0.08, vj)
-                })
-                .collect();
-            let a = rng.uniform_f32(-3.0, 3.0);
-            let (ex, ey) = (a.cos(), a.sin());
-            let r = scalar_dynamic(&hl, ex, ey, &list);
-            // Each vector width the CPU has gives the scalar loop's bits.
-            for path in [
-                crate::core::simd::SimdPath::Sse,
-                crate::core::simd::SimdPath::Avx,
-            ] {
-                let mut ns = Neighbours::new(path);
-                for n in &list {
-                    ns.push(*n);
-                }
-                let w = hl.free_distance(ex, ey, &ns);
-                assert_eq!(
-                    w.to_bits(),
-                    r.to_bits(),
-                    "trial {trial} {path:?}: {w} vs {r}"
-                );
-            }
-        }
-    }
-}
+mod tests;
