@@ -204,39 +204,53 @@ pub unsafe fn dynamic_free_distance_avx<const OVERLAP: bool>(
             }
         }
     }
+    // one block of 8 slots into `acc`: the same operations for every block count below
+    macro_rules! block {
+        ($l:expr, $acc:expr) => {{
+            let l: &Lanes8 = $l;
+            // SAFETY: each array holds 8 f32 (unaligned loads).
+            let (ldx, ldy, lvx, lvy, lc) = unsafe {
+                (
+                    _mm256_loadu_ps(l.dx.as_ptr()),
+                    _mm256_loadu_ps(l.dy.as_ptr()),
+                    _mm256_loadu_ps(l.vx.as_ptr()),
+                    _mm256_loadu_ps(l.vy.as_ptr()),
+                    _mm256_loadu_ps(l.c.as_ptr()),
+                )
+            };
+            let dvx = _mm256_sub_ps(vx, lvx);
+            let dvy = _mm256_sub_ps(vy, lvy);
+            let b = _mm256_add_ps(_mm256_mul_ps(ldx, dvx), _mm256_mul_ps(ldy, dvy));
+            let a = _mm256_add_ps(_mm256_mul_ps(dvx, dvx), _mm256_mul_ps(dvy, dvy));
+            let d = _mm256_sub_ps(_mm256_mul_ps(b, b), _mm256_mul_ps(a, lc));
+            let dist = _mm256_div_ps(_mm256_mul_ps(sv, _mm256_sub_ps(b, _mm256_sqrt_ps(d))), a);
+            // navground's `d >= 0` is implied: for d < 0 or NaN, √d and so `dist` are NaN,
+            // which fails `dist >= 0`
+            let ahead = _mm256_and_ps(
+                _mm256_cmp_ps::<_CMP_GT_OQ>(b, zero),
+                _mm256_cmp_ps::<_CMP_GE_OQ>(dist, zero),
+            );
+            let outside = _mm256_blendv_ps(inf, dist, ahead);
+            let v = if OVERLAP {
+                // an overlapping slot that does not block constrains nothing
+                _mm256_blendv_ps(outside, inf, _mm256_cmp_ps::<_CMP_LT_OQ>(lc, zero))
+            } else {
+                outside
+            };
+            // `v < acc ? v : acc`, NaN and ±0 included
+            _mm256_min_ps(v, $acc)
+        }};
+    }
     let mut acc = inf;
-    for l in ns {
-        // SAFETY: each array holds 8 f32 (unaligned loads).
-        let (ldx, ldy, lvx, lvy, lc) = unsafe {
-            (
-                _mm256_loadu_ps(l.dx.as_ptr()),
-                _mm256_loadu_ps(l.dy.as_ptr()),
-                _mm256_loadu_ps(l.vx.as_ptr()),
-                _mm256_loadu_ps(l.vy.as_ptr()),
-                _mm256_loadu_ps(l.c.as_ptr()),
-            )
-        };
-        let dvx = _mm256_sub_ps(vx, lvx);
-        let dvy = _mm256_sub_ps(vy, lvy);
-        let b = _mm256_add_ps(_mm256_mul_ps(ldx, dvx), _mm256_mul_ps(ldy, dvy));
-        let a = _mm256_add_ps(_mm256_mul_ps(dvx, dvx), _mm256_mul_ps(dvy, dvy));
-        let d = _mm256_sub_ps(_mm256_mul_ps(b, b), _mm256_mul_ps(a, lc));
-        let dist = _mm256_div_ps(_mm256_mul_ps(sv, _mm256_sub_ps(b, _mm256_sqrt_ps(d))), a);
-        // navground's `d >= 0` is implied: for d < 0 or NaN, √d and so `dist` are NaN, which
-        // fails `dist >= 0`
-        let ahead = _mm256_and_ps(
-            _mm256_cmp_ps::<_CMP_GT_OQ>(b, zero),
-            _mm256_cmp_ps::<_CMP_GE_OQ>(dist, zero),
-        );
-        let outside = _mm256_blendv_ps(inf, dist, ahead);
-        let v = if OVERLAP {
-            // an overlapping slot that does not block constrains nothing
-            _mm256_blendv_ps(outside, inf, _mm256_cmp_ps::<_CMP_LT_OQ>(lc, zero))
-        } else {
-            outside
-        };
-        // `v < acc ? v : acc`, NaN and ±0 included
-        acc = _mm256_min_ps(v, acc);
+    // the paper's 20 agents fill 3 blocks: unrolled, no loop (callgrind: docs/simulator.md)
+    if let [b0, b1, b2] = ns {
+        acc = block!(b0, acc);
+        acc = block!(b1, acc);
+        acc = block!(b2, acc);
+    } else {
+        for l in ns {
+            acc = block!(l, acc);
+        }
     }
     // SAFETY: AVX is enabled in this function.
     unsafe { min_with(acc, k.horizon) }
