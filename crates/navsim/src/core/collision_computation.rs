@@ -613,7 +613,7 @@ pub fn static_free_distance(
     for s in 0..ns.slots {
         let (n, _) = ns.slot(s);
         if n.c < 0.0 {
-            let gamma = n.dy.atan2(n.dx);
+            let gamma = crate::core::atan2f::atan2(n.dy, n.dx);
             if sem.normalize(a - gamma).abs() < barrier_angle {
                 return 0.0;
             }

@@ -1,6 +1,7 @@
 //! The HL ("human-like", Guzzi et al. 2013) behaviour: direction search over dynamic free
 //! distances, static free distance speed limit, in navground's f32 operation order.
 
+use crate::core::atan2f::atan2;
 use crate::core::behaviors::blocking::Blocking;
 use crate::core::collision_computation::{
     Neighbour, Neighbours, Sensor, free_distance, static_free_distance,
@@ -370,7 +371,7 @@ impl Hl {
         target: [f32; 2],
         ns: &Neighbours,
     ) -> [f32; 2] {
-        let start = (target[1] - p[1]).atan2(target[0] - p[0]);
+        let start = atan2(target[1] - p[1], target[0] - p[0]);
         let blocking = ns
             .has_overlap()
             .then(|| Blocking::new(ns, start, self.speed, self.cos_barrier))
@@ -521,7 +522,7 @@ impl Hl {
                 let dangle = if norm2(dv[0], dv[1]) == 0.0 {
                     0.0
                 } else {
-                    dv[1].atan2(dv[0]) - theta
+                    atan2(dv[1], dv[0]) - theta
                 };
                 let om = cpp_clamp(
                     sem.normalize(dangle) / self.rotation_tau,
