@@ -41,7 +41,78 @@ pub(crate) fn prim_lengths_and_diameter(
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx")]
 unsafe fn prim_avx(points: &[[f64; 2]], scratch: PrimScratch<'_>, lengths: &mut [f64]) -> f64 {
+    if (2..=SMALL).contains(&points.len()) {
+        // SAFETY: AVX is enabled in this function.
+        return unsafe { prim_small_avx(points, lengths) };
+    }
     prim(points, scratch, lengths)
+}
+
+/// Clouds up to this many points take [`prim_small_avx`].
+#[cfg(target_arch = "x86_64")]
+const SMALL: usize = 32;
+
+/// [`prim`] for 2–[`SMALL`] points on AVX: the buffers are local arrays padded to a multiple of
+/// 4 slots, so the distance loop runs whole vectors of 4 (the slots past the remaining points
+/// are computed and never read) without the run-time alias checks and scalar tail the compiler
+/// puts around the slice version (callgrind: entropy of a collision run 14.7 M -> see
+/// docs/simulator.md). Per point the same operations (`dx·dx + dy·dy`, no FMA; `max`/`min` as
+/// `d2 > far ? d2 : far`, `d2 < best ? d2 : best`, which `vmaxpd`/`vminpd` compute, NaN included)
+/// and the same arg-min, so the same bits.
+///
+/// # Safety
+/// The CPU must support AVX.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx")]
+unsafe fn prim_small_avx(points: &[[f64; 2]], lengths: &mut [f64]) -> f64 {
+    use std::arch::x86_64::*;
+    let n = points.len();
+    let mut xs = [0.0f64; SMALL];
+    let mut ys = [0.0f64; SMALL];
+    let mut best = [f64::INFINITY; SMALL];
+    let mut far = [0.0f64; SMALL];
+    for (k, p) in points[1..].iter().enumerate() {
+        xs[k] = p[0];
+        ys[k] = p[1];
+    }
+    let mut m = n - 1;
+    let [mut nx, mut ny] = points[0];
+    let mut max_d2 = 0.0f64;
+    for edge in lengths[..n - 1].iter_mut() {
+        let (vx, vy) = (_mm256_set1_pd(nx), _mm256_set1_pd(ny));
+        for k in (0..m.div_ceil(4) * 4).step_by(4) {
+            // SAFETY: k + 4 <= SMALL (m < SMALL), each array holds SMALL f64.
+            unsafe {
+                let dx = _mm256_sub_pd(vx, _mm256_loadu_pd(xs.as_ptr().add(k)));
+                let dy = _mm256_sub_pd(vy, _mm256_loadu_pd(ys.as_ptr().add(k)));
+                let d2 = _mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy));
+                let f = _mm256_max_pd(d2, _mm256_loadu_pd(far.as_ptr().add(k)));
+                let b = _mm256_min_pd(d2, _mm256_loadu_pd(best.as_ptr().add(k)));
+                _mm256_storeu_pd(far.as_mut_ptr().add(k), f);
+                _mm256_storeu_pd(best.as_mut_ptr().add(k), b);
+            }
+        }
+        let mut arg = 0;
+        let mut arg_d2 = f64::INFINITY;
+        for (k, &b) in best[..m].iter().enumerate() {
+            if b < arg_d2 {
+                arg_d2 = b;
+                arg = k;
+            }
+        }
+        *edge = best[arg].sqrt();
+        nx = xs[arg];
+        ny = ys[arg];
+        if far[arg] > max_d2 {
+            max_d2 = far[arg];
+        }
+        m -= 1;
+        xs[arg] = xs[m];
+        ys[arg] = ys[m];
+        best[arg] = best[m];
+        far[arg] = far[m];
+    }
+    max_d2.sqrt()
 }
 
 /// The body of [`prim_lengths_and_diameter`].
@@ -125,8 +196,9 @@ mod tests {
         (l, d.to_bits())
     }
 
-    /// Both compiled paths give the same edges in the same order and the same diameter, bit for
-    /// bit, on clouds of 2–40 points (duplicates and collinear points included).
+    /// The AVX paths (local arrays up to 32 points, slices from 33) give the baseline's edges in
+    /// the same order and its diameter, bit for bit, on clouds of 2–40 points (duplicates,
+    /// collinear points and NaN coordinates included).
     #[test]
     fn avx_and_baseline_paths_agree() {
         if !cfg!(target_arch = "x86_64") || !std::is_x86_feature_detected!("avx") {
@@ -150,6 +222,9 @@ mod tests {
                 for p in pts.iter_mut() {
                     p[1] = 0.5; // collinear
                 }
+            }
+            if trial % 11 == 0 {
+                pts[n / 2][trial % 2] = f64::NAN;
             }
             assert_eq!(run(&pts, true), run(&pts, false), "trial {trial}");
         }
