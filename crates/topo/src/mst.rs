@@ -55,8 +55,8 @@ const SMALL: usize = 32;
 /// [`prim`] for 2–[`SMALL`] points on AVX: the buffers are local arrays padded to a multiple of
 /// 4 slots, so the distance loop runs whole vectors of 4 (the slots past the remaining points
 /// are computed and never read) without the run-time alias checks and scalar tail the compiler
-/// puts around the slice version (callgrind: entropy of a collision run 14.7 M -> see
-/// docs/simulator.md). Per point the same operations (`dx·dx + dy·dy`, no FMA; `max`/`min` as
+/// puts around the slice version (callgrind: the entropy series of a collision run 14.8 M ->
+/// 12.0 M instructions, docs/simulator.md). Per point the same operations (`dx·dx + dy·dy`, no FMA; `max`/`min` as
 /// `d2 > far ? d2 : far`, `d2 < best ? d2 : best`, which `vmaxpd`/`vminpd` compute, NaN included)
 /// and the same arg-min, so the same bits.
 ///
