@@ -92,25 +92,8 @@ unsafe fn prim_small_avx(points: &[[f64; 2]], lengths: &mut [f64]) -> f64 {
                 _mm256_storeu_pd(best.as_mut_ptr().add(k), b);
             }
         }
-        let mut arg = 0;
-        let mut arg_d2 = f64::INFINITY;
-        for (k, &b) in best[..m].iter().enumerate() {
-            if b < arg_d2 {
-                arg_d2 = b;
-                arg = k;
-            }
-        }
-        *edge = best[arg].sqrt();
-        nx = xs[arg];
-        ny = ys[arg];
-        if far[arg] > max_d2 {
-            max_d2 = far[arg];
-        }
-        m -= 1;
-        xs[arg] = xs[m];
-        ys[arg] = ys[m];
-        best[arg] = best[m];
-        far[arg] = far[m];
+        (*edge, [nx, ny]) =
+            take_nearest(&mut xs, &mut ys, &mut best, &mut far, &mut m, &mut max_d2);
     }
     max_d2.sqrt()
 }
@@ -142,27 +125,41 @@ fn prim(points: &[[f64; 2]], scratch: PrimScratch<'_>, lengths: &mut [f64]) -> f
             far_m[k] = if d2 > far_m[k] { d2 } else { far_m[k] };
             best_m[k] = if d2 < best_m[k] { d2 } else { best_m[k] };
         }
-        let mut arg = 0;
-        let mut arg_d2 = f64::INFINITY;
-        for (k, &b) in best_m.iter().enumerate() {
-            if b < arg_d2 {
-                arg_d2 = b;
-                arg = k;
-            }
-        }
-        *edge = best_m[arg].sqrt();
-        nx = xs_m[arg];
-        ny = ys_m[arg];
-        if far_m[arg] > max_d2 {
-            max_d2 = far_m[arg];
-        }
-        m -= 1;
-        xs[arg] = xs[m];
-        ys[arg] = ys[m];
-        best[arg] = best[m];
-        far[arg] = far[m];
+        (*edge, [nx, ny]) = take_nearest(xs, ys, best, far, &mut m, &mut max_d2);
     }
     max_d2.sqrt()
+}
+
+/// The step shared by both Prim loops: the remaining point nearest the tree (the first of equal
+/// squared distances) among the first `m` slots joins it: returns its edge length and position,
+/// raises `max_d2` to its largest squared distance, and swap-removes it (`m` decreases by one).
+#[inline(always)]
+fn take_nearest(
+    xs: &mut [f64],
+    ys: &mut [f64],
+    best: &mut [f64],
+    far: &mut [f64],
+    m: &mut usize,
+    max_d2: &mut f64,
+) -> (f64, [f64; 2]) {
+    let mut arg = 0;
+    let mut arg_d2 = f64::INFINITY;
+    for (k, &b) in best[..*m].iter().enumerate() {
+        if b < arg_d2 {
+            arg_d2 = b;
+            arg = k;
+        }
+    }
+    let joined = (best[arg].sqrt(), [xs[arg], ys[arg]]);
+    if far[arg] > *max_d2 {
+        *max_d2 = far[arg];
+    }
+    *m -= 1;
+    xs[arg] = xs[*m];
+    ys[arg] = ys[*m];
+    best[arg] = best[*m];
+    far[arg] = far[*m];
+    joined
 }
 
 #[cfg(test)]

@@ -405,17 +405,7 @@ impl Neighbours {
     /// assert_eq!(over, [0.3 * 0.3]);
     /// ```
     pub fn overlapping(&self) -> impl Iterator<Item = (Neighbour, f32)> + '_ {
-        (0..self.n_overlapping).map(|s| {
-            let (l, k) = (&self.overlapping[s / LANES8], s % LANES8);
-            let n = Neighbour {
-                dx: l.dx[k],
-                dy: l.dy[k],
-                vx: l.vx[k],
-                vy: l.vy[k],
-                c: l.c[k],
-            };
-            (n, l.nd[k])
-        })
+        (0..self.n_overlapping).map(|s| self.overlapping[s / LANES8].get(s % LANES8))
     }
 
     /// Number of neighbours.
@@ -430,15 +420,7 @@ impl Neighbours {
 
     #[inline]
     fn slot(&self, s: usize) -> (Neighbour, f32) {
-        let (l, k) = (&self.blocks[s / LANES8], s % LANES8);
-        let n = Neighbour {
-            dx: l.dx[k],
-            dy: l.dy[k],
-            vx: l.vx[k],
-            vy: l.vy[k],
-            c: l.c[k],
-        };
-        (n, l.nd[k])
+        self.blocks[s / LANES8].get(s % LANES8)
     }
 }
 
@@ -642,4 +624,4 @@ pub fn static_free_distance(
 }
 
 #[cfg(test)]
-mod tests;
+pub(crate) mod tests;

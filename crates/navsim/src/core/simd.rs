@@ -123,6 +123,19 @@ impl Lanes8 {
         self.set_with_norm(k, n, norm2(n.dx, n.dy));
     }
 
+    /// The neighbour in slot `k` (< [`LANES8`]) and its `|δ|` (m).
+    #[inline]
+    pub fn get(&self, k: usize) -> (Neighbour, f32) {
+        let n = Neighbour {
+            dx: self.dx[k],
+            dy: self.dy[k],
+            vx: self.vx[k],
+            vy: self.vy[k],
+            c: self.c[k],
+        };
+        (n, self.nd[k])
+    }
+
     /// [`Lanes8::set`] with `|δ|` already computed (`nd`, the bits of `norm2(n.dx, n.dy)`).
     #[inline]
     pub fn set_with_norm(&mut self, k: usize, n: &Neighbour, nd: f32) {

@@ -226,8 +226,16 @@ fn static_free_distance_paths_equal_the_reference_loop() {
 }
 
 /// navground's dynamic free distance loop over a neighbour list (navground.md §6.2, the
-/// reference: no slots, no vectors, no packed set of overlapping neighbours).
-fn dynamic_reference(list: &[Neighbour], s: f32, h: f32, cos_b: f32, ex: f32, ey: f32) -> f32 {
+/// reference of every dynamic free distance test: no slots, no vectors, no packed set of
+/// overlapping neighbours).
+pub(crate) fn dynamic_reference(
+    list: &[Neighbour],
+    s: f32,
+    h: f32,
+    cos_b: f32,
+    ex: f32,
+    ey: f32,
+) -> f32 {
     let (vx, vy) = (s * ex, s * ey);
     let mut free = h;
     for n in list {

@@ -2,35 +2,16 @@
 
 use super::*;
 
-/// navground.md §6.2 read as a scalar loop.
+/// navground's loop (the collision computation tests' reference) with this HL's parameters.
 fn scalar_dynamic(hl: &Hl, ex: f32, ey: f32, ns: &[Neighbour]) -> f32 {
-    let s = hl.speed;
-    let (vx, vy) = (s * ex, s * ey);
-    let mut free = hl.horizon;
-    for n in ns {
-        let (dvx, dvy) = (vx - n.vx, vy - n.vy);
-        let b = n.dx * dvx + n.dy * dvy;
-        if n.c < 0.0 {
-            let a = dvx * dvx + dvy * dvy;
-            if b < a.sqrt() * norm2(n.dx, n.dy) * hl.cos_barrier {
-                continue;
-            }
-            return 0.0;
-        }
-        if b <= 0.0 {
-            continue;
-        }
-        let a = dvx * dvx + dvy * dvy;
-        let d = b * b - a * n.c;
-        if d < 0.0 {
-            continue;
-        }
-        let dist = s * (b - d.sqrt()) / a;
-        if dist >= 0.0 && dist < free {
-            free = dist;
-        }
-    }
-    free
+    crate::core::collision_computation::tests::dynamic_reference(
+        ns,
+        hl.speed,
+        hl.horizon,
+        hl.cos_barrier,
+        ex,
+        ey,
+    )
 }
 
 #[test]
