@@ -3,12 +3,15 @@
 //! that `atan2` can form). `atan2`: every quotient `t` of its ordinary path
 //! (2⁻⁶⁰ ≤ t ≤ 2⁶⁰, 1.0 G values) in each of the four sign quadrants, as `(±2t, ±2)` (the
 //! library's result depends on `(y, x)` only through `t` and the signs there: `core::atan2f`'s
-//! docs). The file takes ~55 s on 2 cores in the test profile (~48 s in release), measured on the
+//! docs). Whole runs equal the library-forced runs. The file takes ~55 s on 2 cores in the test profile (~48 s in release), measured on the
 //! 2-vCPU AMD EPYC VM of docs/simulator.md: CI runs it whole.
 
 use navsim::core::atan2f::{PROBES, Variant, atan2, atanf, library, ordinary, variant};
 
 const THREADS: u32 = 2;
+
+/// The tests that read or force the process's variant run one at a time.
+static VARIANT: std::sync::Mutex<()> = std::sync::Mutex::new(());
 
 /// Runs `f` on every value of `lo..hi`, split over [`THREADS`]; the count of values.
 fn scan(lo: u32, hi: u32, f: impl Fn(u32) + Sync) -> u64 {
@@ -63,6 +66,7 @@ fn atanf_equals_the_library_on_every_non_negative_f32() {
 /// rounded library fails the probe), and this process's library passes it.
 #[test]
 fn the_probe_separates_fdlibm_from_a_correctly_rounded_library() {
+    let _one = VARIANT.lock().unwrap_or_else(|e| e.into_inner());
     let not_cr: Vec<u32> = PROBES
         .iter()
         .copied()
@@ -120,4 +124,45 @@ fn atan2_equals_the_library_on_every_quotient_in_every_quadrant() {
     for (y, x) in [(f32::NAN, 1.0), (1.0, f32::INFINITY), (2.0, 1.0)] {
         assert_eq!(atan2(y, x).to_bits(), library(y, x).to_bits(), "{y} {x}");
     }
+}
+
+/// Every pose of whole runs (seeds 0–2 of both paper configs, 600 steps, both semantics) with
+/// toposafe's `atan2f` and with the library forced (`force_library`), bit for bit: the dispatch's
+/// two paths in the simulation itself.
+#[test]
+fn simulation_equals_the_library_path() {
+    use navsim::core::atan2f::force_library;
+    let _one = VARIANT.lock().unwrap_or_else(|e| e.into_inner());
+    let poses = |library: bool| {
+        force_library(library);
+        // ours must be in use on glibc (x86-64), else both sides would be the library
+        if library {
+            assert_eq!(variant(), Variant::Libm);
+        } else if cfg!(all(target_arch = "x86_64", target_env = "gnu")) {
+            assert_eq!(variant(), Variant::Fdlibm);
+        }
+        let mut all = Vec::new();
+        for mut cfg in [
+            navsim::ExperimentConfig::paper_collision(),
+            navsim::ExperimentConfig::paper_deadlock(),
+        ] {
+            cfg.steps = 600;
+            for sem in [navsim::Semantics::V022, navsim::Semantics::V070] {
+                for seed in 0..3 {
+                    navsim::run_with(&cfg, seed, sem, |_, w| {
+                        all.extend(
+                            w.agents
+                                .iter()
+                                .flat_map(|a| [a.pos[0], a.pos[1], a.theta].map(f32::to_bits)),
+                        );
+                    });
+                }
+            }
+        }
+        force_library(false);
+        all
+    };
+    let ours = poses(false);
+    assert!(ours.len() > 3 * 600 * 20 * 3);
+    assert!(ours == poses(true), "the runs differ");
 }
