@@ -6,6 +6,8 @@
 //! docs). Whole runs equal the library-forced runs. The file takes ~55 s on 2 cores in the test profile (~48 s in release), measured on the
 //! 2-vCPU AMD EPYC VM of docs/simulator.md: CI runs it whole.
 
+mod common;
+
 use navsim::core::atan2f::{PROBES, Variant, atan2, atanf, library, ordinary, variant};
 
 const THREADS: u32 = 2;
@@ -133,6 +135,14 @@ fn atan2_equals_the_library_on_every_quotient_in_every_quadrant() {
 fn simulation_equals_the_library_path() {
     use navsim::core::atan2f::force_library;
     let _one = VARIANT.lock().unwrap_or_else(|e| e.into_inner());
+    let configs = [
+        navsim::ExperimentConfig::paper_collision(),
+        navsim::ExperimentConfig::paper_deadlock(),
+    ]
+    .map(|mut c| {
+        c.steps = 600;
+        c
+    });
     let poses = |library: bool| {
         force_library(library);
         // ours must be in use on glibc (x86-64), else both sides would be the library
@@ -141,24 +151,7 @@ fn simulation_equals_the_library_path() {
         } else if cfg!(all(target_arch = "x86_64", target_env = "gnu")) {
             assert_eq!(variant(), Variant::Fdlibm);
         }
-        let mut all = Vec::new();
-        for mut cfg in [
-            navsim::ExperimentConfig::paper_collision(),
-            navsim::ExperimentConfig::paper_deadlock(),
-        ] {
-            cfg.steps = 600;
-            for sem in [navsim::Semantics::V022, navsim::Semantics::V070] {
-                for seed in 0..3 {
-                    navsim::run_with(&cfg, seed, sem, |_, w| {
-                        all.extend(
-                            w.agents
-                                .iter()
-                                .flat_map(|a| [a.pos[0], a.pos[1], a.theta].map(f32::to_bits)),
-                        );
-                    });
-                }
-            }
-        }
+        let all = common::poses(&configs, 0..3);
         force_library(false);
         all
     };

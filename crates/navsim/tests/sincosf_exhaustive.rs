@@ -6,6 +6,8 @@
 //! matched on every value. Each takes about 25 s on 2 cores at the test profile's opt-level 2
 //! (measured on the 2-vCPU AMD EPYC VM of docs/simulator.md).
 
+mod common;
+
 use navsim::core::sincosf::{DIFFERING, Variant, compute, library, sin_cos, variant};
 
 /// The SSE2 build of glibc's libm, forced on an FMA machine (glibc 2.33+ feature names).
@@ -94,18 +96,7 @@ fn simulation_equals_the_library_path() {
     cfg.steps = 600;
     let poses = |library: bool| {
         force_library(library);
-        let mut all = Vec::new();
-        for sem in [navsim::Semantics::V022, navsim::Semantics::V070] {
-            for seed in 0..3 {
-                navsim::run_with(&cfg, seed, sem, |_, w| {
-                    all.extend(
-                        w.agents
-                            .iter()
-                            .flat_map(|a| [a.pos[0], a.pos[1], a.theta].map(f32::to_bits)),
-                    );
-                });
-            }
-        }
+        let all = common::poses(std::slice::from_ref(&cfg), 0..3);
         force_library(false);
         all
     };

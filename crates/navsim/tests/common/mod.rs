@@ -96,3 +96,23 @@ pub fn semantics(ver: &str) -> navsim::Semantics {
         navsim::Semantics::V070
     }
 }
+
+/// The bits of every agent's pose `(x, y, θ)` at every step of runs `seeds` of each config, in
+/// both semantics (for comparing whole runs under two computation paths).
+pub fn poses(configs: &[navsim::ExperimentConfig], seeds: std::ops::Range<u32>) -> Vec<u32> {
+    let mut all = Vec::new();
+    for cfg in configs {
+        for sem in [navsim::Semantics::V022, navsim::Semantics::V070] {
+            for seed in seeds.clone() {
+                navsim::run_with(cfg, seed, sem, |_, w| {
+                    all.extend(
+                        w.agents
+                            .iter()
+                            .flat_map(|a| [a.pos[0], a.pos[1], a.theta].map(f32::to_bits)),
+                    );
+                });
+            }
+        }
+    }
+    all
+}
