@@ -310,18 +310,23 @@ impl TaylorRbf {
         {
             return None;
         }
+        // `val` holds the shifted point, then the monomials (no allocation per sample)
+        let d = x.len();
+        let n = self.parents.len();
         val.clear();
-        val.push(1.0);
-        let mut sum = self.coef[0];
+        val.extend(x.iter().zip(&self.centre).map(|(a, m)| a - m));
         let mut norm = 0.0;
-        let xs: Vec<f64> = x.iter().zip(&self.centre).map(|(a, m)| a - m).collect();
-        for v in &xs {
+        for v in &val[..d] {
             norm += v * v;
         }
-        for m in 1..self.parents.len() {
+        val.resize(d + n, 0.0);
+        let (xs, mono) = val.split_at_mut(d);
+        mono[0] = 1.0;
+        let mut sum = self.coef[0];
+        for m in 1..n {
             let (p, j) = self.parents[m];
-            let v = val[p as usize] * xs[j as usize];
-            val.push(v);
+            let v = mono[p as usize] * xs[j as usize];
+            mono[m] = v;
             sum += self.coef[m] * v;
         }
         Some(self.b + self.scale * (-self.gamma * norm).exp() * sum)
